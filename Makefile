@@ -1,0 +1,47 @@
+# pakfsi top-level Makefile: builds every folder into bin/ (programs) and build/<profile>/ (objects).
+#   make            build everything (installs missing Debian packages first)
+#   make run        build, then run the default scene (inputs/ctc_capillary.dat, or DECK=...)
+#   make test       build, then run the whole test suite (ends with "N passed, N failed")
+#   make bench      build, then run the benchmarks (bench/)
+#   make debug      build with run-time checks (-fcheck=all -finit-real=snan -ffpe-trap=...);
+#                   run the tests under it with  make test PROFILE=debug
+#   make clean      remove bin/ and build/
+include config.mk
+
+DEFAULT_DECK ?= $(firstword $(wildcard inputs/ctc_capillary.dat) inputs/dfg_2d1_coarse.dat)
+RUN_OUT      ?= runs/default
+SUBDIRS      := pak_f77 cpp_assembly triangle_quad api_f95 tests
+
+.PHONY: all deps run test bench debug clean $(SUBDIRS) profile-stamp
+all: deps profile-stamp $(SUBDIRS)
+
+deps:
+	@bash scripts/install_deps.sh
+
+# Switching profile (release <-> debug) relinks the programs in bin/ from that profile's objects.
+profile-stamp:
+	@mkdir -p $(BUILD) $(BIN)
+	@if [ "$$(cat $(BIN)/.profile 2>/dev/null)" != "$(PROFILE)" ]; then rm -f $(BIN)/pakfsi $(BIN)/meshgen $(BIN)/tri2quad; echo $(PROFILE) > $(BIN)/.profile; fi
+
+pak_f77 cpp_assembly triangle_quad: deps profile-stamp
+	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)
+api_f95: pak_f77 cpp_assembly
+	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)
+tests: api_f95 triangle_quad
+	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)
+
+run: all
+	@mkdir -p $(dir $(RUN_OUT))
+	$(BIN)/pakfsi $(DEFAULT_DECK) --out $(RUN_OUT)
+
+test: all
+	@/usr/bin/python3 tests/run_tests.py --profile $(PROFILE)
+
+bench: all
+	@/usr/bin/python3 bench/run_bench.py
+
+debug:
+	@$(MAKE) --no-print-directory PROFILE=debug all
+
+clean:
+	rm -rf build bin

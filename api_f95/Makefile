@@ -1,0 +1,32 @@
+# api_f95: Fortran 95 modules (one module per file) -> $(PAKAPI_LIB), and the program bin/pakfsi.
+# Module dependencies are generated from the USE statements (scripts/fortran_deps.sh).
+include ../config.mk
+
+OBJDIR  := $(BUILD)/api_f95
+SOURCES := $(sort $(wildcard *.f90))
+PROGRAM_SRC := pakfsi_main.f90
+LIB_SRC := $(filter-out $(PROGRAM_SRC),$(SOURCES))
+LIB_OBJ := $(addprefix $(OBJDIR)/,$(LIB_SRC:.f90=.o))
+FFLAGS_API := $(F95FLAGS) $(HDF5_CFLAGS) -J$(MODDIR) -I$(MODDIR)
+LINK_LIBS := $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
+
+.PHONY: all
+all: $(BIN)/pakfsi
+
+$(OBJDIR) $(MODDIR) $(LIBDIR) $(BIN):
+	@mkdir -p $@
+
+$(OBJDIR)/deps.mk: $(SOURCES) ../scripts/fortran_deps.sh | $(OBJDIR)
+	@bash ../scripts/fortran_deps.sh $(OBJDIR) $(SOURCES) > $@
+
+-include $(OBJDIR)/deps.mk
+
+$(OBJDIR)/%.o: %.f90 | $(OBJDIR) $(MODDIR)
+	$(FC) $(FFLAGS_API) -c $< -o $@
+
+$(PAKAPI_LIB): $(LIB_OBJ) | $(LIBDIR)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BIN)/pakfsi: $(OBJDIR)/pakfsi_main.o $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB) | $(BIN)
+	$(FC) $(OPTFLAGS) $< -o $@ $(LINK_LIBS)

@@ -1,0 +1,166 @@
+!> Purpose: evaluate the deck's boundary geometry: points along pieces, distance from a point to
+!> a part, the mesh size field, and projection onto curved parts. Pure functions of the model.
+module boundary_geometry
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
+       obstacle_circle, obstacle_polygon
+  implicit none
+  private
+  public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
+  public :: segment_distance
+
+  real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
+
+contains
+
+  !> Point of an arc piece at parameter s in [0, 1] (s = 0: start angle, s = 1: end angle).
+  pure function arc_point(p, s) result(x)
+    type(boundary_piece), intent(in) :: p  !< an arc piece
+    real(dp), intent(in)             :: s  !< curve parameter [-]
+    real(dp) :: x(2)                       !< point [m]
+    real(dp) :: a
+    a = p%angle_start + s * (p%angle_end - p%angle_start)
+    x = p%center + p%radius * [cos(a), sin(a)]
+  end function arc_point
+
+  !> Distance from x to the segment a-b [m].
+  pure real(dp) function segment_distance(x, a, b) result(d)
+    real(dp), intent(in) :: x(2), a(2), b(2)  !< point and segment ends [m]
+    real(dp) :: ab(2), t, l2
+    ab = b - a
+    l2 = dot_product(ab, ab)
+    if (l2 <= 0.0_dp) then
+       t = 0.0_dp
+    else
+       t = max(0.0_dp, min(1.0_dp, dot_product(x - a, ab) / l2))
+    end if
+    d = norm2(x - a - t * ab)
+  end function segment_distance
+
+  !> Distance from x to the arc (center c, radius r, from angle a0 to a1, either direction) [m].
+  pure real(dp) function arc_distance(x, c, r, a0, a1) result(d)
+    real(dp), intent(in) :: x(2), c(2), r, a0, a1  !< point, centre, radius [m], angles [rad]
+    real(dp) :: th, lo, span
+    lo = min(a0, a1)
+    span = abs(a1 - a0)
+    th = modulo(atan2(x(2) - c(2), x(1) - c(1)) - lo, two_pi)
+    if (th <= span .or. span >= two_pi) then
+       d = abs(norm2(x - c) - r)
+    else
+       d = min(norm2(x - c - r * [cos(a0), sin(a0)]), norm2(x - c - r * [cos(a1), sin(a1)]))
+    end if
+  end function arc_distance
+
+  !> Distance from x to the geometry of one piece [m].
+  pure real(dp) function piece_distance(x, p) result(d)
+    real(dp), intent(in)             :: x(2)  !< point [m]
+    type(boundary_piece), intent(in) :: p     !< the piece
+    integer :: i
+    if (p%kind == piece_arc) then
+       d = arc_distance(x, p%center, p%radius, p%angle_start, p%angle_end)
+    else
+       d = huge(1.0_dp)
+       do i = 1, size(p%points, 2) - 1
+          d = min(d, segment_distance(x, p%points(:, i), p%points(:, i + 1)))
+       end do
+    end if
+  end function piece_distance
+
+  !> Distance from x to the boundary of one obstacle [m].
+  pure real(dp) function obstacle_distance(x, o) result(d)
+    real(dp), intent(in)       :: x(2)  !< point [m]
+    type(obstacle), intent(in) :: o     !< the obstacle
+    integer :: i, n
+    if (o%kind == obstacle_circle) then
+       d = abs(norm2(x - o%center) - o%radius)
+    else
+       n = size(o%points, 2)
+       d = huge(1.0_dp)
+       do i = 1, n
+          d = min(d, segment_distance(x, o%points(:, i), o%points(:, modulo(i, n) + 1)))
+       end do
+    end if
+  end function obstacle_distance
+
+  !> Distance from x to everything that carries part `ipart` [m] (huge if nothing does).
+  pure real(dp) function distance_to_part(m, ipart, x) result(d)
+    type(model), intent(in) :: m      !< the model
+    integer, intent(in)     :: ipart  !< part index
+    real(dp), intent(in)    :: x(2)   !< point [m]
+    integer :: i
+    d = huge(1.0_dp)
+    do i = 1, size(m%pieces)
+       if (m%pieces(i)%part == ipart) d = min(d, piece_distance(x, m%pieces(i)))
+    end do
+    if (allocated(m%obstacles)) then
+       do i = 1, size(m%obstacles)
+          if (m%obstacles(i)%part == ipart) d = min(d, obstacle_distance(x, m%obstacles(i)))
+       end do
+    end if
+  end function distance_to_part
+
+  !> The mesh size field (docs/mesh_formats.md), the same formula meshgen evaluates:
+  !> h(x) = min(h_global, min_k [h_k + g_k max(0, d_k(x) - r_k)]) [m].
+  pure real(dp) function mesh_size_at(m, x) result(h)
+    type(model), intent(in) :: m     !< the model
+    real(dp), intent(in)    :: x(2)  !< point [m]
+    integer :: k
+    h = m%mesh%size
+    if (.not. allocated(m%mesh%refine)) return
+    do k = 1, size(m%mesh%refine)
+       associate (r => m%mesh%refine(k))
+         h = min(h, r%size + r%growth * max(0.0_dp, distance_to_part(m, r%part, x) - r%distance))
+       end associate
+    end do
+  end function mesh_size_at
+
+  !> True when part `ipart` has a curved piece (arc) or a circle obstacle.
+  pure logical function part_is_curved(m, ipart)
+    type(model), intent(in) :: m      !< the model
+    integer, intent(in)     :: ipart  !< part index
+    integer :: i
+    part_is_curved = .false.
+    do i = 1, size(m%pieces)
+       if (m%pieces(i)%part == ipart .and. m%pieces(i)%kind == piece_arc) part_is_curved = .true.
+    end do
+    if (allocated(m%obstacles)) then
+       do i = 1, size(m%obstacles)
+          if (m%obstacles(i)%part == ipart .and. m%obstacles(i)%kind == obstacle_circle) &
+               part_is_curved = .true.
+       end do
+    end if
+  end function part_is_curved
+
+  !> Move x radially onto the nearest circle or arc of part `ipart` (unchanged if none).
+  pure function project_on_curved_part(m, ipart, x) result(y)
+    type(model), intent(in) :: m      !< the model
+    integer, intent(in)     :: ipart  !< part index
+    real(dp), intent(in)    :: x(2)   !< point near the curve [m]
+    real(dp) :: y(2)                  !< projected point [m]
+    real(dp) :: best, d, c(2), r
+    integer :: i
+    y = x
+    best = huge(1.0_dp)
+    do i = 1, size(m%pieces)
+       associate (p => m%pieces(i))
+         if (p%part /= ipart .or. p%kind /= piece_arc) cycle
+         d = arc_distance(x, p%center, p%radius, p%angle_start, p%angle_end)
+         if (d < best) then
+            best = d; c = p%center; r = p%radius
+         end if
+       end associate
+    end do
+    if (allocated(m%obstacles)) then
+       do i = 1, size(m%obstacles)
+          associate (o => m%obstacles(i))
+            if (o%part /= ipart .or. o%kind /= obstacle_circle) cycle
+            d = abs(norm2(x - o%center) - o%radius)
+            if (d < best) then
+               best = d; c = o%center; r = o%radius
+            end if
+          end associate
+       end do
+    end if
+    if (best < huge(1.0_dp) .and. norm2(x - c) > 0.0_dp) y = c + r * (x - c) / norm2(x - c)
+  end function project_on_curved_part
+end module boundary_geometry

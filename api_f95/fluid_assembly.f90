@@ -1,0 +1,214 @@
+!> Purpose: assembly of the fluid system on a quad mesh: the COO pattern of the free dofs (once
+!> per mesh), and per Newton iterate the element tangents (COO values) and the full nodal
+!> residual R(3, nnode), prescribed dofs included (their entries are the reactions).
+module fluid_assembly
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model, bc_traction, eq_navier_stokes, geom_axisymmetric
+  use mesh_types, only: quad_mesh
+  use fluid_dofs, only: dof_map, ndof_node, ramp_factor
+  use pak_kernels, only: flu4q, flu2tr
+  implicit none
+  private
+  public :: fluid_system, build_fluid_pattern, assemble_fluid, kernel_options, boundary_normals
+
+  integer, parameter :: nen = 4                  !< nodes per element
+  integer, parameter :: nee = nen * ndof_node    !< dofs per element (12)
+
+  !> The assembled system of one mesh.
+  type, public :: fluid_system
+     integer(ik) :: nnz = 0                      !< COO entries
+     integer(ik), allocatable :: irow(:), jcol(:) !< (nnz) 1-based equation numbers
+     integer(ik), allocatable :: slot(:,:)       !< (nee*nee, nelem) COO index of each element entry, 0 = skipped
+     real(dp), allocatable :: vals(:)            !< (nnz) tangent values
+     real(dp), allocatable :: resid(:,:)         !< (3, nnode) residual (forces [N/m], continuity [m^2/s])
+     real(dp), allocatable :: normal(:,:)        !< (2, nedge) outward unit normal of each boundary edge
+  end type fluid_system
+
+contains
+
+  !> Build the COO pattern of the free-free couplings of every element.
+  subroutine build_fluid_pattern(q, d, sys)
+    type(quad_mesh), intent(in)       :: q    !< the mesh
+    type(dof_map), intent(in)         :: d    !< the numbering
+    type(fluid_system), intent(inout) :: sys  !< receives irow, jcol, slot, vals, resid
+    integer(ik) :: eq(nee), k
+    integer :: e, i, j
+    if (allocated(sys%slot)) deallocate (sys%slot, sys%irow, sys%jcol, sys%vals, sys%resid)
+    allocate (sys%slot(nee * nee, q%nelem))
+    sys%nnz = 0
+    do e = 1, q%nelem
+       call element_equations(q, d, e, eq)
+       sys%nnz = sys%nnz + int(count(eq > 0), ik)**2
+    end do
+    allocate (sys%irow(sys%nnz), sys%jcol(sys%nnz), sys%vals(sys%nnz), sys%resid(ndof_node, q%nnode))
+    k = 0
+    do e = 1, q%nelem
+       call element_equations(q, d, e, eq)
+       do j = 1, nee
+          do i = 1, nee
+             if (eq(i) > 0 .and. eq(j) > 0) then
+                k = k + 1
+                sys%irow(k) = eq(i)
+                sys%jcol(k) = eq(j)
+                sys%slot(i + (j - 1) * nee, e) = k
+             else
+                sys%slot(i + (j - 1) * nee, e) = 0
+             end if
+          end do
+       end do
+    end do
+    call boundary_normals(q, sys%normal)
+  end subroutine build_fluid_pattern
+
+  !> Equation numbers of element e's 12 dofs (node-major: vx, vy, p per node).
+  subroutine element_equations(q, d, e, eq)
+    type(quad_mesh), intent(in) :: q        !< the mesh
+    type(dof_map), intent(in)   :: d        !< the numbering
+    integer, intent(in)         :: e        !< element
+    integer(ik), intent(out)    :: eq(nee)  !< equation numbers (0 = prescribed)
+    integer :: a
+    do a = 1, nen
+       eq((a - 1) * ndof_node + 1:a * ndof_node) = d%id(:, q%conn(a, e))
+    end do
+  end subroutine element_equations
+
+  !> Kernel parameters PRM and switches IOPT of FLU4Q for model m and time step dt.
+  subroutine kernel_options(m, dt, prm, iopt)
+    type(model), intent(in) :: m        !< the model
+    real(dp), intent(in)    :: dt       !< time step [s], 0 = steady
+    real(dp), intent(out)   :: prm(8)   !< rho, mu, dt, tau scale, spare
+    integer, intent(out)    :: iopt(8)  !< see FLU4Q's header
+    prm = 0.0_dp
+    prm(1) = m%fluid%density
+    prm(2) = m%fluid%viscosity
+    prm(3) = dt
+    prm(4) = m%stab%tau_scale
+    iopt = 0
+    iopt(1) = merge(1, 0, m%fluid%equations == eq_navier_stokes)
+    iopt(2) = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    iopt(3) = m%fluid%viscous_form
+    iopt(4) = m%stab%element_size
+    iopt(5) = 1
+    iopt(6) = merge(1, 0, m%stab%viscous_in_residual)
+    iopt(7) = 0
+    iopt(8) = 2
+  end subroutine kernel_options
+
+  !> Assemble residual (and tangent values) at state u. bad_elem > 0 returns the first element
+  !> whose Jacobian is not positive (nothing else is then valid).
+  subroutine assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad_elem)
+    type(model), intent(in)           :: m         !< the model
+    type(quad_mesh), intent(in)       :: q         !< the mesh
+    real(dp), intent(in)              :: u(:,:)    !< (3, nnode) current iterate
+    real(dp), intent(in)              :: uold(:,:) !< (3, nnode) state at the start of the step
+    real(dp), intent(in)              :: dt        !< time step [s], 0 = steady
+    real(dp), intent(in)              :: t         !< time at the end of the step [s]
+    logical, intent(in)               :: steady    !< steady run (no ramps)
+    type(fluid_system), intent(inout) :: sys       !< receives vals and resid
+    integer, intent(out)              :: bad_elem  !< 0 ok, else an inverted element
+    real(dp) :: prm(8), xe(2, nen), ue(ndof_node, nen), vold(2, nen), bf(2, nen)
+    real(dp) :: ske(nee, nee), re(nee)
+    integer :: iopt(8), e, a, node, ierr, i, j
+    integer(ik) :: k
+    call kernel_options(m, dt, prm, iopt)
+    sys%vals = 0.0_dp
+    sys%resid = 0.0_dp
+    bad_elem = 0
+    do a = 1, nen
+       bf(:, a) = m%fluid%body_force
+    end do
+    do e = 1, q%nelem
+       do a = 1, nen
+          node = q%conn(a, e)
+          xe(:, a) = q%x(:, node)
+          ue(:, a) = u(:, node)
+          vold(:, a) = uold(1:2, node)
+       end do
+       call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+       if (ierr /= 0) then
+          bad_elem = e
+          return
+       end if
+       do a = 1, nen
+          node = q%conn(a, e)
+          sys%resid(:, node) = sys%resid(:, node) + re((a - 1) * ndof_node + 1:a * ndof_node)
+       end do
+       do j = 1, nee
+          do i = 1, nee
+             k = sys%slot(i + (j - 1) * nee, e)
+             if (k > 0) sys%vals(k) = sys%vals(k) + ske(i, j)
+          end do
+       end do
+    end do
+    call add_tractions(m, q, t, steady, sys)
+  end subroutine assemble_fluid
+
+  !> Subtract the nodal forces of prescribed tractions t = -p n (n outward) from the residual.
+  subroutine add_tractions(m, q, t, steady, sys)
+    type(model), intent(in)           :: m       !< the model
+    type(quad_mesh), intent(in)       :: q       !< the mesh
+    real(dp), intent(in)              :: t       !< time [s]
+    logical, intent(in)               :: steady  !< steady run (no ramps)
+    type(fluid_system), intent(inout) :: sys     !< residual updated
+    real(dp) :: xe(2, 2), tr(2, 2), fe(4), p
+    integer :: e, ipart, iaxi
+    iaxi = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    do e = 1, q%nedge
+       ipart = q%edge_marker(e)
+       if (m%parts(ipart)%bc /= bc_traction) cycle
+       p = m%parts(ipart)%pressure
+       if (.not. steady) p = p * ramp_factor(m%parts(ipart)%ramp_time, t)
+       xe(:, 1) = q%x(:, q%edge(1, e))
+       xe(:, 2) = q%x(:, q%edge(2, e))
+       tr(:, 1) = -p * sys%normal(:, e)
+       tr(:, 2) = tr(:, 1)
+       call flu2tr(xe, tr, iaxi, fe)
+       sys%resid(1:2, q%edge(1, e)) = sys%resid(1:2, q%edge(1, e)) - fe(1:2)
+       sys%resid(1:2, q%edge(2, e)) = sys%resid(1:2, q%edge(2, e)) - fe(3:4)
+    end do
+  end subroutine add_tractions
+
+  !> Outward unit normal of every boundary edge, pointing away from the element that owns it.
+  subroutine boundary_normals(q, normal)
+    type(quad_mesh), intent(in)        :: q            !< the mesh
+    real(dp), allocatable, intent(out) :: normal(:,:)  !< (2, nedge) outward unit normals
+    integer, allocatable :: start(:), elems(:)
+    integer :: e, a, b, k, el, fill(q%nnode)
+    real(dp) :: t(2), c(2), nrm(2)
+    ! Node -> element lists (CSR).
+    allocate (start(q%nnode + 1), elems(nen * q%nelem))
+    start = 0
+    do el = 1, q%nelem
+       do k = 1, nen
+          start(q%conn(k, el) + 1) = start(q%conn(k, el) + 1) + 1
+       end do
+    end do
+    start(1) = 1
+    do k = 2, q%nnode + 1
+       start(k) = start(k) + start(k - 1)
+    end do
+    fill = start(1:q%nnode)
+    do el = 1, q%nelem
+       do k = 1, nen
+          elems(fill(q%conn(k, el))) = el
+          fill(q%conn(k, el)) = fill(q%conn(k, el)) + 1
+       end do
+    end do
+    allocate (normal(2, q%nedge))
+    do e = 1, q%nedge
+       a = q%edge(1, e)
+       b = q%edge(2, e)
+       t = q%x(:, b) - q%x(:, a)
+       nrm = [t(2), -t(1)] / norm2(t)
+       do k = start(a), start(a + 1) - 1
+          el = elems(k)
+          if (any(q%conn(:, el) == b)) then
+             c = sum(q%x(:, q%conn(:, el)), dim=2) / nen
+             if (dot_product(c - q%x(:, a), nrm) > 0.0_dp) nrm = -nrm
+             exit
+          end if
+       end do
+       normal(:, e) = nrm
+    end do
+  end subroutine boundary_normals
+end module fluid_assembly

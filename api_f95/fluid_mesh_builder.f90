@@ -1,0 +1,65 @@
+!> Purpose: make the fluid mesh of a model: PSLG -> meshgen -> tri2quad (subprocesses, files in
+!> a work folder) -> quad mesh in memory, with edge midpoints of curved parts moved onto the curve.
+module fluid_mesh_builder
+  use pakfsi_kinds, only: dp
+  use model_types, only: model
+  use mesh_types, only: pslg, quad_mesh
+  use mesh_io, only: write_pslg, read_quad_mesh
+  use mesh_tools, only: run_tool
+  use pslg_builder, only: build_fluid_pslg
+  use boundary_geometry, only: part_is_curved, project_on_curved_part
+  use run_timers, only: phase_times, wall_time
+  implicit none
+  private
+  public :: make_fluid_mesh
+
+contains
+
+  !> Build the fluid mesh of m in folder workdir (files fluid.pslg, fluid.tri, fluid.quad,
+  !> mesh.log); context names the step for error messages.
+  subroutine make_fluid_mesh(m, workdir, context, q, times)
+    type(model), intent(in)          :: m        !< the model
+    character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
+    character(len=*), intent(in)     :: context  !< e.g. 'initial mesh', for messages
+    type(quad_mesh), intent(out)     :: q        !< the mesh
+    type(phase_times), intent(inout) :: times    !< pslg, meshgen, tri2quad times added
+    type(pslg) :: g
+    character(len=:), allocatable :: base, log
+    real(dp) :: t0
+    base = trim(workdir)//'/fluid'
+    log = trim(workdir)//'/mesh.log'
+    t0 = wall_time()
+    call build_fluid_pslg(m, g)
+    call write_pslg(base//'.pslg', g)
+    times%pslg = times%pslg + wall_time() - t0
+    t0 = wall_time()
+    call run_tool('meshgen', base//'.pslg '//base//'.tri', log, context)
+    times%meshgen = times%meshgen + wall_time() - t0
+    t0 = wall_time()
+    call run_tool('tri2quad', base//'.tri '//base//'.quad', log, context)
+    times%tri2quad = times%tri2quad + wall_time() - t0
+    t0 = wall_time()
+    call read_quad_mesh(base//'.quad', q)
+    if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
+    times%numbering = times%numbering + wall_time() - t0
+  end subroutine make_fluid_mesh
+
+  !> Move the nodes of boundary edges on arcs and circles onto the exact curve (the PSLG
+  !> nodes are on it already; this places the edge midpoints tri2quad added).
+  subroutine snap_curved_boundaries(m, q)
+    type(model), intent(in)        :: m  !< the model
+    type(quad_mesh), intent(inout) :: q  !< the mesh
+    logical :: curved(size(m%parts))
+    integer :: e, k, ipart
+    do ipart = 1, size(m%parts)
+       curved(ipart) = part_is_curved(m, ipart)
+    end do
+    do e = 1, q%nedge
+       ipart = q%edge_marker(e)
+       if (.not. curved(ipart)) cycle
+       do k = 1, 2
+          q%x(:, q%edge(k, e)) = project_on_curved_part(m, ipart, q%x(:, q%edge(k, e)))
+       end do
+    end do
+  end subroutine snap_curved_boundaries
+end module fluid_mesh_builder

@@ -1,0 +1,159 @@
+!> Purpose: run a fluid model: mesh it, number it, then the steady solve or the backward-Euler
+!> time loop with Newton at every step, writing history.csv every step, fields every output
+!> step and summary.json at the end; a progress line per step on stderr.
+module fluid_run
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model
+  use mesh_types, only: quad_mesh
+  use fluid_mesh_builder, only: make_fluid_mesh
+  use fluid_dofs, only: dof_map, number_fluid_equations, apply_dirichlet, ndof_node
+  use fluid_assembly, only: fluid_system, build_fluid_pattern
+  use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
+  use newton_solver, only: newton_report, newton_solve
+  use fluid_postprocess, only: part_forces, part_fluxes, probe_values
+  use point_location, only: bucket_grid, build_bucket_grid
+  use run_output, only: run_quantities, run_files, open_history, write_history_row, &
+       write_fields, write_summary, open_results, close_outputs
+  use run_timers, only: phase_times, wall_time
+  use c_bridge, only: pk_solver_stats_t
+  use error_handling, only: info_message, warning_message
+  implicit none
+  private
+  public :: run_fluid_model
+
+  character(len=*), parameter :: mesh_name = 'fluid_000001'
+
+contains
+
+  !> Run model m, writing into folder dir (which exists). quiet suppresses the progress lines.
+  subroutine run_fluid_model(m, dir, quiet, times)
+    type(model), intent(in)          :: m      !< the model
+    character(len=*), intent(in)     :: dir    !< output folder
+    logical, intent(in)              :: quiet  !< no progress lines
+    type(phase_times), intent(inout) :: times  !< phase timers (deck time already in)
+    type(quad_mesh) :: q
+    type(dof_map) :: d
+    type(fluid_system) :: sys
+    type(sparse_solver) :: solver
+    type(bucket_grid) :: grid
+    type(run_files) :: rf
+    type(run_quantities) :: qy
+    type(newton_report) :: rep
+    type(pk_solver_stats_t) :: st
+    real(dp), allocatable :: u(:,:), uold(:,:)
+    real(dp) :: t, dt, t_start, t0
+    integer :: nsteps, step, total_iter
+    character(len=200) :: line
+    logical :: output_step, mesh_written
+    t_start = wall_time()
+    call execute_command_line('mkdir -p '//trim(dir)//'/mesh')
+    call make_fluid_mesh(m, trim(dir)//'/mesh', 'initial mesh', q, times)
+    t0 = wall_time()
+    call number_fluid_equations(m, q, d)
+    call build_fluid_pattern(q, d, sys)
+    call solver_open(solver, m%solver%kind)
+    call solver_set_pattern(solver, d%neq, sys%irow, sys%jcol)
+    call build_bucket_grid(q, grid)
+    times%numbering = times%numbering + wall_time() - t0
+    write (line, '(a,i0,a,i0,a,i0,a)') 'pakfsi: mesh ', q%nnode, ' nodes, ', q%nelem, &
+         ' quads, ', d%neq, ' equations'
+    call info_message(trim(line))
+    call open_history(m, rf, dir)
+    call open_results(rf)
+    allocate (u(ndof_node, q%nnode), uold(ndof_node, q%nnode))
+    u = 0.0_dp
+    if (m%time%steady) then
+       nsteps = 1
+       dt = 0.0_dp
+    else
+       dt = m%time%dt
+       nsteps = max(1, nint(m%time%end_time / dt))
+    end if
+    total_iter = 0
+    mesh_written = .false.
+    do step = 1, nsteps
+       t = step * dt
+       uold = u
+       call apply_dirichlet(m, q, d, t, m%time%steady, u)
+       write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
+       call newton_solve(m, q, d, sys, solver, u, uold, dt, t, m%time%steady, trim(line), times, rep)
+       total_iter = total_iter + rep%iterations
+       t0 = wall_time()
+       call step_quantities(m, q, sys, grid, u, step, t, dt, rep, qy)
+       call write_history_row(m, rf, qy)
+       output_step = m%time%steady .or. modulo(step, m%time%output_every) == 0 .or. step == nsteps
+       if (output_step) then
+          call write_fields(rf, q, mesh_name, .not. mesh_written, step, t, u)
+          mesh_written = .true.
+       end if
+       times%output = times%output + wall_time() - t0
+       if (.not. quiet) call progress_line(step, nsteps, t, rep, wall_time() - t_start)
+    end do
+    call close_outputs(rf)
+    call report_probes(m, qy)
+    st = solver_stats(solver)
+    times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
+    times%solve = st%t_solve
+    times%total = times%total + wall_time() - t_start
+    call write_summary(m, dir, q, int(d%neq, kind=8), nsteps, total_iter, qy, st, times)
+    call solver_close(solver)
+  end subroutine run_fluid_model
+
+  !> Forces, fluxes, probes, coefficients and pressure drops of the current solution.
+  subroutine step_quantities(m, q, sys, grid, u, step, t, dt, rep, qy)
+    type(model), intent(in)           :: m      !< the model
+    type(quad_mesh), intent(in)       :: q      !< the mesh
+    type(fluid_system), intent(in)    :: sys    !< residual at the solution, normals
+    type(bucket_grid), intent(in)     :: grid   !< for the probes
+    real(dp), intent(in)              :: u(:,:) !< (3, nnode) solution
+    integer, intent(in)               :: step   !< step number
+    real(dp), intent(in)              :: t, dt  !< time and step [s]
+    type(newton_report), intent(in)   :: rep    !< Newton's report
+    type(run_quantities), intent(inout) :: qy   !< filled
+    real(dp) :: qref
+    integer :: k
+    if (.not. allocated(qy%force)) allocate (qy%force(2, size(m%forces)), &
+         qy%probe(3, size(m%probes)), qy%probe_found(size(m%probes)), qy%flux(size(m%parts)), &
+         qy%drop(size(m%pressure_drops)))
+    qy%step = step
+    qy%time = t
+    qy%dt = dt
+    qy%iterations = rep%iterations
+    qy%resid = rep%resid
+    call part_forces(m, q, sys%resid, qy%force)
+    call part_fluxes(m, q, sys%normal, u, qy%flux)
+    call probe_values(m, q, grid, u, qy%probe, qy%probe_found)
+    if (m%coefficients%active) then
+       qref = 0.5_dp * m%fluid%density * m%coefficients%uref**2 * m%coefficients%lref
+       qy%cd = qy%force(1, m%coefficients%force) / qref
+       qy%cl = qy%force(2, m%coefficients%force) / qref
+    end if
+    do k = 1, size(m%pressure_drops)
+       qy%drop(k) = qy%probe(3, m%pressure_drops(k)%from) - qy%probe(3, m%pressure_drops(k)%to)
+    end do
+  end subroutine step_quantities
+
+  !> Warn about probes that fell outside the mesh.
+  subroutine report_probes(m, qy)
+    type(model), intent(in)          :: m   !< the model
+    type(run_quantities), intent(in) :: qy  !< last step's quantities
+    integer :: k
+    do k = 1, size(m%probes)
+       if (.not. qy%probe_found(k)) call warning_message('run_fluid_model', 'probe '// &
+            trim(m%probes(k)%name)//' lies in no element; its values are reported as 0')
+    end do
+  end subroutine report_probes
+
+  !> One progress line: step k/N, time, Newton iterations, elapsed and estimated time left.
+  subroutine progress_line(step, nsteps, t, rep, elapsed)
+    integer, intent(in)             :: step, nsteps  !< step and number of steps
+    real(dp), intent(in)            :: t             !< time [s]
+    type(newton_report), intent(in) :: rep           !< Newton's report
+    real(dp), intent(in)            :: elapsed       !< wall time so far [s]
+    character(len=200) :: line
+    write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,es9.2,a,f9.1,a,f9.1,a)') 'step ', step, '/', nsteps, &
+         '  t = ', t, ' s  newton ', rep%iterations, ' (|R| ', rep%resid, ')  elapsed ', elapsed, &
+         ' s  left ', elapsed / step * (nsteps - step), ' s'
+    call info_message(trim(line))
+  end subroutine progress_line
+end module fluid_run

@@ -1,0 +1,88 @@
+!> Purpose: the solver handle as the Fortran side uses it: create, set the pattern once per mesh,
+!> factorise and solve, with every return code checked (a failure is fatal and names the call).
+module linear_solver
+  use, intrinsic :: iso_c_binding, only: c_ptr, c_int32_t, c_associated, c_null_ptr
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: solver_mumps, solver_umfpack
+  use c_bridge, only: PK_SOLVER_MUMPS, PK_SOLVER_UMFPACK, PK_OK, PK_ERR_NUMERICAL, &
+       pk_solver_stats_t, pk_solver_new, pk_solver_set_pattern, pk_solver_set_values, &
+       pk_solver_factorize, pk_solver_solve, pk_solver_get_stats, pk_solver_free, pk_error_text
+  use error_handling, only: fatal_error, exit_internal, exit_numerical
+  implicit none
+  private
+  public :: sparse_solver, solver_open, solver_set_pattern, solver_factorize, solver_solve, &
+       solver_stats, solver_close
+
+  type, public :: sparse_solver
+     type(c_ptr) :: h = c_null_ptr
+     integer :: kind = solver_mumps
+     integer(ik) :: n = 0
+  end type sparse_solver
+
+contains
+
+  !> Create a solver of the model's kind (solver_mumps or solver_umfpack).
+  subroutine solver_open(s, kind)
+    type(sparse_solver), intent(out) :: s     !< the handle
+    integer, intent(in)              :: kind  !< solver_mumps or solver_umfpack
+    integer(c_int32_t) :: ckind
+    s%kind = kind
+    ckind = PK_SOLVER_MUMPS
+    if (kind == solver_umfpack) ckind = PK_SOLVER_UMFPACK
+    call check(pk_solver_new(ckind, 0_c_int32_t, s%h), 'pk_solver_new')
+  end subroutine solver_open
+
+  !> Hand the COO pattern (1-based, duplicates summed) of an n x n system to the solver.
+  subroutine solver_set_pattern(s, n, irow, jcol)
+    type(sparse_solver), intent(inout) :: s        !< the handle
+    integer(ik), intent(in)            :: n        !< number of equations
+    integer(ik), intent(in)            :: irow(:)  !< rows of the COO entries
+    integer(ik), intent(in)            :: jcol(:)  !< columns of the COO entries
+    s%n = n
+    call check(pk_solver_set_pattern(s%h, n, int(size(irow), ik), irow, jcol), 'pk_solver_set_pattern')
+  end subroutine solver_set_pattern
+
+  !> Set the values (COO order) and factorise; analysis is redone only if the pattern changed.
+  subroutine solver_factorize(s, vals, context)
+    type(sparse_solver), intent(inout) :: s        !< the handle
+    real(dp), intent(in)               :: vals(:)  !< COO values
+    character(len=*), intent(in)       :: context  !< where in the run, for messages
+    call check(pk_solver_set_values(s%h, vals), 'pk_solver_set_values', context)
+    call check(pk_solver_factorize(s%h), 'pk_solver_factorize', context)
+  end subroutine solver_factorize
+
+  !> Solve with the last factorisation: x holds b on entry and the solution on return.
+  subroutine solver_solve(s, x, context)
+    type(sparse_solver), intent(inout) :: s        !< the handle
+    real(dp), intent(inout)            :: x(:)     !< right-hand side in, solution out
+    character(len=*), intent(in)       :: context  !< where in the run, for messages
+    call check(pk_solver_solve(s%h, x), 'pk_solver_solve', context)
+  end subroutine solver_solve
+
+  !> Timings and sizes accumulated by the handle.
+  function solver_stats(s) result(st)
+    type(sparse_solver), intent(in) :: s   !< the handle
+    type(pk_solver_stats_t) :: st
+    call check(pk_solver_get_stats(s%h, st), 'pk_solver_get_stats')
+  end function solver_stats
+
+  !> Release the handle.
+  subroutine solver_close(s)
+    type(sparse_solver), intent(inout) :: s  !< the handle
+    if (c_associated(s%h)) call pk_solver_free(s%h)
+    s%h = c_null_ptr
+  end subroutine solver_close
+
+  !> Turn a non-zero return code into a fatal error naming the call and the C layer's text.
+  subroutine check(rc, call_name, context)
+    integer, intent(in)                    :: rc         !< return code of the C call
+    character(len=*), intent(in)           :: call_name  !< the C function called
+    character(len=*), intent(in), optional :: context    !< where in the run
+    character(len=:), allocatable :: where
+    if (rc == PK_OK) return
+    where = ''
+    if (present(context)) where = trim(context)//': '
+    call fatal_error('linear_solver', where//call_name//': '//pk_error_text(), &
+         merge(exit_numerical, exit_internal, rc == PK_ERR_NUMERICAL))
+  end subroutine check
+end module linear_solver

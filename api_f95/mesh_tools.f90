@@ -1,0 +1,79 @@
+!> Purpose: run the mesh tools (meshgen, tri2quad) as subprocesses and check their exit codes.
+!> The tools are looked up next to the running pakfsi program (bin/), or on PATH.
+module mesh_tools
+  use error_handling, only: fatal_error, exit_bad_input, exit_internal
+  implicit none
+  private
+  public :: tool_path, run_tool
+
+  integer, parameter :: cmd_len = 4096
+
+contains
+
+  !> Full command name of tool `name`: <directory of this program>/name when that exists.
+  function tool_path(name) result(path)
+    character(len=*), intent(in) :: name  !< tool name, e.g. 'meshgen'
+    character(len=:), allocatable :: path
+    character(len=cmd_len) :: self
+    integer :: slash
+    logical :: found
+    call get_command_argument(0, self)
+    slash = index(self, '/', back=.true.)
+    path = name
+    if (slash > 0) then
+       inquire (file=self(1:slash)//name, exist=found)
+       if (found) path = self(1:slash)//name
+    end if
+  end function tool_path
+
+  !> Run `tool args`, its output appended to `log`; a non-zero exit is fatal: exit code 2 of a
+  !> tool (bad input, e.g. an impossible geometry) becomes pakfsi's exit 2, anything else exit 1.
+  !> `context` names the step (e.g. 'step 12') for the message.
+  subroutine run_tool(tool, args, log, context)
+    character(len=*), intent(in) :: tool     !< tool name ('meshgen', 'tri2quad')
+    character(len=*), intent(in) :: args     !< its arguments
+    character(len=*), intent(in) :: log      !< file that receives its stdout and stderr
+    character(len=*), intent(in) :: context  !< where in the run, for messages
+    integer :: estat, cstat
+    character(len=256) :: cmsg
+    character(len=16) :: code
+    cmsg = ' '
+    call execute_command_line(tool_path(tool)//' '//args//' >> '//log//' 2>&1', &
+         exitstat=estat, cmdstat=cstat, cmdmsg=cmsg)
+    if (cstat /= 0) call fatal_error('run_tool', trim(context)//': cannot run '//tool//': ' &
+         //trim(cmsg), exit_internal)
+    if (estat /= 0) then
+       write (code, '(i0)') estat
+       call fatal_error('run_tool', trim(context)//': '//tool//' failed (exit '//trim(code) &
+            //'), see '//log//': '//last_error_line(log), &
+            merge(exit_bad_input, exit_internal, estat == exit_bad_input))
+    end if
+  end subroutine run_tool
+
+  !> The last line of `log` that starts with "*ERROR" (or its last line), for messages.
+  function last_error_line(log) result(line)
+    character(len=*), intent(in) :: log  !< the tool's log file
+    character(len=:), allocatable :: line
+    character(len=1024) :: buf, last, lasterr
+    integer :: u, ios
+    last = ' '
+    lasterr = ' '
+    open (newunit=u, file=log, status='old', action='read', iostat=ios)
+    if (ios /= 0) then
+       line = '(no log)'
+       return
+    end if
+    do
+       read (u, '(a)', iostat=ios) buf
+       if (ios /= 0) exit
+       last = buf
+       if (index(buf, '*ERROR') == 1) lasterr = buf
+    end do
+    close (u)
+    if (len_trim(lasterr) > 0) then
+       line = trim(lasterr)
+    else
+       line = trim(last)
+    end if
+  end function last_error_line
+end module mesh_tools

@@ -1,0 +1,35 @@
+!> Purpose: the fluid mesh as the solver holds it (4-node quads from tri2quad) and the PSLG
+!> handed to meshgen. Plain data; the routines that fill them live in mesh_io and pslg_builder.
+module mesh_types
+  use pakfsi_kinds, only: dp
+  implicit none
+  private
+
+  !> A planar straight-line graph: the input of meshgen (format pakfsi-pslg 1).
+  type, public :: pslg
+     integer :: nnode = 0
+     real(dp), allocatable :: x(:,:)           !< (2, nnode) node coordinates [m]
+     integer :: nseg = 0
+     integer, allocatable :: seg(:,:)          !< (2, nseg) node ids of each segment
+     integer, allocatable :: seg_marker(:)     !< (nseg) part index of each segment (>= 1)
+     integer :: nhole = 0
+     real(dp), allocatable :: hole(:,:)        !< (2, nhole) a point inside each hole [m]
+     real(dp) :: size = 0.0_dp                 !< global target triangle edge length [m]
+     real(dp) :: min_angle = 28.0_dp           !< minimum triangle angle [deg]
+     integer :: nrefine = 0
+     integer, allocatable :: refine_marker(:)  !< (nrefine) part index of each refine entry
+     real(dp), allocatable :: refine(:,:)      !< (3, nrefine) size [m], distance [m], growth [-]
+  end type pslg
+
+  !> A 4-node quad mesh (format pakfsi-quadmesh 1).
+  type, public :: quad_mesh
+     integer :: nnode = 0
+     real(dp), allocatable :: x(:,:)           !< (2, nnode) node coordinates [m]
+     integer, allocatable :: node_marker(:)    !< (nnode) 0 interior, else a part index
+     integer :: nelem = 0
+     integer, allocatable :: conn(:,:)         !< (4, nelem) counter-clockwise node ids
+     integer :: nedge = 0
+     integer, allocatable :: edge(:,:)         !< (2, nedge) boundary edges, fluid domain on the left
+     integer, allocatable :: edge_marker(:)    !< (nedge) part index of each boundary edge
+  end type quad_mesh
+end module mesh_types

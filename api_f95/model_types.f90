@@ -1,0 +1,176 @@
+!> Purpose: the model a deck describes, as plain derived types (no procedures, no state
+!> outside the `model` value a caller owns). Every quantity is stored in SI units: the deck
+!> parser converts lengths (LENGTH=UM, MM) and pressures (PRESSURE=CMH2O) when it reads them.
+!> Coordinates: planar (x, y); axisymmetric (x axial, y = r radial, axis at y = 0).
+module model_types
+  use pakfsi_kinds, only: dp
+  implicit none
+  private
+
+  integer, parameter, public :: name_len = 32    !< length of part / probe / force names
+  integer, parameter, public :: path_len = 512   !< length of file paths
+  integer, parameter, public :: title_len = 256  !< length of the deck title
+
+  ! Kinds of outer-boundary pieces.
+  integer, parameter, public :: piece_polyline = 1  !< straight segments through `points`
+  integer, parameter, public :: piece_arc      = 2  !< circular arc (center, radius, angles)
+  ! Kinds of obstacles (holes in the fluid domain).
+  integer, parameter, public :: obstacle_circle  = 1
+  integer, parameter, public :: obstacle_polygon = 2
+  ! Boundary-condition kinds of a part.
+  integer, parameter, public :: bc_unset    = 0  !< no card named the part (an error at check)
+  integer, parameter, public :: bc_velocity = 1  !< prescribed velocity (profile x components)
+  integer, parameter, public :: bc_noslip   = 2  !< v = 0
+  integer, parameter, public :: bc_traction = 3  !< prescribed normal traction t = -p n
+  integer, parameter, public :: bc_outflow  = 4  !< do-nothing (natural) outflow
+  integer, parameter, public :: bc_symmetry = 5  !< zero normal velocity (axis or mirror line)
+  ! Velocity profiles along a part.
+  integer, parameter, public :: profile_uniform   = 1  !< v = velocity
+  integer, parameter, public :: profile_parabolic = 2  !< v = velocity * 4 s (1 - s), s in [0,1] along the part
+  integer, parameter, public :: profile_pipe      = 3  !< v = velocity * (1 - (y/R)^2), R = max y on the part
+  ! Flow equations, geometry, viscous term.
+  integer, parameter, public :: eq_stokes = 0, eq_navier_stokes = 1
+  integer, parameter, public :: geom_planar = 0, geom_axisymmetric = 1
+  integer, parameter, public :: visc_laplacian = 0  !< mu grad v : grad w (do-nothing outflow = mu dv/dn - p n = 0)
+  integer, parameter, public :: visc_stress    = 1  !< 2 mu eps(v) : eps(w) (natural BC = Cauchy traction)
+  ! Element-size definitions for the stabilisation parameter tau.
+  integer, parameter, public :: hsize_diagonal = 1  !< longest diagonal of the quad
+  integer, parameter, public :: hsize_area     = 2  !< diameter of the circle of the quad's area: sqrt(4 A / pi)
+  integer, parameter, public :: hsize_flow     = 3  !< element length in the local flow direction (Tezduyar)
+  ! Linear solvers.
+  integer, parameter, public :: solver_mumps = 1, solver_umfpack = 2
+
+  !> One piece of the closed outer boundary of the fluid domain.
+  type, public :: boundary_piece
+     integer :: kind = piece_polyline
+     integer :: part = 0                    !< index into model%parts
+     real(dp), allocatable :: points(:,:)   !< (2, npts) polyline vertices [m] (arcs: start, end)
+     real(dp) :: center(2) = 0.0_dp         !< arc centre [m]
+     real(dp) :: radius = 0.0_dp            !< arc radius [m]
+     real(dp) :: angle_start = 0.0_dp       !< arc start angle [rad]
+     real(dp) :: angle_end = 0.0_dp         !< arc end angle [rad]; < start means clockwise
+     integer :: line = 0                    !< deck line of the card
+  end type boundary_piece
+
+  !> An obstacle: a hole in the fluid domain whose boundary is one part.
+  type, public :: obstacle
+     integer :: kind = obstacle_circle
+     integer :: part = 0                    !< index into model%parts
+     real(dp) :: center(2) = 0.0_dp         !< circle centre [m]
+     real(dp) :: radius = 0.0_dp            !< circle radius [m]
+     real(dp), allocatable :: points(:,:)   !< (2, npts) polygon vertices [m], not closed
+     integer :: line = 0                    !< deck line of the card
+  end type obstacle
+
+  !> A named boundary part and its boundary condition.
+  type, public :: boundary_part
+     character(len=name_len) :: name = ' '
+     integer :: bc = bc_unset
+     integer :: profile = profile_uniform
+     real(dp) :: velocity(2) = 0.0_dp       !< velocity (peak for profiles) [m/s]
+     real(dp) :: pressure = 0.0_dp          !< traction BC: t = -pressure n [Pa]
+     real(dp) :: ramp_time = 0.0_dp         !< ramp factor (1 - cos(pi t / T)) / 2 for t < T; 0 = none [s]
+     integer :: line = 0                    !< deck line of the card that defined the part
+     integer :: bc_line = 0                 !< deck line of the boundary-condition card
+  end type boundary_part
+
+  !> Finer mesh near a part: h = size within `distance`, then growing by `growth` per unit
+  !> distance: h(d) = size + growth * max(0, d - distance).
+  type, public :: refine_spec
+     integer :: part = 0
+     real(dp) :: size = 0.0_dp              !< target triangle edge length near the part [m]
+     real(dp) :: distance = 0.0_dp          !< width of the band with that size [m]
+     real(dp) :: growth = 0.2_dp            !< slope dh/dd beyond the band [-]
+     integer :: line = 0
+  end type refine_spec
+
+  !> Mesh-generation settings (sizes are triangle edge lengths; quads are about half of it).
+  type, public :: mesh_spec
+     real(dp) :: size = 0.0_dp              !< global target triangle edge length [m]
+     real(dp) :: min_angle = 28.0_dp        !< minimum triangle angle [deg]
+     type(refine_spec), allocatable :: refine(:)
+     logical :: snap_curved = .true.        !< move edge midpoints of arcs/circles onto the curve
+     integer :: line = 0
+  end type mesh_spec
+
+  type, public :: fluid_spec
+     real(dp) :: density = 0.0_dp           !< [kg/m^3]
+     real(dp) :: viscosity = 0.0_dp         !< dynamic viscosity [Pa s]
+     real(dp) :: body_force(2) = 0.0_dp     !< body force per unit volume [N/m^3]
+     integer :: equations = eq_stokes
+     integer :: geometry = geom_planar
+     integer :: viscous_form = visc_laplacian
+     integer :: line = 0
+  end type fluid_spec
+
+  type, public :: stabilization_spec
+     real(dp) :: tau_scale = 1.0_dp         !< factor on tau [-]
+     integer :: element_size = hsize_diagonal
+     logical :: viscous_in_residual = .true. !< include -div(viscous stress) in the strong residual
+  end type stabilization_spec
+
+  type, public :: time_spec
+     logical :: steady = .true.
+     real(dp) :: dt = 0.0_dp                !< time step [s]
+     real(dp) :: end_time = 0.0_dp          !< [s]
+     integer :: output_every = 1            !< write fields every this many steps
+  end type time_spec
+
+  !> Newton convergence: stop when ||R|| <= atol + rtol ||R_0|| and ||dU|| <= utol ||U||.
+  type, public :: newton_spec
+     real(dp) :: rtol = 1.0e-10_dp
+     real(dp) :: atol = 0.0_dp
+     real(dp) :: utol = 1.0e-8_dp
+     integer :: max_iter = 25
+  end type newton_spec
+
+  type, public :: solver_spec
+     integer :: kind = solver_mumps
+  end type solver_spec
+
+  !> A point where p and v are reported.
+  type, public :: probe
+     character(len=name_len) :: name = ' '
+     real(dp) :: x(2) = 0.0_dp              !< position [m]
+  end type probe
+
+  !> A force set: the fluid force on the union of some parts (from the residual).
+  type, public :: force_set
+     character(len=name_len) :: name = ' '
+     integer, allocatable :: parts(:)       !< indices into model%parts
+  end type force_set
+
+  !> Drag/lift coefficients of one force set: c = 2 F / (rho Uref^2 Lref).
+  type, public :: coefficient_spec
+     logical :: active = .false.
+     integer :: force = 0                   !< index into model%forces
+     real(dp) :: uref = 0.0_dp              !< [m/s]
+     real(dp) :: lref = 0.0_dp              !< [m]
+  end type coefficient_spec
+
+  !> A pressure difference p(from) - p(to) between two probes, reported under `name`.
+  type, public :: pressure_drop_spec
+     character(len=name_len) :: name = ' '
+     integer :: from = 0, to = 0            !< indices into model%probes
+  end type pressure_drop_spec
+
+  !> Everything a deck says.
+  type, public :: model
+     character(len=path_len) :: deck_file = ' '
+     character(len=title_len) :: title = ' '
+     real(dp) :: length_unit = 1.0_dp       !< metres per deck length unit (reporting only)
+     type(boundary_part), allocatable :: parts(:)
+     type(boundary_piece), allocatable :: pieces(:)   !< outer boundary, in order, closed
+     type(obstacle), allocatable :: obstacles(:)
+     type(mesh_spec) :: mesh
+     type(fluid_spec) :: fluid
+     type(stabilization_spec) :: stab
+     type(time_spec) :: time
+     type(newton_spec) :: newton
+     type(solver_spec) :: solver
+     type(probe), allocatable :: probes(:)
+     type(force_set), allocatable :: forces(:)
+     type(coefficient_spec) :: coefficients
+     type(pressure_drop_spec), allocatable :: pressure_drops(:)
+  end type model
+end module model_types

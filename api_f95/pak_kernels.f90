@@ -1,0 +1,41 @@
+!> Purpose: explicit interfaces of the Fortran 77 kernels in pak_f77/ that the API calls, so
+!> every call is checked by the compiler. Argument meanings and units: the routines' headers.
+module pak_kernels
+  implicit none
+  private
+  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q
+
+  interface
+     !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE.
+     subroutine flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+       double precision, intent(in)  :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(8)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: ske(12,12), re(12)
+       integer, intent(out)          :: ierr
+     end subroutine flu4q
+     !> Nodal forces of a traction given at the two nodes of an edge.
+     subroutine flu2tr(xe, tr, iaxi, fe)
+       double precision, intent(in)  :: xe(2,2), tr(2,2)
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: fe(4)
+     end subroutine flu2tr
+     !> Gauss points, weights (with det J and r) and interpolated (vx, vy, p) of an element.
+     subroutine flu4gp(xe, ue, iaxi, ngp, xg, wg, ug, ierr)
+       double precision, intent(in)  :: xe(2,4), ue(3,4)
+       integer, intent(in)           :: iaxi, ngp
+       double precision, intent(out) :: xg(2,9), wg(9), ug(3,9)
+       integer, intent(out)          :: ierr
+     end subroutine flu4gp
+     !> Bilinear shape functions and their reference derivatives at (xi, eta).
+     subroutine shp4q(xi, eta, sn, dnxi, d2nxi)
+       double precision, intent(in)  :: xi, eta
+       double precision, intent(out) :: sn(4), dnxi(2,4), d2nxi(3,4)
+     end subroutine shp4q
+     !> Jacobian determinant and physical derivatives of the shape functions.
+     subroutine jac4q(xe, dnxi, d2nxi, dnx, d2nx, detj, ierr)
+       double precision, intent(in)  :: xe(2,4), dnxi(2,4), d2nxi(3,4)
+       double precision, intent(out) :: dnx(2,4), d2nx(3,4), detj
+       integer, intent(out)          :: ierr
+     end subroutine jac4q
+  end interface
+end module pak_kernels

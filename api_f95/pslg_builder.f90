@@ -1,0 +1,331 @@
+!> Purpose: turn the deck's geometry into the PSLG that meshgen triangulates. Walls and obstacles
+!> are discretised here with the mesh size field (spacing = the local triangle size), the outer
+!> loop counter-clockwise and obstacles clockwise, so the fluid lies left of every segment.
+module pslg_builder
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, boundary_piece, obstacle, piece_arc, obstacle_circle
+  use mesh_types, only: pslg
+  use boundary_geometry, only: arc_point, mesh_size_at
+  implicit none
+  private
+  public :: build_fluid_pslg
+
+  !> Samples per smallest size along a curve when integrating ds / h.
+  integer, parameter :: samples_per_size = 8
+  !> Fewest segments on a full circle.
+  integer, parameter :: min_circle_segments = 12
+
+  !> A growing list of points (the loop being built).
+  type :: point_list
+     integer :: n = 0
+     real(dp), allocatable :: x(:,:)
+     integer, allocatable :: marker(:)   !< marker of the segment that starts at the point
+  end type point_list
+
+contains
+
+  !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field).
+  subroutine build_fluid_pslg(m, g)
+    type(model), intent(in) :: m  !< the model (SI units)
+    type(pslg), intent(out) :: g  !< the graph for meshgen
+    type(point_list) :: outer
+    type(point_list), allocatable :: holes(:)
+    integer :: i, nobs, k
+    call discretise_outer_loop(m, outer)
+    if (signed_area(outer) < 0.0_dp) call reverse_loop(outer)
+    nobs = 0
+    if (allocated(m%obstacles)) nobs = size(m%obstacles)
+    allocate (holes(nobs))
+    do i = 1, nobs
+       call discretise_obstacle(m, m%obstacles(i), holes(i))
+       if (signed_area(holes(i)) > 0.0_dp) call reverse_loop(holes(i))
+    end do
+    call assemble_pslg(outer, holes, g)
+    g%nhole = nobs
+    allocate (g%hole(2, nobs))
+    do i = 1, nobs
+       g%hole(:, i) = interior_point(m%obstacles(i))
+    end do
+    g%size = m%mesh%size
+    g%min_angle = m%mesh%min_angle
+    g%nrefine = 0
+    if (allocated(m%mesh%refine)) g%nrefine = size(m%mesh%refine)
+    allocate (g%refine_marker(g%nrefine), g%refine(3, g%nrefine))
+    do k = 1, g%nrefine
+       g%refine_marker(k) = m%mesh%refine(k)%part
+       g%refine(:, k) = [m%mesh%refine(k)%size, m%mesh%refine(k)%distance, m%mesh%refine(k)%growth]
+    end do
+  end subroutine build_fluid_pslg
+
+  !> Discretise the outer-boundary pieces in deck order into one closed loop of points.
+  subroutine discretise_outer_loop(m, loop)
+    type(model), intent(in)         :: m     !< the model
+    type(point_list), intent(inout) :: loop  !< the loop (first point not repeated at the end)
+    integer :: i, j
+    do i = 1, size(m%pieces)
+       associate (p => m%pieces(i))
+         if (p%kind == piece_arc) then
+            call add_arc(m, p, loop)
+         else
+            do j = 1, size(p%points, 2) - 1
+               call add_straight(m, p%points(:, j), p%points(:, j + 1), p%part, loop)
+            end do
+         end if
+       end associate
+    end do
+  end subroutine discretise_outer_loop
+
+  !> Discretise one obstacle boundary into a closed loop of points.
+  subroutine discretise_obstacle(m, o, loop)
+    type(model), intent(in)         :: m     !< the model
+    type(obstacle), intent(in)      :: o     !< the obstacle
+    type(point_list), intent(inout) :: loop  !< its loop
+    type(boundary_piece) :: circle
+    integer :: j, n
+    if (o%kind == obstacle_circle) then
+       circle%kind = piece_arc
+       circle%part = o%part
+       circle%center = o%center
+       circle%radius = o%radius
+       circle%angle_start = 0.0_dp
+       circle%angle_end = 8.0_dp * atan(1.0_dp)
+       call add_arc(m, circle, loop, min_circle_segments)
+    else
+       n = size(o%points, 2)
+       do j = 1, n
+          call add_straight(m, o%points(:, j), o%points(:, modulo(j, n) + 1), o%part, loop)
+       end do
+    end if
+  end subroutine discretise_obstacle
+
+  !> Append the points of segment a-b (a included, b excluded) spaced by the size field.
+  subroutine add_straight(m, a, b, part, loop)
+    type(model), intent(in)         :: m        !< the model
+    real(dp), intent(in)            :: a(2), b(2)  !< segment ends [m]
+    integer, intent(in)             :: part     !< its part index
+    type(point_list), intent(inout) :: loop     !< the loop being built
+    real(dp), allocatable :: s(:)
+    integer :: j
+    call spacing_parameters(m, line_sample, 1, s)
+    do j = 1, size(s) - 1
+       call push_point(loop, a + s(j) * (b - a), part)
+    end do
+  contains
+    !> Point of the segment at parameter t.
+    function line_sample(t) result(x)
+      real(dp), intent(in) :: t
+      real(dp) :: x(2)
+      x = a + t * (b - a)
+    end function line_sample
+  end subroutine add_straight
+
+  !> Append the points of an arc (start included, end excluded) spaced by the size field.
+  subroutine add_arc(m, p, loop, min_segments)
+    type(model), intent(in)          :: m             !< the model
+    type(boundary_piece), intent(in) :: p             !< the arc
+    type(point_list), intent(inout)  :: loop          !< the loop being built
+    integer, intent(in), optional    :: min_segments  !< fewest segments (full circles)
+    real(dp), allocatable :: s(:)
+    integer :: j, nmin
+    nmin = 1
+    if (present(min_segments)) nmin = min_segments
+    call spacing_parameters(m, arc_sample, nmin, s)
+    do j = 1, size(s) - 1
+       call push_point(loop, arc_point(p, s(j)), p%part)
+    end do
+  contains
+    !> Point of the arc at parameter t.
+    function arc_sample(t) result(x)
+      real(dp), intent(in) :: t
+      real(dp) :: x(2)
+      x = arc_point(p, t)
+    end function arc_sample
+  end subroutine add_arc
+
+  !> Parameters 0 = s(1) < ... < s(n+1) = 1 of a curve x(t), t in [0,1], equidistributing the
+  !> integral of ds / h(x): n = max(nmin, nint(integral)) segments, each about one local size long.
+  subroutine spacing_parameters(m, curve, nmin, s)
+    type(model), intent(in) :: m                  !< the model (size field)
+    interface
+       function curve(t) result(x)
+         import :: dp
+         real(dp), intent(in) :: t
+         real(dp) :: x(2)
+       end function curve
+    end interface
+    integer, intent(in)                :: nmin    !< fewest segments
+    real(dp), allocatable, intent(out) :: s(:)    !< the parameters
+    real(dp), allocatable :: cum(:)
+    real(dp) :: hmin, length, target, xa(2), xb(2), w
+    integer :: nsample, i, j, n
+    hmin = smallest_size(m)
+    length = 0.0_dp
+    xa = curve(0.0_dp)
+    do i = 1, 64
+       xb = curve(real(i, dp) / 64.0_dp)
+       length = length + norm2(xb - xa)
+       xa = xb
+    end do
+    nsample = max(64, min(10000000, ceiling(samples_per_size * length / hmin)))
+    allocate (cum(0:nsample))
+    cum(0) = 0.0_dp
+    xa = curve(0.0_dp)
+    do i = 1, nsample
+       xb = curve(real(i, dp) / nsample)
+       cum(i) = cum(i - 1) + norm2(xb - xa) / mesh_size_at(m, 0.5_dp * (xa + xb))
+       xa = xb
+    end do
+    n = max(nmin, nint(cum(nsample)))
+    allocate (s(n + 1))
+    s(1) = 0.0_dp
+    s(n + 1) = 1.0_dp
+    i = 1
+    do j = 2, n
+       target = cum(nsample) * (j - 1) / n
+       do while (cum(i) < target)
+          i = i + 1
+       end do
+       w = (target - cum(i - 1)) / max(cum(i) - cum(i - 1), tiny(1.0_dp))
+       s(j) = (real(i - 1, dp) + w) / nsample
+    end do
+  end subroutine spacing_parameters
+
+  !> Smallest size anywhere in the size field [m].
+  pure real(dp) function smallest_size(m) result(h)
+    type(model), intent(in) :: m  !< the model
+    integer :: k
+    h = m%mesh%size
+    if (allocated(m%mesh%refine)) then
+       do k = 1, size(m%mesh%refine)
+          h = min(h, m%mesh%refine(k)%size)
+       end do
+    end if
+  end function smallest_size
+
+  !> Append one point with the marker of the segment that starts there.
+  subroutine push_point(loop, x, marker)
+    type(point_list), intent(inout) :: loop    !< the list
+    real(dp), intent(in)            :: x(2)    !< the point [m]
+    integer, intent(in)             :: marker  !< part index of the following segment
+    real(dp), allocatable :: xt(:,:)
+    integer, allocatable :: mt(:)
+    if (.not. allocated(loop%x)) allocate (loop%x(2, 64), loop%marker(64))
+    if (loop%n == size(loop%x, 2)) then
+       allocate (xt(2, 2 * loop%n), mt(2 * loop%n))
+       xt(:, 1:loop%n) = loop%x(:, 1:loop%n)
+       mt(1:loop%n) = loop%marker(1:loop%n)
+       call move_alloc(xt, loop%x)
+       call move_alloc(mt, loop%marker)
+    end if
+    loop%n = loop%n + 1
+    loop%x(:, loop%n) = x
+    loop%marker(loop%n) = marker
+  end subroutine push_point
+
+  !> The signed area of the closed loop (> 0 counter-clockwise) [m^2].
+  pure real(dp) function signed_area(loop) result(a)
+    type(point_list), intent(in) :: loop  !< the loop
+    integer :: i, j
+    a = 0.0_dp
+    do i = 1, loop%n
+       j = modulo(i, loop%n) + 1
+       a = a + loop%x(1, i) * loop%x(2, j) - loop%x(1, j) * loop%x(2, i)
+    end do
+    a = 0.5_dp * a
+  end function signed_area
+
+  !> Reverse the direction of a loop, keeping each segment's marker with its segment.
+  subroutine reverse_loop(loop)
+    type(point_list), intent(inout) :: loop  !< the loop
+    real(dp) :: x(2, loop%n)
+    integer :: mk(loop%n), i
+    ! Segment i runs from point i to point i+1 with marker(i); reversed, the point order is
+    ! n, n-1, ..., 1 and the segment from point i+1 to point i keeps marker(i).
+    do i = 1, loop%n
+       x(:, i) = loop%x(:, loop%n + 1 - i)
+    end do
+    do i = 1, loop%n
+       mk(i) = loop%marker(modulo(loop%n - 1 - i, loop%n) + 1)
+    end do
+    loop%x(:, 1:loop%n) = x
+    loop%marker(1:loop%n) = mk
+  end subroutine reverse_loop
+
+  !> Concatenate the outer loop and hole loops into nodes and segments.
+  subroutine assemble_pslg(outer, holes, g)
+    type(point_list), intent(in) :: outer     !< outer loop
+    type(point_list), intent(in) :: holes(:)  !< hole loops
+    type(pslg), intent(inout)    :: g         !< result (nodes and segments set)
+    integer :: ntot, i, base
+    ntot = outer%n + sum([(holes(i)%n, i = 1, size(holes))])
+    g%nnode = ntot
+    g%nseg = ntot
+    allocate (g%x(2, ntot), g%seg(2, ntot), g%seg_marker(ntot))
+    base = 0
+    call add_loop(outer)
+    do i = 1, size(holes)
+       call add_loop(holes(i))
+    end do
+  contains
+    !> Copy one loop's points and its closed chain of segments.
+    subroutine add_loop(loop)
+      type(point_list), intent(in) :: loop
+      integer :: j
+      do j = 1, loop%n
+         g%x(:, base + j) = loop%x(:, j)
+         g%seg(:, base + j) = [base + j, base + modulo(j, loop%n) + 1]
+         g%seg_marker(base + j) = loop%marker(j)
+      end do
+      base = base + loop%n
+    end subroutine add_loop
+  end subroutine assemble_pslg
+
+  !> A point strictly inside an obstacle (its centre, or for a polygon a point just inside the
+  !> midpoint of its longest edge, checked with the even-odd rule).
+  function interior_point(o) result(x)
+    type(obstacle), intent(in) :: o  !< the obstacle
+    real(dp) :: x(2)                 !< point inside [m]
+    real(dp) :: a(2), b(2), t(2), nrm(2), best, eps
+    integer :: i, n, ibest, sgn
+    if (o%kind == obstacle_circle) then
+       x = o%center
+       return
+    end if
+    n = size(o%points, 2)
+    best = -1.0_dp
+    ibest = 1
+    do i = 1, n
+       if (norm2(o%points(:, modulo(i, n) + 1) - o%points(:, i)) > best) then
+          best = norm2(o%points(:, modulo(i, n) + 1) - o%points(:, i))
+          ibest = i
+       end if
+    end do
+    a = o%points(:, ibest)
+    b = o%points(:, modulo(ibest, n) + 1)
+    t = (b - a) / best
+    nrm = [-t(2), t(1)]
+    eps = 1.0e-3_dp * best
+    do sgn = 1, -1, -2
+       x = 0.5_dp * (a + b) + sgn * eps * nrm
+       if (inside_polygon(o%points, x)) return
+    end do
+    x = sum(o%points, dim=2) / n
+  end function interior_point
+
+  !> Even-odd point-in-polygon test.
+  pure logical function inside_polygon(p, x)
+    real(dp), intent(in) :: p(:,:)  !< (2, n) polygon vertices [m]
+    real(dp), intent(in) :: x(2)    !< point [m]
+    integer :: i, j, n
+    n = size(p, 2)
+    inside_polygon = .false.
+    j = n
+    do i = 1, n
+       if ((p(2, i) > x(2)) .neqv. (p(2, j) > x(2))) then
+          if (x(1) < (p(1, j) - p(1, i)) * (x(2) - p(2, i)) / (p(2, j) - p(2, i)) + p(1, i)) &
+               inside_polygon = .not. inside_polygon
+       end if
+       j = i
+    end do
+  end function inside_polygon
+end module pslg_builder

@@ -1,0 +1,271 @@
+!> Purpose: what a fluid run writes into its output folder (DESIGN.md section 6):
+!> history.csv (one row per step), results.h5 + results.xdmf (fields per output step) and
+!> summary.json (the run's results, sizes and timings). Errors of the writers are fatal.
+module run_output
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, name_len, solver_mumps, eq_stokes, geom_axisymmetric
+  use mesh_types, only: quad_mesh
+  use csv_writer, only: csv_file, csv_open, csv_append_row, csv_close
+  use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, &
+       json_add, json_nonfinite_count
+  use results_hdf5, only: results_file, results_open, results_close, results_add_mesh, &
+       results_begin_step, results_end_step, results_node_field
+  use run_timers, only: phase_times
+  use c_bridge, only: pk_solver_stats_t, pk_peak_memory, PK_ORDER_METIS, PK_ORDER_AMD, PK_ORDER_PORD
+  use error_handling, only: fatal_error, exit_internal, exit_numerical
+  implicit none
+  private
+  public :: run_quantities, open_history, write_history_row, write_fields, write_summary
+  public :: open_results, close_outputs
+
+  integer, parameter :: col_len = 48
+
+  !> The reported quantities of one step.
+  type, public :: run_quantities
+     integer :: step = 0
+     real(dp) :: time = 0.0_dp, dt = 0.0_dp
+     integer :: iterations = 0
+     real(dp) :: resid = 0.0_dp
+     real(dp), allocatable :: force(:,:)    !< (2, nforce) [N/m or N]
+     real(dp), allocatable :: probe(:,:)    !< (3, nprobe) vx, vy, p
+     logical, allocatable :: probe_found(:) !< (nprobe)
+     real(dp), allocatable :: flux(:)       !< (nparts) outward flow rate
+     real(dp) :: cd = 0.0_dp, cl = 0.0_dp   !< coefficients, if asked for
+     real(dp), allocatable :: drop(:)       !< (npressure_drops) [Pa]
+  end type run_quantities
+
+  !> The open output files of a run.
+  type, public :: run_files
+     character(len=:), allocatable :: dir
+     type(csv_file) :: history
+     type(results_file) :: results
+  end type run_files
+
+contains
+
+  !> Create history.csv with one column per reported quantity.
+  subroutine open_history(m, rf, dir)
+    type(model), intent(in)        :: m    !< the model
+    type(run_files), intent(inout) :: rf   !< the run's files
+    character(len=*), intent(in)   :: dir  !< output folder
+    character(len=col_len), allocatable :: cols(:)
+    integer :: stat
+    character(len=256) :: msg
+    rf%dir = trim(dir)
+    call history_columns(m, cols)
+    call csv_open(rf%history, rf%dir//'/history.csv', cols, stat, msg)
+    if (stat /= 0) call fatal_error('open_history', trim(msg), exit_internal)
+  end subroutine open_history
+
+  !> Column names of history.csv for model m.
+  subroutine history_columns(m, cols)
+    type(model), intent(in) :: m  !< the model
+    character(len=col_len), allocatable, intent(out) :: cols(:)
+    integer :: k, n
+    allocate (cols(0))
+    cols = [character(len=col_len) :: 'step', 'time', 'dt', 'newton_iterations', 'residual']
+    do k = 1, size(m%forces)
+       cols = [character(len=col_len) :: cols, 'force_'//trim(m%forces(k)%name)//'_x', &
+            'force_'//trim(m%forces(k)%name)//'_y']
+    end do
+    do k = 1, size(m%probes)
+       n = len_trim(m%probes(k)%name)
+       cols = [character(len=col_len) :: cols, 'vx_'//m%probes(k)%name(1:n), &
+            'vy_'//m%probes(k)%name(1:n), 'p_'//m%probes(k)%name(1:n)]
+    end do
+    do k = 1, size(m%parts)
+       cols = [character(len=col_len) :: cols, 'flux_'//trim(m%parts(k)%name)]
+    end do
+    if (m%coefficients%active) cols = [character(len=col_len) :: cols, 'cD', 'cL']
+    do k = 1, size(m%pressure_drops)
+       cols = [character(len=col_len) :: cols, trim(m%pressure_drops(k)%name)]
+    end do
+  end subroutine history_columns
+
+  !> Append the row of one step to history.csv.
+  subroutine write_history_row(m, rf, qy)
+    type(model), intent(in)          :: m   !< the model
+    type(run_files), intent(inout)   :: rf  !< the run's files
+    type(run_quantities), intent(in) :: qy  !< the step's quantities
+    real(dp), allocatable :: row(:)
+    integer :: stat, n, k
+    character(len=256) :: msg
+    allocate (row(5 + 2 * size(m%forces) + 3 * size(m%probes) + size(m%parts) + &
+         merge(2, 0, m%coefficients%active) + size(m%pressure_drops)))
+    row(1:5) = [real(qy%step, dp), qy%time, qy%dt, real(qy%iterations, dp), qy%resid]
+    n = 5
+    do k = 1, size(m%forces)
+       row(n + 1:n + 2) = qy%force(:, k)
+       n = n + 2
+    end do
+    do k = 1, size(m%probes)
+       row(n + 1:n + 3) = qy%probe(:, k)
+       n = n + 3
+    end do
+    row(n + 1:n + size(m%parts)) = qy%flux
+    n = n + size(m%parts)
+    if (m%coefficients%active) then
+       row(n + 1:n + 2) = [qy%cd, qy%cl]
+       n = n + 2
+    end if
+    row(n + 1:) = qy%drop
+    call csv_append_row(rf%history, row, stat, msg)
+    if (stat /= 0) call fatal_error('write_history_row', trim(msg), exit_internal)
+  end subroutine write_history_row
+
+  !> Create results.h5 (and results.xdmf at the first step).
+  subroutine open_results(rf)
+    type(run_files), intent(inout) :: rf  !< the run's files (dir set by open_history)
+    integer :: stat
+    character(len=256) :: msg
+    call results_open(rf%results, rf%dir, stat, msg)
+    if (stat /= 0) call fatal_error('open_results', trim(msg), exit_internal)
+  end subroutine open_results
+
+  !> Write the fields of one output step: velocity and pressure on mesh `mesh_name` (added to
+  !> the file when new_mesh).
+  subroutine write_fields(rf, q, mesh_name, new_mesh, step, time, u)
+    type(run_files), intent(inout) :: rf         !< the run's files
+    type(quad_mesh), intent(in)    :: q          !< the mesh
+    character(len=*), intent(in)   :: mesh_name  !< its name in results.h5
+    logical, intent(in)            :: new_mesh   !< write the mesh first
+    integer, intent(in)            :: step       !< step number
+    real(dp), intent(in)           :: time       !< time [s]
+    real(dp), intent(in)           :: u(:,:)     !< (3, nnode) state
+    integer :: stat
+    character(len=256) :: msg
+    if (new_mesh) then
+       call results_add_mesh(rf%results, mesh_name, q%x, q%conn, stat, msg, q%node_marker)
+       call check(stat, msg)
+    end if
+    call results_begin_step(rf%results, step, time, stat, msg)
+    call check(stat, msg)
+    call results_node_field(rf%results, 'fluid', mesh_name, 'velocity', u(1:2, :), stat, msg)
+    call check(stat, msg)
+    call results_node_field(rf%results, 'fluid', mesh_name, 'pressure', u(3:3, :), stat, msg)
+    call check(stat, msg)
+    call results_end_step(rf%results, stat, msg)
+    call check(stat, msg)
+  contains
+    !> Fatal on a writer error.
+    subroutine check(s, text)
+      integer, intent(in)          :: s
+      character(len=*), intent(in) :: text
+      if (s /= 0) call fatal_error('write_fields', trim(text), exit_internal)
+    end subroutine check
+  end subroutine write_fields
+
+  !> Close history.csv and results.h5.
+  subroutine close_outputs(rf)
+    type(run_files), intent(inout) :: rf  !< the run's files
+    integer :: stat
+    character(len=256) :: msg
+    call csv_close(rf%history, stat, msg)
+    if (stat /= 0) call fatal_error('close_outputs', trim(msg), exit_internal)
+    call results_close(rf%results, stat, msg)
+    if (stat /= 0) call fatal_error('close_outputs', trim(msg), exit_internal)
+  end subroutine close_outputs
+
+  !> Write summary.json: results of the last step, sizes, solver facts and timings.
+  subroutine write_summary(m, dir, q, neq, nsteps, total_iterations, qy, st, times)
+    type(model), intent(in)             :: m                 !< the model
+    character(len=*), intent(in)        :: dir               !< output folder
+    type(quad_mesh), intent(in)         :: q                 !< the final mesh
+    integer(kind=8), intent(in)         :: neq               !< free equations (DOFs)
+    integer, intent(in)                 :: nsteps            !< steps run
+    integer, intent(in)                 :: total_iterations  !< Newton iterations of the run
+    type(run_quantities), intent(in)    :: qy                !< quantities of the last step
+    type(pk_solver_stats_t), intent(in) :: st                !< linear-solver statistics
+    type(phase_times), intent(in)       :: times             !< wall time per phase
+    type(json_doc) :: doc
+    integer :: stat, k
+    character(len=256) :: msg
+    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
+    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
+    call json_add(doc, 'equations', trim(merge('stokes       ', 'navier_stokes', &
+         m%fluid%equations == eq_stokes)), stat, msg); call check()
+    call json_add(doc, 'geometry', trim(merge('axisymmetric', 'planar      ', &
+         m%fluid%geometry == geom_axisymmetric)), stat, msg); call check()
+    call json_add(doc, 'dofs', int(neq), stat, msg); call check()
+    call json_add(doc, 'steps', nsteps, stat, msg); call check()
+    call json_add(doc, 'newton_iterations', total_iterations, stat, msg); call check()
+    call json_add(doc, 'time', qy%time, stat, msg); call check()
+    if (m%coefficients%active) then
+       call json_add(doc, 'cD', qy%cd, stat, msg); call check()
+       call json_add(doc, 'cL', qy%cl, stat, msg); call check()
+    end if
+    do k = 1, size(m%pressure_drops)
+       call json_add(doc, trim(m%pressure_drops(k)%name), qy%drop(k), stat, msg); call check()
+    end do
+    call json_begin_object(doc, 'mesh', stat, msg); call check()
+    call json_add(doc, 'nodes', q%nnode, stat, msg); call check()
+    call json_add(doc, 'quads', q%nelem, stat, msg); call check()
+    call json_add(doc, 'boundary_edges', q%nedge, stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'forces', stat, msg); call check()
+    do k = 1, size(m%forces)
+       call json_add(doc, trim(m%forces(k)%name), qy%force(:, k), stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'probes', stat, msg); call check()
+    do k = 1, size(m%probes)
+       call json_add(doc, trim(m%probes(k)%name), qy%probe(:, k), stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'flux', stat, msg); call check()
+    do k = 1, size(m%parts)
+       call json_add(doc, trim(m%parts(k)%name), qy%flux(k), stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'solver', stat, msg); call check()
+    call json_add(doc, 'kind', trim(merge('mumps  ', 'umfpack', m%solver%kind == solver_mumps)), &
+         stat, msg); call check()
+    call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
+    call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
+    call json_add(doc, 'nnz', int(st%nnz), stat, msg); call check()
+    call json_add(doc, 'nnz_factors', real(st%nnz_factors, dp), stat, msg); call check()
+    call json_add(doc, 'analyses', int(st%n_analysis), stat, msg); call check()
+    call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'timing', stat, msg); call check()
+    call json_add(doc, 'deck_s', times%deck, stat, msg); call check()
+    call json_add(doc, 'pslg_s', times%pslg, stat, msg); call check()
+    call json_add(doc, 'meshgen_s', times%meshgen, stat, msg); call check()
+    call json_add(doc, 'tri2quad_s', times%tri2quad, stat, msg); call check()
+    call json_add(doc, 'numbering_s', times%numbering, stat, msg); call check()
+    call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
+    call json_add(doc, 'csr_s', st%t_pattern + st%t_values, stat, msg); call check()
+    call json_add(doc, 'ordering_s', st%t_ordering, stat, msg); call check()
+    call json_add(doc, 'analysis_s', st%t_analysis, stat, msg); call check()
+    call json_add(doc, 'factorization_s', st%t_factor, stat, msg); call check()
+    call json_add(doc, 'solve_s', st%t_solve, stat, msg); call check()
+    call json_add(doc, 'output_s', times%output, stat, msg); call check()
+    call json_add(doc, 'total_s', times%total, stat, msg); call check()
+    call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_close(doc, stat, msg); call check()
+    if (json_nonfinite_count(doc) > 0) call fatal_error('write_summary', &
+         'summary.json holds non-finite values (written as null)', exit_numerical)
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('write_summary', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine write_summary
+
+  !> Name of a PK_ORDER_* code.
+  function ordering_name(code) result(name)
+    integer, intent(in) :: code  !< PK_ORDER_*
+    character(len=8) :: name
+    select case (code)
+    case (PK_ORDER_METIS)
+       name = 'metis'
+    case (PK_ORDER_AMD)
+       name = 'amd'
+    case (PK_ORDER_PORD)
+       name = 'pord'
+    case default
+       name = 'other'
+    end select
+  end function ordering_name
+end module run_output

@@ -1,0 +1,152 @@
+/* pk_csr.c -- COO triplets -> CSR (duplicates summed) with a COO->CSR slot map, value update
+ * through the map, pattern comparison and the CSR matrix-vector product. */
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+#include "pk_internal.h"
+
+/* Check n >= 1, nnz >= 1 and every index in 1..n; the error text names the first bad entry.
+ *   n, nnz     (in) order and number of triplets
+ *   irow, jcol (in) (nnz) 1-based row and column of each triplet */
+static int check_triplets(pk_idx n, pk_idx nnz, const pk_idx *irow, const pk_idx *jcol)
+{
+  const char *me = "pk_solver_set_pattern";
+  if (n < 1) return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld, must be >= 1", (long long)n);
+  if (n > INT32_MAX)
+    return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld exceeds the 32-bit solver index",
+                   (long long)n);
+  if (nnz < 1) return pk_fail(PK_ERR_INPUT, me, "nnz = %lld, must be >= 1", (long long)nnz);
+  if (irow == NULL || jcol == NULL) return pk_fail(PK_ERR_INPUT, me, "irow or jcol is NULL");
+  for (pk_idx k = 0; k < nnz; ++k) {
+    if (irow[k] < 1 || irow[k] > n || jcol[k] < 1 || jcol[k] > n)
+      return pk_fail(PK_ERR_INPUT, me,
+                     "COO entry %lld (1-based) has (row, column) = (%lld, %lld) outside 1..%lld",
+                     (long long)k + 1, (long long)irow[k], (long long)jcol[k], (long long)n);
+  }
+  return PK_OK;
+}
+
+/* Stable counting sort of triplet numbers by a 0-based key.
+ *   n          (in)  number of key values (keys are 0..n-1)
+ *   nnz        (in)  number of triplets
+ *   key1       (in)  (nnz) 1-based key of each triplet
+ *   order_in   (in)  (nnz) triplet numbers in their current order, or NULL for 0..nnz-1
+ *   start      (tmp) (n+1) bucket starts, on return start[r] is the first slot of key r
+ *   order_out  (out) (nnz) triplet numbers sorted by key, ties kept in order_in order */
+static void counting_sort(int64_t n, int64_t nnz, const pk_idx *key1, const int64_t *order_in,
+                          int64_t *start, int64_t *order_out)
+{
+  memset(start, 0, (size_t)(n + 1) * sizeof *start);
+  for (int64_t k = 0; k < nnz; ++k) start[key1[k]] += 1;   /* count of key r in start[r+1] */
+  for (int64_t r = 0; r < n; ++r) start[r + 1] += start[r]; /* start[r] = first slot of r   */
+  for (int64_t q = 0; q < nnz; ++q) {                       /* forward pass: stable         */
+    int64_t k = order_in ? order_in[q] : q;
+    order_out[start[key1[k] - 1]++] = k;
+  }
+  for (int64_t r = n; r > 0; --r) start[r] = start[r - 1];  /* start[r] was the end of r    */
+  start[0] = 0;
+  /* now start[r] .. start[r+1]-1 is the bucket of key r */
+}
+
+/* Build the CSR structure of the COO pattern and the COO->CSR map; values are zeroed.
+ *   a          (out) CSR matrix (freed first if it held something)
+ *   n, nnz     (in)  order and number of triplets
+ *   irow, jcol (in)  (nnz) 1-based row and column of each triplet, duplicates allowed
+ * Returns PK_OK, PK_ERR_INPUT (bad n, nnz or index) or PK_ERR_INTERNAL (out of memory). */
+int pk_csr_build_pattern(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *irow, const pk_idx *jcol)
+{
+  int rc = check_triplets(n, nnz, irow, jcol);
+  if (rc != PK_OK) return rc;
+  pk_csr_free(a);
+
+  int64_t *start = malloc((size_t)(n + 1) * sizeof *start);
+  int64_t *by_col = malloc((size_t)nnz * sizeof *by_col);
+  int64_t *by_row = malloc((size_t)nnz * sizeof *by_row);
+  a->row_ptr = malloc((size_t)(n + 1) * sizeof *a->row_ptr);
+  a->coo_to_csr = malloc((size_t)nnz * sizeof *a->coo_to_csr);
+  if (!start || !by_col || !by_row || !a->row_ptr || !a->coo_to_csr) {
+    free(start); free(by_col); free(by_row);
+    pk_csr_free(a);
+    return pk_fail(PK_ERR_INTERNAL, "pk_solver_set_pattern", "out of memory (nnz = %lld)",
+                   (long long)nnz);
+  }
+  /* sort by column, then stably by row: triplets ordered by (row, column, COO position) */
+  counting_sort(n, nnz, jcol, NULL, start, by_col);
+  counting_sort(n, nnz, irow, by_col, start, by_row);
+  free(by_col);
+
+  /* distinct (row, column) pairs become slots; every triplet maps to its pair's slot */
+  int64_t slot = -1;
+  for (int64_t r = 0; r < n; ++r) {
+    a->row_ptr[r] = slot + 1;
+    int64_t last_col = -1;
+    for (int64_t q = start[r]; q < start[r + 1]; ++q) {
+      int64_t k = by_row[q];
+      if (jcol[k] - 1 != last_col) {
+        last_col = jcol[k] - 1;
+        ++slot;
+      }
+      a->coo_to_csr[k] = slot;
+    }
+  }
+  a->row_ptr[n] = slot + 1;
+  a->n = n;
+  a->nnz_coo = nnz;
+  a->nnz = slot + 1;
+
+  a->col_idx = malloc((size_t)a->nnz * sizeof *a->col_idx);
+  a->val = calloc((size_t)a->nnz, sizeof *a->val);
+  if (!a->col_idx || !a->val) {
+    free(start); free(by_row);
+    pk_csr_free(a);
+    return pk_fail(PK_ERR_INTERNAL, "pk_solver_set_pattern", "out of memory (nnz = %lld)",
+                   (long long)nnz);
+  }
+  for (int64_t k = 0; k < nnz; ++k) a->col_idx[a->coo_to_csr[k]] = (int32_t)(jcol[k] - 1);
+  free(start);
+  free(by_row);
+  return PK_OK;
+}
+
+/* 1 when a and b have the same order and the same CSR structure, else 0.
+ *   a, b (in) CSR matrices (either may be empty) */
+int pk_csr_same_pattern(const pk_csr *a, const pk_csr *b)
+{
+  if (a->row_ptr == NULL || b->row_ptr == NULL) return 0;
+  if (a->n != b->n || a->nnz != b->nnz) return 0;
+  if (memcmp(a->row_ptr, b->row_ptr, (size_t)(a->n + 1) * sizeof *a->row_ptr) != 0) return 0;
+  return memcmp(a->col_idx, b->col_idx, (size_t)a->nnz * sizeof *a->col_idx) == 0;
+}
+
+/* Sum COO values into the CSR slots through the map: one pass, no sorting.
+ *   a        (inout) CSR matrix whose pattern is built; val is overwritten
+ *   coo_vals (in)    (nnz_coo) value of each triplet, in the COO order of the pattern */
+void pk_csr_sum_values(pk_csr *a, const double *coo_vals)
+{
+  memset(a->val, 0, (size_t)a->nnz * sizeof *a->val);
+  for (int64_t k = 0; k < a->nnz_coo; ++k) a->val[a->coo_to_csr[k]] += coo_vals[k];
+}
+
+/* y = A x.
+ *   a (in)  CSR matrix with values
+ *   x (in)  (n) vector
+ *   y (out) (n) product */
+void pk_csr_matvec(const pk_csr *a, const double *x, double *y)
+{
+  for (int64_t r = 0; r < a->n; ++r) {
+    double sum = 0.0;
+    for (int64_t q = a->row_ptr[r]; q < a->row_ptr[r + 1]; ++q) sum += a->val[q] * x[a->col_idx[q]];
+    y[r] = sum;
+  }
+}
+
+/* Release the arrays of a and leave it empty (safe on an empty matrix).
+ *   a (inout) CSR matrix */
+void pk_csr_free(pk_csr *a)
+{
+  free(a->row_ptr);
+  free(a->col_idx);
+  free(a->coo_to_csr);
+  free(a->val);
+  memset(a, 0, sizeof *a);
+}

@@ -1,0 +1,22 @@
+# pak_f77: fixed-form Fortran 77 element kernels -> $(PAKF77_LIB).
+# One routine per file, named after the routine; families in sub-folders.
+include ../config.mk
+
+OBJDIR  := $(BUILD)/pak_f77
+SOURCES := $(wildcard shape/*.f fluid/*.f)
+OBJECTS := $(patsubst %.f,$(OBJDIR)/%.o,$(SOURCES))
+
+.PHONY: all clean
+all: $(PAKF77_LIB)
+
+$(PAKF77_LIB): $(OBJECTS)
+	@mkdir -p $(dir $@)
+	rm -f $@
+	ar rcs $@ $^
+
+$(OBJDIR)/%.o: %.f
+	@mkdir -p $(dir $@)
+	$(FC) $(F77FLAGS) -c $< -o $@
+
+clean:
+	rm -rf $(OBJDIR) $(PAKF77_LIB)

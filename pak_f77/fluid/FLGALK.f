@@ -1,0 +1,92 @@
+      SUBROUTINE FLGALK(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
+     &                  VG, GV, PG, FG, VOG, SKE, RE)
+C-----------------------------------------------------------------------
+C     Purpose: add the Galerkin residual and its exact tangent at one
+C     Gauss point to the element arrays of the 4-node fluid quad:
+C       R_a,i = int [ N_a (rho (v-v_old)/dt + c rho grad v.v - f)_i
+C                     + visc(N_a, v)_i - p (dN_a/dx_i + d_i2 N_a/r) ]
+C       R_a,p = int N_a div v,   div v = v_x,x + v_y,y + v_y/r
+C     visc(N_a, v)_i: Laplacian  mu grad N_a . grad v_i
+C                                + d_i2 mu N_a v_y/r^2,
+C                     stress     mu grad N_a . (grad v_i + d_i v)
+C                                + d_i2 2 mu N_a v_y/r^2.
+C     Planar: RINV = 0 (no hoop terms).
+C
+C     W    (I) integration weight (w det J, times r if axi) [m^2 or m^3]
+C     RHO        (I) density [kg/m^3]
+C     AMU        (I) dynamic viscosity [Pa s]
+C     DT         (I) time step, 0 = steady                         [s]
+C     ICONV      (I) c: 0 Stokes, 1 Navier-Stokes                  [-]
+C     IVISC      (I) 0 Laplacian form, 1 stress form               [-]
+C     RINV       (I) 1/r (axisymmetric) or 0 (planar)              [1/m]
+C     SN(4)      (I) shape functions                               [-]
+C     DNX(2,4)   (I) dN/dx, dN/dy                                  [1/m]
+C     VG(2)      (I) velocity                                      [m/s]
+C     GV(2,2)    (I) velocity gradient dv_i/dx_j                   [1/s]
+C     PG         (I) pressure                                      [Pa]
+C     FG(2)      (I) body force [N/m^3]
+C     VOG(2)     (I) velocity at the start of the step             [m/s]
+C     SKE(12,12) (IO) element tangent, contributions added         [*]
+C     RE(12)     (IO) element residual, contributions added        [*]
+C-----------------------------------------------------------------------
+      IMPLICIT NONE
+      INTEGER ICONV, IVISC
+      DOUBLE PRECISION W, RHO, AMU, DT, RINV, SN(4), DNX(2,4), VG(2)
+      DOUBLE PRECISION GV(2,2), PG, FG(2), VOG(2), SKE(12,12), RE(12)
+      DOUBLE PRECISION ZERO, TWO
+      PARAMETER (ZERO = 0.0D0, TWO = 2.0D0)
+      DOUBLE PRECISION RDT, RC, DIVV, SIGV(2,2), HOOP, DNA(2), DNB(2)
+      DOUBLE PRECISION VDN, GNN, AKIJ
+      INTEGER I, J, IA, IB, JA, JB
+C
+      RDT = ZERO
+      IF (DT .GT. ZERO) RDT = RHO/DT
+      RC = RHO*DBLE(ICONV)
+      DIVV = GV(1,1) + GV(2,2) + VG(2)*RINV
+C     Viscous flux SIGV(i,j), contracted with dN_a/dx_j.
+      DO I = 1, 2
+         DO J = 1, 2
+            SIGV(I,J) = AMU*GV(I,J)
+            IF (IVISC .EQ. 1) SIGV(I,J) = SIGV(I,J) + AMU*GV(J,I)
+         END DO
+      END DO
+      HOOP = AMU*RINV**2
+      IF (IVISC .EQ. 1) HOOP = TWO*HOOP
+C
+      DO IA = 1, 4
+         JA = 3*(IA - 1)
+C        Pressure test direction: grad N_a plus the hoop part.
+         DNA(1) = DNX(1,IA)
+         DNA(2) = DNX(2,IA) + SN(IA)*RINV
+         DO I = 1, 2
+            RE(JA+I) = RE(JA+I) + W*(SN(IA)*(RDT*(VG(I) - VOG(I))
+     &           + RC*(GV(I,1)*VG(1) + GV(I,2)*VG(2)) - FG(I))
+     &           + DNX(1,IA)*SIGV(I,1) + DNX(2,IA)*SIGV(I,2)
+     &           - PG*DNA(I))
+         END DO
+         RE(JA+2) = RE(JA+2) + W*HOOP*SN(IA)*VG(2)
+         RE(JA+3) = RE(JA+3) + W*SN(IA)*DIVV
+C
+         DO IB = 1, 4
+            JB = 3*(IB - 1)
+            DNB(1) = DNX(1,IB)
+            DNB(2) = DNX(2,IB) + SN(IB)*RINV
+            VDN = VG(1)*DNX(1,IB) + VG(2)*DNX(2,IB)
+            GNN = DNX(1,IA)*DNX(1,IB) + DNX(2,IA)*DNX(2,IB)
+            DO I = 1, 2
+               DO J = 1, 2
+                  AKIJ = RC*SN(IA)*SN(IB)*GV(I,J)
+                  IF (IVISC .EQ. 1)
+     &               AKIJ = AKIJ + AMU*DNX(J,IA)*DNX(I,IB)
+                  IF (I .EQ. J) AKIJ = AKIJ + SN(IA)*(RDT*SN(IB)
+     &                               + RC*VDN) + AMU*GNN
+                  SKE(JA+I,JB+J) = SKE(JA+I,JB+J) + W*AKIJ
+               END DO
+               SKE(JA+I,JB+3) = SKE(JA+I,JB+3) - W*DNA(I)*SN(IB)
+               SKE(JA+3,JB+I) = SKE(JA+3,JB+I) + W*SN(IA)*DNB(I)
+            END DO
+            SKE(JA+2,JB+2) = SKE(JA+2,JB+2) + W*HOOP*SN(IA)*SN(IB)
+         END DO
+      END DO
+      RETURN
+      END

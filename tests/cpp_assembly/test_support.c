@@ -1,0 +1,167 @@
+/* test_support.c -- see test_support.h. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "test_support.h"
+
+/* Print and count one tolerance check.
+ *   log       (inout) counts
+ *   what      (in)    what is checked (and the reference's origin)
+ *   measured  (in)    measured value
+ *   reference (in)    expected value
+ *   tolerance (in)    largest accepted |measured - reference| */
+int check_close(check_log *log, const char *what, double measured, double reference,
+                double tolerance)
+{
+  double err = fabs(measured - reference);
+  int ok = err <= tolerance;  /* false for NaN */
+  printf("%s %s: measured %.6e, reference %.6e, tolerance %.1e\n", ok ? "PASS" : "FAIL", what,
+         measured, reference, tolerance);
+  if (ok) log->passed += 1; else log->failed += 1;
+  return ok;
+}
+
+/* Print and count one integer condition.
+ *   log       (inout) counts
+ *   what      (in)    what is checked
+ *   measured  (in)    measured value
+ *   reference (in)    expected value (or bound)
+ *   passed    (in)    result of the comparison made by the caller */
+int check_true(check_log *log, const char *what, long long measured, long long reference,
+               int passed)
+{
+  printf("%s %s: measured %lld, reference %lld\n", passed ? "PASS" : "FAIL", what, measured,
+         reference);
+  if (passed) log->passed += 1; else log->failed += 1;
+  return passed;
+}
+
+/* Print "program: N passed, N failed" and return the exit code.
+ *   log     (in) counts
+ *   program (in) name printed before the counts */
+int check_summary(const check_log *log, const char *program)
+{
+  printf("%s: %d passed, %d failed\n", program, log->passed, log->failed);
+  return log->failed == 0 && log->passed > 0 ? 0 : 1;
+}
+
+/* splitmix64 step: next 64 random bits of r. */
+static uint64_t rng_next(rng_stream *r)
+{
+  uint64_t z = (r->state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double rng_uniform(rng_stream *r)
+{
+  const double two_to_minus_53 = 1.0 / 9007199254740992.0;
+  return (double)(rng_next(r) >> 11) * two_to_minus_53;
+}
+
+int64_t rng_below(rng_stream *r, int64_t bound)
+{
+  return (int64_t)(rng_next(r) % (uint64_t)bound);
+}
+
+/* Triplets being collected, with room for `capacity`. */
+typedef struct {
+  coo_matrix *a;
+  pk_idx capacity;
+} coo_builder;
+
+/* Append the entry (row, col) = value as two duplicate triplets (0.25 and 0.75 of it). */
+static void add_split(coo_builder *b, pk_idx row, pk_idx col, double value)
+{
+  const double first_share = 0.25;
+  coo_matrix *a = b->a;
+  a->irow[a->nnz] = row; a->jcol[a->nnz] = col; a->val[a->nnz] = first_share * value; a->nnz++;
+  a->irow[a->nnz] = row; a->jcol[a->nnz] = col; a->val[a->nnz] = value - first_share * value;
+  a->nnz++;
+}
+
+/* 1-based equation of component c (0 u, 1 v, 2 p) at node (i, j) of the m x m grid. */
+static pk_idx dof(int m, int i, int j, int c)
+{
+  return (pk_idx)3 * ((pk_idx)j * m + i) + c + 1;
+}
+
+/* Add the rows of node (i, j): momentum u, v and continuity p. */
+static void add_node(coo_builder *b, const stokes_params *p, int i, int j)
+{
+  const int m = p->m;
+  const double h = 1.0 / (m + 1);
+  const double lap_diag = 4.0 / (h * h), lap_off = -1.0 / (h * h);
+  const double half_over_h = 0.5 / h;
+  const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+  for (int c = 0; c < 2; ++c) {
+    pk_idx row = dof(m, i, j, c);
+    add_split(b, row, row, lap_diag);
+    for (int q = 0; q < 4; ++q) {
+      int ni = i + di[q], nj = j + dj[q];
+      if (ni < 0 || nj < 0 || ni >= m || nj >= m) continue;
+      double conv = p->conv * half_over_h * di[q];        /* conv * du/dx, central */
+      add_split(b, row, dof(m, ni, nj, c), lap_off + conv);
+      double grad = c == 0 ? half_over_h * di[q] : half_over_h * dj[q];
+      if (grad != 0.0) {
+        add_split(b, row, dof(m, ni, nj, 2), grad);          /* G: dp/dx or dp/dy   */
+        add_split(b, dof(m, ni, nj, 2), row, grad);          /* G^T in the p rows   */
+      }
+    }
+    if (p->extra_uv != 0.0) add_split(b, row, dof(m, i, j, 1 - c), p->extra_uv);
+  }
+  pk_idx prow = dof(m, i, j, 2);
+  add_split(b, prow, prow, -(4.0 * p->alpha + p->delta));
+  for (int q = 0; q < 4; ++q) {
+    int ni = i + di[q], nj = j + dj[q];
+    if (ni < 0 || nj < 0 || ni >= m || nj >= m) continue;
+    add_split(b, prow, dof(m, ni, nj, 2), p->alpha);
+  }
+}
+
+int stokes_build(const stokes_params *p, coo_matrix *out)
+{
+  const pk_idx per_node_max = 2 * (2 * (1 + 4 + 4 + 4 + 1) + (1 + 4));
+  pk_idx nodes = (pk_idx)p->m * p->m;
+  coo_builder b = {out, per_node_max * nodes};
+  out->n = 3 * nodes;
+  out->nnz = 0;
+  out->irow = malloc((size_t)b.capacity * sizeof *out->irow);
+  out->jcol = malloc((size_t)b.capacity * sizeof *out->jcol);
+  out->val = malloc((size_t)b.capacity * sizeof *out->val);
+  if (!out->irow || !out->jcol || !out->val) return 1;
+  for (int j = 0; j < p->m; ++j)
+    for (int i = 0; i < p->m; ++i) add_node(&b, p, i, j);
+  /* Fisher-Yates shuffle of the triplet order */
+  rng_stream r = {p->seed};
+  for (pk_idx k = out->nnz - 1; k > 0; --k) {
+    pk_idx q = (pk_idx)rng_below(&r, (int64_t)k + 1);
+    pk_idx ti = out->irow[k], tj = out->jcol[k];
+    double tv = out->val[k];
+    out->irow[k] = out->irow[q]; out->jcol[k] = out->jcol[q]; out->val[k] = out->val[q];
+    out->irow[q] = ti; out->jcol[q] = tj; out->val[q] = tv;
+  }
+  return 0;
+}
+
+void coo_free(coo_matrix *a)
+{
+  free(a->irow); free(a->jcol); free(a->val);
+  a->irow = a->jcol = NULL; a->val = NULL;
+  a->n = a->nnz = 0;
+}
+
+double norm2(int64_t n, const double *x)
+{
+  double s = 0.0;
+  for (int64_t i = 0; i < n; ++i) s += x[i] * x[i];
+  return sqrt(s);
+}
+
+double norm2_diff(int64_t n, const double *x, const double *y)
+{
+  double s = 0.0;
+  for (int64_t i = 0; i < n; ++i) s += (x[i] - y[i]) * (x[i] - y[i]);
+  return sqrt(s);
+}

@@ -1,0 +1,84 @@
+!> Explicit interfaces of the pak_f77 kernels used by the tests in tests/pak_f77, and small helpers
+!> shared by those tests (fixed test geometries, check reporting). Test-only module.
+module pakf77_test_kit
+  implicit none
+  private
+  public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
+  public :: dp, distorted_quad, check_le, nopt, nprm
+
+  integer, parameter :: dp = kind(1.0d0)
+  integer, parameter :: nopt = 8   !< length of IOPT
+  integer, parameter :: nprm = 8   !< length of PRM
+
+  interface
+    subroutine shp4q(xi, eta, sn, dnxi, d2nxi)
+      import :: dp
+      real(dp), intent(in) :: xi, eta
+      real(dp), intent(out) :: sn(4), dnxi(2,4), d2nxi(3,4)
+    end subroutine shp4q
+    subroutine gauss1(ng, xg, wg, ierr)
+      import :: dp
+      integer, intent(in) :: ng
+      real(dp), intent(out) :: xg(3), wg(3)
+      integer, intent(out) :: ierr
+    end subroutine gauss1
+    subroutine jac4q(xe, dnxi, d2nxi, dnx, d2nx, detj, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe(2,4), dnxi(2,4), d2nxi(3,4)
+      real(dp), intent(out) :: dnx(2,4), d2nx(3,4), detj
+      integer, intent(out) :: ierr
+    end subroutine jac4q
+    subroutine fldvis(ivisc, amu, rinv, sn, dnx, d2nx, dm)
+      import :: dp
+      integer, intent(in) :: ivisc
+      real(dp), intent(in) :: amu, rinv, sn(4), dnx(2,4), d2nx(3,4)
+      real(dp), intent(out) :: dm(2,2,4)
+    end subroutine fldvis
+    subroutine flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(8)
+      integer, intent(in) :: iopt(8)
+      real(dp), intent(out) :: ske(12,12), re(12)
+      integer, intent(out) :: ierr
+    end subroutine flu4q
+    subroutine flu2tr(xe, tr, iaxi, fe)
+      import :: dp
+      real(dp), intent(in) :: xe(2,2), tr(2,2)
+      integer, intent(in) :: iaxi
+      real(dp), intent(out) :: fe(4)
+    end subroutine flu2tr
+    subroutine flu4gp(xe, ue, iaxi, ngp, xg, wg, ug, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe(2,4), ue(3,4)
+      integer, intent(in) :: iaxi, ngp
+      real(dp), intent(out) :: xg(2,9), wg(9), ug(3,9)
+      integer, intent(out) :: ierr
+    end subroutine flu4gp
+  end interface
+
+contains
+
+  !> Node coordinates of a strongly distorted, non-parallelogram, convex quad lying in y > 0
+  !> (so that it is valid for the axisymmetric element too), counter-clockwise.
+  subroutine distorted_quad(xe)
+    real(dp), intent(out) :: xe(2,4)   !< node coordinates [m]
+    xe = reshape([0.0_dp, 0.3_dp,  1.2_dp, 0.5_dp,  0.9_dp, 1.4_dp,  0.1_dp, 1.0_dp], [2,4])
+  end subroutine distorted_quad
+
+  !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
+  subroutine check_le(what, measured, tol, nfail)
+    character(len=*), intent(in) :: what   !< description of the check, with its reference
+    real(dp), intent(in) :: measured       !< measured deviation (same unit as tol)
+    real(dp), intent(in) :: tol            !< tolerance: pass when measured <= tol
+    integer, intent(inout) :: nfail        !< failure counter, incremented on failure
+    character(len=4) :: verdict
+    if (measured <= tol) then
+      verdict = 'PASS'
+    else
+      verdict = 'FAIL'
+      nfail = nfail + 1
+    end if
+    write(*,'(a,1x,a,": measured ",es10.3,"  tol ",es9.2)') verdict, what, measured, tol
+  end subroutine check_le
+
+end module pakf77_test_kit

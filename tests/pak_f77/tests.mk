@@ -1,0 +1,17 @@
+# tests/pak_f77: unit tests of the Fortran 77 element kernels (shape functions, Gauss rules, fluid
+# quad FLU4Q, edge load FLU2TR, Gauss-point export FLU4GP). Included by tests/Makefile after
+# config.mk; programs go to $(TESTBIN), objects and the test module to $(BUILD)/tests/pak_f77.
+PAKF77_TEST_SRC := $(TOP)/tests/pak_f77
+PAKF77_TEST_OBJ := $(BUILD)/tests/pak_f77
+PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_flu4q_symmetry \
+                   test_flu2tr test_flu4q_errors
+TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS))
+
+$(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
+	@mkdir -p $(PAKF77_TEST_OBJ)
+	$(FC) $(F95FLAGS) -J$(PAKF77_TEST_OBJ) -c $< -o $@
+
+$(addprefix $(TESTBIN)/,$(PAKF77_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90 \
+		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@

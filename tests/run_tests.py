@@ -1,0 +1,292 @@
+#!/usr/bin/python3
+"""pakfsi test runner: discovers every test, runs it in a fresh scratch folder, reports.
+
+Discovery
+  1. every executable regular file named test_* under <root>/tests/ (recursively), except inside
+     tests/golden/<case>/reference/ folders and hidden or __pycache__ folders;
+  2. every executable file <root>/build/<profile>/tests/test_* (compiled test programs).
+
+Each test runs with cwd = PAKFSI_TMP (a fresh empty folder) and the environment
+  PAKFSI_ROOT, PAKFSI_BIN, PAKFSI_BUILD, PAKFSI_TMP, PAKFSI_PROFILE,
+  OMPI_ALLOW_RUN_AS_ROOT=1, OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1, OPENBLAS_NUM_THREADS=1.
+A script may declare, in its first 20 lines,
+  # pakfsi-test: timeout=N      (seconds; default --timeout, 600)
+  # pakfsi-test: serial         (runs alone, after the parallel batch)
+Output: one line per test "PASS name (1.2 s)" / "FAIL name (exit 3, 4.5 s)", the last 40 lines of
+the log of every failure, and, alone on the last line, "N passed, N failed".
+Logs: <root>/build/<profile>/test-logs/<name>.log. Exit 0 if every test passed, 1 if any failed or
+if no test ran at all, 2 on a bad command line.
+"""
+
+import argparse
+import concurrent.futures
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+DEFAULT_TIMEOUT_S = 600.0     # per-test wall-clock limit [s]
+DEFAULT_JOBS = 2              # tests run at the same time
+DIRECTIVE_LINES = 20          # how many leading lines may hold "# pakfsi-test:" directives
+LOG_TAIL_LINES = 40           # lines of a failing test's log that are printed
+KILL_GRACE_S = 5.0            # wait after SIGTERM before SIGKILL [s]
+DIRECTIVE_RE = re.compile(r"#\s*pakfsi-test:\s*(.*)$")
+
+
+class TestCase:
+    """One discovered test: its executable, display name and run settings."""
+
+    def __init__(self, path, name, timeout, serial):
+        self.path = path          # absolute path of the executable
+        self.name = name          # display name (path relative to the root)
+        self.timeout = timeout    # wall-clock limit [s]
+        self.serial = serial      # True: must run alone
+
+
+def read_directives(path, default_timeout):
+    """Return (timeout [s], serial flag) from the '# pakfsi-test:' lines of a script.
+
+    path: test file; default_timeout: limit [s] when none is declared. Binary files (compiled
+    tests) carry no directives and get the defaults."""
+    timeout, serial = default_timeout, False
+    try:
+        with open(path, "rb") as handle:
+            if handle.read(2) != b"#!":
+                return timeout, serial
+        with open(path, "r", encoding="utf-8", errors="replace") as handle:
+            for _, line in zip(range(DIRECTIVE_LINES), handle):
+                match = DIRECTIVE_RE.search(line)
+                if not match:
+                    continue
+                for word in match.group(1).replace(",", " ").split():
+                    if word == "serial":
+                        serial = True
+                    elif word.startswith("timeout="):
+                        timeout = float(word.split("=", 1)[1])
+                    else:
+                        print(f"*WARNING in read_directives: {path}: unknown directive {word!r}")
+    except (OSError, ValueError) as err:
+        print(f"*WARNING in read_directives: {path}: {err}")
+    return timeout, serial
+
+
+def is_reference_folder(rel_parts):
+    """True when a folder (path parts relative to tests/) is tests/golden/<case>/reference..."""
+    return len(rel_parts) >= 3 and rel_parts[0] == "golden" and rel_parts[2] == "reference"
+
+
+def is_executable_file(path):
+    """True for a regular file with the execute bit for the current user."""
+    return os.path.isfile(path) and os.access(path, os.X_OK)
+
+
+def discover_script_tests(root, default_timeout):
+    """Return the executable test_* files under <root>/tests (sorted by name)."""
+    tests_dir = os.path.join(root, "tests")
+    found = []
+    for folder, subfolders, files in os.walk(tests_dir):
+        rel = os.path.relpath(folder, tests_dir)
+        rel_parts = [] if rel == "." else rel.split(os.sep)
+        subfolders[:] = sorted(
+            d for d in subfolders
+            if not d.startswith(".") and d != "__pycache__"
+            and not is_reference_folder(rel_parts + [d]))
+        for fname in sorted(files):
+            if not fname.startswith("test_"):
+                continue
+            path = os.path.join(folder, fname)
+            if not is_executable_file(path):
+                with open(path, "rb") as handle:
+                    if handle.read(2) == b"#!":
+                        print(f"*WARNING in discover_script_tests: {path} has a shebang but "
+                              "no execute bit: not run")
+                continue
+            timeout, serial = read_directives(path, default_timeout)
+            found.append(TestCase(path, os.path.relpath(path, root), timeout, serial))
+    return found
+
+
+def discover_compiled_tests(root, build_dir, default_timeout):
+    """Return the executable test_* programs in <build_dir>/tests (sorted by name)."""
+    test_bin = os.path.join(build_dir, "tests")
+    if not os.path.isdir(test_bin):
+        return []
+    found = []
+    for fname in sorted(os.listdir(test_bin)):
+        path = os.path.join(test_bin, fname)
+        if fname.startswith("test_") and is_executable_file(path):
+            timeout, serial = read_directives(path, default_timeout)
+            found.append(TestCase(path, os.path.relpath(path, root), timeout, serial))
+    return found
+
+
+def safe_name(name):
+    """File-system-safe form of a test name (used for its log file and scratch folder)."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "__", name)
+
+
+def test_environment(root, build_dir, profile, tmp_dir):
+    """Environment of one test run: the caller's, plus the PAKFSI_* and MPI/BLAS settings."""
+    env = dict(os.environ)
+    env.update({
+        "PAKFSI_ROOT": root,
+        "PAKFSI_BIN": os.path.join(root, "bin"),
+        "PAKFSI_BUILD": build_dir,
+        "PAKFSI_TMP": tmp_dir,
+        "PAKFSI_PROFILE": profile,
+        "OMPI_ALLOW_RUN_AS_ROOT": "1",
+        "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+        "OPENBLAS_NUM_THREADS": "1",
+    })
+    return env
+
+
+def kill_process_group(proc):
+    """Stop a test and every process it started (it runs in its own session)."""
+    for sig, wait_s in ((signal.SIGTERM, KILL_GRACE_S), (signal.SIGKILL, None)):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            proc.wait(timeout=wait_s)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def run_one(test, root, build_dir, profile, log_dir, tmp_root):
+    """Run one test; return (passed, status text, elapsed [s], log path)."""
+    tag = safe_name(test.name)
+    log_path = os.path.join(log_dir, tag + ".log")
+    tmp_dir = os.path.join(tmp_root, tag)
+    shutil.rmtree(tmp_dir, ignore_errors=True)
+    os.makedirs(tmp_dir)
+    env = test_environment(root, build_dir, profile, tmp_dir)
+    start = time.monotonic()
+    with open(log_path, "wb") as log:
+        try:
+            proc = subprocess.Popen([test.path], cwd=tmp_dir, env=env, stdout=log,
+                                    stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    start_new_session=True)
+        except OSError as err:
+            log.write(f"*ERROR in run_one: cannot start {test.path}: {err}\n".encode())
+            return False, "cannot start", time.monotonic() - start, log_path
+        try:
+            code = proc.wait(timeout=test.timeout)
+        except subprocess.TimeoutExpired:
+            kill_process_group(proc)
+            elapsed = time.monotonic() - start
+            log.write(f"\n*ERROR in run_one: timeout after {test.timeout:g} s\n".encode())
+            return False, f"timeout {test.timeout:g} s", elapsed, log_path
+        # Stray children of a finished test (e.g. a leftover mpirun) are stopped too.
+        kill_process_group(proc)
+    elapsed = time.monotonic() - start
+    if code == 0:
+        shutil.rmtree(tmp_dir, ignore_errors=True)
+        return True, "ok", elapsed, log_path
+    if code < 0:
+        return False, f"signal {-code}", elapsed, log_path
+    return False, f"exit {code}", elapsed, log_path
+
+
+def log_tail(log_path, nlines):
+    """Last nlines lines of a log file, as one string."""
+    try:
+        with open(log_path, "r", encoding="utf-8", errors="replace") as handle:
+            lines = handle.readlines()
+    except OSError as err:
+        return f"(no log: {err})\n"
+    return "".join(lines[-nlines:])
+
+
+class Reporter:
+    """Prints results as they come in (one lock, so parallel reports do not interleave)."""
+
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.passed = 0
+        self.failed = []
+
+    def report(self, test, result):
+        """Print the PASS/FAIL line of one test (and its log tail on failure)."""
+        passed, status, elapsed, log_path = result
+        with self.lock:
+            if passed:
+                self.passed += 1
+                print(f"PASS {test.name} ({elapsed:.1f} s)", flush=True)
+                return
+            self.failed.append(test.name)
+            print(f"FAIL {test.name} ({status}, {elapsed:.1f} s)", flush=True)
+            print(f"---- last {LOG_TAIL_LINES} lines of {log_path}")
+            sys.stdout.write(log_tail(log_path, LOG_TAIL_LINES))
+            print("----", flush=True)
+
+
+def run_all(tests, jobs, root, build_dir, profile):
+    """Run the parallel tests (up to jobs at a time), then the serial ones alone; return Reporter."""
+    log_dir = os.path.join(build_dir, "test-logs")
+    tmp_root = os.path.join(build_dir, "test-tmp")
+    os.makedirs(log_dir, exist_ok=True)
+    os.makedirs(tmp_root, exist_ok=True)
+    reporter = Reporter()
+    parallel = [t for t in tests if not t.serial]
+    serial = [t for t in tests if t.serial]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(run_one, t, root, build_dir, profile, log_dir, tmp_root): t
+                   for t in parallel}
+        for future in concurrent.futures.as_completed(futures):
+            reporter.report(futures[future], future.result())
+    for test in serial:
+        reporter.report(test, run_one(test, root, build_dir, profile, log_dir, tmp_root))
+    return reporter
+
+
+def parse_arguments(argv):
+    """Command line of the runner."""
+    default_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    parser = argparse.ArgumentParser(description="Run the pakfsi test suite.")
+    parser.add_argument("--profile", default="release", help="build profile (release, debug)")
+    parser.add_argument("--jobs", "-j", type=int, default=DEFAULT_JOBS,
+                        help="tests run in parallel (default %(default)s)")
+    parser.add_argument("-k", dest="select", action="append", default=[],
+                        help="run only tests whose name contains SUBSTRING (repeatable: any)")
+    parser.add_argument("--list", action="store_true", help="list the selected tests and exit")
+    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
+                        help="default per-test limit [s] (default %(default)s)")
+    parser.add_argument("--root", default=default_root, help="repository root (default: ..)")
+    return parser.parse_args(argv)
+
+
+def main(argv):
+    """Discover, select, run and summarise; return the exit code."""
+    args = parse_arguments(argv)
+    root = os.path.abspath(args.root)
+    build_dir = os.path.join(root, "build", args.profile)
+    tests = (discover_script_tests(root, args.timeout)
+             + discover_compiled_tests(root, build_dir, args.timeout))
+    if args.select:
+        tests = [t for t in tests if any(s in t.name for s in args.select)]
+    if args.list:
+        for test in tests:
+            flags = (" [serial]" if test.serial else "") + f" [timeout {test.timeout:g} s]"
+            print(test.name + flags)
+        return 0
+    if not tests:
+        print("*ERROR in run_tests: no test ran (none found"
+              + (f" matching {args.select}" if args.select else "") + ")")
+        print("0 passed, 0 failed")
+        return 1
+    reporter = run_all(tests, args.jobs, root, build_dir, args.profile)
+    if reporter.failed:
+        print("failed: " + " ".join(sorted(reporter.failed)))
+    print(f"{reporter.passed} passed, {len(reporter.failed)} failed", flush=True)
+    return 1 if reporter.failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
