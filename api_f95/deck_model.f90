@@ -28,6 +28,14 @@ module deck_model
   real(dp), parameter :: pascals_per_cmh2o = 98.0665_dp   !< conventional cmH2O [Pa]
   real(dp), parameter :: max_min_angle = 34.0_dp          !< largest accepted MIN_ANGLE [deg]
   integer, parameter :: kw = key_len                      !< length of keyword literals
+  ! Defaults of optional parameters (docs/deck.md).
+  real(dp), parameter :: default_min_angle = 28.0_dp      !< *MESH MIN_ANGLE [deg]
+  real(dp), parameter :: default_growth = 0.2_dp          !< *REFINE GROWTH [-]
+  real(dp), parameter :: default_rtol = 1.0e-10_dp        !< *NEWTON RTOL [-]
+  real(dp), parameter :: default_atol = 0.0_dp            !< *NEWTON ATOL [residual units]
+  real(dp), parameter :: default_utol = 1.0e-8_dp         !< *NEWTON UTOL [-]
+  integer, parameter :: default_max_iter = 25             !< *NEWTON MAX_ITER
+  real(dp), parameter :: default_tau_scale = 1.0_dp       !< *STABILIZATION TAU_SCALE [-]
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
@@ -192,7 +200,9 @@ contains
     npieces = count_cards(d, 'POLYLINE') + count_cards(d, 'ARC')
     nobstacles = count_cards(d, 'CIRCLE') + count_cards(d, 'POLYGON')
     allocate (m%pieces(npieces), m%obstacles(nobstacles), m%parts(npieces + nobstacles))
-    allocate (m%mesh%refine(0), m%probes(0), m%forces(0), m%pressure_drops(0))
+    allocate (m%mesh%refine(count_cards(d, 'REFINE')), m%probes(count_cards(d, 'PROBE')))
+    allocate (m%forces(count_cards(d, 'FORCE')))
+    allocate (m%pressure_drops(count_cards(d, 'PRESSURE_DROP')))
   end subroutine allocate_lists
 
   ! ---------------------------------------------------------------- geometry cards
@@ -316,6 +326,8 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
+    integer, parameter :: codes_solver(2) = [solver_mumps, solver_umfpack]
+    integer :: choice
     select case (d%cards(ic)%keyword)
     case ('HEADING')
        call check_params(d, ic, [character(len=kw) ::])
@@ -341,10 +353,8 @@ contains
     case ('SOLVER')
        call check_params(d, ic, [character(len=kw) :: 'TYPE'])
        call require_no_data(d, ic)
-       call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MUMPS', 'UMFPACK'], m%solver%kind, &
-            solver_mumps)
-       if (m%solver%kind == 2) m%solver%kind = solver_umfpack
-       if (m%solver%kind == 1) m%solver%kind = solver_mumps
+       call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MUMPS', 'UMFPACK'], choice, 1)
+       m%solver%kind = codes_solver(choice)
     case ('STABILIZATION')
        call read_stabilization(d, ic, m)
     case ('PROBE')
@@ -402,43 +412,32 @@ contains
     call require_no_data(d, ic)
     call get_real(d, ic, 'SIZE', m%mesh%size, scale=units%length)
     call card_check(d, ic, m%mesh%size > 0.0_dp, 'SIZE must be > 0')
-    call get_real(d, ic, 'MIN_ANGLE', m%mesh%min_angle, m%mesh%min_angle)
+    call get_real(d, ic, 'MIN_ANGLE', m%mesh%min_angle, default_min_angle)
     call card_check(d, ic, m%mesh%min_angle > 0.0_dp .and. m%mesh%min_angle <= max_min_angle, &
          'MIN_ANGLE must be in (0, '//real_text(max_min_angle)//'] degrees')
     call get_yes_no(d, ic, 'SNAP', m%mesh%snap_curved, .true.)
     m%mesh%line = d%cards(ic)%line
   end subroutine read_mesh
 
-  !> *REFINE: a finer mesh near a part (appended to m%mesh%refine).
+  !> *REFINE: a finer mesh near a part (the next entry of m%mesh%refine).
   subroutine read_refine(d, ic, units, m)
     type(deck), intent(in)       :: d      !< the deck
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    integer :: k
     call check_params(d, ic, [character(len=kw) :: 'PART', 'SIZE', 'DISTANCE', 'GROWTH'])
     call require_no_data(d, ic)
-    m%mesh%refine = [m%mesh%refine, m%mesh%refine(1:0)]
-    k = size(m%mesh%refine) + 1
-    m%mesh%refine = [m%mesh%refine, m%mesh%refine(1:0)]
-    call grow_refine(m)
-    associate (r => m%mesh%refine(k))
-      r%part = existing_part(d, ic, m, 'PART')
+    associate (r => m%mesh%refine(card_rank(d, ic)))
+      r%part = existing_part(d, ic, m)
       call get_real(d, ic, 'SIZE', r%size, scale=units%length)
       call card_check(d, ic, r%size > 0.0_dp, 'SIZE must be > 0')
       call get_real(d, ic, 'DISTANCE', r%distance, 0.0_dp, units%length)
       call card_check(d, ic, r%distance >= 0.0_dp, 'DISTANCE must be >= 0')
-      call get_real(d, ic, 'GROWTH', r%growth, r%growth)
+      call get_real(d, ic, 'GROWTH', r%growth, default_growth)
       call card_check(d, ic, r%growth >= 0.0_dp, 'GROWTH must be >= 0')
       r%line = d%cards(ic)%line
     end associate
   end subroutine read_refine
-
-  !> Append one default refine_spec to m%mesh%refine.
-  subroutine grow_refine(m)
-    type(model), intent(inout) :: m  !< the model
-    type(refine_spec_holder), allocatable :: dummy(:)
-  end subroutine grow_refine
 
   !> *VELOCITY, *NOSLIP, *TRACTION, *OUTFLOW, *SYMMETRY: the boundary condition of a part.
   subroutine read_boundary_condition(d, ic, units, m)
@@ -457,7 +456,7 @@ contains
        call check_params(d, ic, [character(len=kw) :: 'PART'])
     end select
     call require_no_data(d, ic)
-    ip = existing_part(d, ic, m, 'PART')
+    ip = existing_part(d, ic, m)
     associate (p => m%parts(ip))
       if (p%bc /= bc_unset) call card_error(d, ic, 'part '''//trim(p%name)// &
            ''' already has a boundary condition (*'//trim(keyword_at_line(d, p%bc_line))// &
@@ -511,12 +510,12 @@ contains
     type(model), intent(inout) :: m   !< the model
     call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER'])
     call require_no_data(d, ic)
-    call get_real(d, ic, 'RTOL', m%newton%rtol, m%newton%rtol)
-    call get_real(d, ic, 'ATOL', m%newton%atol, m%newton%atol)
-    call get_real(d, ic, 'UTOL', m%newton%utol, m%newton%utol)
+    call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
+    call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
+    call get_real(d, ic, 'UTOL', m%newton%utol, default_utol)
     call card_check(d, ic, m%newton%rtol >= 0.0_dp .and. m%newton%atol >= 0.0_dp .and. &
          m%newton%utol >= 0.0_dp, 'RTOL, ATOL and UTOL must be >= 0')
-    call get_integer(d, ic, 'MAX_ITER', m%newton%max_iter, m%newton%max_iter)
+    call get_integer(d, ic, 'MAX_ITER', m%newton%max_iter, default_max_iter)
     call card_check(d, ic, m%newton%max_iter >= 1, 'MAX_ITER must be >= 1')
   end subroutine read_newton
 
@@ -530,7 +529,7 @@ contains
     call check_params(d, ic, [character(len=kw) :: 'TAU_SCALE', 'ELEMENT_SIZE', &
          'VISCOUS_RESIDUAL'])
     call require_no_data(d, ic)
-    call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, m%stab%tau_scale)
+    call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, default_tau_scale)
     call card_check(d, ic, m%stab%tau_scale > 0.0_dp, 'TAU_SCALE must be > 0')
     call get_choice(d, ic, 'ELEMENT_SIZE', [character(len=kw) :: 'DIAGONAL', 'AREA', 'FLOW'], &
          choice, 1)
@@ -538,12 +537,218 @@ contains
     call get_yes_no(d, ic, 'VISCOUS_RESIDUAL', m%stab%viscous_in_residual, .true.)
   end subroutine read_stabilization
 
-  !> *PROBE: a named point [m] (appended to m%probes; checked against the domain later).
+  !> *PROBE: a named point [m] (the next entry of m%probes; checked against the domain later).
   subroutine read_probe(d, ic, units, m)
     type(deck), intent(in)       :: d      !< the deck
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    type(probe_holder) :: dummy
+    integer :: k
+    call check_params(d, ic, [character(len=kw) :: 'NAME', 'X', 'Y'])
+    call require_no_data(d, ic)
+    k = card_rank(d, ic)
+    call get_name(d, ic, 'NAME', m%probes(k)%name, name_len)
+    call check_unique_name(d, ic, m%probes(k)%name)
+    call get_real(d, ic, 'X', m%probes(k)%x(1), scale=units%length)
+    call get_real(d, ic, 'Y', m%probes(k)%x(2), scale=units%length)
   end subroutine read_probe
+
+  !> *FORCE: a named union of parts "a+b+c" (the next entry of m%forces).
+  subroutine read_force(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    character(len=value_len) :: list
+    integer :: k, n, start, plus, ip
+    call check_params(d, ic, [character(len=kw) :: 'NAME', 'PARTS'])
+    call require_no_data(d, ic)
+    k = card_rank(d, ic)
+    call get_name(d, ic, 'NAME', m%forces(k)%name, name_len)
+    call check_unique_name(d, ic, m%forces(k)%name)
+    call get_text(d, ic, 'PARTS', list)
+    allocate (m%forces(k)%parts(count_char(list, '+') + 1))
+    n = 0
+    start = 1
+    do while (start <= len_trim(list) + 1)
+       plus = index(list(start:)//'+', '+') + start - 1
+       ip = part_index(m, adjustl(list(start:plus - 1)))
+       if (ip == 0) call card_error(d, ic, 'PARTS: '''//trim(adjustl(list(start:plus - 1)))// &
+            ''' is not a part (parts: '//part_names(m)//')')
+       if (any(m%forces(k)%parts(1:n) == ip)) call card_error(d, ic, 'PARTS: part '''// &
+            trim(m%parts(ip)%name)//''' is named twice')
+       n = n + 1
+       m%forces(k)%parts(n) = ip
+       start = plus + 1
+    end do
+  end subroutine read_force
+
+  !> *COEFFICIENTS: drag/lift coefficients of a force set.
+  subroutine read_coefficients(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model
+    character(len=name_len) :: name
+    call check_params(d, ic, [character(len=kw) :: 'FORCE', 'UREF', 'LREF'])
+    call require_no_data(d, ic)
+    call get_name(d, ic, 'FORCE', name, name_len)
+    m%coefficients%force = force_index(m, name)
+    call card_check(d, ic, m%coefficients%force > 0, 'FORCE='//trim(name)// &
+         ' is not a force set (*FORCE cards: '//force_names(m)//')')
+    call get_real(d, ic, 'UREF', m%coefficients%uref)
+    call card_check(d, ic, m%coefficients%uref > 0.0_dp, 'UREF must be > 0')
+    call get_real(d, ic, 'LREF', m%coefficients%lref, scale=units%length)
+    call card_check(d, ic, m%coefficients%lref > 0.0_dp, 'LREF must be > 0')
+    m%coefficients%active = .true.
+  end subroutine read_coefficients
+
+  !> *PRESSURE_DROP: p(FROM) - p(TO) between two probes (the next entry of m%pressure_drops).
+  subroutine read_pressure_drop(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    character(len=name_len) :: name
+    integer :: k
+    call check_params(d, ic, [character(len=kw) :: 'NAME', 'FROM', 'TO'])
+    call require_no_data(d, ic)
+    k = card_rank(d, ic)
+    call get_name(d, ic, 'NAME', m%pressure_drops(k)%name, name_len)
+    call check_unique_name(d, ic, m%pressure_drops(k)%name)
+    call get_name(d, ic, 'FROM', name, name_len)
+    m%pressure_drops(k)%from = probe_index(m, name)
+    call card_check(d, ic, m%pressure_drops(k)%from > 0, 'FROM='//trim(name)// &
+         ' is not a probe (probes: '//probe_names(m)//')')
+    call get_name(d, ic, 'TO', name, name_len)
+    m%pressure_drops(k)%to = probe_index(m, name)
+    call card_check(d, ic, m%pressure_drops(k)%to > 0, 'TO='//trim(name)// &
+         ' is not a probe (probes: '//probe_names(m)//')')
+  end subroutine read_pressure_drop
+
+  ! ---------------------------------------------------------------- final checks
+
+  !> Fail on the first part that no boundary-condition card names.
+  subroutine check_parts_have_bc(d, m)
+    type(deck), intent(in)  :: d  !< the deck
+    type(model), intent(in) :: m  !< the model
+    integer :: ip
+    do ip = 1, size(m%parts)
+       if (m%parts(ip)%bc == bc_unset) call deck_file_error(d, 'part '''// &
+            trim(m%parts(ip)%name)//''' (line '//int_text(m%parts(ip)%line)// &
+            ') has no boundary condition (*VELOCITY, *NOSLIP, *TRACTION, *OUTFLOW or *SYMMETRY)')
+    end do
+  end subroutine check_parts_have_bc
+
+  !> Fail on the first probe that does not lie inside the fluid domain.
+  subroutine check_probes(d, m)
+    type(deck), intent(in)  :: d  !< the deck
+    type(model), intent(in) :: m  !< the model (geometry checked)
+    integer :: ic, k
+    do ic = 1, d%ncards
+       if (d%cards(ic)%keyword /= 'PROBE') cycle
+       k = card_rank(d, ic)
+       call card_check(d, ic, point_in_fluid(m, m%probes(k)%x), 'probe '''// &
+            trim(m%probes(k)%name)//''' at ('//real_text(m%probes(k)%x(1))//', '// &
+            real_text(m%probes(k)%x(2))//') m is not inside the fluid domain')
+    end do
+  end subroutine check_probes
+
+  ! ---------------------------------------------------------------- helpers
+
+  !> Index of the existing part named by PART= of card ic; an error listing the parts if none.
+  integer function existing_part(d, ic, m) result(ip)
+    type(deck), intent(in)  :: d   !< the deck
+    integer, intent(in)     :: ic  !< card index
+    type(model), intent(in) :: m   !< the model (parts defined)
+    character(len=name_len) :: name
+    call get_name(d, ic, 'PART', name, name_len)
+    ip = part_index(m, name)
+    if (ip == 0) call card_error(d, ic, 'PART='//trim(name)//' is not a part (parts: '// &
+         part_names(m)//')')
+  end function existing_part
+
+  !> Fail if another card of the same keyword before ic has the same NAME=.
+  subroutine check_unique_name(d, ic, name)
+    type(deck), intent(in)       :: d     !< the deck
+    integer, intent(in)          :: ic    !< card index
+    character(len=*), intent(in) :: name  !< its name, lower case
+    character(len=value_len) :: other
+    integer :: jc
+    do jc = 1, ic - 1
+       if (d%cards(jc)%keyword /= d%cards(ic)%keyword) cycle
+       call get_text(d, jc, 'NAME', other)
+       if (lower_case(other) == name) call card_error(d, ic, 'NAME='//trim(name)// &
+            ' is already used by the card at line '//int_text(d%cards(jc)%line))
+    end do
+  end subroutine check_unique_name
+
+  !> 1 + the number of cards before ic with the same keyword as ic.
+  integer function card_rank(d, ic) result(rank)
+    type(deck), intent(in) :: d   !< the deck
+    integer, intent(in)    :: ic  !< card index
+    integer :: jc
+    rank = 1
+    do jc = 1, ic - 1
+       if (d%cards(jc)%keyword == d%cards(ic)%keyword) rank = rank + 1
+    end do
+  end function card_rank
+
+  !> Keyword of the card at a deck line ('?' if none).
+  function keyword_at_line(d, line) result(keyword)
+    type(deck), intent(in) :: d         !< the deck
+    integer, intent(in)    :: line      !< deck line
+    character(len=key_len) :: keyword   !< the card's keyword
+    integer :: ic
+    keyword = '?'
+    do ic = 1, d%ncards
+       if (d%cards(ic)%line == line) keyword = d%cards(ic)%keyword
+    end do
+  end function keyword_at_line
+
+  !> Number of occurrences of a character in a text.
+  pure integer function count_char(text, c) result(n)
+    character(len=*), intent(in) :: text  !< the text
+    character, intent(in)        :: c     !< the character
+    integer :: i
+    n = 0
+    do i = 1, len_trim(text)
+       if (text(i:i) == c) n = n + 1
+    end do
+  end function count_char
+
+  !> "a, b, c": the names of the parts.
+  function part_names(m) result(list)
+    type(model), intent(in) :: m            !< the model
+    character(len=:), allocatable :: list
+    integer :: k
+    list = ''
+    do k = 1, size(m%parts)
+       if (len_trim(m%parts(k)%name) == 0) cycle
+       if (len(list) > 0) list = list//', '
+       list = list//trim(m%parts(k)%name)
+    end do
+  end function part_names
+
+  !> "a, b, c": the names of the probes.
+  function probe_names(m) result(list)
+    type(model), intent(in) :: m            !< the model
+    character(len=:), allocatable :: list
+    integer :: k
+    list = ''
+    do k = 1, size(m%probes)
+       if (k > 1) list = list//', '
+       list = list//trim(m%probes(k)%name)
+    end do
+  end function probe_names
+
+  !> "a, b, c": the names of the force sets.
+  function force_names(m) result(list)
+    type(model), intent(in) :: m            !< the model
+    character(len=:), allocatable :: list
+    integer :: k
+    list = ''
+    do k = 1, size(m%forces)
+       if (k > 1) list = list//', '
+       list = list//trim(m%forces(k)%name)
+    end do
+  end function force_names
 end module deck_model

@@ -75,8 +75,9 @@ contains
          piece_keyword(m%pieces(1)%kind), 'the outer boundary has zero size')
   end function geometry_tolerance
 
-  !> True if x lies in the fluid domain: inside the outer loop, outside every obstacle, and
-  !> farther than the geometry tolerance from every boundary.
+  !> True if x lies in the closed fluid domain: inside the outer loop or on it, and not strictly
+  !> inside any obstacle (points on a wall or an obstacle, within the geometry tolerance, count as
+  !> fluid: the DFG pressure points lie on the cylinder). Arcs are measured exactly.
   logical function point_in_fluid(m, x) result(inside)
     type(model), intent(in) :: m     !< the model (checked by check_geometry)
     real(dp), intent(in)    :: x(2)  !< the point [m]
@@ -85,17 +86,45 @@ contains
     integer :: k
     tol = geometry_tolerance(m)
     call build_outer_loop(m, outer)
-    inside = point_in_loop(outer, x) .and. distance_to_loop(outer, x) > tol
+    inside = point_in_loop(outer, x) .or. distance_to_outer(m, x) <= tol
     do k = 1, size(m%obstacles)
        if (.not. inside) return
        if (m%obstacles(k)%kind == obstacle_circle) then
-          inside = norm2(x - m%obstacles(k)%center) > m%obstacles(k)%radius + tol
+          inside = norm2(x - m%obstacles(k)%center) >= m%obstacles(k)%radius - tol
        else
           call build_polygon_loop(m%obstacles(k)%points, k, hole)
-          inside = .not. point_in_loop(hole, x) .and. distance_to_loop(hole, x) > tol
+          inside = .not. point_in_loop(hole, x) .or. distance_to_loop(hole, x) <= tol
        end if
     end do
   end function point_in_fluid
+
+  !> Exact distance from x to the outer boundary (polyline segments and true arcs) [m].
+  real(dp) function distance_to_outer(m, x) result(dist)
+    type(model), intent(in) :: m     !< the model
+    real(dp), intent(in)    :: x(2)  !< the point [m]
+    real(dp) :: near(2), angle, sweep, offset
+    integer :: k, i
+    dist = huge(1.0_dp)
+    do k = 1, size(m%pieces)
+       associate (p => m%pieces(k))
+         if (p%kind == piece_arc) then
+            dist = min(dist, norm2(x - p%points(:, 1)), norm2(x - p%points(:, 2)))
+            if (norm2(x - p%center) <= 0.0_dp) then
+               dist = min(dist, p%radius)
+               cycle
+            end if
+            angle = atan2(x(2) - p%center(2), x(1) - p%center(1))
+            sweep = p%angle_end - p%angle_start
+            offset = modulo(sign(1.0_dp, sweep) * (angle - p%angle_start), 2.0_dp * pi)
+            if (offset <= abs(sweep)) dist = min(dist, abs(norm2(x - p%center) - p%radius))
+         else
+            do i = 1, size(p%points, 2) - 1
+               dist = min(dist, point_segment_distance(x, p%points(:, i), p%points(:, i + 1), near))
+            end do
+         end if
+       end associate
+    end do
+  end function distance_to_outer
 
   ! ---------------------------------------------------------------- outer loop
 

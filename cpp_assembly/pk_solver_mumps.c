@@ -145,6 +145,10 @@ int pk_mumps_host_factorize(pk_solver *h)
       break;
     }
     h->icntl14 *= 2;
+    if (h->verbosity > 0)
+      fprintf(stderr, "*WARNING in %s: MUMPS JOB=2: INFOG(1)=%d, INFOG(2)=%d (workspace too "
+              "small): retrying with ICNTL(14)=%d\n", me, m->INFOG(1), m->INFOG(2),
+              (int)h->icntl14);
   }
   h->stats.t_factor += pk_wall_time() - t0;
   if (rc != PK_OK) return rc;

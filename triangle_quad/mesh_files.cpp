@@ -1,7 +1,9 @@
 // mesh_files.cpp: see mesh_files.hpp.
 #include "mesh_files.hpp"
 
+#include <charconv>
 #include <cstdio>
+#include <initializer_list>
 
 #include "text_reader.hpp"
 #include "tool_error.hpp"
@@ -22,12 +24,50 @@ void append(std::string& out, const char* fmt, Args... args) {
   out.append(buf, static_cast<std::size_t>(n));
 }
 
+/// Significant digits of written coordinates: 17 makes the text -> double round trip exact.
+constexpr int kCoordinateDigits = 17;
+
+/// Appends a space and value with 17 significant digits, as printf's %.17g does (but faster).
+///   out [inout] text;  value [in] number
+void append_coordinate(std::string& out, double value) {
+  char buf[40];
+  buf[0] = ' ';
+  const auto res = std::to_chars(buf + 1, buf + sizeof buf, value, std::chars_format::general, kCoordinateDigits);
+  out.append(buf, static_cast<std::size_t>(res.ptr - buf));
+}
+
+/// Appends a space (unless first) and an integer.
+///   out [inout] text;  value [in] integer;  first [in] true for the first field of a line
+void append_integer(std::string& out, long long value, bool first = false) {
+  char buf[24];
+  char* p = buf;
+  if (!first) *p++ = ' ';
+  const auto res = std::to_chars(p, buf + sizeof buf, value);
+  out.append(buf, static_cast<std::size_t>(res.ptr - buf));
+}
+
+/// Appends one line of integers "v0 v1 ... vn" (the record of a cell or edge).
+///   out [inout] text;  values [in] the integers
+void append_record(std::string& out, std::initializer_list<long long> values) {
+  bool first = true;
+  for (long long v : values) {
+    append_integer(out, v, first);
+    first = false;
+  }
+  out.push_back('\n');
+}
+
 /// Appends the "nodes N" section with 17 significant digits (exact round trip).
 ///   out [inout] text;  nodes [in] nodes
 void append_nodes(std::string& out, const MeshNodes& nodes) {
   append(out, "nodes %zu\n", nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    append(out, "%zu %.17g %.17g %d\n", i + 1, nodes.x[i], nodes.y[i], nodes.marker[i]);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    append_integer(out, static_cast<long long>(i) + 1, true);
+    append_coordinate(out, nodes.x[i]);
+    append_coordinate(out, nodes.y[i]);
+    append_integer(out, nodes.marker[i]);
+    out.push_back('\n');
+  }
 }
 
 /// Appends the "edges E" section.
@@ -35,7 +75,7 @@ void append_nodes(std::string& out, const MeshNodes& nodes) {
 void append_edges(std::string& out, const std::vector<MarkedEdge>& edges) {
   append(out, "edges %zu\n", edges.size());
   for (std::size_t i = 0; i < edges.size(); ++i)
-    append(out, "%zu %d %d %d\n", i + 1, edges[i].a + 1, edges[i].b + 1, edges[i].marker);
+    append_record(out, {static_cast<long long>(i) + 1, edges[i].a + 1LL, edges[i].b + 1LL, edges[i].marker});
 }
 
 /// Writes text to path.tmp, then renames it to path.
@@ -126,7 +166,8 @@ void write_trimesh(const TriMesh& mesh, const std::string& path) {
   append_nodes(out, mesh.nodes);
   append(out, "triangles %zu\n", mesh.triangles.size());
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    append(out, "%zu %d %d %d\n", i + 1, mesh.triangles[i][0] + 1, mesh.triangles[i][1] + 1, mesh.triangles[i][2] + 1);
+    append_record(out, {static_cast<long long>(i) + 1, mesh.triangles[i][0] + 1LL, mesh.triangles[i][1] + 1LL,
+                        mesh.triangles[i][2] + 1LL});
   append_edges(out, mesh.edges);
   write_atomically(out, path);
 }
@@ -138,8 +179,8 @@ void write_quadmesh(const QuadMesh& mesh, const std::string& path) {
   append_nodes(out, mesh.nodes);
   append(out, "quads %zu\n", mesh.quads.size());
   for (std::size_t i = 0; i < mesh.quads.size(); ++i)
-    append(out, "%zu %d %d %d %d\n", i + 1, mesh.quads[i][0] + 1, mesh.quads[i][1] + 1, mesh.quads[i][2] + 1,
-           mesh.quads[i][3] + 1);
+    append_record(out, {static_cast<long long>(i) + 1, mesh.quads[i][0] + 1LL, mesh.quads[i][1] + 1LL,
+                        mesh.quads[i][2] + 1LL, mesh.quads[i][3] + 1LL});
   append_edges(out, mesh.edges);
   write_atomically(out, path);
 }

@@ -102,7 +102,7 @@ QuadQuality quad_quality(const QuadMesh& mesh) {
       const double ux = mesh.nodes.x[next] - mesh.nodes.x[p], uy = mesh.nodes.y[next] - mesh.nodes.y[p];
       const double wx = mesh.nodes.x[prev] - mesh.nodes.x[p], wy = mesh.nodes.y[prev] - mesh.nodes.y[p];
       const double det = ux * wy - uy * wx;
-      const double scaled = det / (std::hypot(ux, uy) * std::hypot(wx, wy));
+      const double scaled = det / std::sqrt((ux * ux + uy * uy) * (wx * wx + wy * wy));
       double angle = std::atan2(det, ux * wx + uy * wy) * kRadToDeg;
       if (angle < 0.0) angle += 360.0;
       q.min_angle_deg = std::min(q.min_angle_deg, angle);

@@ -206,19 +206,27 @@ static void run_checks(test_data *t, const options *o)
          (long long)s.mem_factor);
   pk_solver_free(mumps);
 
-  /* workspace retry: start from a tiny ICNTL(14) */
+  /* workspace retry: a nearly unstabilised system (alpha 1e-4) has delayed pivots, so MUMPS's
+   * workspace estimate plus a tiny ICNTL(14) is too small; the retries must recover */
+  stokes_params p4 = base_params(o->m);
+  p4.alpha = 1.0e-4;
+  p4.delta = 0.0;
+  coo_matrix a4;
+  if (stokes_build(&p4, &a4)) { fprintf(stderr, "*ERROR in test_solver_stokes: no memory\n"); pk_abort(1); }
   require_ok(pk_solver_new(PK_SOLVER_MUMPS, 0, &mumps), "pk_solver_new(MUMPS)");
   require_ok(pk_solver_set_workspace_percent(mumps, TINY_WORKSPACE_PERCENT),
              "pk_solver_set_workspace_percent");
-  factor_and_solve(mumps, &t->a, t->b, t->x_mumps);
+  factor_and_solve(mumps, &a4, t->b, t->x_mumps);
   int32_t percent = pk_solver_workspace_percent(mumps);
   check_true(&t->log, "workspace retry: ICNTL(14) grew from the tiny start", percent,
              TINY_WORKSPACE_PERCENT, percent > TINY_WORKSPACE_PERCENT);
-  require_ok(pk_solver_set_pattern(umf, t->a.n, t->a.nnz, t->a.irow, t->a.jcol),
-             "pk_solver_set_pattern");
-  require_ok(pk_solver_set_values(umf, t->a.val), "pk_solver_set_values");
   check_close(&t->log, "workspace retry: MUMPS residual",
-              relative_residual(umf, n, t->x_mumps, t->b, t->work), 0.0, residual_tolerance);
+              relative_residual(mumps, n, t->x_mumps, t->b, t->work), 0.0, residual_tolerance);
+  factor_and_solve(umf, &a4, t->b, t->x_umf);
+  check_close(&t->log, "workspace retry: MUMPS vs UMFPACK ||x_m - x_u||/||x_u||",
+              norm2_diff(n, t->x_mumps, t->x_umf) / norm2(n, t->x_umf), 0.0,
+              agreement_tolerance);
+  coo_free(&a4);
   pk_solver_free(mumps);
   pk_solver_free(umf);
 }

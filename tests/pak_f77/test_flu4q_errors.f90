@@ -1,5 +1,5 @@
 !> Test: error returns of FLU4Q and FLU4GP, and the Gauss-point export FLU4GP.
-!> Checks: clockwise (inverted) element -> IERR = 1, collapsed element -> 1, bad IOPT -> 2,
+!> Checks: clockwise (inverted), bow-tie and zero-area elements -> IERR = 1, bad IOPT -> 2,
 !> bad PRM -> 3, axisymmetric element reaching r <= 0 -> 4, SKE and RE zero after an error;
 !> FLU4GP: sum of weights = area (planar) and = int r dA = A * y_centroid (axisymmetric),
 !> interpolated p of a linear field exact, NGP = 4 -> IERR = 2.
@@ -25,10 +25,12 @@ program test_flu4q_errors
   ! clockwise node order
   xbad = xe(:,[1, 4, 3, 2])
   call expect_ierr('clockwise (inverted) element', xbad, prm, iok, 1)
-  ! collapsed: node 3 on node 2
-  xbad = xe
-  xbad(:,3) = xe(:,2)
-  call expect_ierr('element with two coincident nodes', xbad, prm, iok, 1)
+  ! self-intersecting (bow-tie: nodes 3 and 4 swapped)
+  xbad = xe(:,[1, 2, 4, 3])
+  call expect_ierr('bow-tie (self-intersecting) element', xbad, prm, iok, 1)
+  ! degenerate: all nodes on one line (zero area)
+  xbad = reshape([0.0_dp, 0.0_dp, 1.0_dp, 0.5_dp, 2.0_dp, 1.0_dp, 0.6_dp, 0.3_dp], [2,4])
+  call expect_ierr('zero-area element (collinear nodes)', xbad, prm, iok, 1)
   ! bad options
   iopt = iok
   iopt(4) = 0

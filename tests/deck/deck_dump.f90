@@ -1,0 +1,139 @@
+!> Purpose: test driver "deck_dump DECK": read a deck with read_model and print the model in a
+!> stable text form, one "key value ..." line per datum, numbers in SI with 10 significant
+!> digits. Used by the tests/deck scripts; exit codes are those of read_model (2 = bad deck).
+program deck_dump
+  use pakfsi_kinds, only: dp
+  use model_types
+  use deck_model, only: read_model
+  use error_handling, only: fatal_error, exit_bad_input
+  implicit none
+  type(model) :: m
+  character(len=path_len) :: path
+  if (command_argument_count() /= 1) call fatal_error('deck_dump', &
+       'usage: deck_dump DECK', exit_bad_input)
+  call get_command_argument(1, path)
+  call read_model(trim(path), m)
+  call dump_model(m)
+
+contains
+
+  !> Print every field of m.
+  subroutine dump_model(m)
+    type(model), intent(in) :: m  !< the model
+    integer :: k, i
+    print '(2a)', 'title ', trim(m%title)
+    print '(2a)', 'length_unit ', num(m%length_unit)
+    print '(a,i0)', 'parts ', size(m%parts)
+    do k = 1, size(m%parts)
+       associate (p => m%parts(k))
+         print '(a,i0,9a)', 'part ', k, ' ', trim(p%name), ' bc=', trim(bc_name(p%bc)), &
+              ' profile=', trim(profile_name(p%profile)), ' velocity=', &
+              num(p%velocity(1))//' '//num(p%velocity(2)), ' pressure='//num(p%pressure)
+         print '(a,i0,a,i0,a,i0,2a)', 'part ', k, ' line=', p%line, ' bc_line=', p%bc_line, &
+              ' ramp=', num(p%ramp_time)
+       end associate
+    end do
+    print '(a,i0)', 'pieces ', size(m%pieces)
+    do k = 1, size(m%pieces)
+       associate (p => m%pieces(k))
+         if (p%kind == piece_arc) then
+            print '(a,i0,a,i0,2a,a,i0,5a)', 'piece ', k, ' line=', p%line, ' kind=arc part=', &
+                 trim(m%parts(p%part)%name), ' npoints=', size(p%points, 2), ' center=', &
+                 num(p%center(1))//' '//num(p%center(2)), ' radius=', num(p%radius), &
+                 ' angles='//num(p%angle_start)//' '//num(p%angle_end)
+         else
+            print '(a,i0,a,i0,2a,a,i0)', 'piece ', k, ' line=', p%line, ' kind=polyline part=', &
+                 trim(m%parts(p%part)%name), ' npoints=', size(p%points, 2)
+         end if
+         do i = 1, size(p%points, 2)
+            print '(a,i0,a,i0,4a)', 'piece ', k, ' point ', i, ' ', num(p%points(1, i)), ' ', &
+                 num(p%points(2, i))
+         end do
+       end associate
+    end do
+    print '(a,i0)', 'obstacles ', size(m%obstacles)
+    do k = 1, size(m%obstacles)
+       associate (o => m%obstacles(k))
+         if (o%kind == obstacle_circle) then
+            print '(a,i0,a,i0,6a)', 'obstacle ', k, ' line=', o%line, ' kind=circle part=', &
+                 trim(m%parts(o%part)%name), ' center=', num(o%center(1))//' '// &
+                 num(o%center(2)), ' radius=', num(o%radius)
+         else
+            print '(a,i0,a,i0,2a,a,i0)', 'obstacle ', k, ' line=', o%line, ' kind=polygon part=', &
+                 trim(m%parts(o%part)%name), ' npoints=', size(o%points, 2)
+            do i = 1, size(o%points, 2)
+               print '(a,i0,a,i0,4a)', 'obstacle ', k, ' point ', i, ' ', num(o%points(1, i)), &
+                    ' ', num(o%points(2, i))
+            end do
+         end if
+       end associate
+    end do
+    print '(6a)', 'mesh size=', num(m%mesh%size), ' min_angle=', num(m%mesh%min_angle), &
+         ' snap=', merge('yes', 'no ', m%mesh%snap_curved)
+    do k = 1, size(m%mesh%refine)
+       associate (r => m%mesh%refine(k))
+         print '(a,i0,7a)', 'refine ', k, ' part=', trim(m%parts(r%part)%name), ' size=', &
+              num(r%size), ' distance=', num(r%distance), ' growth='//num(r%growth)
+       end associate
+    end do
+    print '(9a)', 'fluid density=', num(m%fluid%density), ' viscosity=', num(m%fluid%viscosity), &
+         ' body_force=', num(m%fluid%body_force(1)), ' ', num(m%fluid%body_force(2))
+    print '(a,i0,a,i0,a,i0)', 'flow equations=', m%fluid%equations, ' geometry=', &
+         m%fluid%geometry, ' viscous=', m%fluid%viscous_form
+    print '(a,l1,5a,i0)', 'time steady=', m%time%steady, ' dt=', num(m%time%dt), ' end=', &
+         num(m%time%end_time), ' output_every=', m%time%output_every
+    print '(5a,i0)', 'newton rtol=', num(m%newton%rtol), ' atol=', num(m%newton%atol), &
+         ' utol='//num(m%newton%utol), ' max_iter=', m%newton%max_iter
+    print '(a,i0)', 'solver kind=', m%solver%kind
+    print '(3a,i0,a,l1)', 'stabilization tau_scale=', num(m%stab%tau_scale), ' element_size=', &
+         m%stab%element_size, ' viscous_residual=', m%stab%viscous_in_residual
+    print '(a,i0)', 'probes ', size(m%probes)
+    do k = 1, size(m%probes)
+       print '(a,i0,5a)', 'probe ', k, ' ', trim(m%probes(k)%name), ' ', num(m%probes(k)%x(1)), &
+            ' '//num(m%probes(k)%x(2))
+    end do
+    print '(a,i0)', 'forces ', size(m%forces)
+    do k = 1, size(m%forces)
+       write (*, '(a,i0,2a)', advance='no') 'force ', k, ' ', trim(m%forces(k)%name)
+       do i = 1, size(m%forces(k)%parts)
+          write (*, '(2a)', advance='no') ' ', trim(m%parts(m%forces(k)%parts(i))%name)
+       end do
+       write (*, '(a)') ''
+    end do
+    if (m%coefficients%active) print '(3a,2a)', 'coefficients force=', &
+         trim(m%forces(m%coefficients%force)%name), ' uref=', num(m%coefficients%uref), &
+         ' lref='//num(m%coefficients%lref)
+    print '(a,i0)', 'pressure_drops ', size(m%pressure_drops)
+    do k = 1, size(m%pressure_drops)
+       print '(a,i0,6a)', 'pressure_drop ', k, ' ', trim(m%pressure_drops(k)%name), ' from=', &
+            trim(m%probes(m%pressure_drops(k)%from)%name), ' to=', &
+            trim(m%probes(m%pressure_drops(k)%to)%name)
+    end do
+  end subroutine dump_model
+
+  !> A number with 10 significant digits, no blanks.
+  function num(x) result(text)
+    real(dp), intent(in) :: x              !< the number
+    character(len=:), allocatable :: text  !< its text
+    character(len=32) :: buffer
+    write (buffer, '(es17.9e3)') x
+    text = trim(adjustl(buffer))
+  end function num
+
+  !> Name of a boundary-condition kind.
+  function bc_name(bc) result(text)
+    integer, intent(in) :: bc      !< bc_* constant
+    character(len=8) :: text       !< its name
+    character(len=8), parameter :: names(0:5) = [character(len=8) :: 'unset', 'velocity', &
+         'noslip', 'traction', 'outflow', 'symmetry']
+    text = names(bc)
+  end function bc_name
+
+  !> Name of a velocity-profile kind.
+  function profile_name(profile) result(text)
+    integer, intent(in) :: profile  !< profile_* constant
+    character(len=9) :: text        !< its name
+    character(len=9), parameter :: names(3) = [character(len=9) :: 'uniform', 'parabolic', 'pipe']
+    text = names(profile)
+  end function profile_name
+end program deck_dump

@@ -1,0 +1,16 @@
+# tests/deck: the deck-reader driver $(TESTBIN)/deck_dump (not itself a test: the test_*.sh
+# scripts here call it). Built from the api_f95 deck modules with a stand-in c_bridge
+# (tests/deck/c_bridge_standin.f90: pk_abort only) so it needs neither MPI nor the C layer.
+DECK_TEST_OBJDIR := $(BUILD)/tests/deck
+DECK_TEST_MODDIR := $(DECK_TEST_OBJDIR)/mod
+DECK_TEST_SOURCES := $(TOP)/api_f95/pakfsi_kinds.f90 $(TOP)/api_f95/model_types.f90 \
+  $(TOP)/tests/deck/c_bridge_standin.f90 $(TOP)/api_f95/error_handling.f90 \
+  $(TOP)/api_f95/deck_reader.f90 $(TOP)/api_f95/geometry_check.f90 \
+  $(TOP)/api_f95/deck_model.f90 $(TOP)/tests/deck/deck_dump.f90
+
+TEST_PROGRAMS += $(TESTBIN)/deck_dump
+
+# The sources are compiled in the order above (module dependencies) in one rule.
+$(TESTBIN)/deck_dump: $(DECK_TEST_SOURCES)
+	@mkdir -p $(DECK_TEST_MODDIR) $(TESTBIN)
+	$(FC) $(F95FLAGS) -J$(DECK_TEST_MODDIR) -I$(DECK_TEST_MODDIR) $(DECK_TEST_SOURCES) -o $@
