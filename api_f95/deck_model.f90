@@ -12,7 +12,7 @@ module deck_model
        hsize_flow, solver_mumps, solver_umfpack
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
-       data_error, deck_file_error, data_reals, require_no_data, lower_case, int_text, &
+       data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
        real_text, is_valid_name
   use geometry_check, only: check_geometry, point_in_fluid
   implicit none
@@ -139,7 +139,7 @@ contains
              if (k > 1) list = list//' '
              list = list//'*'//trim(known_keywords(k))
           end do
-          call deck_file_error(d, int_text(d%cards(ic)%line)//': unknown keyword *'// &
+          call deck_line_error(d, d%cards(ic)%line, 'unknown keyword *'// &
                trim(d%cards(ic)%keyword)//' (known: '//list//')')
        end if
        if (.not. any(single_keywords == d%cards(ic)%keyword)) cycle

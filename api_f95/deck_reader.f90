@@ -10,7 +10,7 @@ module deck_reader
   implicit none
   private
   public :: read_deck, check_params, has_param, get_real, get_integer, get_text, get_choice, &
-       get_yes_no, get_name, card_check, card_error, data_error, deck_file_error, &
+       get_yes_no, get_name, card_check, card_error, data_error, deck_file_error, deck_line_error, &
        location_error, data_reals, require_no_data, upper_case, lower_case, int_text, &
        real_text, is_valid_name
 
@@ -457,6 +457,14 @@ contains
     character(len=*), intent(in) :: message  !< what is wrong
     call fatal_error(d%routine, trim(d%file)//': '//message, exit_bad_input)
   end subroutine deck_file_error
+
+  !> Fail with "<file>:<line>: message" (an error of a line, not of a known card).
+  subroutine deck_line_error(d, line, message)
+    type(deck), intent(in)       :: d        !< the deck
+    integer, intent(in)          :: line     !< deck line
+    character(len=*), intent(in) :: message  !< what is wrong
+    call fatal_error(d%routine, trim(d%file)//':'//int_text(line)//': '//message, exit_bad_input)
+  end subroutine deck_line_error
 
   !> Fail (exit 2) with "*ERROR in routine: <file>:<line>: *KEYWORD: message".
   subroutine location_error(routine, file, line, keyword, message)

@@ -95,8 +95,9 @@ contains
   end subroutine kernel_options
 
   !> Assemble residual (and tangent values) at state u. bad_elem > 0 returns the first element
-  !> whose Jacobian is not positive (nothing else is then valid).
-  subroutine assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad_elem)
+  !> whose Jacobian is not positive (nothing else is then valid). The body force is the
+  !> model's constant one, or the nodal field bforce when given (manufactured solutions).
+  subroutine assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad_elem, bforce)
     type(model), intent(in)           :: m         !< the model
     type(quad_mesh), intent(in)       :: q         !< the mesh
     real(dp), intent(in)              :: u(:,:)    !< (3, nnode) current iterate
@@ -106,6 +107,7 @@ contains
     logical, intent(in)               :: steady    !< steady run (no ramps)
     type(fluid_system), intent(inout) :: sys       !< receives vals and resid
     integer, intent(out)              :: bad_elem  !< 0 ok, else an inverted element
+    real(dp), intent(in), optional    :: bforce(:,:) !< (2, nnode) body force per volume [N/m^3]
     real(dp) :: prm(8), xe(2, nen), ue(ndof_node, nen), vold(2, nen), bf(2, nen)
     real(dp) :: ske(nee, nee), re(nee)
     integer :: iopt(8), e, a, node, ierr, i, j
@@ -123,6 +125,7 @@ contains
           xe(:, a) = q%x(:, node)
           ue(:, a) = u(:, node)
           vold(:, a) = uold(1:2, node)
+          if (present(bforce)) bf(:, a) = bforce(:, node)
        end do
        call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
        if (ierr /= 0) then

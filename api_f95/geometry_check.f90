@@ -41,13 +41,13 @@ contains
     call check_degenerate_pieces(m, tol)
     call close_outer_loop(m, tol)
     call build_outer_loop(m, outer)
+    call check_loop_crossings(m, outer, tol)
     if (loop_area(outer) < 0.0_dp) then
        call reverse_outer_loop(m)
        call build_outer_loop(m, outer)
     end if
     if (loop_area(outer) <= tol * loop_diameter(outer)) call location_error(reporting_routine, m%deck_file, &
          m%pieces(1)%line, piece_keyword(m%pieces(1)%kind), 'the outer boundary encloses no area')
-    call check_loop_crossings(m, outer, tol)
     if (m%fluid%geometry == geom_axisymmetric) call check_radius_nonnegative(m, outer, tol)
     call check_obstacles(m, outer, tol)
     call check_symmetry_parts(m, tol)

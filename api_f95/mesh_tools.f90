@@ -10,13 +10,22 @@ module mesh_tools
 
 contains
 
-  !> Full command name of tool `name`: <directory of this program>/name when that exists.
+  !> Full command name of tool `name`: $PAKFSI_BIN/name, else <directory of this program>/name
+  !> when that exists, else the bare name (found on PATH).
   function tool_path(name) result(path)
     character(len=*), intent(in) :: name  !< tool name, e.g. 'meshgen'
     character(len=:), allocatable :: path
     character(len=cmd_len) :: self
-    integer :: slash
+    integer :: slash, status
     logical :: found
+    call get_environment_variable('PAKFSI_BIN', self, status=status)
+    if (status == 0 .and. len_trim(self) > 0) then
+       inquire (file=trim(self)//'/'//name, exist=found)
+       if (found) then
+          path = trim(self)//'/'//name
+          return
+       end if
+    end if
     call get_command_argument(0, self)
     slash = index(self, '/', back=.true.)
     path = name

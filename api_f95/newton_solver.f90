@@ -27,7 +27,8 @@ module newton_solver
 contains
 
   !> Solve R(u) = 0 for the free dofs of u (prescribed entries of u must be set by the caller).
-  subroutine newton_solve(m, q, d, sys, solver, u, uold, dt, t, steady, context, times, rep)
+  subroutine newton_solve(m, q, d, sys, solver, u, uold, dt, t, steady, context, times, rep, &
+       bforce)
     type(model), intent(in)            :: m          !< the model
     type(quad_mesh), intent(in)        :: q          !< the mesh
     type(dof_map), intent(in)          :: d          !< the numbering
@@ -41,6 +42,7 @@ contains
     character(len=*), intent(in)       :: context    !< e.g. 'step 12 (t = 0.12 s)', for messages
     type(phase_times), intent(inout)   :: times      !< assembly time accumulated here
     type(newton_report), intent(out)   :: rep        !< iterations and residual norms
+    real(dp), intent(in), optional     :: bforce(:,:) !< (2, nnode) nodal body force [N/m^3]
     real(dp), allocatable :: r(:)
     real(dp) :: t0, dvmax, dpmax
     integer :: bad
@@ -52,7 +54,7 @@ contains
     dpmax = huge(1.0_dp)
     do
        t0 = wall_time()
-       call assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad)
+       call assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad, bforce)
        times%assembly = times%assembly + wall_time() - t0
        if (bad > 0) then
           write (msg, '(a,i0,a)') 'element ', bad, ' has a non-positive Jacobian (inverted or degenerate)'

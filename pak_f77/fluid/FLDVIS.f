@@ -12,13 +12,13 @@ C       d(div v)/dx = v_x,xx + v_y,xy + v_y,x/r
 C       d(div v)/dy = v_x,xy + v_y,yy + v_y,y/r - v_y/r^2.
 C     Planar: RINV = 0 removes every hoop term.
 C
-C     IVISC      (I) 0 Laplacian form, 1 stress form               [-]
-C     AMU        (I) dynamic viscosity [Pa s]
-C     RINV       (I) 1/r (axisymmetric) or 0 (planar)              [1/m]
-C     SN(4)      (I) shape functions                               [-]
-C     DNX(2,4)   (I) dN/dx, dN/dy                                  [1/m]
-C     D2NX(3,4)  (I) d2N/dx2, d2N/dy2, d2N/dxdy [1/m^2]
-C     DM(2,2,4)  (O) operator matrix per node [Pa s/m^2]
+C     IVISC      (I)  0 Laplacian form, 1 stress form                [-]
+C     AMU        (I)  dynamic viscosity                           [Pa s]
+C     RINV       (I)  1/r (axisymmetric) or 0 (planar)             [1/m]
+C     SN(4)      (I)  shape functions                                [-]
+C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
+C     D2NX(3,4)  (I)  d2N/dx2, d2N/dy2, d2N/dxdy                 [1/m^2]
+C     DM(2,2,4)  (O)  operator matrix per node                [Pa s/m^2]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER IVISC

@@ -12,22 +12,23 @@ C                     stress     mu grad N_a . (grad v_i + d_i v)
 C                                + d_i2 2 mu N_a v_y/r^2.
 C     Planar: RINV = 0 (no hoop terms).
 C
-C     W    (I) integration weight (w det J, times r if axi) [m^2 or m^3]
-C     RHO        (I) density [kg/m^3]
-C     AMU        (I) dynamic viscosity [Pa s]
-C     DT         (I) time step, 0 = steady                         [s]
-C     ICONV      (I) c: 0 Stokes, 1 Navier-Stokes                  [-]
-C     IVISC      (I) 0 Laplacian form, 1 stress form               [-]
-C     RINV       (I) 1/r (axisymmetric) or 0 (planar)              [1/m]
-C     SN(4)      (I) shape functions                               [-]
-C     DNX(2,4)   (I) dN/dx, dN/dy                                  [1/m]
-C     VG(2)      (I) velocity                                      [m/s]
-C     GV(2,2)    (I) velocity gradient dv_i/dx_j                   [1/s]
-C     PG         (I) pressure                                      [Pa]
-C     FG(2)      (I) body force [N/m^3]
-C     VOG(2)     (I) velocity at the start of the step             [m/s]
-C     SKE(12,12) (IO) element tangent, contributions added         [*]
-C     RE(12)     (IO) element residual, contributions added        [*]
+C     W          (I)  integration weight (w det J, times r if axi)
+C                                                           [m^2 or m^3]
+C     RHO        (I)  density                                   [kg/m^3]
+C     AMU        (I)  dynamic viscosity                           [Pa s]
+C     DT         (I)  time step, 0 = steady                          [s]
+C     ICONV      (I)  c: 0 Stokes, 1 Navier-Stokes                   [-]
+C     IVISC      (I)  0 Laplacian form, 1 stress form                [-]
+C     RINV       (I)  1/r (axisymmetric) or 0 (planar)             [1/m]
+C     SN(4)      (I)  shape functions                                [-]
+C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
+C     VG(2)      (I)  velocity                                     [m/s]
+C     GV(2,2)    (I)  velocity gradient dv_i/dx_j                  [1/s]
+C     PG         (I)  pressure                                      [Pa]
+C     FG(2)      (I)  body force                                 [N/m^3]
+C     VOG(2)     (I)  velocity at the start of the step            [m/s]
+C     SKE(12,12) (IO) element tangent, contributions added           [*]
+C     RE(12)     (IO) element residual, contributions added          [*]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER ICONV, IVISC

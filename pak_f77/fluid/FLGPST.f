@@ -4,18 +4,18 @@ C-----------------------------------------------------------------------
 C     Purpose: interpolate the fluid state of a 4-node quadrilateral to
 C     one Gauss point.
 C
-C     XE(2,4)   (I) node coordinates                               [m]
-C     UE(3,4)   (I) nodal vx, vy, p [m/s, Pa]
-C     VOLD(2,4) (I) nodal velocity at the start of the step        [m/s]
-C     BF(2,4)   (I) nodal body force per unit volume [N/m^3]
-C     SN(4)     (I) shape functions at the point                   [-]
-C     DNX(2,4)  (I) physical shape-function derivatives            [1/m]
-C     VG(2)     (O) velocity                                       [m/s]
-C     GV(2,2)   (O) velocity gradient, GV(i,j) = dv_i/dx_j         [1/s]
-C     PG        (O) pressure                                       [Pa]
-C     GP(2)     (O) pressure gradient [Pa/m]
-C     FG(2)     (O) body force [N/m^3]
-C     VOG(2)    (O) velocity at the start of the step              [m/s]
+C     XE(2,4)    (I)  node coordinates                               [m]
+C     UE(3,4)    (I)  nodal vx, vy, p                          [m/s, Pa]
+C     VOLD(2,4)  (I)  nodal velocity at the start of the step      [m/s]
+C     BF(2,4)    (I)  nodal body force per unit volume           [N/m^3]
+C     SN(4)      (I)  shape functions at the point                   [-]
+C     DNX(2,4)   (I)  physical shape-function derivatives          [1/m]
+C     VG(2)      (O)  velocity                                     [m/s]
+C     GV(2,2)    (O)  velocity gradient, GV(i,j) = dv_i/dx_j       [1/s]
+C     PG         (O)  pressure                                      [Pa]
+C     GP(2)      (O)  pressure gradient                           [Pa/m]
+C     FG(2)      (O)  body force                                 [N/m^3]
+C     VOG(2)     (O)  velocity at the start of the step            [m/s]
 C     RG        (O) second coordinate y (the radius r when
 C                   axisymmetric)                                  [m]
 C-----------------------------------------------------------------------

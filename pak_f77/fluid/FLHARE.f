@@ -4,8 +4,8 @@ C     Purpose: element size of a 4-node quadrilateral taken as the
 C     diameter of the circle of equal area, h = sqrt(4 A / pi)
 C     (element-size option 2 of FLU4Q; fall-back of option 3).
 C
-C     XE(2,4)   (I) node coordinates, counter-clockwise            [m]
-C     H         (O) sqrt(4 A / pi), A the (planar) element area    [m]
+C     XE(2,4)    (I)  node coordinates, counter-clockwise            [m]
+C     H          (O)  sqrt(4 A / pi), A the (planar) element area    [m]
 C     IERR      (O) 0 ok, 1 area <= 0 (clockwise or degenerate);
 C                   H is then zero                                 [-]
 C-----------------------------------------------------------------------

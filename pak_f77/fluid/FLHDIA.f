@@ -3,8 +3,8 @@ C-----------------------------------------------------------------------
 C     Purpose: element size of a 4-node quadrilateral taken as its
 C     longest diagonal (element-size option 1 of FLU4Q).
 C
-C     XE(2,4)   (I) node coordinates, counter-clockwise            [m]
-C     H         (O) max(|x3 - x1|, |x4 - x2|)                      [m]
+C     XE(2,4)    (I)  node coordinates, counter-clockwise            [m]
+C     H          (O)  max(|x3 - x1|, |x4 - x2|)                      [m]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       DOUBLE PRECISION XE(2,4), H

@@ -6,13 +6,13 @@ C     respect to the Gauss-point velocity (element-size option 3 of
 C     FLU4Q). Where the element Reynolds number rho |v| HFALL / mu is
 C     below REMIN the direction is undefined and H = HFALL, DHDV = 0.
 C
-C     VG(2)     (I) velocity at the Gauss point                    [m/s]
-C     DNX(2,4)  (I) physical shape-function derivatives            [1/m]
-C     HFALL     (I) fall-back element size (option 2)              [m]
-C     RHO       (I) density [kg/m^3]
-C     AMU       (I) dynamic viscosity (> 0) [Pa s]
-C     H         (O) element length in the flow direction           [m]
-C     DHDV(2)   (O) dH/dVG                                         [s]
+C     VG(2)      (I)  velocity at the Gauss point                  [m/s]
+C     DNX(2,4)   (I)  physical shape-function derivatives          [1/m]
+C     HFALL      (I)  fall-back element size (option 2)              [m]
+C     RHO        (I)  density                                   [kg/m^3]
+C     AMU        (I)  dynamic viscosity (> 0)                     [Pa s]
+C     H          (O)  element length in the flow direction           [m]
+C     DHDV(2)    (O)  dH/dVG                                         [s]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       DOUBLE PRECISION VG(2), DNX(2,4), HFALL, RHO, AMU, H, DHDV(2)

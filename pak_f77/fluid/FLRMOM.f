@@ -7,21 +7,21 @@ C       R_M = rho ((v - v_old)/dt + c grad v . v) - div(visc)
 C             + grad p - f.
 C     The mass term is absent when DT = 0, div(visc) when IVSTR = 0.
 C
-C     RHO        (I) density [kg/m^3]
-C     DT         (I) time step, 0 = steady                         [s]
-C     ICONV      (I) c: 0 Stokes, 1 Navier-Stokes                  [-]
-C     IVSTR      (I) 1: include div(visc) (matrix DM)              [-]
-C     UE(3,4)    (I) nodal vx, vy, p [m/s, Pa]
-C     SN(4)      (I) shape functions                               [-]
-C     DNX(2,4)   (I) dN/dx, dN/dy                                  [1/m]
-C     DM(2,2,4)  (I) strong viscous operator (FLDVIS) [Pa s/m^2]
-C     VG(2)      (I) velocity                                      [m/s]
-C     GV(2,2)    (I) velocity gradient dv_i/dx_j                   [1/s]
-C     GP(2)      (I) pressure gradient [Pa/m]
-C     FG(2)      (I) body force [N/m^3]
-C     VOG(2)     (I) velocity at the start of the step             [m/s]
-C     RM(2)      (O) strong momentum residual [N/m^3]
-C     DRM(2,12)  (O) dRM/dUE, columns node-major (vx, vy, p)       [*]
+C     RHO        (I)  density                                   [kg/m^3]
+C     DT         (I)  time step, 0 = steady                          [s]
+C     ICONV      (I)  c: 0 Stokes, 1 Navier-Stokes                   [-]
+C     IVSTR      (I)  1: include div(visc) (matrix DM)               [-]
+C     UE(3,4)    (I)  nodal vx, vy, p                          [m/s, Pa]
+C     SN(4)      (I)  shape functions                                [-]
+C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
+C     DM(2,2,4)  (I)  strong viscous operator (FLDVIS)        [Pa s/m^2]
+C     VG(2)      (I)  velocity                                     [m/s]
+C     GV(2,2)    (I)  velocity gradient dv_i/dx_j                  [1/s]
+C     GP(2)      (I)  pressure gradient                           [Pa/m]
+C     FG(2)      (I)  body force                                 [N/m^3]
+C     VOG(2)     (I)  velocity at the start of the step            [m/s]
+C     RM(2)      (O)  strong momentum residual                   [N/m^3]
+C     DRM(2,12)  (O)  dRM/dUE, columns node-major (vx, vy, p)        [*]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER ICONV, IVSTR

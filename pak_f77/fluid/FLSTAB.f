@@ -8,18 +8,19 @@ C       R_a,p += int TAUM grad N_a . R_M
 C       R_a,i += int rho TAUM (v . grad N_a) R_M,i       (SUPG)
 C     The tangent includes dTAUM/dU and d(v . grad N_a)/dU.
 C
-C     W    (I) integration weight (w det J, times r if axi) [m^2 or m^3]
-C     RHO        (I) density [kg/m^3]
-C     ICONV      (I) 0 Stokes (no SUPG), 1 Navier-Stokes           [-]
-C     TAUM       (I) stabilisation parameter (FLTAU) [s m^3/kg]
-C     DTAU(12)   (I) dTAUM/dUE, node-major (vx, vy, p)             [*]
-C     RM(2)      (I) strong momentum residual (FLRMOM) [N/m^3]
-C     DRM(2,12)  (I) dRM/dUE                                       [*]
-C     SN(4)      (I) shape functions                               [-]
-C     DNX(2,4)   (I) dN/dx, dN/dy                                  [1/m]
-C     VG(2)      (I) velocity                                      [m/s]
-C     SKE(12,12) (IO) element tangent, contributions added         [*]
-C     RE(12)     (IO) element residual, contributions added        [*]
+C     W          (I)  integration weight (w det J, times r if axi)
+C                                                           [m^2 or m^3]
+C     RHO        (I)  density                                   [kg/m^3]
+C     ICONV      (I)  0 Stokes (no SUPG), 1 Navier-Stokes            [-]
+C     TAUM       (I)  stabilisation parameter (FLTAU)         [s m^3/kg]
+C     DTAU(12)   (I)  dTAUM/dUE, node-major (vx, vy, p)              [*]
+C     RM(2)      (I)  strong momentum residual (FLRMOM)          [N/m^3]
+C     DRM(2,12)  (I)  dRM/dUE                                        [*]
+C     SN(4)      (I)  shape functions                                [-]
+C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
+C     VG(2)      (I)  velocity                                     [m/s]
+C     SKE(12,12) (IO) element tangent, contributions added           [*]
+C     RE(12)     (IO) element residual, contributions added          [*]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER ICONV

@@ -11,17 +11,17 @@ C     with TAUM grad q, SUPG with rho TAUM (v . grad w) = tau v.grad w.
 C     H may depend on the velocity (DHDV, option 3), through the chain
 C     rule that dependence is included in DTAUDV.
 C
-C     RHO       (I) density (>= 0) [kg/m^3]
-C     AMU       (I) dynamic viscosity (> 0) [Pa s]
-C     DT        (I) time step, 0 = steady                          [s]
-C     IDT       (I) 1: include the (2 rho/dt)^2 term (if DT > 0)   [-]
-C     TSCAL     (I) scale factor of tau                            [-]
-C     CI        (I) inverse-estimate constant of the viscous term  [-]
-C     VG(2)     (I) velocity at the Gauss point                    [m/s]
-C     H         (I) element size                                   [m]
-C     DHDV(2)   (I) dH/dVG (zero unless H depends on velocity)     [s]
-C     TAUM      (O) stabilisation parameter [s m^3/kg]
-C     DTAUDV(2) (O) dTAUM/dVG [s^2 m^2/kg]
+C     RHO        (I)  density (>= 0)                            [kg/m^3]
+C     AMU        (I)  dynamic viscosity (> 0)                     [Pa s]
+C     DT         (I)  time step, 0 = steady                          [s]
+C     IDT        (I)  1: include the (2 rho/dt)^2 term (if DT > 0)   [-]
+C     TSCAL      (I)  scale factor of tau                            [-]
+C     CI         (I)  inverse-estimate constant of the viscous term  [-]
+C     VG(2)      (I)  velocity at the Gauss point                  [m/s]
+C     H          (I)  element size                                   [m]
+C     DHDV(2)    (I)  dH/dVG (zero unless H depends on velocity)     [s]
+C     TAUM       (O)  stabilisation parameter                 [s m^3/kg]
+C     DTAUDV(2)  (O)  dTAUM/dVG                             [s^2 m^2/kg]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       DOUBLE PRECISION RHO, AMU, DT, TSCAL, CI, VG(2), H, DHDV(2)

@@ -5,9 +5,9 @@ C     2-node element edge, FE_a = int N_a t ds (times r when
 C     axisymmetric), traction interpolated linearly along the edge.
 C     2-point Gauss: exact (integrand at most cubic in s).
 C
-C     XE(2,2)   (I) coordinates of the two edge end nodes          [m]
-C     TR(2,2)   (I) traction (tx, ty) at the two nodes             [Pa]
-C     IAXI      (I) 0 planar, 1 axisymmetric (y = r, weight r)     [-]
+C     XE(2,2)    (I)  coordinates of the two edge end nodes          [m]
+C     TR(2,2)    (I)  traction (tx, ty) at the two nodes            [Pa]
+C     IAXI       (I)  0 planar, 1 axisymmetric (y = r, weight r)     [-]
 C     FE(4)     (O) nodal forces (Fx1, Fy1, Fx2, Fy2)              [N/m
 C                   planar; N/rad axisymmetric]
 C-----------------------------------------------------------------------

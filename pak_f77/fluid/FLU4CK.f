@@ -3,8 +3,8 @@ C-----------------------------------------------------------------------
 C     Purpose: check the parameters and options of the 4-node fluid
 C     quad FLU4Q (see FLU4Q for their meaning).
 C
-C     PRM(8)    (I) rho, mu, dt, tau_scale, C_I, spare             [*]
-C     IOPT(8)   (I) element options                                [-]
+C     PRM(8)     (I)  rho, mu, dt, tau_scale, C_I, spare             [*]
+C     IOPT(8)    (I)  element options                                [-]
 C     IERR      (O) 0 ok; 2 an IOPT entry out of range; 3 a PRM entry
 C                   out of range (rho < 0, mu <= 0, dt < 0,
 C                   tau_scale < 0 or C_I < 0)                      [-]

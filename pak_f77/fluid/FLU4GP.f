@@ -5,13 +5,14 @@ C     interpolated fluid state of a 4-node quad, for error norms and
 C     integrals computed by callers (sum_g WG(g) f(XG(:,g)) = int f).
 C     Point g = (IG-1)*NGP + JG, IG the xi index, JG the eta index.
 C
-C     XE(2,4)   (I) node coordinates, counter-clockwise            [m]
-C     UE(3,4)   (I) nodal vx, vy, p [m/s, Pa]
-C     IAXI      (I) 0 planar, 1 axisymmetric (weight r)            [-]
-C     NGP       (I) Gauss points per direction, 2 or 3             [-]
-C     XG(2,9)   (O) Gauss-point coordinates, NGP**2 used           [m]
-C     WG(9)     (O) weights w det J (times r if axisymmetric) [m^2; m^3]
-C     UG(3,9)   (O) interpolated vx, vy, p [m/s, Pa]
+C     XE(2,4)    (I)  node coordinates, counter-clockwise            [m]
+C     UE(3,4)    (I)  nodal vx, vy, p                          [m/s, Pa]
+C     IAXI       (I)  0 planar, 1 axisymmetric (weight r)            [-]
+C     NGP        (I)  Gauss points per direction, 2 or 3             [-]
+C     XG(2,9)    (O)  Gauss-point coordinates, NGP**2 used           [m]
+C     WG(9)      (O)  weights w det J (times r if axisymmetric)
+C                                                             [m^2; m^3]
+C     UG(3,9)    (O)  interpolated vx, vy, p                   [m/s, Pa]
 C     IERR      (O) 0 ok; 1 det J <= 0 at a Gauss point; 2 NGP not
 C                   2 or 3; 4 axisymmetric with r <= 0             [-]
 C-----------------------------------------------------------------------

@@ -11,11 +11,11 @@ C     x axial, y = r radial, integrals weighted with r (not 2 pi r).
 C     Theory: docs/theory.md, section "Fluid element".
 C
 C     XE(2,4)   (I) node coordinates, counter-clockwise            [m]
-C     UE(3,4)   (I) current iterate per node: vx, vy, p [m/s, Pa]
+C     UE(3,4)   (I) current iterate per node: vx, vy, p      [m/s, Pa]
 C     VOLD(2,4) (I) velocity at the start of the step (unused when
 C                   DT = 0)                                        [m/s]
 C     BF(2,4)   (I) body force per unit volume at the nodes,
-C                   interpolated bilinearly [N/m^3]
+C                   interpolated bilinearly                      [N/m^3]
 C     PRM(8)    (I) 1 rho [kg/m^3] (>= 0), 2 mu [Pa s] (> 0),
 C                   3 dt [s] (0 = steady), 4 tau_scale [-]
 C                   (0 = default 1), 5 C_I [-] of the viscous part
@@ -52,6 +52,7 @@ C     Element-size options (option 2, sqrt(4A/pi), is the default).
       DOUBLE PRECISION XGP(3), WGP(3), SN(4), DNXI(2,4), D2NXI(3,4)
       DOUBLE PRECISION DNX(2,4), D2NX(3,4), DETJ, W, RINV
       DOUBLE PRECISION VG(2), GV(2,2), PG, GP(2), FG(2), VOG(2), RG
+      DOUBLE PRECISION VT(2)
       DOUBLE PRECISION HDIA, HARE, H, DHDV(2), TAUM, DTAUDV(2)
       DOUBLE PRECISION DM(2,2,4), RM(2), DRM(2,12), DTAU(12)
       INTEGER I, J, IG, JG, IB
@@ -109,12 +110,16 @@ C
                DHDV(1) = ZERO
                DHDV(2) = ZERO
                H = HARE
+C              Tau sees the convective velocity only when convection is
+C              on: Stokes stays linear.
+               VT(1) = DBLE(ICONV)*VG(1)
+               VT(2) = DBLE(ICONV)*VG(2)
                IF (IHOPT .EQ. IHDIA) THEN
                   H = HDIA
                ELSE IF (IHOPT .EQ. IHFLO) THEN
-                  CALL FLHFLO(VG, DNX, HARE, RHO, AMU, H, DHDV)
+                  CALL FLHFLO(VT, DNX, HARE, RHO, AMU, H, DHDV)
                END IF
-               CALL FLTAU(RHO, AMU, DT, IDT, TSCAL, CI, VG, H, DHDV,
+               CALL FLTAU(RHO, AMU, DT, IDT, TSCAL, CI, VT, H, DHDV,
      &                    TAUM, DTAUDV)
                DO IB = 1, 4
                   DTAU(3*IB-2) = DTAUDV(1)*SN(IB)

@@ -3,10 +3,10 @@ C-----------------------------------------------------------------------
 C     Purpose: points and weights of the Gauss-Legendre rule with NG
 C     points on [-1,1] (exact for polynomials of degree 2*NG-1).
 C
-C     NG      (I) number of points, 1..3                           [-]
-C     XG(3)   (O) abscissae, entries 1..NG used                    [-]
-C     WG(3)   (O) weights (sum 2), entries 1..NG used              [-]
-C     IERR    (O) 0 ok, 2 NG outside 1..3                          [-]
+C     NG         (I)  number of points, 1..3                         [-]
+C     XG(3)      (O)  abscissae, entries 1..NG used                  [-]
+C     WG(3)      (O)  weights (sum 2), entries 1..NG used            [-]
+C     IERR       (O)  0 ok, 2 NG outside 1..3                        [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER NG, IERR

@@ -6,12 +6,12 @@ C     quadrilateral at one reference point.
 C     With J(i,k) = dx_i/dxi_k:  grad N = J^-T N_,xi  and
 C     N_,xx = J^-T (N_,xixi - sum_m N_,x_m x_m,xixi) J^-1.
 C
-C     XE(2,4)     (I) node coordinates                             [m]
-C     DNXI(2,4)   (I) dN_a/dxi, dN_a/deta (from SHP4Q)             [-]
-C     D2NXI(3,4)  (I) d2N_a/dxi2, d2N_a/deta2, d2N_a/dxideta       [-]
-C     DNX(2,4)    (O) dN_a/dx, dN_a/dy                             [1/m]
-C     D2NX(3,4)   (O) d2N_a/dx2, d2N_a/dy2, d2N_a/dxdy [1/m^2]
-C     DETJ        (O) det J                                        [m^2]
+C     XE(2,4)    (I)  node coordinates                               [m]
+C     DNXI(2,4)  (I)  dN_a/dxi, dN_a/deta (from SHP4Q)               [-]
+C     D2NXI(3,4) (I)  d2N_a/dxi2, d2N_a/deta2, d2N_a/dxideta         [-]
+C     DNX(2,4)   (O)  dN_a/dx, dN_a/dy                             [1/m]
+C     D2NX(3,4)  (O)  d2N_a/dx2, d2N_a/dy2, d2N_a/dxdy           [1/m^2]
+C     DETJ       (O)  det J                                        [m^2]
 C     IERR        (O) 0 ok, 1 det J <= DETTOL*|J|^2 (inverted or
 C                     degenerate element); outputs then zero       [-]
 C-----------------------------------------------------------------------

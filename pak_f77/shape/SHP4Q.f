@@ -5,10 +5,10 @@ C     their first and second derivatives in the reference square.
 C     Local node order (counter-clockwise): 1 (-1,-1), 2 (1,-1),
 C     3 (1,1), 4 (-1,1).
 C
-C     XI          (I) reference coordinate xi in [-1,1]            [-]
-C     ETA         (I) reference coordinate eta in [-1,1]           [-]
-C     SN(4)       (O) shape function values N_a                    [-]
-C     DNXI(2,4)   (O) dN_a/dxi (row 1) and dN_a/deta (row 2)       [-]
+C     XI         (I)  reference coordinate xi in [-1,1]              [-]
+C     ETA        (I)  reference coordinate eta in [-1,1]             [-]
+C     SN(4)      (O)  shape function values N_a                      [-]
+C     DNXI(2,4)  (O)  dN_a/dxi (row 1) and dN_a/deta (row 2)         [-]
 C     D2NXI(3,4)  (O) d2N_a/dxi2, d2N_a/deta2, d2N_a/dxi deta;
 C                     the first two are zero for bilinear N        [-]
 C-----------------------------------------------------------------------

@@ -93,6 +93,7 @@ contains
     integer(c_int32_t), intent(in) :: kind  !< PK_SOLVER_*
     character(len=*), intent(in)   :: label !< solver name for the output
     type(c_ptr) :: h
+    integer(c_int32_t) :: expected_nprocs
     call require(pk_solver_new(kind, 0_c_int32_t, h), 'pk_solver_new')
     call require(pk_solver_set_pattern(h, n, nnz, irow, jcol), 'pk_solver_set_pattern')
     call require(pk_solver_set_values(h, vals), 'pk_solver_set_values')
@@ -106,9 +107,12 @@ contains
     call check(stats%n == int(n, c_int64_t) .and. stats%nnz == int(3_ik * n - 2_ik, c_int64_t), &
                label // ': stats n and nnz (3n-2 distinct entries); measured nnz', &
                real(stats%nnz, dp), real(3_ik * n - 2_ik, dp))
-    call check(stats%n_factor == 1 .and. stats%n_solve == 1 .and. stats%nprocs == nprocs, &
-               label // ': stats n_factor = n_solve = 1, nprocs = MPI size; measured nprocs', &
-               real(stats%nprocs, dp), real(nprocs, dp))
+    expected_nprocs = 1_c_int32_t
+    if (kind == PK_SOLVER_MUMPS) expected_nprocs = nprocs
+    call check(stats%n_factor == 1 .and. stats%n_solve == 1 .and. &
+               stats%nprocs == expected_nprocs, &
+               label // ': stats n_factor = n_solve = 1, nprocs (MUMPS: MPI size, UMFPACK: 1)', &
+               real(stats%nprocs, dp), real(expected_nprocs, dp))
     call pk_solver_free(h)
   end subroutine solve_with
 

@@ -3,12 +3,15 @@
  * analysis for a changed one, the METIS ordering reported from INFOG(7), the MUMPS workspace
  * retry path, and (under mpirun) the number of ranks and agreement with a 1-rank solution.
  *
- * Usage: test_solver_stokes [--m M] [--nprocs P] [--write-x FILE] [--compare-x FILE] [--bench]
+ * Usage: test_solver_stokes [--m M] [--q1] [--nprocs P] [--write-x FILE] [--compare-x FILE]
+ *                           [--bench [--no-umfpack]]
  *   --m M          grid of M x M nodes, 3 M^2 unknowns (default 32: 3072 unknowns)
+ *   --q1           Q1/Q1-like pattern (9-point stencils, full nodal blocks) instead of 5-point
  *   --nprocs P     expected MPI ranks (default 1)
  *   --write-x F    write MUMPS's first solution to F (binary doubles)
  *   --compare-x F  compare MUMPS's first solution with the one in F (1e-10 relative)
- *   --bench        only time MUMPS (and UMFPACK unless --no-umfpack) factorisations
+ *   --bench        only time MUMPS (and UMFPACK unless --no-umfpack) factorisations; e.g.
+ *                  --m 183 --q1 --bench is a 100 467-unknown Q1/Q1-like system
  * Exit 0 when every check passes. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,11 +23,11 @@
 static const double residual_tolerance = 1.0e-12;
 static const double agreement_tolerance = 1.0e-10;
 /* ICNTL(14) of the workspace-retry check: far below MUMPS's estimate for this matrix. */
-enum { TINY_WORKSPACE_PERCENT = 1 };
+enum { TINY_WORKSPACE_PERCENT = 1, WORKSPACE_GRID = 16 };
 
 /* Command-line options. */
 typedef struct {
-  int m, nprocs, bench, umfpack_in_bench;
+  int m, nprocs, bench, umfpack_in_bench, q1;
   const char *write_x, *compare_x;
 } options;
 
@@ -51,29 +54,30 @@ static void require_ok(int rc, const char *call)
 static void parse_options(int argc, char **argv, options *o)
 {
   const int default_m = 32;
-  *o = (options){default_m, 1, 0, 1, NULL, NULL};
+  *o = (options){default_m, 1, 0, 1, 0, NULL, NULL};
   for (int k = 1; k < argc; ++k) {
     if (!strcmp(argv[k], "--m") && k + 1 < argc) o->m = atoi(argv[++k]);
     else if (!strcmp(argv[k], "--nprocs") && k + 1 < argc) o->nprocs = atoi(argv[++k]);
     else if (!strcmp(argv[k], "--write-x") && k + 1 < argc) o->write_x = argv[++k];
     else if (!strcmp(argv[k], "--compare-x") && k + 1 < argc) o->compare_x = argv[++k];
     else if (!strcmp(argv[k], "--bench")) o->bench = 1;
+    else if (!strcmp(argv[k], "--q1")) o->q1 = 1;
     else if (!strcmp(argv[k], "--no-umfpack")) o->umfpack_in_bench = 0;
     else {
       fprintf(stderr, "*ERROR in test_solver_stokes: unknown argument '%s'\n", argv[k]);
       pk_abort(2);
     }
   }
-  if (o->m < 2) {
-    fprintf(stderr, "*ERROR in test_solver_stokes: --m must be >= 2\n");
+  if (o->m < WORKSPACE_GRID) {
+    fprintf(stderr, "*ERROR in test_solver_stokes: --m must be >= %d\n", WORKSPACE_GRID);
     pk_abort(2);
   }
 }
 
 /* The base matrix of the tests (convection 20, PSPG-like alpha 1/12). */
-static stokes_params base_params(int m)
+static stokes_params base_params(int m, int q1)
 {
-  stokes_params p = {m, 20.0, 1.0 / 12.0, 1.0e-3, 0.0, 12345};
+  stokes_params p = {m, 20.0, 1.0 / 12.0, 1.0e-3, 12345, q1};
   return p;
 }
 
@@ -162,7 +166,7 @@ static void run_checks(test_data *t, const options *o)
   exchange_solution(t, o);
 
   /* same pattern (same COO order), new values: the analysis is reused */
-  stokes_params p2 = base_params(o->m);
+  stokes_params p2 = base_params(o->m, o->q1);
   p2.conv = 45.0;
   p2.alpha = 0.2;
   coo_matrix a2;
@@ -183,11 +187,11 @@ static void run_checks(test_data *t, const options *o)
               agreement_tolerance);
   coo_free(&a2);
 
-  /* changed pattern: a new analysis */
-  stokes_params p3 = base_params(o->m);
-  p3.extra_uv = 0.5;
+  /* changed pattern (two more entries, A(1,n) and A(n,1)): a new analysis */
+  stokes_params p3 = base_params(o->m, o->q1);
   coo_matrix a3;
-  if (stokes_build(&p3, &a3)) { fprintf(stderr, "*ERROR in test_solver_stokes: no memory\n"); pk_abort(1); }
+  const double corner_value = 0.5;
+  if (stokes_build(&p3, &a3) || coo_add_corner_coupling(&a3, corner_value)) { fprintf(stderr, "*ERROR in test_solver_stokes: no memory\n"); pk_abort(1); }
   factor_and_solve(mumps, &a3, t->b, t->x_mumps);
   require_ok(pk_solver_get_stats(mumps, &s), "pk_solver_get_stats");
   check_true(&t->log, "changed pattern: MUMPS n_analysis", s.n_analysis, 2, s.n_analysis == 2);
@@ -206,25 +210,30 @@ static void run_checks(test_data *t, const options *o)
          (long long)s.mem_factor);
   pk_solver_free(mumps);
 
-  /* workspace retry: a nearly unstabilised system (alpha 1e-4) has delayed pivots, so MUMPS's
-   * workspace estimate plus a tiny ICNTL(14) is too small; the retries must recover */
-  stokes_params p4 = base_params(o->m);
+  /* workspace retry: a nearly unstabilised system (alpha 1e-4) on a 16 x 16 grid has delayed
+   * pivots, so MUMPS's workspace estimate plus ICNTL(14) = 1 % is too small (measured: INFOG(1)
+   * = -9 on 1 and on 2 ranks); the retries with ICNTL(14) doubled must recover */
+  stokes_params p4 = base_params(WORKSPACE_GRID, 0);
   p4.alpha = 1.0e-4;
   p4.delta = 0.0;
   coo_matrix a4;
   if (stokes_build(&p4, &a4)) { fprintf(stderr, "*ERROR in test_solver_stokes: no memory\n"); pk_abort(1); }
+  const int64_t n4 = a4.n;
+  require_ok(pk_solver_set_pattern(umf, a4.n, a4.nnz, a4.irow, a4.jcol), "pk_solver_set_pattern");
+  require_ok(pk_solver_set_values(umf, a4.val), "pk_solver_set_values");
+  require_ok(pk_solver_matvec(umf, t->x_exact, t->b), "pk_solver_matvec");  /* b(1:n4) */
   require_ok(pk_solver_new(PK_SOLVER_MUMPS, 0, &mumps), "pk_solver_new(MUMPS)");
   require_ok(pk_solver_set_workspace_percent(mumps, TINY_WORKSPACE_PERCENT),
              "pk_solver_set_workspace_percent");
   factor_and_solve(mumps, &a4, t->b, t->x_mumps);
   int32_t percent = pk_solver_workspace_percent(mumps);
-  check_true(&t->log, "workspace retry: ICNTL(14) grew from the tiny start", percent,
+  check_true(&t->log, "workspace retry: ICNTL(14) grew from the tiny start (percent)", percent,
              TINY_WORKSPACE_PERCENT, percent > TINY_WORKSPACE_PERCENT);
   check_close(&t->log, "workspace retry: MUMPS residual",
-              relative_residual(mumps, n, t->x_mumps, t->b, t->work), 0.0, residual_tolerance);
+              relative_residual(mumps, n4, t->x_mumps, t->b, t->work), 0.0, residual_tolerance);
   factor_and_solve(umf, &a4, t->b, t->x_umf);
   check_close(&t->log, "workspace retry: MUMPS vs UMFPACK ||x_m - x_u||/||x_u||",
-              norm2_diff(n, t->x_mumps, t->x_umf) / norm2(n, t->x_umf), 0.0,
+              norm2_diff(n4, t->x_mumps, t->x_umf) / norm2(n4, t->x_umf), 0.0,
               agreement_tolerance);
   coo_free(&a4);
   pk_solver_free(mumps);
@@ -277,7 +286,7 @@ int main(int argc, char **argv)
   parse_options(argc, argv, &o);
   test_data t;
   memset(&t, 0, sizeof t);
-  stokes_params p = base_params(o.m);
+  stokes_params p = base_params(o.m, o.q1);
   if (stokes_build(&p, &t.a)) { fprintf(stderr, "*ERROR in test_solver_stokes: no memory\n"); pk_abort(1); }
   size_t bytes = (size_t)t.a.n * sizeof(double);
   t.x_exact = malloc(bytes); t.b = malloc(bytes); t.x_umf = malloc(bytes);

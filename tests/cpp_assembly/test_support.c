@@ -109,7 +109,6 @@ static void add_node(coo_builder *b, const stokes_params *p, int i, int j)
         add_split(b, dof(m, ni, nj, 2), row, grad);          /* G^T in the p rows   */
       }
     }
-    if (p->extra_uv != 0.0) add_split(b, row, dof(m, i, j, 1 - c), p->extra_uv);
   }
   pk_idx prow = dof(m, i, j, 2);
   add_split(b, prow, prow, -(4.0 * p->alpha + p->delta));
@@ -120,9 +119,44 @@ static void add_node(coo_builder *b, const stokes_params *p, int i, int j)
   }
 }
 
+/* Add the rows of node (i, j) in the Q1/Q1-like variant: every node of the 3 x 3 neighbourhood
+ * couples with a full 3 x 3 block (u, v, p). */
+static void add_node_q1(coo_builder *b, const stokes_params *p, int i, int j)
+{
+  const int m = p->m;
+  const double h = 1.0 / (m + 1);
+  const double stencil_diag = 8.0 / 3.0, stencil_off = -1.0 / 3.0;
+  const double weight[3] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};  /* (1, 4, 1)/6 across */
+  const double uv_coupling = 0.05;
+  const double half_over_h = 0.5 / h;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      int ni = i + di, nj = j + dj;
+      if (ni < 0 || nj < 0 || ni >= m || nj >= m) continue;
+      int centre = di == 0 && dj == 0;
+      double lap = (centre ? stencil_diag : stencil_off) / (h * h);
+      double conv = p->conv * half_over_h * di * weight[dj + 1];
+      double gx = half_over_h * di * weight[dj + 1];   /* dp/dx */
+      double gy = half_over_h * dj * weight[di + 1];   /* dp/dy */
+      double uv = uv_coupling * di * dj / (h * h);     /* small, symmetric coupling  */
+      pk_idx u = dof(m, i, j, 0), v = dof(m, i, j, 1), pr = dof(m, i, j, 2);
+      pk_idx nu = dof(m, ni, nj, 0), nv = dof(m, ni, nj, 1), np = dof(m, ni, nj, 2);
+      add_split(b, u, nu, lap + conv);
+      add_split(b, u, nv, uv);
+      add_split(b, u, np, gx);
+      add_split(b, v, nu, uv);
+      add_split(b, v, nv, lap + conv);
+      add_split(b, v, np, gy);
+      add_split(b, pr, nu, -gx);   /* G^T: entry (p_ij, u_n) = G(u_n, p_ij) = -gx by symmetry */
+      add_split(b, pr, nv, -gy);
+      add_split(b, pr, np, centre ? -(p->alpha * stencil_diag + p->delta)
+                                  : -p->alpha * stencil_off);
+    }
+}
+
 int stokes_build(const stokes_params *p, coo_matrix *out)
 {
-  const pk_idx per_node_max = 2 * (2 * (1 + 4 + 4 + 4 + 1) + (1 + 4));
+  const pk_idx per_node_max = p->q1 ? 2 * 9 * 9 : 2 * (2 * (1 + 4 + 4 + 4 + 1) + (1 + 4));
   pk_idx nodes = (pk_idx)p->m * p->m;
   coo_builder b = {out, per_node_max * nodes};
   out->n = 3 * nodes;
@@ -132,7 +166,10 @@ int stokes_build(const stokes_params *p, coo_matrix *out)
   out->val = malloc((size_t)b.capacity * sizeof *out->val);
   if (!out->irow || !out->jcol || !out->val) return 1;
   for (int j = 0; j < p->m; ++j)
-    for (int i = 0; i < p->m; ++i) add_node(&b, p, i, j);
+    for (int i = 0; i < p->m; ++i) {
+      if (p->q1) add_node_q1(&b, p, i, j);
+      else add_node(&b, p, i, j);
+    }
   /* Fisher-Yates shuffle of the triplet order */
   rng_stream r = {p->seed};
   for (pk_idx k = out->nnz - 1; k > 0; --k) {
@@ -142,6 +179,22 @@ int stokes_build(const stokes_params *p, coo_matrix *out)
     out->irow[k] = out->irow[q]; out->jcol[k] = out->jcol[q]; out->val[k] = out->val[q];
     out->irow[q] = ti; out->jcol[q] = tj; out->val[q] = tv;
   }
+  return 0;
+}
+
+int coo_add_corner_coupling(coo_matrix *a, double value)
+{
+  const pk_idx added = 2;
+  pk_idx *irow = realloc(a->irow, (size_t)(a->nnz + added) * sizeof *irow);
+  if (irow) a->irow = irow;
+  pk_idx *jcol = realloc(a->jcol, (size_t)(a->nnz + added) * sizeof *jcol);
+  if (jcol) a->jcol = jcol;
+  double *val = realloc(a->val, (size_t)(a->nnz + added) * sizeof *val);
+  if (val) a->val = val;
+  if (!irow || !jcol || !val) return 1;
+  a->irow[a->nnz] = 1;    a->jcol[a->nnz] = a->n; a->val[a->nnz] = value;
+  a->irow[a->nnz + 1] = a->n; a->jcol[a->nnz + 1] = 1; a->val[a->nnz + 1] = value;
+  a->nnz += added;
   return 0;
 }
 

@@ -43,17 +43,22 @@ typedef struct {
  *   [ K   G ] with K = -Laplace_h (5-point) + conv * d/dx (central), on u and v,
  *   [ G^T -C]      G = central-difference gradient, C = alpha (5-point stencil, unscaled)
  *                  + delta I (negative-definite pressure block: PSPG-like stabilisation).
- * extra_uv != 0 adds a u-v coupling at each node (changes the pattern). Every entry is split into
- * two duplicate triplets and the triplet order is shuffled with `seed` (same seed, same m and
- * same extra_uv flag: same COO pattern in the same order). */
+ * Every entry is split into two duplicate triplets and the triplet order is shuffled with `seed`
+ * (same seed, m and q1: same COO pattern in the same order). */
 typedef struct {
   int      m;
-  double   conv, alpha, delta, extra_uv;
+  double   conv, alpha, delta;
   uint64_t seed;
+  int      q1;  /* 1: Q1/Q1-like pattern instead: 9-point stencils and full 3 x 3 nodal blocks
+                 * (K: 8/3, -1/3 stencil / h^2 plus a small u-v coupling, G: x-difference with
+                 * (1, 4, 1)/6 weights in y, C: alpha (8/3, -1/3 stencil) + delta I) */
 } stokes_params;
 
 /* Build the matrix (allocates out's arrays; returns 0, or 1 when out of memory). */
 int  stokes_build(const stokes_params *p, coo_matrix *out);
+/* Append the two triplets (1, n) and (n, 1) with value `value` (a pattern change); returns 0, or
+ * 1 when out of memory. */
+int  coo_add_corner_coupling(coo_matrix *a, double value);
 void coo_free(coo_matrix *a);
 
 /* 2-norm of a vector of length n. */

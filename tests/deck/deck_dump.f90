@@ -82,7 +82,7 @@ contains
          m%fluid%geometry, ' viscous=', m%fluid%viscous_form
     print '(a,l1,5a,i0)', 'time steady=', m%time%steady, ' dt=', num(m%time%dt), ' end=', &
          num(m%time%end_time), ' output_every=', m%time%output_every
-    print '(5a,i0)', 'newton rtol=', num(m%newton%rtol), ' atol=', num(m%newton%atol), &
+    print '(6a,i0)', 'newton rtol=', num(m%newton%rtol), ' atol=', num(m%newton%atol), &
          ' utol='//num(m%newton%utol), ' max_iter=', m%newton%max_iter
     print '(a,i0)', 'solver kind=', m%solver%kind
     print '(3a,i0,a,l1)', 'stabilization tau_scale=', num(m%stab%tau_scale), ' element_size=', &

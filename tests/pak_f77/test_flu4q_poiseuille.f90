@@ -1,17 +1,19 @@
 !> Test (verification): axisymmetric Hagen-Poiseuille flow with FLU4Q, Stokes, PSPG, both viscous
 !> forms, on distorted (non-parallelogram) meshes of the pipe section x in [0,L], r in [0,R].
-!> Exact: vx = G (R^2 - r^2)/(4 mu), vr = 0, p = -G x (G = 4 mu/R^2... here G = 4, mu = 1).
+!> Exact: vx = G (R^2 - r^2)/(4 mu), vr = 0, p = -G x (here G = 4 Pa/m, mu = 1 Pa s, R = L = 0.5 m).
 !> BCs: wall r = R no-slip; axis r = 0: vr = 0; inlet/outlet: exact vx, vr = 0; p fixed at one
-!> node. Dense Gaussian elimination (test-only). Checks: max nodal velocity error relative to vmax
-!> and pressure error relative to G L on the finest mesh, and observed order of the velocity error
-!> between the two finest meshes (reference 2 for bilinear elements; pass when >= 1.7).
+!> node. Dense Gaussian elimination (test-only). Meshes nr = 4, 8, 16. References: velocity error
+!> O(h^2) for bilinear elements (pass: observed order >= 1.7; finest error <= 6e-3 = 2 x the
+!> coarse error 5e-2 scaled by (1/4)^2); pressure error O(h): the PSPG residual misses mu vx,rr,
+!> which the bilinear interpolant cannot represent (docs/theory.md), so the pressure carries an
+!> O(tau G/h) = O(h) perturbation (pass: order >= 0.8, finest error <= 0.1 G L).
 program test_flu4q_poiseuille
   use pakf77_test_kit
   implicit none
   real(dp), parameter :: rad = 0.5_dp, len = 0.5_dp, mu = 1.0_dp, rho = 1.0_dp, grad_p = 4.0_dp
-  real(dp), parameter :: tol_v = 2.0e-3_dp, tol_p = 2.0e-2_dp, min_order = 1.7_dp
+  real(dp), parameter :: tol_v = 6.0e-3_dp, tol_p = 0.1_dp, min_order = 1.7_dp, min_order_p = 0.8_dp
   integer, parameter :: nlev = 3, nr_coarse = 4
-  real(dp) :: ev(nlev), ep(nlev), order
+  real(dp) :: ev(nlev), ep(nlev), order, order_p
   integer :: ivisc, lev, nfail
   character(len=12), parameter :: form(0:1) = ['Laplacian   ', 'stress      ']
 
@@ -26,9 +28,13 @@ program test_flu4q_poiseuille
     order = log(ev(nlev-1)/ev(nlev))/log(2.0_dp)
     call check_le(trim(form(ivisc))//' form: finest-mesh velocity error / vmax', ev(nlev), tol_v, nfail)
     call check_le(trim(form(ivisc))//' form: finest-mesh pressure error / (G L)', ep(nlev), tol_p, nfail)
+    order_p = log(ep(nlev-1)/ep(nlev))/log(2.0_dp)
     write(*,'(3x,a,f6.3,a,f4.2)') 'observed order of the velocity error ', order, ', reference 2, pass >= ', &
       min_order
+    write(*,'(3x,a,f6.3,a,f4.2)') 'observed order of the pressure error ', order_p, ', reference 1, pass >= ', &
+      min_order_p
     if (.not. (order >= min_order)) nfail = nfail + 1
+    if (.not. (order_p >= min_order_p)) nfail = nfail + 1
   end do
   if (nfail /= 0) then
     write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
@@ -53,7 +59,7 @@ contains
     real(dp), allocatable :: xn(:,:), u(:), ak(:,:), rhs(:)
     logical, allocatable :: fixed(:)
     real(dp) :: xe(2,4), ue(3,4), vz(2,4), ske(12,12), re(12), prm(nprm), hx, hr
-    integer :: iopt(nopt), nn, neq, i, j, n, e, a, b, ia, ib, dofs(12), ierr
+    integer :: iopt(nopt), nn, neq, i, j, n, e, a, ia, ib, dofs(12), ierr
     nn = (nr + 1)**2
     neq = 3*nn
     allocate(xn(2,nn), u(neq), ak(neq,neq), rhs(neq), fixed(neq))

@@ -129,3 +129,70 @@ class Checker:
     def finish(self):
         print("%d checks, %d failed" % (self.count, self.failed))
         sys.exit(1 if self.failed else 0)
+
+
+def point_in_domain(points, xy, edges):
+    """Ray-parity test of points (P,2) against the closed boundary given by edges (E,3):
+    True where an odd number of boundary edges is crossed by the ray in +x direction."""
+    a = xy[edges[:, 0]]
+    b = xy[edges[:, 1]]
+    px = points[:, 0:1]
+    py = points[:, 1:2]
+    straddle = (a[:, 1] > py) != (b[:, 1] > py)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xcut = a[:, 0] + (py - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return ((straddle & (xcut > px)).sum(1) % 2) == 1
+
+
+def circumcentres(xy, tri):
+    """(T,2) circumcentres of triangles."""
+    p = xy[tri]
+    ax, ay = p[:, 0, 0], p[:, 0, 1]
+    bx, by = p[:, 1, 0] - ax, p[:, 1, 1] - ay
+    cx, cy = p[:, 2, 0] - ax, p[:, 2, 1] - ay
+    d = 2.0 * (bx * cy - by * cx)
+    ux = (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d
+    uy = (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d
+    return np.column_stack([ax + ux, ay + uy])
+
+
+def refinement_blocked(xy, tri, edges, only=None, rel_tol=1e-9):
+    """True for triangles whose circumcentre CGAL's no-edge-refinement mesher may not insert:
+    outside the domain, or in the closed diametral disk of a boundary edge (non-Gabriel).
+    only: optional boolean mask of the triangles to examine (the others are reported False)."""
+    if only is not None:
+        result = np.zeros(len(tri), dtype=bool)
+        if only.any():
+            result[only] = refinement_blocked(xy, tri[only], edges, None, rel_tol)
+        return result
+    cc = circumcentres(xy, tri)
+    outside = ~point_in_domain(cc, xy, edges)
+    a = xy[edges[:, 0]]
+    b = xy[edges[:, 1]]
+    mid = 0.5 * (a + b)
+    r2 = 0.25 * ((b - a) ** 2).sum(1)
+    d2 = ((cc[:, None, :] - mid[None, :, :]) ** 2).sum(2)
+    encroach = (d2 <= r2[None, :] * (1.0 + rel_tol)).any(1)
+    return outside | encroach
+
+
+def edge_lengths(xy, tri):
+    """(T,3) edge lengths of triangles (edge k from vertex k to k+1)."""
+    p = xy[tri]
+    return np.linalg.norm(p[:, [1, 2, 0]] - p, axis=2)
+
+
+def unique_edges(cells):
+    """Sorted unique undirected edges (K,2) of polygons (C,k)."""
+    k = cells.shape[1]
+    e = np.concatenate([cells[:, [i, (i + 1) % k]] for i in range(k)])
+    return np.unique(np.sort(e, axis=1), axis=0)
+
+
+def read_pslg_nodes(path):
+    """Coordinates (N,2) of the nodes section of a pslg file, parsed exactly as Python floats."""
+    with open(path) as f:
+        rows = [l.split("#")[0].split() for l in f]
+    rows = [r for r in rows if r]
+    n = int(rows[1][1])
+    return np.array([[float(r[1]), float(r[2])] for r in rows[2:2 + n]])

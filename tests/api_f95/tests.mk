@@ -1,0 +1,8 @@
+# tests/api_f95: compiled tests of the API modules (linked with the whole solver).
+API_TESTS := $(TESTBIN)/test_mms
+TEST_PROGRAMS += $(API_TESTS)
+
+$(TESTBIN)/test_%: api_f95/test_%.f90 $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB)
+	@mkdir -p $(TESTBIN) $(BUILD)/tests/api_f95
+	$(FC) $(F95FLAGS) $(HDF5_CFLAGS) -I$(MODDIR) -J$(BUILD)/tests/api_f95 $< -o $@ \
+	  $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
