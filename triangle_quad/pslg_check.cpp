@@ -3,6 +3,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -127,7 +128,17 @@ void check_segment_pair(const Pslg& pslg, int i, int j, double tol) {
   }
   const Kernel::Segment_2 ks(Kernel::Point_2(sa.x, sa.y), Kernel::Point_2(sb.x, sb.y));
   const Kernel::Segment_2 kt(Kernel::Point_2(ta.x, ta.y), Kernel::Point_2(tb.x, tb.y));
-  if (CGAL::do_intersect(ks, kt)) throw_input_error(pslg.file, t.line, pair + " intersect (self-intersecting boundary)");
+  if (CGAL::do_intersect(ks, kt)) {
+    const CGAL::Orientation o_ta = CGAL::orientation(ks.source(), ks.target(), kt.source());
+    const CGAL::Orientation o_tb = CGAL::orientation(ks.source(), ks.target(), kt.target());
+    const CGAL::Orientation o_sa = CGAL::orientation(kt.source(), kt.target(), ks.source());
+    const CGAL::Orientation o_sb = CGAL::orientation(kt.source(), kt.target(), ks.target());
+    if (o_ta == CGAL::COLLINEAR && o_tb == CGAL::COLLINEAR)
+      throw_input_error(pslg.file, t.line, pair + " overlap (collinear, sharing a piece)");
+    if (o_ta == CGAL::COLLINEAR || o_tb == CGAL::COLLINEAR || o_sa == CGAL::COLLINEAR || o_sb == CGAL::COLLINEAR)
+      throw_input_error(pslg.file, t.line, pair + " touch (an end point lies on the other segment)");
+    throw_input_error(pslg.file, t.line, pair + " cross (self-intersecting boundary)");
+  }
   const double d = std::sqrt(std::min({squared_distance_point_segment(sa.x, sa.y, ta.x, ta.y, tb.x, tb.y),
                                        squared_distance_point_segment(sb.x, sb.y, ta.x, ta.y, tb.x, tb.y),
                                        squared_distance_point_segment(ta.x, ta.y, sa.x, sa.y, sb.x, sb.y),
@@ -147,12 +158,17 @@ void check_segments_disjoint(const Pslg& pslg, double tol) {
   }
   BoxTree tree;
   tree.build(boxes);
+  std::vector<int> candidates;
   for (std::size_t i = 0; i < pslg.segments.size(); ++i) {
     Box2 q = boxes[i];
     q.xmin -= tol; q.ymin -= tol; q.xmax += tol; q.ymax += tol;
+    // Check the candidates in id order, so the message names the first offending pair.
+    candidates.clear();
     tree.for_each_overlap(q, [&](int j) {
-      if (static_cast<std::size_t>(j) > i) check_segment_pair(pslg, static_cast<int>(i), j, tol);
+      if (static_cast<std::size_t>(j) > i) candidates.push_back(j);
     });
+    std::sort(candidates.begin(), candidates.end());
+    for (int j : candidates) check_segment_pair(pslg, static_cast<int>(i), j, tol);
   }
 }
 

@@ -65,8 +65,8 @@ small = ang.min(1) < MIN_ANGLE - 1e-9
 lmax = mt.edge_lengths(xy, tri).max(1)
 blocked = mt.refinement_blocked(xy, tri, edges, only=small | (lmax > H * (1 + 1e-12)))
 c.check(not (small & ~blocked).any(), "min angle >= %g deg where refinement is allowed" % MIN_ANGLE,
-        "%g deg" % MIN_ANGLE, "1e-9 deg", "min %.3f deg over %d free triangles, %.3f deg overall (%d blocked)" % (
-            ang.min(1)[~small].min(), (~small).sum(), ang.min(), blocked.sum()))
+        "%g deg" % MIN_ANGLE, "1e-9 deg", "min %.3f deg over %d unblocked triangles, %.3f deg overall (%d blocked)" % (
+            ang.min(1)[~blocked].min(), (~blocked).sum(), ang.min(), blocked.sum()))
 c.check(not ((lmax > H * (1 + 1e-12)) & ~blocked).any(), "longest edge <= h_global where refinement is allowed",
         H, "rel 1e-12", "max %.6f over unblocked triangles" % lmax[~blocked].max())
 
