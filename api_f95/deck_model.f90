@@ -35,7 +35,7 @@ module deck_model
   real(dp), parameter :: default_atol = 0.0_dp            !< *NEWTON ATOL [residual units]
   real(dp), parameter :: default_utol = 1.0e-8_dp         !< *NEWTON UTOL [-]
   integer, parameter :: default_max_iter = 25             !< *NEWTON MAX_ITER
-  real(dp), parameter :: default_tau_scale = 1.0_dp       !< *STABILIZATION TAU_SCALE [-]
+  real(dp), parameter :: default_tau_scale = 0.25_dp      !< *STABILIZATION TAU_SCALE [-] (bench/stabilization.csv)
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
@@ -508,7 +508,7 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER'])
+    call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE'])
     call require_no_data(d, ic)
     call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
     call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
@@ -517,6 +517,7 @@ contains
          m%newton%utol >= 0.0_dp, 'RTOL, ATOL and UTOL must be >= 0')
     call get_integer(d, ic, 'MAX_ITER', m%newton%max_iter, default_max_iter)
     call card_check(d, ic, m%newton%max_iter >= 1, 'MAX_ITER must be >= 1')
+    call get_yes_no(d, ic, 'REUSE', m%newton%reuse, .true.)
   end subroutine read_newton
 
   !> *STABILIZATION: tau factor, element size, viscous term in the residual.
@@ -532,7 +533,7 @@ contains
     call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, default_tau_scale)
     call card_check(d, ic, m%stab%tau_scale > 0.0_dp, 'TAU_SCALE must be > 0')
     call get_choice(d, ic, 'ELEMENT_SIZE', [character(len=kw) :: 'DIAGONAL', 'AREA', 'FLOW'], &
-         choice, 1)
+         choice, 2)
     m%stab%element_size = codes_size(choice)
     call get_yes_no(d, ic, 'VISCOUS_RESIDUAL', m%stab%viscous_in_residual, .true.)
   end subroutine read_stabilization

@@ -104,8 +104,8 @@ module model_types
   end type fluid_spec
 
   type, public :: stabilization_spec
-     real(dp) :: tau_scale = 1.0_dp         !< factor on tau [-]
-     integer :: element_size = hsize_diagonal
+     real(dp) :: tau_scale = 0.25_dp        !< factor on tau [-] (choice: bench/stabilization.csv)
+     integer :: element_size = hsize_area
      logical :: viscous_in_residual = .true. !< include -div(viscous stress) in the strong residual
   end type stabilization_spec
 
@@ -117,11 +117,13 @@ module model_types
   end type time_spec
 
   !> Newton convergence: stop when ||R|| <= atol + rtol ||R_0|| and ||dU|| <= utol ||U||.
+  !> reuse: keep the last factorisation while the residual falls fast (newton_solver).
   type, public :: newton_spec
      real(dp) :: rtol = 1.0e-10_dp
      real(dp) :: atol = 0.0_dp
      real(dp) :: utol = 1.0e-8_dp
      integer :: max_iter = 25
+     logical :: reuse = .true.
   end type newton_spec
 
   type, public :: solver_spec

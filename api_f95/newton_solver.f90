@@ -3,6 +3,11 @@
 !> Convergence test (stated in docs/theory.md):
 !>   ||R_free||_2 <= atol + rtol * ||R_free(U_0)||_2, and, unless the equations are linear
 !>   (Stokes), also max|dv| <= utol * max|v| and max|dp| <= utol * max|p| for the last increment.
+!> Factorisation reuse (*NEWTON, REUSE=YES, the default): after an iteration whose residual fell
+!> below reuse_ratio times the previous one, the next increment is solved with the factors of
+!> the last tangent (a chord step: one assembly and one solve, no factorisation); as soon as a
+!> chord step reduces the residual by less than that ratio, the tangent is factorised again.
+!> This changes the path, never the converged solution (the residual test is exact).
 module newton_solver
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use pakfsi_kinds, only: dp, ik
@@ -17,9 +22,13 @@ module newton_solver
   private
   public :: newton_report, newton_solve
 
+  !> Residual reduction per iteration below which the last factorisation is kept.
+  real(dp), parameter :: reuse_ratio = 0.05_dp
+
   !> What one Newton solve did.
   type :: newton_report
      integer :: iterations = 0          !< linear solves
+     integer :: factorizations = 0      !< of which with a new factorisation
      real(dp) :: resid0 = 0.0_dp        !< ||R_free|| at the first iterate
      real(dp) :: resid = 0.0_dp         !< ||R_free|| at the last iterate
   end type newton_report
@@ -44,14 +53,15 @@ contains
     type(newton_report), intent(out)   :: rep        !< iterations and residual norms
     real(dp), intent(in), optional     :: bforce(:,:) !< (2, nnode) nodal body force [N/m^3]
     real(dp), allocatable :: r(:)
-    real(dp) :: t0, dvmax, dpmax
+    real(dp) :: t0, dvmax, dpmax, resid_prev
     integer :: bad
-    logical :: linear
+    logical :: linear, refactor
     character(len=160) :: msg
     allocate (r(d%neq))
     linear = m%fluid%equations == eq_stokes
     dvmax = huge(1.0_dp)
     dpmax = huge(1.0_dp)
+    resid_prev = huge(1.0_dp)
     do
        t0 = wall_time()
        call assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad, bforce)
@@ -71,7 +81,13 @@ contains
                ' iterations: ||R|| = ', rep%resid, ', ||R_0|| = ', rep%resid0
           call fatal_error('newton_solve', trim(context)//': '//trim(msg), exit_numerical)
        end if
-       call solver_factorize(solver, sys%vals, context)
+       refactor = .not. (m%newton%reuse .and. rep%factorizations > 0 .and. &
+            rep%resid <= reuse_ratio * resid_prev)
+       if (refactor) then
+          call solver_factorize(solver, sys%vals, context)
+          rep%factorizations = rep%factorizations + 1
+       end if
+       resid_prev = rep%resid
        r = -r
        call solver_solve(solver, r, context)
        call scatter_increment(d, r, u, dvmax, dpmax)

@@ -5,6 +5,12 @@
  * 0-based happens inside pk_solver_set_pattern and nowhere else.
  *
  * Return codes: 0 = success; any other value is an error whose text pk_last_error() gives.
+ *
+ * Order of calls: pk_parallel_init on every rank; ranks > 0 call pk_worker_loop (it returns when
+ * rank 0 calls pk_parallel_finalize) and then pk_parallel_finalize; rank 0 creates, uses and
+ * frees its solvers (MUMPS handles only between pk_parallel_init and pk_parallel_finalize; every
+ * MUMPS call on rank 0 needs the workers inside pk_worker_loop, or it waits for them), then calls
+ * pk_parallel_finalize. UMFPACK handles need no MPI at all. Handles are not thread-safe.
  */
 #ifndef PAKFSI_C_H
 #define PAKFSI_C_H

@@ -19,6 +19,7 @@ static int mpi_is_running(void)
   return !finalised;
 }
 
+/* Number of ranks in MPI_COMM_WORLD; 1 when MPI is not running. */
 int pk_mpi_size(void)
 {
   int size = 1;
@@ -26,6 +27,7 @@ int pk_mpi_size(void)
   return size;
 }
 
+/* This process's rank in MPI_COMM_WORLD; 0 when MPI is not running. */
 int pk_mpi_rank(void)
 {
   int rank = 0;

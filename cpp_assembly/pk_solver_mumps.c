@@ -16,7 +16,8 @@ enum { INFOG7_AMD = 0, INFOG7_USER = 1, INFOG7_AMF = 2, INFOG7_SCOTCH = 3, INFOG
 /* MUMPS reports some sizes in millions when they are negative (INFOG(29)) or in MB (INFOG(22)). */
 static const double mumps_million = 1.0e6;
 
-/* The handle id sent to the workers: rank 0's handle address (unique among live handles). */
+/* The handle id sent to the workers: rank 0's handle address (unique among live handles).
+ *   h (in) handle */
 static int64_t handle_id(const pk_solver *h)
 {
   return (int64_t)(intptr_t)h;
@@ -89,7 +90,8 @@ static int32_t ordering_from_infog7(int infog7)
   }
 }
 
-/* Hand the current CSR arrays to the instance (rank 0's fields). */
+/* Hand the current CSR arrays and the ordering to the instance (rank 0's fields).
+ *   h (inout) handle whose mumps fields n, nnz, irn, jcn, a, perm_in are set */
 static void point_at_matrix(pk_solver *h)
 {
   DMUMPS_STRUC_C *m = h->mumps;
@@ -106,6 +108,9 @@ static void point_at_matrix(pk_solver *h)
  * Returns PK_OK or the error of METIS or MUMPS. */
 int pk_mumps_host_analyse(pk_solver *h)
 {
+  if (h->irn == NULL || h->jcn == NULL || h->perm_in == NULL)
+    return pk_fail(PK_ERR_INTERNAL, "pk_solver_factorize",
+                   "MUMPS arrays missing (an earlier pk_solver_set_pattern failed)");
   double t0 = pk_wall_time();
   int rc = pk_metis_nested_dissection(&h->a, h->perm_in);
   double t1 = pk_wall_time();

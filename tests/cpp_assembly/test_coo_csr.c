@@ -60,7 +60,8 @@ static double assembled_error(const pk_solver *h, const double *dense)
   return worst / scale;
 }
 
-/* An error text contains `needle`: printed and counted. */
+/* Check that the last error text contains `needle`: printed and counted.
+ *   log (inout) counts; what (in) what is checked; needle (in) expected substring */
 static void check_text(check_log *log, const char *what, const char *needle)
 {
   char text[ERROR_TEXT];
@@ -70,6 +71,7 @@ static void check_text(check_log *log, const char *what, const char *needle)
   if (ok) log->passed += 1; else log->failed += 1;
 }
 
+/* Run the checks of the file header on a UMFPACK handle (no MPI). */
 int main(void)
 {
   check_log log = {0, 0};

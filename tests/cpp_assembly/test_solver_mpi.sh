@@ -1,4 +1,5 @@
 #!/bin/bash
+# pakfsi-test: serial
 # Purpose: MUMPS on 2 MPI ranks (rank 0 drives, rank 1 serves pk_worker_loop) gives the same
 # solution as on 1 rank within 1e-10 relative and reports nprocs = 2; the Fortran bridge test
 # also passes on 2 ranks. Reference: the 1-rank solution of the same matrix (test_solver_stokes

@@ -50,7 +50,8 @@ static void require_ok(int rc, const char *call)
   pk_abort(1);
 }
 
-/* Parse the command line into o (bad arguments: exit 2). */
+/* Parse the command line into o (bad arguments: exit 2).
+ *   argc, argv (in) command line; o (out) options */
 static void parse_options(int argc, char **argv, options *o)
 {
   const int default_m = 32;
@@ -74,7 +75,8 @@ static void parse_options(int argc, char **argv, options *o)
   }
 }
 
-/* The base matrix of the tests (convection 20, PSPG-like alpha 1/12). */
+/* The base matrix of the tests (convection 20, PSPG-like alpha 1/12, delta 1e-3).
+ *   m (in) grid size; q1 (in) 1 for the Q1/Q1-like pattern */
 static stokes_params base_params(int m, int q1)
 {
   stokes_params p = {m, 20.0, 1.0 / 12.0, 1.0e-3, 12345, q1};
@@ -113,7 +115,8 @@ static void make_rhs(test_data *t, pk_solver *h)
   require_ok(pk_solver_matvec(h, t->x_exact, t->b), "pk_solver_matvec");
 }
 
-/* Write or compare MUMPS's solution with a file of another run (options --write-x/--compare-x). */
+/* Write or compare MUMPS's solution with a file of another run (options --write-x/--compare-x).
+ *   t (inout) test data with x_mumps; o (in) options */
 static void exchange_solution(test_data *t, const options *o)
 {
   int64_t n = t->a.n;
@@ -137,7 +140,8 @@ static void exchange_solution(test_data *t, const options *o)
   }
 }
 
-/* The full set of checks (see the file header). */
+/* The full set of checks (see the file header).
+ *   t (inout) test data, base matrix built; o (in) options */
 static void run_checks(test_data *t, const options *o)
 {
   const int64_t n = t->a.n;
@@ -240,7 +244,8 @@ static void run_checks(test_data *t, const options *o)
   pk_solver_free(umf);
 }
 
-/* Factorisation times of MUMPS (and UMFPACK) on the base matrix (option --bench). */
+/* Factorisation times of MUMPS (and UMFPACK) on the base matrix (option --bench).
+ *   t (inout) test data, base matrix built; o (in) options */
 static void run_bench(test_data *t, const options *o)
 {
   pk_solver *umf = NULL, *mumps = NULL;
@@ -273,6 +278,8 @@ static void run_bench(test_data *t, const options *o)
   pk_solver_free(umf);
 }
 
+/* Rank 0 runs the checks (or the benchmark); ranks > 0 serve MUMPS in pk_worker_loop.
+ *   argc, argv (in) command line, see the file header */
 int main(int argc, char **argv)
 {
   int32_t rank = 0, size = 1;

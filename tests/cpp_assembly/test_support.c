@@ -45,7 +45,8 @@ int check_summary(const check_log *log, const char *program)
   return log->failed == 0 && log->passed > 0 ? 0 : 1;
 }
 
-/* splitmix64 step: next 64 random bits of r. */
+/* splitmix64 step: next 64 random bits of r.
+ *   r (inout) stream */
 static uint64_t rng_next(rng_stream *r)
 {
   uint64_t z = (r->state += 0x9E3779B97F4A7C15ULL);
@@ -54,12 +55,16 @@ static uint64_t rng_next(rng_stream *r)
   return z ^ (z >> 31);
 }
 
+/* Next double of r, uniform in [0, 1).
+ *   r (inout) stream */
 double rng_uniform(rng_stream *r)
 {
   const double two_to_minus_53 = 1.0 / 9007199254740992.0;
   return (double)(rng_next(r) >> 11) * two_to_minus_53;
 }
 
+/* Next integer of r, uniform in 0..bound-1 (bound >= 1).
+ *   r (inout) stream; bound (in) number of values */
 int64_t rng_below(rng_stream *r, int64_t bound)
 {
   return (int64_t)(rng_next(r) % (uint64_t)bound);
@@ -71,7 +76,8 @@ typedef struct {
   pk_idx capacity;
 } coo_builder;
 
-/* Append the entry (row, col) = value as two duplicate triplets (0.25 and 0.75 of it). */
+/* Append the entry (row, col) = value as two duplicate triplets (0.25 and 0.75 of it).
+ *   b (inout) builder with room; row, col (in) 1-based; value (in) entry of A */
 static void add_split(coo_builder *b, pk_idx row, pk_idx col, double value)
 {
   const double first_share = 0.25;
@@ -81,13 +87,15 @@ static void add_split(coo_builder *b, pk_idx row, pk_idx col, double value)
   a->nnz++;
 }
 
-/* 1-based equation of component c (0 u, 1 v, 2 p) at node (i, j) of the m x m grid. */
+/* 1-based equation of component c (0 u, 1 v, 2 p) at node (i, j) of the m x m grid.
+ *   m (in) grid size; i, j (in) 0-based node position; c (in) component */
 static pk_idx dof(int m, int i, int j, int c)
 {
   return (pk_idx)3 * ((pk_idx)j * m + i) + c + 1;
 }
 
-/* Add the rows of node (i, j): momentum u, v and continuity p. */
+/* Add the rows of node (i, j) in the 5-point variant: momentum u, v and continuity p.
+ *   b (inout) builder; p (in) parameters; i, j (in) 0-based node position */
 static void add_node(coo_builder *b, const stokes_params *p, int i, int j)
 {
   const int m = p->m;
@@ -120,7 +128,8 @@ static void add_node(coo_builder *b, const stokes_params *p, int i, int j)
 }
 
 /* Add the rows of node (i, j) in the Q1/Q1-like variant: every node of the 3 x 3 neighbourhood
- * couples with a full 3 x 3 block (u, v, p). */
+ * couples with a full 3 x 3 block (u, v, p).
+ *   b (inout) builder; p (in) parameters; i, j (in) 0-based node position */
 static void add_node_q1(coo_builder *b, const stokes_params *p, int i, int j)
 {
   const int m = p->m;
@@ -154,6 +163,9 @@ static void add_node_q1(coo_builder *b, const stokes_params *p, int i, int j)
     }
 }
 
+/* Build the Stokes-like matrix of p (see test_support.h) as shuffled COO triplets.
+ *   p (in) parameters; out (out) matrix, arrays malloc'd (free with coo_free)
+ * Returns 0, or 1 when out of memory. */
 int stokes_build(const stokes_params *p, coo_matrix *out)
 {
   const pk_idx per_node_max = p->q1 ? 2 * 9 * 9 : 2 * (2 * (1 + 4 + 4 + 4 + 1) + (1 + 4));
@@ -182,6 +194,9 @@ int stokes_build(const stokes_params *p, coo_matrix *out)
   return 0;
 }
 
+/* Append A(1,n) = A(n,1) = value as two triplets (changes the pattern).
+ *   a (inout) matrix, arrays grown; value (in) entry value
+ * Returns 0, or 1 when out of memory. */
 int coo_add_corner_coupling(coo_matrix *a, double value)
 {
   const pk_idx added = 2;
@@ -198,6 +213,8 @@ int coo_add_corner_coupling(coo_matrix *a, double value)
   return 0;
 }
 
+/* Free the arrays of a and leave it empty.
+ *   a (inout) matrix */
 void coo_free(coo_matrix *a)
 {
   free(a->irow); free(a->jcol); free(a->val);
@@ -205,6 +222,8 @@ void coo_free(coo_matrix *a)
   a->n = a->nnz = 0;
 }
 
+/* Euclidean norm of x.
+ *   n (in) length; x (in) (n) vector */
 double norm2(int64_t n, const double *x)
 {
   double s = 0.0;
@@ -212,6 +231,8 @@ double norm2(int64_t n, const double *x)
   return sqrt(s);
 }
 
+/* Euclidean norm of x - y.
+ *   n (in) length; x, y (in) (n) vectors */
 double norm2_diff(int64_t n, const double *x, const double *y)
 {
   double s = 0.0;
