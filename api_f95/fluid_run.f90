@@ -6,8 +6,9 @@ module fluid_run
   use model_types, only: model
   use mesh_types, only: quad_mesh
   use fluid_mesh_builder, only: make_fluid_mesh
-  use fluid_dofs, only: dof_map, number_fluid_equations, apply_dirichlet, ndof_node
-  use fluid_assembly, only: fluid_system, build_fluid_pattern
+  use fluid_dofs, only: apply_dirichlet
+  use fluid_assembly, only: fluid_system
+  use fluid_problem, only: fluid_state, fluid_setup
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use fluid_postprocess, only: part_forces, part_fluxes, probe_values
@@ -32,15 +33,13 @@ contains
     logical, intent(in)              :: quiet  !< no progress lines
     type(phase_times), intent(inout) :: times  !< phase timers (deck time already in)
     type(quad_mesh) :: q
-    type(dof_map) :: d
-    type(fluid_system) :: sys
+    type(fluid_state) :: f
     type(sparse_solver) :: solver
     type(bucket_grid) :: grid
     type(run_files) :: rf
     type(run_quantities) :: qy
     type(newton_report) :: rep
     type(pk_solver_stats_t) :: st
-    real(dp), allocatable :: u(:,:), uold(:,:)
     real(dp) :: t, dt, t_start, t0
     integer :: nsteps, step, total_iter
     character(len=200) :: line
@@ -49,19 +48,16 @@ contains
     call execute_command_line('mkdir -p '//trim(dir)//'/mesh')
     call make_fluid_mesh(m, trim(dir)//'/mesh', 'initial mesh', q, times)
     t0 = wall_time()
-    call number_fluid_equations(m, q, d)
-    call build_fluid_pattern(q, d, sys)
+    call fluid_setup(f, m, q)
     call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, d%neq, sys%irow, sys%jcol)
+    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
     call build_bucket_grid(q, grid)
     times%numbering = times%numbering + wall_time() - t0
     write (line, '(a,i0,a,i0,a,i0,a)') 'pakfsi: mesh ', q%nnode, ' nodes, ', q%nelem, &
-         ' quads, ', d%neq, ' equations'
+         ' quads, ', f%d%neq, ' equations'
     call info_message(trim(line))
     call open_history(m, rf, dir)
     call open_results(rf)
-    allocate (u(ndof_node, q%nnode), uold(ndof_node, q%nnode))
-    u = 0.0_dp
     if (m%time%steady) then
        nsteps = 1
        dt = 0.0_dp
@@ -73,17 +69,20 @@ contains
     mesh_written = .false.
     do step = 1, nsteps
        t = step * dt
-       uold = u
-       call apply_dirichlet(m, q, d, t, m%time%steady, u)
+       f%uold = f%u
+       f%t = t
+       f%dt = dt
+       f%steady = m%time%steady
+       call apply_dirichlet(m, q, f%d, t, m%time%steady, f%u)
        write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
-       call newton_solve(m, q, d, sys, solver, u, uold, dt, t, m%time%steady, trim(line), times, rep)
+       call newton_solve(f, solver, m%newton, trim(line), times, rep)
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
-       call step_quantities(m, q, sys, grid, u, step, t, dt, rep, qy)
+       call step_quantities(m, q, f%sys, grid, f%u, step, t, dt, rep, qy)
        call write_history_row(m, rf, qy)
        output_step = m%time%steady .or. modulo(step, m%time%output_every) == 0 .or. step == nsteps
        if (output_step) then
-          call write_fields(rf, q, mesh_name, .not. mesh_written, step, t, u)
+          call write_fields(rf, q, mesh_name, .not. mesh_written, step, t, f%u)
           mesh_written = .true.
        end if
        times%output = times%output + wall_time() - t0
@@ -95,7 +94,7 @@ contains
     times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
     times%solve = st%t_solve
     times%total = times%total + wall_time() - t_start
-    call write_summary(m, dir, q, int(d%neq, kind=8), nsteps, total_iter, qy, st, times)
+    call write_summary(m, dir, q, int(f%d%neq, kind=8), nsteps, total_iter, qy, st, times)
     call solver_close(solver)
   end subroutine run_fluid_model
 

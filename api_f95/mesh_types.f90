@@ -32,4 +32,19 @@ module mesh_types
      integer, allocatable :: edge(:,:)         !< (2, nedge) boundary edges, fluid domain on the left
      integer, allocatable :: edge_marker(:)    !< (nedge) part index of each boundary edge
   end type quad_mesh
+
+  !> A structured solid mesh, built once from the deck and moving with the material
+  !> (reference coordinates; the displacements live in the solid's state).
+  type, public :: solid_mesh
+     integer :: nnode = 0
+     real(dp), allocatable :: x0(:,:)          !< (2, nnode) reference coordinates [m]
+     integer :: nelem = 0
+     integer, allocatable :: conn(:,:)         !< (4, nelem) counter-clockwise node ids
+     integer :: nedge = 0
+     integer, allocatable :: edge(:,:)         !< (2, nedge) boundary edges, the solid on their left
+     integer, allocatable :: edge_set(:)       !< (nedge) index into set_names
+     character(len=16), allocatable :: set_names(:)  !< names of the edge sets (left, right, ..., contour, axis)
+     integer, allocatable :: contour(:)        !< the outer contour nodes in counter-clockwise order
+                                               !< (FSI interface; a disk on the axis: from axis to axis)
+  end type solid_mesh
 end module mesh_types

@@ -39,6 +39,20 @@ module model_types
   integer, parameter, public :: hsize_flow     = 3  !< element length in the local flow direction (Tezduyar)
   ! Linear solvers.
   integer, parameter, public :: solver_mumps = 1, solver_umfpack = 2
+  ! Solid materials (pak_f77/solid, docs/theory.md).
+  integer, parameter, public :: mat_svk = 1           !< St. Venant-Kirchhoff
+  integer, parameter, public :: mat_neohooke = 2      !< compressible neo-Hookean
+  integer, parameter, public :: mat_viscoelastic = 3  !< neo-Hookean + Kelvin-Voigt viscous stress
+  ! Solid element formulations.
+  integer, parameter, public :: form_displacement = 0     !< plain 2x2 displacement (locks as nu -> 0.5)
+  integer, parameter, public :: form_mean_dilatation = 1  !< Q1/P0 mean dilatation, pressure condensed
+  integer, parameter, public :: form_incompressible = 2   !< Q1/P0 with a pressure unknown, nu = 0.5
+  ! Solid shapes (structured meshes built once from the deck).
+  integer, parameter, public :: shape_disk = 1       !< O-grid disk (half disk on the axis if axisymmetric)
+  integer, parameter, public :: shape_rectangle = 2  !< nx x ny elements
+  ! Time-integration schemes of the solid (velocity form).
+  integer, parameter, public :: scheme_euler = 1        !< backward Euler: u = u_t + dt v (the paper's eq. 5-8)
+  integer, parameter, public :: scheme_trapezoidal = 2  !< trapezoidal: u = u_t + dt (v_t + v)/2, forces averaged
 
   !> One piece of the closed outer boundary of the fluid domain.
   type, public :: boundary_piece
@@ -111,6 +125,8 @@ module model_types
 
   type, public :: time_spec
      logical :: steady = .true.
+     integer :: load_steps = 1              !< steady/static: load increments (factor k/N)
+     integer :: scheme = scheme_euler       !< solid time integration
      real(dp) :: dt = 0.0_dp                !< time step [s]
      real(dp) :: end_time = 0.0_dp          !< [s]
      integer :: output_every = 1            !< write fields every this many steps
@@ -156,6 +172,47 @@ module model_types
      integer :: from = 0, to = 0            !< indices into model%probes
   end type pressure_drop_spec
 
+  !> A load on a named edge set of a solid: dead traction (per reference area) and/or a
+  !> follower pressure (normal to the current surface).
+  type, public :: solid_load
+     character(len=name_len) :: edge = ' '  !< edge set: left, right, bottom, top (rectangle), contour (disk)
+     real(dp) :: traction(2) = 0.0_dp       !< dead traction per reference area [Pa]
+     real(dp) :: pressure = 0.0_dp          !< follower pressure on the current surface [Pa]
+     real(dp) :: ramp_time = 0.0_dp         !< (1 - cos(pi t/T))/2 ramp [s]; 0 = none
+     integer :: line = 0
+  end type solid_load
+
+  !> A solid body: material, shape and structured mesh parameters, supports and loads.
+  type, public :: solid_spec
+     character(len=name_len) :: name = ' '
+     integer :: line = 0                    !< deck line of the *SOLID card
+     integer :: material = mat_neohooke
+     real(dp) :: density = 0.0_dp           !< reference density [kg/m^3]
+     real(dp) :: young = 0.0_dp             !< Young's modulus [Pa]
+     real(dp) :: poisson = 0.0_dp           !< Poisson's ratio [-] (0.5 with form_incompressible)
+     real(dp) :: viscosity = 0.0_dp         !< Kelvin-Voigt viscosity [Pa s]
+     integer :: formulation = form_mean_dilatation
+     real(dp) :: gravity(2) = 0.0_dp        !< body force per unit mass [m/s^2]
+     integer :: shape = 0                   !< shape_disk or shape_rectangle (0: no shape card yet)
+     integer :: shape_line = 0              !< deck line of the shape card
+     real(dp) :: center(2) = 0.0_dp         !< disk centre [m]
+     real(dp) :: radius = 0.0_dp            !< disk radius [m]
+     integer :: n_contour = 0               !< disk: contour nodes (full circle; multiple of 4)
+     integer :: n_layers = 0                !< disk: radial element layers outside the square core
+     real(dp) :: corner0(2) = 0.0_dp        !< rectangle lower-left corner [m]
+     real(dp) :: corner1(2) = 0.0_dp        !< rectangle upper-right corner [m]
+     integer :: nx = 0, ny = 0              !< rectangle elements along x and y
+     character(len=name_len), allocatable :: clamped(:)  !< edge sets with u = v = 0
+     type(solid_load), allocatable :: loads(:)
+  end type solid_spec
+
+  !> A tracked material point: the solid node nearest to x in the reference mesh.
+  type, public :: track_point
+     character(len=name_len) :: name = ' '
+     integer :: solid = 0                   !< index into model%solids
+     real(dp) :: x(2) = 0.0_dp              !< reference position [m]
+  end type track_point
+
   !> Everything a deck says.
   type, public :: model
      character(len=path_len) :: deck_file = ' '
@@ -174,5 +231,7 @@ module model_types
      type(force_set), allocatable :: forces(:)
      type(coefficient_spec) :: coefficients
      type(pressure_drop_spec), allocatable :: pressure_drops(:)
+     type(solid_spec), allocatable :: solids(:)
+     type(track_point), allocatable :: tracks(:)
   end type model
 end module model_types

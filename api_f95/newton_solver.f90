@@ -1,8 +1,10 @@
-!> Purpose: Newton's method on the assembled fluid system for one time step (or a steady
-!> state), the paper's incremental-iterative form (eq. 4): K dU = -R(U), U <- U + dU.
+!> Purpose: Newton's method for one time step (or a steady state) of any assembled system, the
+!> paper's incremental-iterative form (eq. 4): K dU = -R(U), U <- U + dU. The system (fluid,
+!> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
 !> Convergence test (stated in docs/theory.md):
 !>   ||R_free||_2 <= atol + rtol * ||R_free(U_0)||_2, and, unless the equations are linear
-!>   (Stokes), also max|dv| <= utol * max|v| and max|dp| <= utol * max|p| for the last increment.
+!>   (Stokes), also max|dv| <= utol * max|v| and max|dp| <= utol * max|p| for the last increment
+!>   (v: the velocity-like unknowns, p: the pressure-like ones).
 !> Factorisation reuse (*NEWTON, REUSE=YES, the default): after an iteration whose residual fell
 !> below reuse_ratio times the previous one, the next increment is solved with the factors of
 !> the last tangent (a chord step: one assembly and one solve, no factorisation); as soon as a
@@ -11,16 +13,13 @@
 module newton_solver
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use pakfsi_kinds, only: dp, ik
-  use model_types, only: model, eq_stokes
-  use mesh_types, only: quad_mesh
-  use fluid_dofs, only: dof_map
-  use fluid_assembly, only: fluid_system, assemble_fluid
-  use linear_solver, only: sparse_solver, solver_factorize, solver_solve
+  use model_types, only: newton_spec
+  use linear_solver, only: sparse_solver, solver_solve
   use run_timers, only: phase_times, wall_time
   use error_handling, only: fatal_error, exit_numerical
   implicit none
   private
-  public :: newton_report, newton_solve
+  public :: newton_report, newton_solve, nonlinear_system
 
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
@@ -33,121 +32,124 @@ module newton_solver
      real(dp) :: resid = 0.0_dp         !< ||R_free|| at the last iterate
   end type newton_report
 
+  !> A system Newton can solve: it assembles its residual and tangent at its current state,
+  !> factorises the tangent and takes increments.
+  type, abstract :: nonlinear_system
+   contains
+     procedure(equation_count_iface), deferred :: equation_count
+     procedure(assemble_iface), deferred :: assemble
+     procedure(factorize_iface), deferred :: factorize
+     procedure(increment_iface), deferred :: apply_increment
+     procedure(norms_iface), deferred :: state_norms
+     procedure(linear_iface), deferred :: is_linear
+  end type nonlinear_system
+
+  abstract interface
+     !> Number of free equations.
+     function equation_count_iface(self) result(n)
+       import :: nonlinear_system, ik
+       class(nonlinear_system), intent(in) :: self
+       integer(ik) :: n
+     end function equation_count_iface
+     !> Assemble at the current state: r(neq) the free residual; bad /= '' names a failure
+     !> (e.g. an inverted element), which is fatal.
+     subroutine assemble_iface(self, r, bad)
+       import :: nonlinear_system, dp
+       class(nonlinear_system), intent(inout) :: self
+       real(dp), intent(out) :: r(:)
+       character(len=*), intent(out) :: bad
+     end subroutine assemble_iface
+     !> Factorise the tangent of the last assembly.
+     subroutine factorize_iface(self, solver, context)
+       import :: nonlinear_system, sparse_solver
+       class(nonlinear_system), intent(inout) :: self
+       type(sparse_solver), intent(inout) :: solver
+       character(len=*), intent(in) :: context
+     end subroutine factorize_iface
+     !> State += du; returns the max velocity-like and pressure-like increments.
+     subroutine increment_iface(self, du, dvmax, dpmax)
+       import :: nonlinear_system, dp
+       class(nonlinear_system), intent(inout) :: self
+       real(dp), intent(in) :: du(:)
+       real(dp), intent(out) :: dvmax, dpmax
+     end subroutine increment_iface
+     !> Max |velocity-like| and |pressure-like| values of the state.
+     subroutine norms_iface(self, vmax, pmax)
+       import :: nonlinear_system, dp
+       class(nonlinear_system), intent(in) :: self
+       real(dp), intent(out) :: vmax, pmax
+     end subroutine norms_iface
+     !> True when the residual is linear in the state (one solve suffices).
+     logical function linear_iface(self)
+       import :: nonlinear_system
+       class(nonlinear_system), intent(in) :: self
+     end function linear_iface
+  end interface
+
 contains
 
-  !> Solve R(u) = 0 for the free dofs of u (prescribed entries of u must be set by the caller).
-  subroutine newton_solve(m, q, d, sys, solver, u, uold, dt, t, steady, context, times, rep, &
-       bforce)
-    type(model), intent(in)            :: m          !< the model
-    type(quad_mesh), intent(in)        :: q          !< the mesh
-    type(dof_map), intent(in)          :: d          !< the numbering
-    type(fluid_system), intent(inout)  :: sys        !< assembled system (work)
-    type(sparse_solver), intent(inout) :: solver     !< the linear solver (pattern set)
-    real(dp), intent(inout)            :: u(:,:)     !< (3, nnode) state, updated to the solution
-    real(dp), intent(in)               :: uold(:,:)  !< (3, nnode) state at the start of the step
-    real(dp), intent(in)               :: dt         !< time step [s], 0 = steady
-    real(dp), intent(in)               :: t          !< time at the end of the step [s]
-    logical, intent(in)                :: steady     !< steady run
-    character(len=*), intent(in)       :: context    !< e.g. 'step 12 (t = 0.12 s)', for messages
-    type(phase_times), intent(inout)   :: times      !< assembly time accumulated here
-    type(newton_report), intent(out)   :: rep        !< iterations and residual norms
-    real(dp), intent(in), optional     :: bforce(:,:) !< (2, nnode) nodal body force [N/m^3]
+  !> Solve R(state) = 0 for the free unknowns of `sys` (prescribed values set by the caller).
+  subroutine newton_solve(sys, solver, tol, context, times, rep)
+    class(nonlinear_system), intent(inout) :: sys      !< the system, state updated to the solution
+    type(sparse_solver), intent(inout)     :: solver   !< linear solver (pattern set)
+    type(newton_spec), intent(in)          :: tol      !< tolerances, iteration limit, reuse
+    character(len=*), intent(in)           :: context  !< e.g. 'step 12 (t = 0.12 s)', for messages
+    type(phase_times), intent(inout)       :: times    !< assembly time accumulated here
+    type(newton_report), intent(out)       :: rep      !< iterations and residual norms
     real(dp), allocatable :: r(:)
     real(dp) :: t0, dvmax, dpmax, resid_prev
-    integer :: bad
-    logical :: linear, refactor
+    character(len=200) :: bad
     character(len=160) :: msg
-    allocate (r(d%neq))
-    linear = m%fluid%equations == eq_stokes
+    allocate (r(sys%equation_count()))
     dvmax = huge(1.0_dp)
     dpmax = huge(1.0_dp)
     resid_prev = huge(1.0_dp)
     do
        t0 = wall_time()
-       call assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad, bforce)
+       call sys%assemble(r, bad)
        times%assembly = times%assembly + wall_time() - t0
-       if (bad > 0) then
-          write (msg, '(a,i0,a)') 'element ', bad, ' has a non-positive Jacobian (inverted or degenerate)'
-          call fatal_error('newton_solve', trim(context)//': '//trim(msg), exit_numerical)
-       end if
-       call gather_free(d, sys%resid, r)
+       if (len_trim(bad) > 0) call fatal_error('newton_solve', trim(context)//': '//trim(bad), &
+            exit_numerical)
        rep%resid = norm2(r)
        if (rep%iterations == 0) rep%resid0 = rep%resid
        if (.not. ieee_is_finite(rep%resid)) call fatal_error('newton_solve', trim(context)// &
             ': the residual is not finite (diverging Newton iteration)', exit_numerical)
-       if (converged(m, rep, linear, dvmax, dpmax, u)) exit
-       if (rep%iterations >= m%newton%max_iter) then
+       if (converged(sys, tol, rep, dvmax, dpmax)) exit
+       if (rep%iterations >= tol%max_iter) then
           write (msg, '(a,i0,a,es10.3,a,es10.3)') 'Newton did not converge in ', rep%iterations, &
                ' iterations: ||R|| = ', rep%resid, ', ||R_0|| = ', rep%resid0
           call fatal_error('newton_solve', trim(context)//': '//trim(msg), exit_numerical)
        end if
-       refactor = .not. (m%newton%reuse .and. rep%factorizations > 0 .and. &
-            rep%resid <= reuse_ratio * resid_prev)
-       if (refactor) then
-          call solver_factorize(solver, sys%vals, context)
+       if (.not. (tol%reuse .and. rep%factorizations > 0 .and. &
+            rep%resid <= reuse_ratio * resid_prev)) then
+          call sys%factorize(solver, context)
           rep%factorizations = rep%factorizations + 1
        end if
        resid_prev = rep%resid
        r = -r
        call solver_solve(solver, r, context)
-       call scatter_increment(d, r, u, dvmax, dpmax)
+       call sys%apply_increment(r, dvmax, dpmax)
        rep%iterations = rep%iterations + 1
     end do
   end subroutine newton_solve
 
   !> The convergence test stated in the module header.
-  logical function converged(m, rep, linear, dvmax, dpmax, u)
-    type(model), intent(in)         :: m       !< the model (tolerances)
-    type(newton_report), intent(in) :: rep     !< residual norms so far
-    logical, intent(in)             :: linear  !< Stokes: the residual test suffices
-    real(dp), intent(in)            :: dvmax, dpmax  !< last increments' max norms
-    real(dp), intent(in)            :: u(:,:)  !< current state
+  logical function converged(sys, tol, rep, dvmax, dpmax)
+    class(nonlinear_system), intent(in) :: sys           !< the system
+    type(newton_spec), intent(in)       :: tol           !< tolerances
+    type(newton_report), intent(in)     :: rep           !< residual norms so far
+    real(dp), intent(in)                :: dvmax, dpmax  !< last increments' max norms
+    real(dp) :: vmax, pmax
     logical :: small_residual
-    small_residual = rep%resid <= m%newton%atol + m%newton%rtol * rep%resid0
+    small_residual = rep%resid <= tol%atol + tol%rtol * rep%resid0
     if (rep%iterations == 0) then
-       converged = rep%resid <= m%newton%atol
-    else if (linear) then
+       converged = rep%resid <= tol%atol
+    else if (sys%is_linear()) then
        converged = small_residual
     else
-       converged = small_residual .and. dvmax <= m%newton%utol * maxval(abs(u(1:2, :))) &
-            .and. dpmax <= m%newton%utol * max(maxval(abs(u(3, :))), tiny(1.0_dp))
+       call sys%state_norms(vmax, pmax)
+       converged = small_residual .and. dvmax <= tol%utol * vmax .and. &
+            dpmax <= tol%utol * max(pmax, tiny(1.0_dp))
     end if
   end function converged
-
-  !> r(id) = R(dof) for every free dof.
-  subroutine gather_free(d, resid, r)
-    type(dof_map), intent(in) :: d           !< the numbering
-    real(dp), intent(in)      :: resid(:,:)  !< (3, nnode) nodal residual
-    real(dp), intent(out)     :: r(:)        !< (neq) free part
-    integer :: node, k
-    do node = 1, size(resid, 2)
-       do k = 1, size(resid, 1)
-          if (d%id(k, node) > 0) r(d%id(k, node)) = resid(k, node)
-       end do
-    end do
-  end subroutine gather_free
-
-  !> u(dof) += du(id) for every free dof; returns the max velocity and pressure increments.
-  subroutine scatter_increment(d, du, u, dvmax, dpmax)
-    type(dof_map), intent(in) :: d        !< the numbering
-    real(dp), intent(in)      :: du(:)    !< (neq) increment
-    real(dp), intent(inout)   :: u(:,:)   !< (3, nnode) state
-    real(dp), intent(out)     :: dvmax, dpmax  !< max |dv| [m/s], max |dp| [Pa]
-    integer :: node, k
-    integer(ik) :: i
-    dvmax = 0.0_dp
-    dpmax = 0.0_dp
-    do node = 1, size(u, 2)
-       do k = 1, size(u, 1)
-          i = d%id(k, node)
-          if (i == 0) cycle
-          u(k, node) = u(k, node) + du(i)
-          if (k == 3) then
-             dpmax = max(dpmax, abs(du(i)))
-          else
-             dvmax = max(dvmax, abs(du(i)))
-          end if
-       end do
-    end do
-  end subroutine scatter_increment
 end module newton_solver

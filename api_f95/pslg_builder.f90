@@ -100,23 +100,14 @@ contains
 
   !> Append the points of segment a-b (a included, b excluded) spaced by the size field.
   subroutine add_straight(m, a, b, part, loop)
-    type(model), intent(in)         :: m        !< the model
+    type(model), intent(in)         :: m           !< the model
     real(dp), intent(in)            :: a(2), b(2)  !< segment ends [m]
-    integer, intent(in)             :: part     !< its part index
-    type(point_list), intent(inout) :: loop     !< the loop being built
-    real(dp), allocatable :: s(:)
-    integer :: j
-    call spacing_parameters(m, line_sample, 1, s)
-    do j = 1, size(s) - 1
-       call push_point(loop, a + s(j) * (b - a), part)
-    end do
-  contains
-    !> Point of the segment at parameter t.
-    function line_sample(t) result(x)
-      real(dp), intent(in) :: t
-      real(dp) :: x(2)
-      x = a + t * (b - a)
-    end function line_sample
+    integer, intent(in)             :: part        !< its part index
+    type(point_list), intent(inout) :: loop        !< the loop being built
+    type(boundary_piece) :: segment
+    segment%part = part
+    segment%points = reshape([a, b], [2, 2])
+    call add_curve(m, segment, loop, 1)
   end subroutine add_straight
 
   !> Append the points of an arc (start included, end excluded) spaced by the size field.
@@ -125,53 +116,63 @@ contains
     type(boundary_piece), intent(in) :: p             !< the arc
     type(point_list), intent(inout)  :: loop          !< the loop being built
     integer, intent(in), optional    :: min_segments  !< fewest segments (full circles)
-    real(dp), allocatable :: s(:)
-    integer :: j, nmin
+    integer :: nmin
     nmin = 1
     if (present(min_segments)) nmin = min_segments
-    call spacing_parameters(m, arc_sample, nmin, s)
-    do j = 1, size(s) - 1
-       call push_point(loop, arc_point(p, s(j)), p%part)
-    end do
-  contains
-    !> Point of the arc at parameter t.
-    function arc_sample(t) result(x)
-      real(dp), intent(in) :: t
-      real(dp) :: x(2)
-      x = arc_point(p, t)
-    end function arc_sample
+    call add_curve(m, p, loop, nmin)
   end subroutine add_arc
 
-  !> Parameters 0 = s(1) < ... < s(n+1) = 1 of a curve x(t), t in [0,1], equidistributing the
-  !> integral of ds / h(x): n = max(nmin, nint(integral)) segments, each about one local size long.
-  subroutine spacing_parameters(m, curve, nmin, s)
-    type(model), intent(in) :: m                  !< the model (size field)
-    interface
-       function curve(t) result(x)
-         import :: dp
-         real(dp), intent(in) :: t
-         real(dp) :: x(2)
-       end function curve
-    end interface
-    integer, intent(in)                :: nmin    !< fewest segments
-    real(dp), allocatable, intent(out) :: s(:)    !< the parameters
+  !> Append the points of a curve (an arc, or a straight piece from points(:,1) to points(:,2)):
+  !> start included, end excluded.
+  subroutine add_curve(m, c, loop, nmin)
+    type(model), intent(in)          :: m     !< the model
+    type(boundary_piece), intent(in) :: c     !< the curve
+    type(point_list), intent(inout)  :: loop  !< the loop being built
+    integer, intent(in)              :: nmin  !< fewest segments
+    real(dp), allocatable :: s(:)
+    integer :: j
+    call spacing_parameters(m, c, nmin, s)
+    do j = 1, size(s) - 1
+       call push_point(loop, curve_point(c, s(j)), c%part)
+    end do
+  end subroutine add_curve
+
+  !> Point of a curve at parameter t in [0, 1].
+  pure function curve_point(c, t) result(x)
+    type(boundary_piece), intent(in) :: c  !< an arc, or a straight piece (two points)
+    real(dp), intent(in)             :: t  !< parameter [-]
+    real(dp) :: x(2)                       !< point [m]
+    if (c%kind == piece_arc) then
+       x = arc_point(c, t)
+    else
+       x = c%points(:, 1) + t * (c%points(:, 2) - c%points(:, 1))
+    end if
+  end function curve_point
+
+  !> Parameters 0 = s(1) < ... < s(n+1) = 1 of curve c equidistributing the integral of
+  !> ds / h(x): n = max(nmin, nint(integral)) segments, each about one local size long.
+  subroutine spacing_parameters(m, c, nmin, s)
+    type(model), intent(in)            :: m     !< the model (size field)
+    type(boundary_piece), intent(in)   :: c     !< the curve
+    integer, intent(in)                :: nmin  !< fewest segments
+    real(dp), allocatable, intent(out) :: s(:)  !< the parameters
     real(dp), allocatable :: cum(:)
     real(dp) :: hmin, length, target, xa(2), xb(2), w
     integer :: nsample, i, j, n
     hmin = smallest_size(m)
     length = 0.0_dp
-    xa = curve(0.0_dp)
+    xa = curve_point(c, 0.0_dp)
     do i = 1, 64
-       xb = curve(real(i, dp) / 64.0_dp)
+       xb = curve_point(c, real(i, dp) / 64.0_dp)
        length = length + norm2(xb - xa)
        xa = xb
     end do
     nsample = max(64, min(10000000, ceiling(samples_per_size * length / hmin)))
     allocate (cum(0:nsample))
     cum(0) = 0.0_dp
-    xa = curve(0.0_dp)
+    xa = curve_point(c, 0.0_dp)
     do i = 1, nsample
-       xb = curve(real(i, dp) / nsample)
+       xb = curve_point(c, real(i, dp) / nsample)
        cum(i) = cum(i - 1) + norm2(xb - xa) / mesh_size_at(m, 0.5_dp * (xa + xb))
        xa = xb
     end do

@@ -3,7 +3,7 @@
 include ../config.mk
 
 OBJDIR  := $(BUILD)/pak_f77
-SOURCES := $(wildcard shape/*.f fluid/*.f)
+SOURCES := $(wildcard */*.f)
 OBJECTS := $(patsubst %.f,$(OBJDIR)/%.o,$(SOURCES))
 
 .PHONY: all clean

@@ -14,8 +14,7 @@ program test_mms
   use mesh_types, only: quad_mesh
   use deck_model, only: read_model
   use fluid_mesh_builder, only: make_fluid_mesh
-  use fluid_dofs, only: dof_map, number_fluid_equations, ndof_node
-  use fluid_assembly, only: fluid_system, build_fluid_pattern
+  use fluid_problem, only: fluid_state, fluid_setup
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_timers, only: phase_times
@@ -85,12 +84,10 @@ contains
     integer, intent(in)   :: lev        !< level number (work folder name)
     type(model) :: m
     type(quad_mesh) :: q
-    type(dof_map) :: d
-    type(fluid_system) :: sys
+    type(fluid_state) :: f
     type(sparse_solver) :: solver
     type(phase_times) :: times
     type(newton_report) :: rep
-    real(dp), allocatable :: u(:,:), uold(:,:), bf(:,:)
     character(len=16) :: dir
     integer :: node, k
     call read_model(trim(root)//'/tests/api_f95/decks/mms_square.dat', m)
@@ -100,25 +97,22 @@ contains
     write (dir, '(a,i0)') 'level', lev
     call execute_command_line('mkdir -p '//trim(dir))
     call make_fluid_mesh(m, trim(dir), 'mms level', q, times)
-    call number_fluid_equations(m, q, d)
-    call build_fluid_pattern(q, d, sys)
+    call fluid_setup(f, m, q)
     call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, d%neq, sys%irow, sys%jcol)
-    allocate (u(ndof_node, q%nnode), uold(ndof_node, q%nnode), bf(2, q%nnode))
-    u = 0.0_dp
-    uold = 0.0_dp
+    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
+    allocate (f%bforce(2, q%nnode))
     do node = 1, q%nnode
-       bf(:, node) = body_force(q%x(:, node), m%fluid%density, mu, equations == eq_navier_stokes)
+       f%bforce(:, node) = body_force(q%x(:, node), m%fluid%density, mu, &
+            equations == eq_navier_stokes)
        do k = 1, 2
-          if (d%id(k, node) == 0) u(k, node) = exact(q%x(:, node), k)
+          if (f%d%id(k, node) == 0) f%u(k, node) = exact(q%x(:, node), k)
        end do
     end do
-    if (d%pinned_node > 0) u(3, d%pinned_node) = exact(q%x(:, d%pinned_node), 3)
-    call newton_solve(m, q, d, sys, solver, u, uold, 0.0_dp, 0.0_dp, .true., 'mms', times, &
-         rep, bf)
-    call l2_errors(q, u, eu, ep)
+    if (f%d%pinned_node > 0) f%u(3, f%d%pinned_node) = exact(q%x(:, f%d%pinned_node), 3)
+    call newton_solve(f, solver, m%newton, 'mms', times, rep)
+    call l2_errors(q, f%u, eu, ep)
     heff = sqrt(1.0_dp / q%nelem)
-    write (*, '(f10.5,i10,2es16.6)') heff, d%neq, eu, ep
+    write (*, '(f10.5,i10,2es16.6)') heff, f%d%neq, eu, ep
     call solver_close(solver)
   end subroutine solve_level
 

@@ -1,0 +1,129 @@
+!> Purpose: the fluid on one mesh as a system Newton can solve: mesh, numbering, assembled
+!> system and state (v, p at the nodes), with the step's time data.
+module fluid_problem
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model, eq_stokes
+  use mesh_types, only: quad_mesh
+  use fluid_dofs, only: dof_map, number_fluid_equations, ndof_node
+  use fluid_assembly, only: fluid_system, build_fluid_pattern, assemble_fluid
+  use linear_solver, only: sparse_solver, solver_factorize
+  use newton_solver, only: nonlinear_system
+  implicit none
+  private
+  public :: fluid_setup
+
+  !> Fluid mesh + numbering + system + state. u(3, nnode): vx, vy [m/s], p [Pa].
+  type, extends(nonlinear_system), public :: fluid_state
+     type(model) :: m
+     type(quad_mesh) :: q
+     type(dof_map) :: d
+     type(fluid_system) :: sys
+     real(dp), allocatable :: u(:,:)        !< (3, nnode) current state
+     real(dp), allocatable :: uold(:,:)     !< (3, nnode) state at the start of the step
+     real(dp), allocatable :: bforce(:,:)   !< (2, nnode) nodal body force, if any [N/m^3]
+     real(dp) :: dt = 0.0_dp                !< time step [s], 0 = steady
+     real(dp) :: t = 0.0_dp                 !< time at the end of the step [s]
+     logical :: steady = .true.
+   contains
+     procedure :: equation_count => fluid_equation_count
+     procedure :: assemble => fluid_assemble
+     procedure :: factorize => fluid_factorize
+     procedure :: apply_increment => fluid_apply_increment
+     procedure :: state_norms => fluid_state_norms
+     procedure :: is_linear => fluid_is_linear
+  end type fluid_state
+
+contains
+
+  !> Number mesh q under model m's conditions, build the pattern, zero the state.
+  subroutine fluid_setup(f, m, q)
+    type(fluid_state), intent(out) :: f  !< the fluid system
+    type(model), intent(in)        :: m  !< the model
+    type(quad_mesh), intent(in)    :: q  !< the fluid mesh
+    f%m = m
+    f%q = q
+    call number_fluid_equations(m, f%q, f%d)
+    call build_fluid_pattern(f%q, f%d, f%sys)
+    allocate (f%u(ndof_node, q%nnode), f%uold(ndof_node, q%nnode))
+    f%u = 0.0_dp
+    f%uold = 0.0_dp
+  end subroutine fluid_setup
+
+  !> Number of free equations.
+  function fluid_equation_count(self) result(n)
+    class(fluid_state), intent(in) :: self  !< the fluid system
+    integer(ik) :: n
+    n = self%d%neq
+  end function fluid_equation_count
+
+  !> Assemble at the current state; r(neq) the free residual.
+  subroutine fluid_assemble(self, r, bad)
+    class(fluid_state), intent(inout) :: self  !< the fluid system
+    real(dp), intent(out)             :: r(:)  !< (neq) free residual
+    character(len=*), intent(out)     :: bad   !< failure text, '' if none
+    integer :: bad_elem, node, k
+    bad = ''
+    if (allocated(self%bforce)) then
+       call assemble_fluid(self%m, self%q, self%u, self%uold, self%dt, self%t, self%steady, &
+            self%sys, bad_elem, self%bforce)
+    else
+       call assemble_fluid(self%m, self%q, self%u, self%uold, self%dt, self%t, self%steady, &
+            self%sys, bad_elem)
+    end if
+    if (bad_elem > 0) then
+       write (bad, '(a,i0,a)') 'fluid element ', bad_elem, &
+            ' has a non-positive Jacobian (inverted or degenerate)'
+       return
+    end if
+    do node = 1, self%q%nnode
+       do k = 1, ndof_node
+          if (self%d%id(k, node) > 0) r(self%d%id(k, node)) = self%sys%resid(k, node)
+       end do
+    end do
+  end subroutine fluid_assemble
+
+  !> Factorise the tangent of the last assembly.
+  subroutine fluid_factorize(self, solver, context)
+    class(fluid_state), intent(inout)  :: self     !< the fluid system
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: context  !< for messages
+    call solver_factorize(solver, self%sys%vals, context)
+  end subroutine fluid_factorize
+
+  !> u(dof) += du(id) for every free dof; max velocity and pressure increments.
+  subroutine fluid_apply_increment(self, du, dvmax, dpmax)
+    class(fluid_state), intent(inout) :: self          !< the fluid system
+    real(dp), intent(in)              :: du(:)         !< (neq) increment
+    real(dp), intent(out)             :: dvmax, dpmax  !< max |dv| [m/s], max |dp| [Pa]
+    integer :: node, k
+    integer(ik) :: i
+    dvmax = 0.0_dp
+    dpmax = 0.0_dp
+    do node = 1, self%q%nnode
+       do k = 1, ndof_node
+          i = self%d%id(k, node)
+          if (i == 0) cycle
+          self%u(k, node) = self%u(k, node) + du(i)
+          if (k == ndof_node) then
+             dpmax = max(dpmax, abs(du(i)))
+          else
+             dvmax = max(dvmax, abs(du(i)))
+          end if
+       end do
+    end do
+  end subroutine fluid_apply_increment
+
+  !> Max |v| and |p| over the nodes.
+  subroutine fluid_state_norms(self, vmax, pmax)
+    class(fluid_state), intent(in) :: self        !< the fluid system
+    real(dp), intent(out)          :: vmax, pmax  !< [m/s], [Pa]
+    vmax = maxval(abs(self%u(1:2, :)))
+    pmax = maxval(abs(self%u(3, :)))
+  end subroutine fluid_state_norms
+
+  !> Stokes is linear (tau does not depend on the velocity without convection).
+  logical function fluid_is_linear(self)
+    class(fluid_state), intent(in) :: self  !< the fluid system
+    fluid_is_linear = self%m%fluid%equations == eq_stokes
+  end function fluid_is_linear
+end module fluid_problem
