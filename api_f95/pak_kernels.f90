@@ -3,7 +3,7 @@
 module pak_kernels
   implicit none
   private
-  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q
+  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, edg2pr
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE.
@@ -37,5 +37,25 @@ module pak_kernels
        double precision, intent(out) :: dnx(2,4), d2nx(3,4), detj
        integer, intent(out)          :: ierr
      end subroutine jac4q
+     !> Total-Lagrangian 4-node solid element: internal force and its derivatives, mass, load.
+     subroutine sol4q(xe0, ue, ve, pe, prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+       double precision, intent(in)  :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
+       integer, intent(out)          :: ierr
+     end subroutine sol4q
+     !> Cauchy stress (xx, yy, xy, zz) and det F at the element centre.
+     subroutine sol4st(xe0, ue, ve, pe, prm, iopt, sig, detf, ierr)
+       double precision, intent(in)  :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: sig(4), detf
+       integer, intent(out)          :: ierr
+     end subroutine sol4st
+     !> Follower pressure on a 2-node edge in its current position: forces and dF/dx.
+     subroutine edg2pr(xe, p, iaxi, fe, ske)
+       double precision, intent(in)  :: xe(2,2), p
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: fe(4), ske(4,4)
+     end subroutine edg2pr
   end interface
 end module pak_kernels

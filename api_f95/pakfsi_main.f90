@@ -8,6 +8,7 @@ program pakfsi_main
   use model_types, only: model
   use deck_model, only: read_model
   use fluid_run, only: run_fluid_model
+  use solid_run, only: run_solid_model
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
   use error_handling, only: fatal_error, exit_bad_input, exit_ok
@@ -36,11 +37,32 @@ program pakfsi_main
   t0 = wall_time()
   call read_model(trim(deck), m)
   times%deck = wall_time() - t0
-  call run_fluid_model(m, trim(outdir), quiet, times)
+  call run_model(m, trim(outdir), quiet, times)
   call pk_parallel_finalize()
   call pk_abort(int(exit_ok, c_int32_t))
 
 contains
+
+  !> Run the analysis the model asks for: fluid only, solid only (fluid + solids: not yet).
+  subroutine run_model(m, outdir, quiet, times)
+    type(model), intent(in)          :: m       !< the model
+    character(len=*), intent(in)     :: outdir  !< output folder
+    logical, intent(in)              :: quiet   !< no progress lines
+    type(phase_times), intent(inout) :: times   !< phase timers
+    logical :: has_fluid, has_solids
+    has_fluid = allocated(m%pieces)
+    if (has_fluid) has_fluid = size(m%pieces) > 0
+    has_solids = allocated(m%solids)
+    if (has_solids) has_solids = size(m%solids) > 0
+    if (has_fluid .and. has_solids) then
+       call fatal_error('pakfsi', trim(m%deck_file)//': fluid-solid interaction (fluid geometry '// &
+            'and solids in one deck) is not available yet', exit_bad_input)
+    else if (has_solids) then
+       call run_solid_model(m, outdir, quiet, times)
+    else
+       call run_fluid_model(m, outdir, quiet, times)
+    end if
+  end subroutine run_model
 
   !> Read the command line; --help prints the usage and exits 0; errors exit 2.
   subroutine parse_command_line(deck, outdir, np, quiet)

@@ -16,7 +16,8 @@ module run_output
   implicit none
   private
   public :: run_quantities, open_history, write_history_row, write_fields, write_summary
-  public :: open_results, close_outputs
+  public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
+  public :: col_len
 
   integer, parameter :: col_len = 48
 
@@ -49,13 +50,31 @@ contains
     type(run_files), intent(inout) :: rf   !< the run's files
     character(len=*), intent(in)   :: dir  !< output folder
     character(len=col_len), allocatable :: cols(:)
+    call history_columns(m, cols)
+    call open_history_columns(rf, dir, cols)
+  end subroutine open_history
+
+  !> Create DIR/history.csv with the given column names.
+  subroutine open_history_columns(rf, dir, cols)
+    type(run_files), intent(inout) :: rf       !< the run's files
+    character(len=*), intent(in)   :: dir      !< output folder
+    character(len=*), intent(in)   :: cols(:)  !< column names
     integer :: stat
     character(len=256) :: msg
     rf%dir = trim(dir)
-    call history_columns(m, cols)
     call csv_open(rf%history, rf%dir//'/history.csv', cols, stat, msg)
     if (stat /= 0) call fatal_error('open_history', trim(msg), exit_internal)
-  end subroutine open_history
+  end subroutine open_history_columns
+
+  !> Append one row of values to history.csv.
+  subroutine append_history(rf, row)
+    type(run_files), intent(inout) :: rf      !< the run's files
+    real(dp), intent(in)           :: row(:)  !< the values, in column order
+    integer :: stat
+    character(len=256) :: msg
+    call csv_append_row(rf%history, row, stat, msg)
+    if (stat /= 0) call fatal_error('append_history', trim(msg), exit_internal)
+  end subroutine append_history
 
   !> Column names of history.csv for model m.
   subroutine history_columns(m, cols)
@@ -88,8 +107,7 @@ contains
     type(run_files), intent(inout)   :: rf  !< the run's files
     type(run_quantities), intent(in) :: qy  !< the step's quantities
     real(dp), allocatable :: row(:)
-    integer :: stat, n, k
-    character(len=256) :: msg
+    integer :: n, k
     allocate (row(5 + 2 * size(m%forces) + 3 * size(m%probes) + size(m%parts) + &
          merge(2, 0, m%coefficients%active) + size(m%pressure_drops)))
     row(1:5) = [real(qy%step, dp), qy%time, qy%dt, real(qy%iterations, dp), qy%resid]
@@ -109,8 +127,7 @@ contains
        n = n + 2
     end if
     row(n + 1:) = qy%drop
-    call csv_append_row(rf%history, row, stat, msg)
-    if (stat /= 0) call fatal_error('write_history_row', trim(msg), exit_internal)
+    call append_history(rf, row)
   end subroutine write_history_row
 
   !> Create results.h5 (and results.xdmf at the first step).

@@ -4,6 +4,7 @@ module pakf77_test_kit
   implicit none
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
+  public :: sol4q, sol4st, sol4vl
   public :: dp, distorted_quad, check_le, nopt, nprm
 
   integer, parameter :: dp = kind(1.0d0)
@@ -54,6 +55,27 @@ module pakf77_test_kit
       real(dp), intent(out) :: xg(2,9), wg(9), ug(3,9)
       integer, intent(out) :: ierr
     end subroutine flu4gp
+    subroutine sol4q(xe0, ue, ve, pe, prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8)
+      integer, intent(in) :: iopt(8)
+      real(dp), intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
+      integer, intent(out) :: ierr
+    end subroutine sol4q
+    subroutine sol4st(xe0, ue, ve, pe, prm, iopt, sig, detf, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8)
+      integer, intent(in) :: iopt(8)
+      real(dp), intent(out) :: sig(4), detf
+      integer, intent(out) :: ierr
+    end subroutine sol4st
+    subroutine sol4vl(xe0, ue, iaxi, vol0, vol, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe0(2,4), ue(2,4)
+      integer, intent(in) :: iaxi
+      real(dp), intent(out) :: vol0, vol
+      integer, intent(out) :: ierr
+    end subroutine sol4vl
   end interface
 
 contains

@@ -1,0 +1,160 @@
+!> Purpose: what a solid run reports: tracked-point displacements, body volumes, clamp
+!> reactions (history.csv, summary.json) and displacement, velocity, Cauchy stress and det F
+!> per output step (results.h5, one mesh per body named solid_<name>).
+module solid_output
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, geom_axisymmetric
+  use mesh_types, only: solid_mesh
+  use solid_problem, only: solid_state, solid_body, solid_kernel_options
+  use pak_kernels, only: flu4gp, sol4st
+  use results_hdf5, only: results_add_mesh, results_begin_step, results_end_step, &
+       results_node_field, results_cell_field
+  use run_output, only: run_files, col_len
+  use error_handling, only: fatal_error, exit_internal, exit_numerical
+  implicit none
+  private
+  public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
+
+  real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
+
+contains
+
+  !> Node of each tracked point's body nearest to its reference position.
+  subroutine track_nodes(m, s, nodes)
+    type(model), intent(in)       :: m         !< the model
+    type(solid_state), intent(in) :: s         !< the solids
+    integer, allocatable, intent(out) :: nodes(:)  !< (ntracks) node ids
+    integer :: k
+    allocate (nodes(size(m%tracks)))
+    do k = 1, size(m%tracks)
+       associate (mesh => s%bodies(m%tracks(k)%solid)%mesh)
+         nodes(k) = minloc(sum((mesh%x0 - spread(m%tracks(k)%x, 2, mesh%nnode))**2, dim=1), dim=1)
+       end associate
+    end do
+  end subroutine track_nodes
+
+  !> Current volume of a body: area (planar, per unit depth) or 2 pi int r dA (axisymmetric).
+  real(dp) function body_volume(m, body) result(vol)
+    type(model), intent(in)      :: m     !< the model
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp) :: xe(2, 4), ue(3, 4), xg(2, 9), wg(9), ug(3, 9)
+    integer :: e, iaxi, ierr
+    iaxi = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    vol = 0.0_dp
+    ue = 0.0_dp
+    do e = 1, body%mesh%nelem
+       xe = body%mesh%x0(:, body%mesh%conn(:, e)) + body%u(:, body%mesh%conn(:, e))
+       call flu4gp(xe, ue, iaxi, 2, xg, wg, ug, ierr)
+       if (ierr /= 0) vol = -huge(1.0_dp)
+       vol = vol + sum(wg(1:4))
+    end do
+    if (iaxi == 1) vol = vol * two_pi
+  end function body_volume
+
+  !> History columns of a solid run.
+  subroutine solid_history_columns(m, cols)
+    type(model), intent(in) :: m  !< the model
+    character(len=col_len), allocatable, intent(out) :: cols(:)
+    integer :: k
+    cols = [character(len=col_len) :: 'step', 'time', 'load_factor', 'newton_iterations', 'residual']
+    do k = 1, size(m%tracks)
+       cols = [character(len=col_len) :: cols, 'ux_'//trim(m%tracks(k)%name), &
+            'uy_'//trim(m%tracks(k)%name), 'vx_'//trim(m%tracks(k)%name), 'vy_'//trim(m%tracks(k)%name)]
+    end do
+    do k = 1, size(m%solids)
+       cols = [character(len=col_len) :: cols, 'volume_ratio_'//trim(m%solids(k)%name), &
+            'reaction_'//trim(m%solids(k)%name)//'_x', 'reaction_'//trim(m%solids(k)%name)//'_y']
+    end do
+  end subroutine solid_history_columns
+
+  !> The history row of one step.
+  function solid_history_row(m, s, tracks, vol0, step, t, iters, resid) result(row)
+    type(model), intent(in)       :: m          !< the model
+    type(solid_state), intent(in) :: s          !< the solids
+    integer, intent(in)           :: tracks(:)  !< tracked nodes
+    real(dp), intent(in)          :: vol0(:)    !< initial volume per body
+    integer, intent(in)           :: step, iters  !< step, Newton iterations
+    real(dp), intent(in)          :: t, resid   !< time [s], final residual norm
+    real(dp), allocatable :: row(:)
+    integer :: k
+    row = [real(step, dp), t, s%load_factor, real(iters, dp), resid]
+    do k = 1, size(m%tracks)
+       associate (body => s%bodies(m%tracks(k)%solid))
+         row = [row, body%u(:, tracks(k)), body%v(:, tracks(k))]
+       end associate
+    end do
+    do k = 1, size(s%bodies)
+       row = [row, body_volume(m, s%bodies(k)) / vol0(k), clamp_reaction(m, s%bodies(k))]
+    end do
+  end function solid_history_row
+
+  !> Sum of the residual over the prescribed nodes: the support reaction on the body [N/m or N].
+  function clamp_reaction(m, body) result(f)
+    type(model), intent(in)      :: m     !< the model
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp) :: f(2)
+    integer :: node
+    f = 0.0_dp
+    do node = 1, body%mesh%nnode
+       if (body%id(1, node) == 0) f(1) = f(1) - body%resid(1, node)
+       if (body%id(2, node) == 0) f(2) = f(2) - body%resid(2, node)
+    end do
+    if (m%fluid%geometry == geom_axisymmetric) f = f * two_pi
+  end function clamp_reaction
+
+  !> Write displacement, velocity (nodes) and Cauchy stress, det F (elements) of every body.
+  subroutine write_solid_fields(rf, m, s, new_mesh, step, t)
+    type(run_files), intent(inout) :: rf        !< the run's files
+    type(model), intent(in)        :: m         !< the model
+    type(solid_state), intent(in)  :: s         !< the solids
+    logical, intent(in)            :: new_mesh  !< write the meshes first
+    integer, intent(in)            :: step      !< step number
+    real(dp), intent(in)           :: t         !< time [s]
+    real(dp), allocatable :: sig(:,:), detf(:,:)
+    real(dp) :: prm(8), sg(4)
+    integer :: iopt(8), b, e, stat, ierr
+    character(len=256) :: msg
+    character(len=:), allocatable :: name
+    if (new_mesh) then
+       do b = 1, size(s%bodies)
+          call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x0, &
+               s%bodies(b)%mesh%conn, stat, msg)
+          call check()
+       end do
+    end if
+    call results_begin_step(rf%results, step, t, stat, msg)
+    call check()
+    do b = 1, size(s%bodies)
+       associate (body => s%bodies(b), mesh => s%bodies(b)%mesh)
+         name = 'solid_'//trim(m%solids(b)%name)
+         call solid_kernel_options(m, m%solids(b), prm, iopt)
+         allocate (sig(4, mesh%nelem), detf(1, mesh%nelem))
+         do e = 1, mesh%nelem
+            call sol4st(mesh%x0(:, mesh%conn(:, e)), body%u(:, mesh%conn(:, e)), &
+                 body%v(:, mesh%conn(:, e)), body%p(e), prm, iopt, sg, detf(1, e), ierr)
+            if (ierr /= 0) call fatal_error('write_solid_fields', 'stress recovery failed in '// &
+                 'element of '//name, exit_numerical)
+            sig(:, e) = sg
+         end do
+         call results_node_field(rf%results, name, name, 'displacement', body%u, stat, msg)
+         call check()
+         call results_node_field(rf%results, name, name, 'velocity', body%v, stat, msg)
+         call check()
+         call results_cell_field(rf%results, name, name, 'stress', sig(1:3, :), stat, msg)
+         call check()
+         call results_cell_field(rf%results, name, name, 'stress_zz', sig(4:4, :), stat, msg)
+         call check()
+         call results_cell_field(rf%results, name, name, 'J', detf, stat, msg)
+         call check()
+         deallocate (sig, detf)
+       end associate
+    end do
+    call results_end_step(rf%results, stat, msg)
+    call check()
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('write_solid_fields', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine write_solid_fields
+end module solid_output

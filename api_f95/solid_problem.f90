@@ -1,0 +1,534 @@
+!> Purpose: the solid bodies of a model as a system Newton can solve: structured meshes built
+!> once, equation numbering (2 velocity or displacement dofs per node, one pressure per element
+!> for the exactly incompressible formulation), assembly of the 4-node total-Lagrangian element
+!> (pak_f77 SOL4Q) with edge loads, and the state update.
+!> Modes (docs/theory.md): static, unknown u: R = F_int(u) - lambda (F_body + F_ext);
+!> backward Euler (the paper's eq. 5), unknown v, u = u_t + dt v:
+!>   R = M (v - v_t)/dt + F_int(u, v) - F_body - F_ext,  K = M/dt + K_u dt + K_v;
+!> trapezoidal, u = u_t + dt (v_t + v)/2, forces averaged over the step:
+!>   R = M (v - v_t)/dt + (F(u, v) + F_t)/2,  F = F_int - F_body - F_ext.
+!> Incompressible formulation: one row per element, int (J - 1) dV0 = 0 at the end of the step.
+module solid_problem
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model, solid_spec, geom_axisymmetric, form_incompressible, name_len
+  use mesh_types, only: solid_mesh
+  use solid_meshes, only: build_solid_mesh
+  use pak_kernels, only: sol4q, flu2tr, edg2pr
+  use fluid_dofs, only: ramp_factor
+  use linear_solver, only: sparse_solver, solver_factorize
+  use newton_solver, only: nonlinear_system
+  use error_handling, only: fatal_error, exit_bad_input
+  implicit none
+  private
+  public :: solid_setup, solid_prepare_step, solid_finish_step, solid_kernel_options
+  public :: mode_static, mode_euler, mode_trapezoidal
+
+  integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
+  integer, parameter :: nen = 4, ndim = 2
+
+  !> One body: mesh, numbering, state and its COO slots.
+  type, public :: solid_body
+     integer :: spec = 0                    !< index into model%solids
+     type(solid_mesh) :: mesh
+     integer :: nee = 8                     !< dofs per element (8, or 9 with a pressure)
+     real(dp), allocatable :: u(:,:), v(:,:)      !< (2, nnode) displacement [m], velocity [m/s]
+     real(dp), allocatable :: u_t(:,:), v_t(:,:)  !< (2, nnode) at the start of the step
+     real(dp), allocatable :: p(:)                !< (nelem) element pressure [Pa] (incompressible)
+     real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
+     real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
+     integer(ik), allocatable :: id(:,:)          !< (2, nnode) equation ids, 0 = prescribed
+     integer(ik), allocatable :: pid(:)           !< (nelem) pressure equation ids, 0 = none
+     integer(ik), allocatable :: slot(:,:)        !< (nee*nee, nelem) COO slots, 0 = skipped
+     integer, allocatable :: edge_elem(:)         !< (nedge) element owning each boundary edge
+     integer, allocatable :: edge_local(:,:)      !< (2, nedge) local node numbers of its ends there
+  end type solid_body
+
+  !> All solid bodies of a model, their assembled system and the step's data.
+  type, extends(nonlinear_system), public :: solid_state
+     type(model) :: m
+     type(solid_body), allocatable :: bodies(:)
+     integer(ik) :: neq = 0
+     integer(ik) :: nnz = 0
+     integer(ik), allocatable :: irow(:), jcol(:)
+     real(dp), allocatable :: vals(:)
+     real(dp), allocatable :: rfree(:)       !< (neq) last assembled free residual
+     integer :: mode = mode_static
+     real(dp) :: dt = 0.0_dp                 !< time step [s]
+     real(dp) :: t = 0.0_dp                  !< time at the end of the step [s]
+     real(dp) :: load_factor = 1.0_dp        !< static load factor [-]
+   contains
+     procedure :: equation_count => solid_equation_count
+     procedure :: assemble => solid_assemble
+     procedure :: factorize => solid_factorize
+     procedure :: apply_increment => solid_apply_increment
+     procedure :: state_norms => solid_state_norms
+     procedure :: is_linear => solid_is_linear
+  end type solid_state
+
+contains
+
+  !> Build every body's mesh, number the equations, build the COO pattern, zero the state.
+  subroutine solid_setup(s, m, mode)
+    type(solid_state), intent(out) :: s     !< the solid system
+    type(model), intent(in)        :: m     !< the model
+    integer, intent(in)            :: mode  !< mode_static, mode_euler or mode_trapezoidal
+    integer :: b, n, ne
+    s%m = m
+    s%mode = mode
+    allocate (s%bodies(size(m%solids)))
+    do b = 1, size(m%solids)
+       s%bodies(b)%spec = b
+       call build_solid_mesh(m%solids(b), m%fluid%geometry == geom_axisymmetric, s%bodies(b)%mesh)
+       n = s%bodies(b)%mesh%nnode
+       ne = s%bodies(b)%mesh%nelem
+       allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
+            s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
+            s%bodies(b)%p(ne))
+       s%bodies(b)%u = 0.0_dp
+       s%bodies(b)%v = 0.0_dp
+       s%bodies(b)%u_t = 0.0_dp
+       s%bodies(b)%v_t = 0.0_dp
+       s%bodies(b)%f_t = 0.0_dp
+       s%bodies(b)%p = 0.0_dp
+       s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
+    end do
+    call number_solid_equations(s)
+    call build_solid_pattern(s)
+    do b = 1, size(s%bodies)
+       call find_edge_owners(s%bodies(b))
+    end do
+    allocate (s%rfree(s%neq))
+  end subroutine solid_setup
+
+  !> For every boundary edge, the element holding both its nodes and their local numbers.
+  subroutine find_edge_owners(body)
+    type(solid_body), intent(inout) :: body  !< the body
+    integer :: e, el, la, lb
+    allocate (body%edge_elem(body%mesh%nedge), body%edge_local(2, body%mesh%nedge))
+    body%edge_elem = 0
+    do e = 1, body%mesh%nedge
+       do el = 1, body%mesh%nelem
+          la = findloc(body%mesh%conn(:, el), body%mesh%edge(1, e), dim=1)
+          lb = findloc(body%mesh%conn(:, el), body%mesh%edge(2, e), dim=1)
+          if (la > 0 .and. lb > 0) then
+             body%edge_elem(e) = el
+             body%edge_local(:, e) = [la, lb]
+             exit
+          end if
+       end do
+    end do
+  end subroutine find_edge_owners
+
+  !> Equation ids: clamped edge sets fixed (both components), nodes on the axis of an
+  !> axisymmetric model fixed radially; element pressures numbered after each body's nodes.
+  subroutine number_solid_equations(s)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer :: b, node, k, e
+    logical, allocatable :: fixed(:,:)
+    do b = 1, size(s%bodies)
+       associate (body => s%bodies(b), spec => s%m%solids(s%bodies(b)%spec))
+         allocate (fixed(ndim, body%mesh%nnode))
+         call fixed_dofs(s%m, spec, body%mesh, fixed)
+         allocate (body%id(ndim, body%mesh%nnode), body%pid(body%mesh%nelem))
+         do node = 1, body%mesh%nnode
+            do k = 1, ndim
+               if (fixed(k, node)) then
+                  body%id(k, node) = 0
+               else
+                  s%neq = s%neq + 1
+                  body%id(k, node) = s%neq
+               end if
+            end do
+         end do
+         do e = 1, body%mesh%nelem
+            body%pid(e) = 0
+            if (body%nee == 9) then
+               s%neq = s%neq + 1
+               body%pid(e) = s%neq
+            end if
+         end do
+         deallocate (fixed)
+       end associate
+    end do
+  end subroutine number_solid_equations
+
+  !> Which dofs of a body are prescribed (zero velocity and displacement).
+  subroutine fixed_dofs(m, spec, mesh, fixed)
+    type(model), intent(in)       :: m           !< the model
+    type(solid_spec), intent(in)  :: spec        !< the body
+    type(solid_mesh), intent(in)  :: mesh        !< its mesh
+    logical, intent(out)          :: fixed(:,:)  !< (2, nnode)
+    integer :: e, k
+    fixed = .false.
+    do e = 1, mesh%nedge
+       if (.not. allocated(spec%clamped)) exit
+       if (any(spec%clamped == mesh%set_names(mesh%edge_set(e)))) fixed(:, mesh%edge(:, e)) = .true.
+    end do
+    if (m%fluid%geometry == geom_axisymmetric) then
+       do k = 1, mesh%nnode
+          if (mesh%x0(2, k) == 0.0_dp) fixed(2, k) = .true.
+       end do
+    end if
+  end subroutine fixed_dofs
+
+  !> COO pattern of the free-free couplings of every element of every body.
+  subroutine build_solid_pattern(s)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer(ik), allocatable :: eq(:)
+    integer(ik) :: k
+    integer :: b, e, i, j, nee
+    s%nnz = 0
+    do b = 1, size(s%bodies)
+       nee = s%bodies(b)%nee
+       allocate (eq(nee))
+       do e = 1, s%bodies(b)%mesh%nelem
+          call element_equations(s%bodies(b), e, eq)
+          s%nnz = s%nnz + int(count(eq > 0), ik)**2
+       end do
+       deallocate (eq)
+    end do
+    allocate (s%irow(s%nnz), s%jcol(s%nnz), s%vals(s%nnz))
+    k = 0
+    do b = 1, size(s%bodies)
+       associate (body => s%bodies(b))
+         nee = body%nee
+         allocate (eq(nee), body%slot(nee * nee, body%mesh%nelem))
+         do e = 1, body%mesh%nelem
+            call element_equations(body, e, eq)
+            do j = 1, nee
+               do i = 1, nee
+                  body%slot(i + (j - 1) * nee, e) = 0
+                  if (eq(i) > 0 .and. eq(j) > 0) then
+                     k = k + 1
+                     s%irow(k) = eq(i)
+                     s%jcol(k) = eq(j)
+                     body%slot(i + (j - 1) * nee, e) = k
+                  end if
+               end do
+            end do
+         end do
+         deallocate (eq)
+       end associate
+    end do
+  end subroutine build_solid_pattern
+
+  !> Equation numbers of element e's dofs (node-major ux, uy; then the pressure).
+  pure subroutine element_equations(body, e, eq)
+    type(solid_body), intent(in) :: body   !< the body
+    integer, intent(in)          :: e      !< element
+    integer(ik), intent(out)     :: eq(:)  !< (nee) equation numbers
+    integer :: a
+    do a = 1, nen
+       eq(2 * a - 1:2 * a) = body%id(:, body%mesh%conn(a, e))
+    end do
+    if (body%nee == 9) eq(9) = body%pid(e)
+  end subroutine element_equations
+
+  !> Kernel parameters PRM and switches IOPT of SOL4Q for body spec.
+  subroutine solid_kernel_options(m, spec, prm, iopt)
+    type(model), intent(in)      :: m        !< the model
+    type(solid_spec), intent(in) :: spec     !< the body
+    real(dp), intent(out)        :: prm(8)   !< rho0, E, nu, eta, gx, gy
+    integer, intent(out)         :: iopt(8)  !< material, geometry, formulation
+    prm = 0.0_dp
+    prm(1:6) = [spec%density, spec%young, spec%poisson, spec%viscosity, spec%gravity]
+    iopt = 0
+    iopt(1) = spec%material
+    iopt(2) = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    iopt(3) = spec%formulation
+  end subroutine solid_kernel_options
+
+  !> Start a step: remember the state at t, set the step's time data.
+  subroutine solid_prepare_step(s, t, dt, load_factor)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    real(dp), intent(in)             :: t            !< time at the end of the step [s]
+    real(dp), intent(in)             :: dt           !< step [s] (ignored when static)
+    real(dp), intent(in)             :: load_factor  !< static load factor [-]
+    integer :: b
+    s%t = t
+    s%dt = dt
+    s%load_factor = load_factor
+    do b = 1, size(s%bodies)
+       s%bodies(b)%u_t = s%bodies(b)%u
+       s%bodies(b)%v_t = s%bodies(b)%v
+    end do
+  end subroutine solid_prepare_step
+
+  !> End a converged step: for the trapezoidal rule keep F = F_int - F_body - F_ext at t + dt.
+  subroutine solid_finish_step(s)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer :: b
+    character(len=200) :: bad
+    if (s%mode /= mode_trapezoidal) return
+    call assemble_all(s, bad, forces_only=.true.)
+    do b = 1, size(s%bodies)
+       s%bodies(b)%f_t = s%bodies(b)%resid
+    end do
+  end subroutine solid_finish_step
+
+  !> Number of free equations.
+  function solid_equation_count(self) result(n)
+    class(solid_state), intent(in) :: self  !< the solid system
+    integer(ik) :: n
+    n = self%neq
+  end function solid_equation_count
+
+  !> Assemble at the current state; r(neq) the free residual.
+  subroutine solid_assemble(self, r, bad)
+    class(solid_state), intent(inout) :: self  !< the solid system
+    real(dp), intent(out)             :: r(:)  !< (neq) free residual
+    character(len=*), intent(out)     :: bad   !< failure text, '' if none
+    call assemble_all(self, bad, forces_only=.false.)
+    r = self%rfree
+  end subroutine solid_assemble
+
+  !> Assemble residual and tangent of all bodies (forces_only: only F = F_int - F_body - F_ext
+  !> into each body's resid, for the trapezoidal rule's F_t).
+  subroutine assemble_all(s, bad, forces_only)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    character(len=*), intent(out)    :: bad          !< failure text, '' if none
+    logical, intent(in)              :: forces_only  !< skip inertia, tangent and averaging
+    integer :: b
+    bad = ''
+    s%vals = 0.0_dp
+    s%rfree = 0.0_dp
+    do b = 1, size(s%bodies)
+       call assemble_body(s, s%bodies(b), forces_only, bad)
+       if (len_trim(bad) > 0) return
+       call add_edge_loads(s, s%bodies(b), forces_only)
+       call gather_body_residual(s, s%bodies(b), forces_only)
+    end do
+  end subroutine assemble_all
+
+  !> Coefficients of the mode: residual factor cf of the forces, du/d(unknown) cu.
+  pure subroutine mode_factors(s, forces_only, cf, cu)
+    class(solid_state), intent(in) :: s           !< the solid system
+    logical, intent(in)           :: forces_only  !< plain force evaluation
+    real(dp), intent(out)         :: cf, cu       !< force factor, displacement per unknown
+    select case (s%mode)
+    case (mode_euler)
+       cf = 1.0_dp
+       cu = s%dt
+    case (mode_trapezoidal)
+       cf = 0.5_dp
+       cu = 0.5_dp * s%dt
+    case default
+       cf = 1.0_dp
+       cu = 1.0_dp
+    end select
+    if (forces_only) cf = 1.0_dp
+  end subroutine mode_factors
+
+  !> Element loop of one body: internal force, body force, inertia; tangent into vals.
+  subroutine assemble_body(s, body, forces_only, bad)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    type(solid_body), intent(inout)  :: body         !< the body
+    logical, intent(in)              :: forces_only  !< see assemble_all
+    character(len=*), intent(inout)  :: bad          !< failure text
+    real(dp) :: prm(8), xe0(2, nen), ue(2, nen), ve(2, nen), dve(8)
+    real(dp) :: fint(8), sku(8, 8), skv(8, 8), sm(8, 8), fb(8), gvol(8), cvol
+    real(dp) :: re(9), ke(9, 9), cf, cu, lam, minv
+    integer :: iopt(8), e, a, ierr, i, j
+    integer(ik) :: k
+    call solid_kernel_options(s%m, s%m%solids(body%spec), prm, iopt)
+    call mode_factors(s, forces_only, cf, cu)
+    lam = 1.0_dp
+    if (s%mode == mode_static) lam = s%load_factor
+    minv = 0.0_dp
+    if (s%mode /= mode_static .and. .not. forces_only) minv = 1.0_dp / s%dt
+    body%resid = 0.0_dp
+    do e = 1, body%mesh%nelem
+       do a = 1, nen
+          xe0(:, a) = body%mesh%x0(:, body%mesh%conn(a, e))
+          ue(:, a) = body%u(:, body%mesh%conn(a, e))
+          ve(:, a) = body%v(:, body%mesh%conn(a, e))
+          dve(2 * a - 1:2 * a) = body%v(:, body%mesh%conn(a, e)) - body%v_t(:, body%mesh%conn(a, e))
+       end do
+       call sol4q(xe0, ue, ve, body%p(e), prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+       if (ierr /= 0) then
+          write (bad, '(a,i0,a,a,a,i0,a)') 'solid element ', e, ' of ', &
+               trim(s%m%solids(body%spec)%name), ' failed (SOL4Q IERR = ', ierr, &
+               '; 1 = inverted: det F <= 0)'
+          return
+       end if
+       re(1:8) = cf * (fint - lam * fb) + minv * matmul(sm, dve)
+       ke(1:8, 1:8) = minv * sm + cf * (sku * cu + skv)
+       if (s%mode == mode_static) ke(1:8, 1:8) = sku
+       if (body%nee == 9) then
+          re(9) = cvol
+          ke(1:8, 9) = cf * gvol
+          ke(9, 1:8) = gvol * cu
+          ke(9, 9) = 0.0_dp
+       end if
+       do a = 1, nen
+          body%resid(:, body%mesh%conn(a, e)) = body%resid(:, body%mesh%conn(a, e)) + &
+               re(2 * a - 1:2 * a)
+       end do
+       if (body%nee == 9 .and. .not. forces_only) then
+          if (body%pid(e) > 0) s%rfree(body%pid(e)) = re(9)
+       end if
+       if (forces_only) cycle
+       do j = 1, body%nee
+          do i = 1, body%nee
+             k = body%slot(i + (j - 1) * body%nee, e)
+             if (k > 0) s%vals(k) = s%vals(k) + ke(i, j)
+          end do
+       end do
+    end do
+    if (s%mode == mode_trapezoidal .and. .not. forces_only) body%resid = body%resid + 0.5_dp * body%f_t
+  end subroutine assemble_body
+
+  !> Dead tractions (reference edges) and follower pressures (current edges) on edge sets.
+  subroutine add_edge_loads(s, body, forces_only)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    type(solid_body), intent(inout)  :: body         !< the body
+    logical, intent(in)              :: forces_only  !< no tangent
+    real(dp) :: xe(2, 2), tr(2, 2), fe(4), ske(4, 4), f, cf, cu
+    integer :: e, l, iaxi, a, b
+    call mode_factors(s, forces_only, cf, cu)
+    iaxi = merge(1, 0, s%m%fluid%geometry == geom_axisymmetric)
+    associate (spec => s%m%solids(body%spec), mesh => body%mesh)
+      if (.not. allocated(spec%loads)) return
+      do l = 1, size(spec%loads)
+         f = load_factor_at(s, spec%loads(l)%ramp_time)
+         do e = 1, mesh%nedge
+            if (mesh%set_names(mesh%edge_set(e)) /= spec%loads(l)%edge(1:min(len(spec%loads(l)%edge), &
+                 len(mesh%set_names)))) cycle
+            a = mesh%edge(1, e)
+            b = mesh%edge(2, e)
+            if (any(spec%loads(l)%traction /= 0.0_dp)) then
+               xe(:, 1) = mesh%x0(:, a)
+               xe(:, 2) = mesh%x0(:, b)
+               tr(:, 1) = f * spec%loads(l)%traction
+               tr(:, 2) = tr(:, 1)
+               call flu2tr(xe, tr, iaxi, fe)
+               body%resid(:, a) = body%resid(:, a) - cf * fe(1:2)
+               body%resid(:, b) = body%resid(:, b) - cf * fe(3:4)
+            end if
+            if (spec%loads(l)%pressure /= 0.0_dp) then
+               xe(:, 1) = mesh%x0(:, a) + body%u(:, a)
+               xe(:, 2) = mesh%x0(:, b) + body%u(:, b)
+               call edg2pr(xe, f * spec%loads(l)%pressure, iaxi, fe, ske)
+               body%resid(:, a) = body%resid(:, a) - cf * fe(1:2)
+               body%resid(:, b) = body%resid(:, b) - cf * fe(3:4)
+               if (forces_only) cycle
+               call add_edge_tangent(s, body, e, -cf * cu * ske)
+            end if
+         end do
+      end do
+    end associate
+  end subroutine add_edge_loads
+
+  !> Add an edge's 4 x 4 block (dofs x1, y1, x2, y2) to the tangent through the slots of the
+  !> element that owns the edge.
+  subroutine add_edge_tangent(s, body, e, blk)
+    class(solid_state), intent(inout) :: s         !< the solid system
+    type(solid_body), intent(in)      :: body      !< the body
+    integer, intent(in)               :: e         !< boundary edge
+    real(dp), intent(in)              :: blk(4, 4) !< values to add
+    integer :: i, j, li, lj
+    integer(ik) :: k
+    do j = 1, 4
+       lj = 2 * (body%edge_local((j + 1) / 2, e) - 1) + modulo(j - 1, 2) + 1
+       do i = 1, 4
+          li = 2 * (body%edge_local((i + 1) / 2, e) - 1) + modulo(i - 1, 2) + 1
+          k = body%slot(li + (lj - 1) * body%nee, body%edge_elem(e))
+          if (k > 0) s%vals(k) = s%vals(k) + blk(i, j)
+       end do
+    end do
+  end subroutine add_edge_tangent
+
+  !> Load factor of a ramped load at the current time (static: the step's load factor).
+  pure real(dp) function load_factor_at(s, ramp_time)
+    class(solid_state), intent(in) :: s         !< the solid system
+    real(dp), intent(in)          :: ramp_time  !< ramp [s]
+    if (s%mode == mode_static) then
+       load_factor_at = s%load_factor
+    else
+       load_factor_at = ramp_factor(ramp_time, s%t)
+    end if
+  end function load_factor_at
+
+  !> Copy a body's nodal residual into the free residual vector.
+  subroutine gather_body_residual(s, body, forces_only)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    type(solid_body), intent(in)     :: body         !< the body
+    logical, intent(in)              :: forces_only  !< nothing to gather
+    integer :: node, k
+    if (forces_only) return
+    do node = 1, body%mesh%nnode
+       do k = 1, ndim
+          if (body%id(k, node) > 0) s%rfree(body%id(k, node)) = body%resid(k, node)
+       end do
+    end do
+  end subroutine gather_body_residual
+
+  !> Factorise the tangent of the last assembly.
+  subroutine solid_factorize(self, solver, context)
+    class(solid_state), intent(inout)  :: self     !< the solid system
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: context  !< for messages
+    call solver_factorize(solver, self%vals, context)
+  end subroutine solid_factorize
+
+  !> Unknowns += increment; then u from v in the dynamic modes. Max increments returned.
+  subroutine solid_apply_increment(self, du, dvmax, dpmax)
+    class(solid_state), intent(inout) :: self          !< the solid system
+    real(dp), intent(in)              :: du(:)         !< (neq) increment
+    real(dp), intent(out)             :: dvmax, dpmax  !< max unknown and pressure increments
+    integer :: b, node, k, e
+    integer(ik) :: i
+    dvmax = 0.0_dp
+    dpmax = 0.0_dp
+    do b = 1, size(self%bodies)
+       associate (body => self%bodies(b))
+         do node = 1, body%mesh%nnode
+            do k = 1, ndim
+               i = body%id(k, node)
+               if (i == 0) cycle
+               dvmax = max(dvmax, abs(du(i)))
+               if (self%mode == mode_static) then
+                  body%u(k, node) = body%u(k, node) + du(i)
+               else
+                  body%v(k, node) = body%v(k, node) + du(i)
+               end if
+            end do
+         end do
+         select case (self%mode)
+         case (mode_euler)
+            body%u = body%u_t + self%dt * body%v
+         case (mode_trapezoidal)
+            body%u = body%u_t + 0.5_dp * self%dt * (body%v_t + body%v)
+         end select
+         do e = 1, body%mesh%nelem
+            if (body%pid(e) == 0) cycle
+            body%p(e) = body%p(e) + du(body%pid(e))
+            dpmax = max(dpmax, abs(du(body%pid(e))))
+         end do
+       end associate
+    end do
+  end subroutine solid_apply_increment
+
+  !> Max |unknown| (u static, v dynamic) and |p| over all bodies.
+  subroutine solid_state_norms(self, vmax, pmax)
+    class(solid_state), intent(in) :: self        !< the solid system
+    real(dp), intent(out)          :: vmax, pmax  !< norms
+    integer :: b
+    vmax = 0.0_dp
+    pmax = 0.0_dp
+    do b = 1, size(self%bodies)
+       if (self%mode == mode_static) then
+          vmax = max(vmax, maxval(abs(self%bodies(b)%u)))
+       else
+          vmax = max(vmax, maxval(abs(self%bodies(b)%v)))
+       end if
+       if (size(self%bodies(b)%p) > 0) pmax = max(pmax, maxval(abs(self%bodies(b)%p)))
+    end do
+  end subroutine solid_state_norms
+
+  !> Large deformation: nonlinear unless there is nothing to solve.
+  logical function solid_is_linear(self)
+    class(solid_state), intent(in) :: self  !< the solid system
+    solid_is_linear = self%neq == 0
+  end function solid_is_linear
+end module solid_problem

@@ -1,0 +1,157 @@
+!> Purpose: run a solid-only model: static load stepping (*STEADY, LOAD_STEPS) or dynamics in
+!> velocity form (*TRANSIENT, SCHEME=EULER|TRAPEZOIDAL), Newton at every step, history.csv every
+!> step, fields every output step, summary.json at the end (tracked displacements, volume change).
+module solid_run
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, scheme_trapezoidal
+  use solid_problem, only: solid_state, solid_setup, solid_prepare_step, solid_finish_step, &
+       mode_static, mode_euler, mode_trapezoidal
+  use solid_output, only: track_nodes, body_volume, solid_history_columns, solid_history_row, &
+       write_solid_fields
+  use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
+  use newton_solver, only: newton_report, newton_solve
+  use run_output, only: run_files, open_history_columns, append_history, open_results, &
+       close_outputs, col_len, ordering_name
+  use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
+  use run_timers, only: phase_times, wall_time
+  use c_bridge, only: pk_solver_stats_t, pk_peak_memory
+  use error_handling, only: info_message, fatal_error, exit_internal
+  implicit none
+  private
+  public :: run_solid_model
+
+contains
+
+  !> Run solid-only model m into folder dir.
+  subroutine run_solid_model(m, dir, quiet, times)
+    type(model), intent(in)          :: m      !< the model
+    character(len=*), intent(in)     :: dir    !< output folder
+    logical, intent(in)              :: quiet  !< no progress lines
+    type(phase_times), intent(inout) :: times  !< phase timers
+    type(solid_state) :: s
+    type(sparse_solver) :: solver
+    type(run_files) :: rf
+    type(newton_report) :: rep
+    type(pk_solver_stats_t) :: st
+    character(len=col_len), allocatable :: cols(:)
+    integer, allocatable :: tracks(:)
+    real(dp), allocatable :: vol0(:)
+    real(dp) :: t, dt, t_start, t0, lam
+    integer :: nsteps, step, total_iter, mode, b
+    character(len=200) :: line
+    logical :: mesh_written
+    t_start = wall_time()
+    call execute_command_line('mkdir -p '//trim(dir))
+    mode = mode_static
+    if (.not. m%time%steady) mode = merge(mode_trapezoidal, mode_euler, &
+         m%time%scheme == scheme_trapezoidal)
+    t0 = wall_time()
+    call solid_setup(s, m, mode)
+    call solver_open(solver, m%solver%kind)
+    call solver_set_pattern(solver, s%neq, s%irow, s%jcol)
+    call track_nodes(m, s, tracks)
+    allocate (vol0(size(s%bodies)))
+    do b = 1, size(s%bodies)
+       vol0(b) = body_volume(m, s%bodies(b))
+    end do
+    times%numbering = times%numbering + wall_time() - t0
+    write (line, '(a,i0,a,i0,a)') 'pakfsi: ', size(s%bodies), ' solid bodies, ', s%neq, ' equations'
+    call info_message(trim(line))
+    call solid_history_columns(m, cols)
+    call open_history_columns(rf, dir, cols)
+    call open_results(rf)
+    if (mode == mode_static) then
+       nsteps = m%time%load_steps
+       dt = 0.0_dp
+    else
+       dt = m%time%dt
+       nsteps = max(1, nint(m%time%end_time / dt))
+    end if
+    total_iter = 0
+    mesh_written = .false.
+    do step = 1, nsteps
+       t = step * dt
+       lam = real(step, dp) / nsteps
+       call solid_prepare_step(s, t, dt, lam)
+       write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step, ' (t = ', t, ' s, load ', lam, ')'
+       call newton_solve(s, solver, m%newton, trim(line), times, rep)
+       call solid_finish_step(s)
+       total_iter = total_iter + rep%iterations
+       t0 = wall_time()
+       call append_history(rf, solid_history_row(m, s, tracks, vol0, step, t, rep%iterations, rep%resid))
+       if (mode == mode_static .or. modulo(step, m%time%output_every) == 0 .or. step == nsteps) then
+          call write_solid_fields(rf, m, s, .not. mesh_written, step, t)
+          mesh_written = .true.
+       end if
+       times%output = times%output + wall_time() - t0
+       if (.not. quiet) then
+          write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,f9.1,a)') 'step ', step, '/', nsteps, '  t = ', t, &
+               ' s  newton ', rep%iterations, '  elapsed ', wall_time() - t_start, ' s'
+          call info_message(trim(line))
+       end if
+    end do
+    call close_outputs(rf)
+    st = solver_stats(solver)
+    times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
+    times%solve = st%t_solve
+    times%total = times%total + wall_time() - t_start
+    call write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
+    call solver_close(solver)
+  end subroutine run_solid_model
+
+  !> summary.json of a solid run: ux_<track>, uy_<track> [m], per body the volume ratio.
+  subroutine write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
+    type(model), intent(in)             :: m           !< the model
+    type(solid_state), intent(in)       :: s           !< the solids
+    character(len=*), intent(in)        :: dir         !< output folder
+    integer, intent(in)                 :: tracks(:)   !< tracked nodes
+    real(dp), intent(in)                :: vol0(:)     !< initial volumes
+    integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
+    type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
+    type(phase_times), intent(in)       :: times       !< timers
+    type(json_doc) :: doc
+    integer :: stat, k
+    character(len=256) :: msg
+    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
+    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
+    call json_add(doc, 'analysis', 'solid', stat, msg); call check()
+    call json_add(doc, 'dofs', int(s%neq), stat, msg); call check()
+    call json_add(doc, 'steps', nsteps, stat, msg); call check()
+    call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
+    do k = 1, size(m%tracks)
+       associate (body => s%bodies(m%tracks(k)%solid))
+         call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg); call check()
+         call json_add(doc, 'uy_'//trim(m%tracks(k)%name), body%u(2, tracks(k)), stat, msg); call check()
+       end associate
+    end do
+    call json_begin_object(doc, 'solids', stat, msg); call check()
+    do k = 1, size(s%bodies)
+       call json_begin_object(doc, trim(m%solids(k)%name), stat, msg); call check()
+       call json_add(doc, 'nodes', s%bodies(k)%mesh%nnode, stat, msg); call check()
+       call json_add(doc, 'elements', s%bodies(k)%mesh%nelem, stat, msg); call check()
+       call json_add(doc, 'volume0', vol0(k), stat, msg); call check()
+       call json_add(doc, 'volume_ratio', body_volume(m, s%bodies(k)) / vol0(k), stat, msg); call check()
+       call json_end_object(doc, stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'solver', stat, msg); call check()
+    call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
+    call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
+    call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'timing', stat, msg); call check()
+    call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
+    call json_add(doc, 'factorization_s', st%t_factor, stat, msg); call check()
+    call json_add(doc, 'solve_s', st%t_solve, stat, msg); call check()
+    call json_add(doc, 'output_s', times%output, stat, msg); call check()
+    call json_add(doc, 'total_s', times%total, stat, msg); call check()
+    call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_close(doc, stat, msg); call check()
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('write_solid_summary', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine write_solid_summary
+end module solid_run

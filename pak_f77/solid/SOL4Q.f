@@ -1,0 +1,137 @@
+      SUBROUTINE SOL4Q(XE0, UE, VE, PE, PRM, IOPT, FINT, SKU, SKV, SM,
+     &                 FB, GVOL, CVOL, IERR)
+C-----------------------------------------------------------------------
+C     Purpose: element quantities of the 4-node total-Lagrangian solid
+C     quad (large deformation, plane strain or axisymmetric) at a given
+C     state: internal forces and their exact derivatives with respect
+C     to the nodal displacements and velocities, consistent mass,
+C     body-force load and, for the incompressible formulation, the
+C     volume-constraint row. Dof order node-major (u1x, u1y, u2x, ...).
+C     The caller forms R = SM (V - V_t)/dt + FINT - FB - F_ext with the
+C     tangent SM/dt + SKU dt + SKV (velocity unknowns, u = u_t + dt v),
+C     or R = FINT - FB - F_ext with SKU (static). Pure: no I/O.
+C     Theory: docs/theory.md, section "Solid element".
+C
+C     XE0(2,4)  (I) reference node coordinates, counter-clockwise;
+C                   axisymmetric: x axial, y = R radial            [m]
+C     UE(2,4)   (I) nodal displacements at the end of the step     [m]
+C     VE(2,4)   (I) nodal velocities at the end of the step (viscous
+C                   stress only; ignored for IOPT(1) = 1, 2)     [m/s]
+C     PE        (I) element pressure multiplier for IOPT(3) = 2: the
+C                   mean Cauchy stress, tension positive (FINT
+C                   contains + PE GVOL); ignored otherwise        [Pa]
+C     PRM(8)    (I) 1 rho0 [kg/m^3] (>= 0), 2 E [Pa] (> 0), 3 nu [-]
+C                   (-1 < nu < 0.5 for IOPT(3) = 0, 1; nu = 0.5 for
+C                   IOPT(3) = 2), 4 eta [Pa s] (>= 0, Kelvin-Voigt),
+C                   5 bx, 6 by body force per unit mass [m/s^2],
+C                   7..8 spare
+C     IOPT(8)   (I) 1 material: 1 St. Venant-Kirchhoff, 2 neo-Hookean
+C                     (isochoric/volumetric split), 3 neo-Hookean +
+C                     Kelvin-Voigt viscous stress 2 eta dev(d);
+C                   2 geometry: 0 plane strain, 1 axisymmetric (weight
+C                     R, not 2 pi R);
+C                   3 formulation: 0 displacement (2x2 Gauss, locks as
+C                     nu -> 0.5), 1 mean dilatation (volumetric energy
+C                     of the element average of theta, locking-free),
+C                     2 incompressible Q1-P0 (PE a global unknown,
+C                     constraint int (J - 1) dV0 = 0);
+C                   4..8 spare, must be 0
+C     FINT(8)   (O) internal nodal forces (elastic + viscous + PE
+C                   term)                             [N/m; N/rad]
+C     SKU(8,8)  (O) dFINT/dUE, exact (material + geometric)
+C                                                [N/m^2; N/(m rad)]
+C     SKV(8,8)  (O) dFINT/dVE (viscous; zero for IOPT(1) = 1, 2)
+C                                            [N s/m^2; N s/(m rad)]
+C     SM(8,8)   (O) consistent mass int rho0 N_a N_b dV0 (x I2)
+C                                                    [kg/m; kg/rad]
+C     FB(8)     (O) body-force load int rho0 N_a b dV0  [N/m; N/rad]
+C     GVOL(8)   (O) IOPT(3) = 2: dCVOL/dUE = dFINT/dPE; else 0
+C                                                      [m; m^2/rad]
+C     CVOL      (O) IOPT(3) = 2: int (J - 1) dV0; else 0
+C                                                   [m^2; m^3/rad]
+C     IERR      (O) 0 ok; 1 det F <= 0 or det J0 <= 0 at a Gauss point
+C                   (inverted element); 2 bad IOPT; 3 bad PRM;
+C                   4 axisymmetric with R <= 0 at a Gauss point.
+C                   All outputs are zero when IERR /= 0.           [-]
+C-----------------------------------------------------------------------
+      IMPLICIT NONE
+      DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(8)
+      DOUBLE PRECISION FINT(8), SKU(8,8), SKV(8,8), SM(8,8), FB(8)
+      DOUBLE PRECISION GVOL(8), CVOL
+      INTEGER IOPT(8), IERR
+      DOUBLE PRECISION ZERO, ONE
+      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
+      INTEGER NGK, IFMEAN, IFINC
+      PARAMETER (NGK = 2, IFMEAN = 1, IFINC = 2)
+      DOUBLE PRECISION AMU, ABULK, ETA, THBAR, VOL0, U1, U2
+      DOUBLE PRECISION XG(3), WG(3), SN(4), BMAT(5,8), DV0, W
+      DOUBLE PRECISION F(3,3), FDOT(3,3), P(3,3), A(3,3,3,3)
+      DOUBLE PRECISION AVV(3,3,3,3), THF(3,3), DETF, GV(8), FSCR(8)
+      DOUBLE PRECISION ZP(3,3)
+      INTEGER IMAT, IAXI, IFORM, IG, JG, M, N, I, J
+C
+      CALL SOL4ZR(FINT, SKU, SKV, SM, FB, GVOL, CVOL)
+      CALL SOL4CK(PRM, IOPT, IERR)
+      IF (IERR .NE. 0) RETURN
+      IMAT = IOPT(1)
+      IAXI = IOPT(2)
+      IFORM = IOPT(3)
+      ETA = PRM(4)
+      CALL SOLMOD(PRM, IOPT, AMU, ABULK)
+      THBAR = ZERO
+      VOL0 = ZERO
+      IF (IFORM .EQ. IFMEAN) THEN
+         CALL SOLTHB(XE0, UE, IMAT, IFORM, IAXI, THBAR, VOL0, IERR)
+         IF (IERR .NE. 0) GOTO 900
+      END IF
+      DO M = 1, 8
+         GV(M) = ZERO
+      END DO
+      DO J = 1, 3
+         DO I = 1, 3
+            ZP(I,J) = ZERO
+         END DO
+      END DO
+      CALL GAUSS1(NGK, XG, WG, IERR)
+      DO IG = 1, NGK
+         DO JG = 1, NGK
+            CALL SOLKIN(XE0, XG(IG), XG(JG), IAXI, SN, BMAT, DV0, IERR)
+            IF (IERR .NE. 0) GOTO 900
+            CALL SOLGRD(BMAT, UE, 1, F)
+            CALL SOLGRD(BMAT, VE, 0, FDOT)
+            CALL SOLGPS(IMAT, IFORM, AMU, ABULK, ETA, F, FDOT, THBAR,
+     &                  PE, P, A, AVV, THF, DETF, IERR)
+            IF (IERR .NE. 0) GOTO 900
+            W = WG(IG)*WG(JG)*DV0
+            CALL SOLACC(W, BMAT, P, A, FINT, SKU)
+            CALL SOLACC(W, BMAT, ZP, AVV, FSCR, SKV)
+            CALL SOLBTV(W, BMAT, THF, GV)
+            CVOL = CVOL + W*(DETF - ONE)
+         END DO
+      END DO
+      IF (IFORM .EQ. IFMEAN) THEN
+C        Volumetric energy V0 U(theta_bar): its Hessian adds
+C        U''(theta_bar)/V0 g g^T, g = d(int theta dV0)/dUE.
+         CALL SOLUVO(IMAT, ABULK, THBAR, U1, U2)
+         DO N = 1, 8
+            DO M = 1, 8
+               SKU(M,N) = SKU(M,N) + U2/VOL0*GV(M)*GV(N)
+            END DO
+         END DO
+      END IF
+      IF (IFORM .EQ. IFINC) THEN
+         DO M = 1, 8
+            GVOL(M) = GV(M)
+         END DO
+      ELSE
+         CVOL = ZERO
+      END IF
+      CALL SOL4MS(XE0, PRM, IAXI, SM, FB, IERR)
+      IF (IERR .NE. 0) GOTO 900
+      RETURN
+C
+C     Error exit: no partial results.
+  900 CONTINUE
+      CALL SOL4ZR(FINT, SKU, SKV, SM, FB, GVOL, CVOL)
+      RETURN
+      END

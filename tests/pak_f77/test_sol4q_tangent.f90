@@ -1,0 +1,154 @@
+!> Test: the tangents of SOL4Q equal central finite differences at a strongly deformed state
+!> (stretch ~2, shear 0.5, rotation 40 deg, plus a non-homogeneous part) of a distorted quad,
+!> for every material x geometry x formulation (and nu = 0.3, 0.49 for the compressible ones):
+!> SKU = dFINT/dUE, SKV = dFINT/dVE, and for the incompressible formulation GVOL = dCVOL/dUE and
+!> GVOL = dFINT/dPE. Reference: exact derivatives. Pass: max|K - K_fd| <= 1e-6 max|K| per matrix.
+program test_sol4q_tangent
+  use pakf77_test_kit
+  implicit none
+  real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
+  real(dp), parameter :: vel_step = 1.0e-2_dp     ! FD step in VE (FINT is linear in VE)
+  real(dp), parameter :: tol_rel = 1.0e-6_dp      ! tolerance relative to max|K|
+  real(dp), parameter :: young = 1.0e3_dp, eta = 50.0_dp, rho0 = 1.0e3_dp, pe = 300.0_dp
+  real(dp), parameter :: pi = 3.14159265358979324_dp
+  real(dp), parameter :: nus(2) = [0.3_dp, 0.49_dp]
+  real(dp) :: xe0(2,4), ue(2,4), ve(2,4), prm(nprm), worst
+  integer :: iopt(nopt), imat, iaxi, iform, inu, nfail, ncomb
+  character(len=80) :: label
+
+  call distorted_quad(xe0)
+  call element_state(xe0, ue, ve)
+  nfail = 0
+  ncomb = 0
+  worst = 0.0_dp
+  write(*,'(a)') 'SOL4Q tangents vs central FD, distorted quad, F ~ R(40 deg) [2 0.5; 0.1 1.2] + nonlinear'
+  write(*,'(a,es8.1,a,es8.1,a,es8.1,a)') 'relative FD step ', rel_step, ' (in VE ', vel_step, &
+    '), pass: max|K-Kfd| <= ', tol_rel, ' max|K|'
+  do imat = 1, 3
+  do iaxi = 0, 1
+  do iform = 0, 2
+  do inu = 1, 2
+    if (iform == 2 .and. inu == 2) cycle
+    prm = 0.0_dp
+    prm(1) = rho0
+    prm(2) = young
+    prm(3) = merge(0.5_dp, nus(inu), iform == 2)
+    prm(4) = eta
+    prm(5) = 0.3_dp
+    prm(6) = -9.81_dp
+    iopt = 0
+    iopt(1:3) = [imat, iaxi, iform]
+    write(label,'(a,i1,a,i1,a,i1,a,f5.2)') 'mat ', imat, ' axi ', iaxi, ' form ', iform, ' nu ', prm(3)
+    call check_combination(trim(label), xe0, ue, ve, prm, iopt, nfail, worst)
+    ncomb = ncomb + 1
+  end do
+  end do
+  end do
+  end do
+  write(*,'(a,i3,a,es10.3)') 'combinations ', ncomb, ', overall worst relative error ', worst
+  if (nfail /= 0) then
+    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks exceed the tolerance'
+    call exit(1)
+  end if
+  write(*,'(a)') 'PASS'
+
+contains
+
+  !> Strongly deformed state: u = (F0 - I) X + quadratic part + translation; v a non-uniform
+  !> velocity field.
+  subroutine element_state(xe0, ue, ve)
+    real(dp), intent(in) :: xe0(2,4)     !< reference coordinates [m]
+    real(dp), intent(out) :: ue(2,4)     !< nodal displacements [m]
+    real(dp), intent(out) :: ve(2,4)     !< nodal velocities [m/s]
+    real(dp) :: rot(2,2), f0(2,2), c, s
+    integer :: a
+    c = cos(40.0_dp*pi/180.0_dp)
+    s = sin(40.0_dp*pi/180.0_dp)
+    rot = reshape([c, s, -s, c], [2,2])
+    f0 = matmul(rot, reshape([2.0_dp, 0.1_dp, 0.5_dp, 1.2_dp], [2,2]))
+    do a = 1, 4
+      ue(:,a) = matmul(f0, xe0(:,a)) - xe0(:,a)
+      ue(1,a) = ue(1,a) + 0.15_dp*xe0(2,a)**2 - 0.2_dp
+      ue(2,a) = ue(2,a) - 0.1_dp*xe0(1,a)*xe0(2,a) + 0.8_dp
+      ve(1,a) = 0.4_dp + 0.3_dp*xe0(1,a) - 0.5_dp*xe0(2,a)**2
+      ve(2,a) = -0.2_dp + 0.6_dp*xe0(1,a)*xe0(2,a) + 0.1_dp*a
+    end do
+  end subroutine element_state
+
+  !> Check SKU, SKV (and GVOL for the incompressible formulation) of one combination.
+  subroutine check_combination(label, xe0, ue, ve, prm, iopt, nfail, worst)
+    character(len=*), intent(in) :: label      !< combination name for the report
+    real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), prm(8)   !< SOL4Q inputs
+    integer, intent(in) :: iopt(8)             !< SOL4Q options
+    integer, intent(inout) :: nfail            !< failure counter
+    real(dp), intent(inout) :: worst           !< worst relative error so far
+    real(dp) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
+    real(dp) :: fp(8), fm(8), kd(8,8), ks(8,8), kv(8,8), gd(8), gp(8), cp, cm, up(2,4), um(2,4), dlt
+    real(dp) :: e_u, e_v, e_g, e_p
+    integer :: ierr, m, a, i
+    call sol4q(xe0, ue, ve, pe, prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+    if (ierr /= 0) then
+      write(*,'(a,a,i2)') 'FAIL: SOL4Q IERR for ', label, ierr
+      nfail = nfail + 1
+      return
+    end if
+    ! d/dUE and d/dVE column by column
+    e_g = 0.0_dp
+    do m = 1, 8
+      a = (m + 1)/2
+      i = m - 2*(a - 1)
+      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
+      up = ue
+      um = ue
+      up(i,a) = ue(i,a) + dlt
+      um(i,a) = ue(i,a) - dlt
+      call sol4q(xe0, up, ve, pe, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
+      call sol4q(xe0, um, ve, pe, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
+      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
+      gd(m) = (cp - cm)/(2.0_dp*dlt)
+    end do
+    e_u = maxval(abs(kd - sku))/maxval(abs(sku))
+    if (iopt(3) == 2) e_g = maxval(abs(gd - gvol))/maxval(abs(gvol))
+    do m = 1, 8
+      a = (m + 1)/2
+      i = m - 2*(a - 1)
+      dlt = vel_step*max(abs(ve(i,a)), 1.0_dp)
+      up = ve
+      um = ve
+      up(i,a) = ve(i,a) + dlt
+      um(i,a) = ve(i,a) - dlt
+      call sol4q(xe0, ue, up, pe, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
+      call sol4q(xe0, ue, um, pe, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
+      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
+    end do
+    if (iopt(1) == 3) then
+      e_v = maxval(abs(kd - skv))/maxval(abs(skv))
+    else
+      ! elastic materials: SKV and the FD derivative must both vanish (relative to SKU)
+      e_v = (maxval(abs(kd)) + maxval(abs(skv)))/maxval(abs(sku))
+    end if
+    e_p = 0.0_dp
+    if (iopt(3) == 2) then
+      dlt = rel_step*abs(pe)
+      call sol4q(xe0, ue, ve, pe + dlt, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
+      call sol4q(xe0, ue, ve, pe - dlt, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
+      e_p = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
+    end if
+    write(*,'(a,a,4(a,es9.2))') '  ', label, ': SKU ', e_u, '  SKV ', e_v, '  GVOL ', e_g, &
+      '  dF/dPE ', e_p
+    call tally(e_u, nfail, worst)
+    call tally(e_v, nfail, worst)
+    call tally(e_g, nfail, worst)
+    call tally(e_p, nfail, worst)
+  end subroutine check_combination
+
+  !> Count a failure when a relative error exceeds the tolerance (NaN fails) and track the worst.
+  subroutine tally(err, nfail, worst)
+    real(dp), intent(in) :: err          !< relative error [-]
+    integer, intent(inout) :: nfail      !< failure counter
+    real(dp), intent(inout) :: worst     !< worst error so far [-]
+    if (.not. (err <= tol_rel)) nfail = nfail + 1
+    if (.not. (err <= worst)) worst = err
+  end subroutine tally
+
+end program test_sol4q_tangent
