@@ -237,7 +237,7 @@ contains
     if (first_fraction < 1.0_dp / real(nl, dp)) then
        lo = 1.0_dp
        hi = max_layer_growth
-       if (geometric_first_fraction(hi, nl) < first_fraction) then
+       if (geometric_first_fraction(hi, nl) >= first_fraction) then
           growth = hi
        else
           do it = 1, grading_iterations
@@ -365,9 +365,23 @@ contains
     real(dp), intent(out) :: x(:,0:,0:)   !< (2, 0:ni, 0:nj) grid coordinates [m]
     integer :: j
     do j = 0, ubound(t, 1)
-       x(:, :, j) = (1.0_dp - t(j)) * c0 + t(j) * c1
+       x(:, :, j) = interpolated(c0, c1, t(j))
     end do
   end subroutine ruled_grid
+
+  !> a + t (b - a), evaluated from the nearer end so that it is exactly a at t = 0, exactly b
+  !> at t = 1 and exactly a where a = b (nodes on a straight side stay on it).
+  elemental real(dp) function interpolated(a, b, t) result(x)
+    real(dp), intent(in) :: a  !< value at t = 0
+    real(dp), intent(in) :: b  !< value at t = 1
+    real(dp), intent(in) :: t  !< parameter in [0, 1] [-]
+    real(dp), parameter :: half = 0.5_dp
+    if (t <= half) then
+       x = a + t * (b - a)
+    else
+       x = b + (1.0_dp - t) * (a - b)
+    end if
+  end function interpolated
 
   !> n + 1 equally spaced points from p0 to p1 (both exact).
   pure function line_points(p0, p1, n) result(x)
@@ -378,7 +392,7 @@ contains
     integer :: i
     t = uniform_parameters(n)
     do i = 0, n
-       x(:, i) = (1.0_dp - t(i)) * p0 + t(i) * p1
+       x(:, i) = interpolated(p0, p1, t(i))
     end do
   end function line_points
 

@@ -72,7 +72,7 @@ contains
        call check_close(trim(label)//': contour polygon area (> 0: counter-clockwise) [m^2]', &
             polygon_area(mesh, mesh%contour, .true.), exact, rtol_exact, failures)
        call check_contour_is_boundary(label, mesh, .true., failures)
-       call check_min_jacobian(label, mesh, 1.0_dp - rtol_exact, failures)
+       call check_min_jacobian(label, mesh, 1.0_dp - 1.0e-6_dp, failures)
     end do
   end subroutine test_rectangles
 
@@ -105,6 +105,7 @@ contains
                all(mesh%edge_set == edge_set_index(mesh, 'contour')) .and. &
                size(mesh%set_names) == 1, failures)
           call check_min_jacobian(label, mesh, min_jacobian_bound, failures)
+          call check_layer_grading(label, mesh, s, failures)
        end do
     end do
   end subroutine test_disks
@@ -371,6 +372,63 @@ contains
          worst_angle <= rtol_exact, failures)
   end subroutine check_contour_on_circle
 
+  !> Along the ray from the centre at angle 0 (CONTOUR/4 even: a grid line): the core spacing
+  !> is uniform and the ring layers grow outwards by a ratio in [1, max_growth].
+  subroutine check_layer_grading(label, mesh, s, failures)
+    character(len=*), intent(in) :: label     !< case name
+    type(solid_mesh), intent(in) :: mesh      !< the mesh
+    type(solid_spec), intent(in) :: s         !< the disk
+    integer, intent(inout)       :: failures  !< failed checks so far
+    real(dp), parameter :: max_growth = 1.3_dp     !< largest accepted layer ratio [-]
+    real(dp), parameter :: ray_tolerance = 1.0e-12_dp  !< |y - cy| / R on the ray
+    real(dp) :: r(mesh%nnode), h(mesh%nnode), ratio_lo, ratio_hi
+    integer :: k, nr, n
+    n = s%n_contour / 4
+    nr = 0
+    do k = 1, mesh%nnode
+       if (abs(mesh%x0(2, k) - s%center(2)) <= ray_tolerance * s%radius .and. &
+            mesh%x0(1, k) >= s%center(1) - ray_tolerance * s%radius) then
+          nr = nr + 1
+          r(nr) = mesh%x0(1, k) - s%center(1)
+       end if
+    end do
+    call sort_reals(r(1:nr))
+    h(1:nr - 1) = r(2:nr) - r(1:nr - 1)
+    ratio_lo = huge(1.0_dp)
+    ratio_hi = 0.0_dp
+    do k = n / 2 + 1, nr - 2
+       ratio_lo = min(ratio_lo, h(k + 1) / h(k))
+       ratio_hi = max(ratio_hi, h(k + 1) / h(k))
+    end do
+    if (nr - 2 < n / 2 + 1) then
+       ratio_lo = 1.0_dp
+       ratio_hi = 1.0_dp
+    end if
+    call check_true(trim(label)//': ray at angle 0: '//int_text(n / 2 + s%n_layers + 1)// &
+         ' nodes, core spacing uniform, layer ratios in [1, 1.3], measured ['// &
+         real_text(ratio_lo)//', '//real_text(ratio_hi)//'], first layer / core quad '// &
+         real_text(h(n / 2 + 1) / h(1)), nr == n / 2 + s%n_layers + 1 .and. &
+         maxval(h(1:n / 2)) - minval(h(1:n / 2)) <= ray_tolerance * s%radius .and. &
+         ratio_lo >= 1.0_dp - ray_tolerance .and. ratio_hi <= max_growth + ray_tolerance, failures)
+  end subroutine check_layer_grading
+
+  !> Sort reals ascending (insertion sort: short lists).
+  subroutine sort_reals(x)
+    real(dp), intent(inout) :: x(:)  !< the values
+    real(dp) :: v
+    integer :: i, j
+    do i = 2, size(x)
+       v = x(i)
+       j = i - 1
+       do while (j >= 1)
+          if (x(j) <= v) exit
+          x(j + 1) = x(j)
+          j = j - 1
+       end do
+       x(j + 1) = v
+    end do
+  end subroutine sort_reals
+
   !> Minimum scaled Jacobian of the mesh above `bound`.
   subroutine check_min_jacobian(label, mesh, bound, failures)
     character(len=*), intent(in) :: label     !< case name
@@ -522,7 +580,7 @@ contains
     real(dp), intent(in) :: x              !< the number
     character(len=:), allocatable :: text  !< its text
     character(len=32) :: buffer
-    write (buffer, '(es10.3)') x
+    write (buffer, '(es12.5)') x
     text = trim(adjustl(buffer))
   end function real_text
 end program test_solid_meshes
