@@ -28,5 +28,7 @@ $(PAKAPI_LIB): $(LIB_OBJ) | $(LIBDIR)
 	@rm -f $@
 	ar rcs $@ $^
 
+# Linked to a temporary name and renamed, so a running test never sees a half-written program.
 $(BIN)/pakfsi: $(OBJDIR)/pakfsi_main.o $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB) | $(BIN)
-	$(FC) $(OPTFLAGS) $< -o $@ $(LINK_LIBS)
+	$(FC) $(OPTFLAGS) $< -o $@.tmp $(LINK_LIBS)
+	mv -f $@.tmp $@

@@ -9,15 +9,17 @@ module deck_model
        obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        profile_uniform, profile_parabolic, profile_pipe, eq_stokes, eq_navier_stokes, &
        geom_planar, geom_axisymmetric, visc_laplacian, visc_stress, hsize_diagonal, hsize_area, &
-       hsize_flow, solver_mumps, solver_umfpack
+       hsize_flow, solver_mumps, solver_umfpack, solid_spec, solid_load, mat_svk, mat_neohooke, &
+       mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
+       shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
        data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
-       real_text, is_valid_name
+       real_text, is_valid_name, location_error, has_param
   use geometry_check, only: check_geometry, point_in_fluid
   implicit none
   private
-  public :: read_model, part_index, probe_index, force_index
+  public :: read_model, part_index, probe_index, force_index, solid_index
 
   character(len=*), parameter :: routine_name = 'read_model'
   real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
@@ -36,15 +38,31 @@ module deck_model
   real(dp), parameter :: default_utol = 1.0e-8_dp         !< *NEWTON UTOL [-]
   integer, parameter :: default_max_iter = 25             !< *NEWTON MAX_ITER
   real(dp), parameter :: default_tau_scale = 0.25_dp      !< *STABILIZATION TAU_SCALE [-] (bench/stabilization.csv)
+  integer, parameter :: default_contour = 32              !< *DISK CONTOUR
+  integer, parameter :: default_layers = 4                !< *DISK LAYERS
+  integer, parameter :: min_contour = 8                   !< fewest *DISK CONTOUR nodes
+  integer, parameter :: contour_multiple = 4              !< CONTOUR/4 core quads per side
+  integer, parameter :: axisymmetric_contour_multiple = 8 !< half disk: core n x n/2, n even
+  real(dp), parameter :: incompressible_poisson = 0.5_dp  !< NU of FORMULATION=INCOMPRESSIBLE
+  real(dp), parameter :: solid_relative_tolerance = 1.0e-9_dp  !< length tolerance / solid size
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
-       'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP']
+       'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
+       'RECTANGLE', 'CLAMP', 'SOLID_LOAD', 'TRACK']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
        'COEFFICIENTS']
+  !> Cards that describe the fluid: refused in a solid-only deck (no outer boundary).
+  character(len=kw), parameter :: fluid_keywords(*) = [character(len=kw) :: 'FLUID', 'CIRCLE', &
+       'POLYGON', 'MESH', 'REFINE', 'VELOCITY', 'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', &
+       'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP']
+  !> EDGE= of *CLAMP and *SOLID_LOAD: rectangle edges, then the disk's contour.
+  character(len=kw), parameter :: edge_keywords(*) = [character(len=kw) :: 'LEFT', 'RIGHT', &
+       'BOTTOM', 'TOP', 'CONTOUR']
+  integer, parameter :: rectangle_edges = 4               !< the first 4 of edge_keywords
 
   !> Conversion factors from deck units to SI.
   type :: deck_units
@@ -90,8 +108,9 @@ contains
           call read_pressure_drop(d, ic, m)
        end select
     end do
+    call read_solids(d, units, m)
     call check_parts_have_bc(d, m)
-    call check_geometry(m)
+    if (size(m%pieces) > 0) call check_geometry(m)
     call check_probes(d, m)
   end subroutine read_model
 
@@ -104,6 +123,16 @@ contains
     end do
     k = 0
   end function part_index
+
+  !> Index of the solid called `name` (case-insensitive) in m%solids, 0 if there is none.
+  integer function solid_index(m, name) result(k)
+    type(model), intent(in)      :: m     !< the model
+    character(len=*), intent(in) :: name  !< solid name
+    do k = 1, size(m%solids)
+       if (m%solids(k)%name == lower_case(name)) return
+    end do
+    k = 0
+  end function solid_index
 
   !> Index of the probe called `name` (case-insensitive) in m%probes, 0 if there is none.
   integer function probe_index(m, name) result(k)
@@ -154,14 +183,35 @@ contains
     end do
   end subroutine check_keywords
 
-  !> Fail if *FLUID, *MESH or the outer boundary (*POLYLINE / *ARC) is missing.
+  !> A model with a fluid (an outer boundary, with or without solids) needs *FLUID, *MESH and
+  !> the outer boundary (*POLYLINE / *ARC); a solid-only model (*SOLID cards, no outer
+  !> boundary) takes no fluid card.
   subroutine check_required_cards(d)
     type(deck), intent(in) :: d  !< the deck
+    if (count_cards(d, 'SOLID') > 0 .and. count_cards(d, 'POLYLINE') + &
+         count_cards(d, 'ARC') == 0) then
+       call check_solid_only_cards(d)
+       return
+    end if
     if (count_cards(d, 'FLUID') == 0) call deck_file_error(d, 'card *FLUID is required')
     if (count_cards(d, 'MESH') == 0) call deck_file_error(d, 'card *MESH is required')
     if (count_cards(d, 'POLYLINE') + count_cards(d, 'ARC') == 0) call deck_file_error(d, &
-         'the outer boundary is missing: at least one *POLYLINE or *ARC card is required')
+         'the outer boundary is missing: at least one *POLYLINE or *ARC card is required '// &
+         '(or *SOLID cards alone, for a solid-only model)')
   end subroutine check_required_cards
+
+  !> Solid-only deck: fail on fluid cards and on a *FLOW card with more than GEOMETRY.
+  subroutine check_solid_only_cards(d)
+    type(deck), intent(in) :: d  !< the deck
+    integer :: ic
+    do ic = 1, d%ncards
+       if (any(fluid_keywords == d%cards(ic)%keyword)) call card_error(d, ic, 'the deck has '// &
+            'no outer boundary (*POLYLINE / *ARC): a solid-only model takes no fluid cards')
+       if (d%cards(ic)%keyword == 'FLOW' .and. (has_param(d, ic, 'EQUATIONS') .or. &
+            has_param(d, ic, 'VISCOUS'))) call card_error(d, ic, 'a solid-only model (no '// &
+            'outer boundary) takes only GEOMETRY on *FLOW')
+    end do
+  end subroutine check_solid_only_cards
 
   !> Number of cards with a keyword.
   integer function count_cards(d, keyword) result(n)
@@ -343,9 +393,12 @@ contains
     case ('VELOCITY', 'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY')
        call read_boundary_condition(d, ic, units, m)
     case ('STEADY')
-       call check_params(d, ic, [character(len=kw) ::])
+       call check_params(d, ic, [character(len=kw) :: 'LOAD_STEPS'])
        call require_no_data(d, ic)
        m%time%steady = .true.
+       call get_integer(d, ic, 'LOAD_STEPS', m%time%load_steps, 1)
+       call card_check(d, ic, m%time%load_steps >= 1, 'LOAD_STEPS must be >= 1, found '// &
+            int_text(m%time%load_steps))
     case ('TRANSIENT')
        call read_transient(d, ic, m)
     case ('NEWTON')
@@ -487,12 +540,14 @@ contains
     end associate
   end subroutine read_boundary_condition
 
-  !> *TRANSIENT: time step, end time, output interval.
+  !> *TRANSIENT: time step, end time, output interval, time scheme of the solids.
   subroutine read_transient(d, ic, m)
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY'])
+    integer, parameter :: codes_scheme(2) = [scheme_euler, scheme_trapezoidal]
+    integer :: choice
+    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME'])
     call require_no_data(d, ic)
     m%time%steady = .false.
     call get_real(d, ic, 'DT', m%time%dt)
@@ -501,6 +556,8 @@ contains
     call card_check(d, ic, m%time%end_time >= m%time%dt, 'END must be >= DT')
     call get_integer(d, ic, 'OUTPUT_EVERY', m%time%output_every, 1)
     call card_check(d, ic, m%time%output_every >= 1, 'OUTPUT_EVERY must be >= 1')
+    call get_choice(d, ic, 'SCHEME', [character(len=kw) :: 'EULER', 'TRAPEZOIDAL'], choice, 1)
+    m%time%scheme = codes_scheme(choice)
   end subroutine read_transient
 
   !> *NEWTON: convergence tolerances and iteration limit.
@@ -625,6 +682,301 @@ contains
          ' is not a probe (probes: '//probe_names(m)//')')
   end subroutine read_pressure_drop
 
+  ! ---------------------------------------------------------------- solid cards
+
+  !> Read the solid cards into m%solids and m%tracks (after the settings cards: the geometry
+  !> of *FLOW decides whether disks are half disks): *SOLID, then the shape cards *DISK and
+  !> *RECTANGLE (one per solid), then *CLAMP, *SOLID_LOAD and *TRACK, in any deck order.
+  subroutine read_solids(d, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (settings read)
+    integer :: ic, k
+    allocate (m%solids(count_cards(d, 'SOLID')), m%tracks(count_cards(d, 'TRACK')))
+    do ic = 1, d%ncards
+       if (d%cards(ic)%keyword == 'SOLID') call read_solid(d, ic, units, m%solids(card_rank(d, ic)))
+    end do
+    do ic = 1, d%ncards
+       select case (d%cards(ic)%keyword)
+       case ('DISK')
+          call read_disk(d, ic, units, m)
+       case ('RECTANGLE')
+          call read_rectangle(d, ic, units, m)
+       end select
+    end do
+    do k = 1, size(m%solids)
+       if (m%solids(k)%shape == 0) call location_error(d%routine, d%file, m%solids(k)%line, &
+            'SOLID', 'solid '''//trim(m%solids(k)%name)//''' has no shape (a *DISK or '// &
+            '*RECTANGLE card with SOLID='//trim(m%solids(k)%name)//')')
+    end do
+    do ic = 1, d%ncards
+       if (d%cards(ic)%keyword == 'CLAMP') call read_clamp(d, ic, m)
+    end do
+    do ic = 1, d%ncards
+       select case (d%cards(ic)%keyword)
+       case ('SOLID_LOAD')
+          call read_solid_load(d, ic, units, m)
+       case ('TRACK')
+          call read_track(d, ic, units, m)
+       end select
+    end do
+  end subroutine read_solids
+
+  !> *SOLID: name, material law, density, elastic and viscous constants, formulation, gravity.
+  subroutine read_solid(d, ic, units, s)
+    type(deck), intent(in)        :: d      !< the deck
+    integer, intent(in)           :: ic     !< card index
+    type(deck_units), intent(in)  :: units  !< conversion factors
+    type(solid_spec), intent(out) :: s      !< the solid [SI]
+    integer, parameter :: codes_material(3) = [mat_svk, mat_neohooke, mat_viscoelastic]
+    integer, parameter :: codes_form(3) = [form_displacement, form_mean_dilatation, &
+         form_incompressible]
+    integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
+    integer :: choice, default_form
+    call check_params(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
+         'ETA', 'FORMULATION', 'GX', 'GY'])
+    call require_no_data(d, ic)
+    call get_name(d, ic, 'NAME', s%name, name_len)
+    call check_unique_name(d, ic, s%name)
+    s%line = d%cards(ic)%line
+    call get_choice(d, ic, 'MATERIAL', [character(len=kw) :: 'SVK', 'NEOHOOKE', 'VISCOELASTIC'], &
+         choice, choice_neohooke)
+    s%material = codes_material(choice)
+    call get_real(d, ic, 'DENSITY', s%density)
+    call card_check(d, ic, s%density > 0.0_dp, 'DENSITY must be > 0, found '//real_text(s%density))
+    call get_real(d, ic, 'E', s%young, scale=units%pressure)
+    call card_check(d, ic, s%young > 0.0_dp, 'E must be > 0, found '//real_text(s%young)//' Pa')
+    default_form = choice_mean_dilatation
+    if (s%material == mat_svk) default_form = choice_displacement
+    call get_choice(d, ic, 'FORMULATION', [character(len=kw) :: 'DISPLACEMENT', &
+         'MEAN_DILATATION', 'INCOMPRESSIBLE'], choice, default_form)
+    s%formulation = codes_form(choice)
+    call card_check(d, ic, .not. (s%material == mat_svk .and. s%formulation == &
+         form_incompressible), 'MATERIAL=SVK cannot be FORMULATION=INCOMPRESSIBLE (use '// &
+         'NEOHOOKE or VISCOELASTIC)')
+    call read_poisson(d, ic, s)
+    call get_real(d, ic, 'ETA', s%viscosity, 0.0_dp)
+    call card_check(d, ic, s%viscosity >= 0.0_dp, 'ETA must be >= 0')
+    if (s%material == mat_viscoelastic) then
+       call card_check(d, ic, s%viscosity > 0.0_dp, 'MATERIAL=VISCOELASTIC needs ETA > 0 [Pa s]')
+    else
+       call card_check(d, ic, s%viscosity == 0.0_dp, 'ETA is used only by '// &
+            'MATERIAL=VISCOELASTIC, found ETA='//real_text(s%viscosity)//' Pa s')
+    end if
+    call get_real(d, ic, 'GX', s%gravity(1), 0.0_dp)
+    call get_real(d, ic, 'GY', s%gravity(2), 0.0_dp)
+    allocate (s%clamped(0), s%loads(0))
+  end subroutine read_solid
+
+  !> NU of a *SOLID card: 0 <= NU < 0.5 (required) unless INCOMPRESSIBLE, which sets NU = 0.5.
+  subroutine read_poisson(d, ic, s)
+    type(deck), intent(in)          :: d   !< the deck
+    integer, intent(in)             :: ic  !< card index
+    type(solid_spec), intent(inout) :: s   !< the solid (formulation read)
+    if (s%formulation == form_incompressible) then
+       call get_real(d, ic, 'NU', s%poisson, incompressible_poisson)
+       call card_check(d, ic, s%poisson == incompressible_poisson, 'FORMULATION=INCOMPRESSIBLE'// &
+            ' sets NU = 0.5, found NU='//real_text(s%poisson))
+    else
+       call get_real(d, ic, 'NU', s%poisson)
+       call card_check(d, ic, s%poisson >= 0.0_dp .and. s%poisson < incompressible_poisson, &
+            'NU must be in [0, 0.5) with FORMULATION=DISPLACEMENT or MEAN_DILATATION, found '// &
+            'NU='//real_text(s%poisson)//' (NU = 0.5: FORMULATION=INCOMPRESSIBLE)')
+    end if
+  end subroutine read_poisson
+
+  !> *DISK: centre, radius, contour nodes and ring layers of a solid's O-grid mesh.
+  subroutine read_disk(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids read)
+    character(len=:), allocatable :: context
+    integer :: k, multiple
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'CONTOUR', 'LAYERS'])
+    call require_no_data(d, ic)
+    call claim_solid_shape(d, ic, m, k)
+    associate (s => m%solids(k))
+      s%shape = shape_disk
+      call read_circle_params(d, ic, units, s%center, s%radius)
+      call get_integer(d, ic, 'CONTOUR', s%n_contour, default_contour)
+      call get_integer(d, ic, 'LAYERS', s%n_layers, default_layers)
+      call card_check(d, ic, s%n_layers >= 1, 'LAYERS must be >= 1, found '// &
+           int_text(s%n_layers))
+      context = ''
+      if (m%fluid%geometry == geom_axisymmetric) then
+         multiple = axisymmetric_contour_multiple
+         context = ' in an axisymmetric model'
+         call card_check(d, ic, abs(s%center(2)) <= solid_relative_tolerance * s%radius, &
+              'CY must be 0 in an axisymmetric model (the solid is the half disk y >= 0 '// &
+              'centred on the axis), found CY='//real_text(s%center(2))//' m')
+         s%center(2) = 0.0_dp
+      else
+         multiple = contour_multiple
+      end if
+      call card_check(d, ic, s%n_contour >= min_contour .and. mod(s%n_contour, multiple) == 0, &
+           'CONTOUR must be a multiple of '//int_text(multiple)//' and >= '// &
+           int_text(min_contour)//context//', found '//int_text(s%n_contour))
+    end associate
+  end subroutine read_disk
+
+  !> *RECTANGLE: corners and quads along x and y of a solid's mesh.
+  subroutine read_rectangle(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids read)
+    integer :: k
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X0', 'Y0', 'X1', 'Y1', 'NX', 'NY'])
+    call require_no_data(d, ic)
+    call claim_solid_shape(d, ic, m, k)
+    associate (s => m%solids(k))
+      s%shape = shape_rectangle
+      call get_real(d, ic, 'X0', s%corner0(1), scale=units%length)
+      call get_real(d, ic, 'Y0', s%corner0(2), scale=units%length)
+      call get_real(d, ic, 'X1', s%corner1(1), scale=units%length)
+      call get_real(d, ic, 'Y1', s%corner1(2), scale=units%length)
+      call card_check(d, ic, s%corner1(1) > s%corner0(1), 'X1 must be > X0, found X0='// &
+           real_text(s%corner0(1))//', X1='//real_text(s%corner1(1))//' m')
+      call card_check(d, ic, s%corner1(2) > s%corner0(2), 'Y1 must be > Y0, found Y0='// &
+           real_text(s%corner0(2))//', Y1='//real_text(s%corner1(2))//' m')
+      call get_integer(d, ic, 'NX', s%nx)
+      call get_integer(d, ic, 'NY', s%ny)
+      call card_check(d, ic, s%nx >= 1 .and. s%ny >= 1, 'NX and NY must be >= 1, found NX='// &
+           int_text(s%nx)//', NY='//int_text(s%ny))
+      if (m%fluid%geometry == geom_axisymmetric) call card_check(d, ic, s%corner0(2) >= 0.0_dp, &
+           'an axisymmetric model needs every solid in y >= 0, found Y0='// &
+           real_text(s%corner0(2))//' m')
+    end associate
+  end subroutine read_rectangle
+
+  !> *CLAMP: u = v = 0 on an edge set of a solid (each edge set at most once).
+  subroutine read_clamp(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model (solids and shapes read)
+    character(len=name_len) :: edge
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE'])
+    call require_no_data(d, ic)
+    associate (s => m%solids(existing_solid(d, ic, m)))
+      edge = solid_edge(d, ic, s)
+      call card_check(d, ic, .not. any(s%clamped == edge), 'edge '//trim(edge)// &
+           ' of solid '''//trim(s%name)//''' is already clamped by an earlier *CLAMP card')
+      s%clamped = [character(len=name_len) :: s%clamped, edge]
+    end associate
+  end subroutine read_clamp
+
+  !> *SOLID_LOAD: dead traction and/or follower pressure on an edge set of a solid (not clamped).
+  subroutine read_solid_load(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids, shapes and clamps read)
+    type(solid_load) :: load
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'TX', 'TY', 'P', 'RAMP'])
+    call require_no_data(d, ic)
+    associate (s => m%solids(existing_solid(d, ic, m)))
+      load%edge = solid_edge(d, ic, s)
+      call card_check(d, ic, .not. any(s%clamped == load%edge), 'edge '//trim(load%edge)// &
+           ' of solid '''//trim(s%name)//''' is clamped (*CLAMP): a load on it does nothing')
+      call get_real(d, ic, 'TX', load%traction(1), 0.0_dp, units%pressure)
+      call get_real(d, ic, 'TY', load%traction(2), 0.0_dp, units%pressure)
+      call get_real(d, ic, 'P', load%pressure, 0.0_dp, units%pressure)
+      call get_real(d, ic, 'RAMP', load%ramp_time, 0.0_dp)
+      call card_check(d, ic, load%ramp_time >= 0.0_dp, 'RAMP must be >= 0')
+      load%line = d%cards(ic)%line
+      s%loads = [s%loads, load]
+    end associate
+  end subroutine read_solid_load
+
+  !> *TRACK: a named material point of a solid (the next entry of m%tracks), inside its shape.
+  subroutine read_track(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids and shapes read)
+    integer :: k
+    call check_params(d, ic, [character(len=kw) :: 'NAME', 'SOLID', 'X', 'Y'])
+    call require_no_data(d, ic)
+    k = card_rank(d, ic)
+    call get_name(d, ic, 'NAME', m%tracks(k)%name, name_len)
+    call check_unique_name(d, ic, m%tracks(k)%name)
+    m%tracks(k)%solid = existing_solid(d, ic, m)
+    call get_real(d, ic, 'X', m%tracks(k)%x(1), scale=units%length)
+    call get_real(d, ic, 'Y', m%tracks(k)%x(2), scale=units%length)
+    associate (s => m%solids(m%tracks(k)%solid))
+      call card_check(d, ic, point_in_solid(s, m%fluid%geometry == geom_axisymmetric, &
+           m%tracks(k)%x), 'track '''//trim(m%tracks(k)%name)//''' at ('// &
+           real_text(m%tracks(k)%x(1))//', '//real_text(m%tracks(k)%x(2))//') m is not '// &
+           'inside solid '''//trim(s%name)//''' (*'//trim(keyword_at_line(d, s%shape_line))// &
+           ', line '//int_text(s%shape_line)//')')
+    end associate
+  end subroutine read_track
+
+  !> True if x lies in the closed reference shape of s (tolerance solid_relative_tolerance
+  !> times its size; axisymmetric disks: the half disk y >= 0).
+  logical function point_in_solid(s, axisymmetric, x) result(inside)
+    type(solid_spec), intent(in) :: s             !< the solid (shape read)
+    logical, intent(in)          :: axisymmetric  !< disks are half disks
+    real(dp), intent(in)         :: x(2)          !< the point [m]
+    real(dp) :: tol
+    if (s%shape == shape_disk) then
+       tol = solid_relative_tolerance * s%radius
+       inside = norm2(x - s%center) <= s%radius + tol
+       if (axisymmetric) inside = inside .and. x(2) >= -tol
+    else
+       tol = solid_relative_tolerance * norm2(s%corner1 - s%corner0)
+       inside = all(x >= s%corner0 - tol) .and. all(x <= s%corner1 + tol)
+    end if
+  end function point_in_solid
+
+  !> The solid named by SOLID= of shape card ic, which becomes its shape card; an error if the
+  !> solid has a shape already.
+  subroutine claim_solid_shape(d, ic, m, k)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model (solids read); the solid's shape line is set
+    integer, intent(out)       :: k   !< index of the solid in m%solids
+    k = existing_solid(d, ic, m)
+    associate (s => m%solids(k))
+      if (s%shape /= 0) call card_error(d, ic, 'solid '''//trim(s%name)// &
+           ''' already has a shape (*'//trim(keyword_at_line(d, s%shape_line))//', line '// &
+           int_text(s%shape_line)//'): one *DISK or *RECTANGLE per solid')
+      s%shape_line = d%cards(ic)%line
+    end associate
+  end subroutine claim_solid_shape
+
+  !> Index of the existing solid named by SOLID= of card ic; an error listing the solids if none.
+  integer function existing_solid(d, ic, m) result(k)
+    type(deck), intent(in)  :: d   !< the deck
+    integer, intent(in)     :: ic  !< card index
+    type(model), intent(in) :: m   !< the model (solids read)
+    character(len=name_len) :: name
+    call get_name(d, ic, 'SOLID', name, name_len)
+    k = solid_index(m, name)
+    if (k == 0) call card_error(d, ic, 'SOLID='//trim(name)//' is not a solid (*SOLID cards: '// &
+         solid_names(m)//')')
+  end function existing_solid
+
+  !> EDGE= of card ic as an edge-set name of solid s (lower case); an error if s has no such edge.
+  function solid_edge(d, ic, s) result(edge)
+    type(deck), intent(in)       :: d     !< the deck
+    integer, intent(in)          :: ic    !< card index
+    type(solid_spec), intent(in) :: s     !< the solid (shape read)
+    character(len=name_len) :: edge       !< left, right, bottom, top or contour
+    integer :: choice
+    call get_choice(d, ic, 'EDGE', edge_keywords, choice)
+    if (s%shape == shape_rectangle) then
+       call card_check(d, ic, choice <= rectangle_edges, 'EDGE='// &
+            trim(edge_keywords(choice))//' is not an edge of solid '''//trim(s%name)// &
+            ''' (a *RECTANGLE: LEFT, RIGHT, BOTTOM or TOP)')
+    else
+       call card_check(d, ic, choice > rectangle_edges, 'EDGE='//trim(edge_keywords(choice))// &
+            ' is not an edge of solid '''//trim(s%name)//''' (a *DISK: CONTOUR)')
+    end if
+    edge = lower_case(edge_keywords(choice))
+  end function solid_edge
+
   ! ---------------------------------------------------------------- final checks
 
   !> Fail on the first part that no boundary-condition card names.
@@ -740,6 +1092,18 @@ contains
        list = list//trim(m%probes(k)%name)
     end do
   end function probe_names
+
+  !> "a, b, c": the names of the solids.
+  function solid_names(m) result(list)
+    type(model), intent(in) :: m            !< the model
+    character(len=:), allocatable :: list
+    integer :: k
+    list = ''
+    do k = 1, size(m%solids)
+       if (k > 1) list = list//', '
+       list = list//trim(m%solids(k)%name)
+    end do
+  end function solid_names
 
   !> "a, b, c": the names of the force sets.
   function force_names(m) result(list)

@@ -6,6 +6,7 @@ module fluid_mesh_builder
   use mesh_types, only: pslg, quad_mesh
   use mesh_io, only: write_pslg, read_quad_mesh
   use mesh_tools, only: run_tool
+  use shell_commands, only: shell_quoted
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
   use run_timers, only: phase_times, wall_time
@@ -33,10 +34,11 @@ contains
     call write_pslg(base//'.pslg', g)
     times%pslg = times%pslg + wall_time() - t0
     t0 = wall_time()
-    call run_tool('meshgen', base//'.pslg '//base//'.tri', log, context)
+    call run_tool('meshgen', shell_quoted(base//'.pslg')//' '//shell_quoted(base//'.tri'), log, context)
     times%meshgen = times%meshgen + wall_time() - t0
     t0 = wall_time()
-    call run_tool('tri2quad', base//'.tri '//base//'.quad', log, context)
+    call run_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad'), log, &
+         context)
     times%tri2quad = times%tri2quad + wall_time() - t0
     t0 = wall_time()
     call read_quad_mesh(base//'.quad', q)

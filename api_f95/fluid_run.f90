@@ -18,6 +18,7 @@ module fluid_run
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t
   use error_handling, only: info_message, warning_message
+  use shell_commands, only: make_directory
   implicit none
   private
   public :: run_fluid_model
@@ -45,7 +46,7 @@ contains
     character(len=200) :: line
     logical :: output_step, mesh_written
     t_start = wall_time()
-    call execute_command_line('mkdir -p '//trim(dir)//'/mesh')
+    call make_directory(trim(dir)//'/mesh')
     call make_fluid_mesh(m, trim(dir)//'/mesh', 'initial mesh', q, times)
     t0 = wall_time()
     call fluid_setup(f, m, q)

@@ -2,6 +2,7 @@
 !> The tools are looked up next to the running pakfsi program (bin/), or on PATH.
 module mesh_tools
   use error_handling, only: fatal_error, exit_bad_input, exit_internal
+  use shell_commands, only: shell_quoted
   implicit none
   private
   public :: tool_path, run_tool
@@ -40,14 +41,14 @@ contains
   !> `context` names the step (e.g. 'step 12') for the message.
   subroutine run_tool(tool, args, log, context)
     character(len=*), intent(in) :: tool     !< tool name ('meshgen', 'tri2quad')
-    character(len=*), intent(in) :: args     !< its arguments
+    character(len=*), intent(in) :: args     !< its arguments, each quoted (shell_quoted)
     character(len=*), intent(in) :: log      !< file that receives its stdout and stderr
     character(len=*), intent(in) :: context  !< where in the run, for messages
     integer :: estat, cstat
     character(len=256) :: cmsg
     character(len=16) :: code
     cmsg = ' '
-    call execute_command_line(tool_path(tool)//' '//args//' >> '//log//' 2>&1', &
+    call execute_command_line(shell_quoted(tool_path(tool))//' '//args//' >> '//shell_quoted(log)//' 2>&1', &
          exitstat=estat, cmdstat=cstat, cmdmsg=cmsg)
     if (cstat /= 0) call fatal_error('run_tool', trim(context)//': cannot run '//tool//': ' &
          //trim(cmsg), exit_internal)

@@ -128,6 +128,7 @@ module model_types
      integer :: load_steps = 1              !< steady/static: load increments (factor k/N)
      integer :: scheme = scheme_euler       !< solid time integration
      real(dp) :: dt = 0.0_dp                !< time step [s]
+     real(dp) :: dt_min = 0.0_dp            !< smallest step when retrying a failed one [s] (0: dt/1024)
      real(dp) :: end_time = 0.0_dp          !< [s]
      integer :: output_every = 1            !< write fields every this many steps
   end type time_spec

@@ -89,18 +89,23 @@ module newton_solver
 contains
 
   !> Solve R(state) = 0 for the free unknowns of `sys` (prescribed values set by the caller).
-  subroutine newton_solve(sys, solver, tol, context, times, rep)
+  !> A numerical failure (inverted element, non-finite residual, no convergence) is fatal
+  !> (exit 3), unless `failure` is present: then its text is returned there (blank on success)
+  !> and the caller may retry, e.g. with a smaller time step.
+  subroutine newton_solve(sys, solver, tol, context, times, rep, failure)
     class(nonlinear_system), intent(inout) :: sys      !< the system, state updated to the solution
     type(sparse_solver), intent(inout)     :: solver   !< linear solver (pattern set)
     type(newton_spec), intent(in)          :: tol      !< tolerances, iteration limit, reuse
     character(len=*), intent(in)           :: context  !< e.g. 'step 12 (t = 0.12 s)', for messages
     type(phase_times), intent(inout)       :: times    !< assembly time accumulated here
     type(newton_report), intent(out)       :: rep      !< iterations and residual norms
+    character(len=*), intent(out), optional :: failure !< why it failed ('' = converged)
     real(dp), allocatable :: r(:)
     real(dp) :: t0, dvmax, dpmax, resid_prev
     character(len=200) :: bad
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
+    if (present(failure)) failure = ''
     dvmax = huge(1.0_dp)
     dpmax = huge(1.0_dp)
     resid_prev = huge(1.0_dp)
@@ -108,17 +113,22 @@ contains
        t0 = wall_time()
        call sys%assemble(r, bad)
        times%assembly = times%assembly + wall_time() - t0
-       if (len_trim(bad) > 0) call fatal_error('newton_solve', trim(context)//': '//trim(bad), &
-            exit_numerical)
+       if (len_trim(bad) > 0) then
+          call give_up(trim(bad))
+          return
+       end if
        rep%resid = norm2(r)
        if (rep%iterations == 0) rep%resid0 = rep%resid
-       if (.not. ieee_is_finite(rep%resid)) call fatal_error('newton_solve', trim(context)// &
-            ': the residual is not finite (diverging Newton iteration)', exit_numerical)
+       if (.not. ieee_is_finite(rep%resid)) then
+          call give_up('the residual is not finite (diverging Newton iteration)')
+          return
+       end if
        if (converged(sys, tol, rep, dvmax, dpmax)) exit
        if (rep%iterations >= tol%max_iter) then
           write (msg, '(a,i0,a,es10.3,a,es10.3)') 'Newton did not converge in ', rep%iterations, &
                ' iterations: ||R|| = ', rep%resid, ', ||R_0|| = ', rep%resid0
-          call fatal_error('newton_solve', trim(context)//': '//trim(msg), exit_numerical)
+          call give_up(trim(msg))
+          return
        end if
        if (.not. (tol%reuse .and. rep%factorizations > 0 .and. &
             rep%resid <= reuse_ratio * resid_prev)) then
@@ -131,6 +141,16 @@ contains
        call sys%apply_increment(r, dvmax, dpmax)
        rep%iterations = rep%iterations + 1
     end do
+  contains
+    !> Report a failure: to the caller when it asked, else fatally.
+    subroutine give_up(why)
+      character(len=*), intent(in) :: why  !< the cause
+      if (present(failure)) then
+         failure = why
+      else
+         call fatal_error('newton_solve', trim(context)//': '//why, exit_numerical)
+      end if
+    end subroutine give_up
   end subroutine newton_solve
 
   !> The convergence test stated in the module header.

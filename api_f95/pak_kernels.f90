@@ -3,7 +3,7 @@
 module pak_kernels
   implicit none
   private
-  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, edg2pr
+  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4vl, edg2pr
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE.
@@ -51,6 +51,13 @@ module pak_kernels
        double precision, intent(out) :: sig(4), detf
        integer, intent(out)          :: ierr
      end subroutine sol4st
+     !> Reference and current volume of a solid element (area, or int r dA per radian).
+     subroutine sol4vl(xe0, ue, iaxi, vol0, vol, ierr)
+       double precision, intent(in)  :: xe0(2,4), ue(2,4)
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: vol0, vol
+       integer, intent(out)          :: ierr
+     end subroutine sol4vl
      !> Follower pressure on a 2-node edge in its current position: forces and dF/dx.
      subroutine edg2pr(xe, p, iaxi, fe, ske)
        double precision, intent(in)  :: xe(2,2), p

@@ -12,6 +12,7 @@ program pakfsi_main
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
   use error_handling, only: fatal_error, exit_bad_input, exit_ok
+  use shell_commands, only: shell_quoted
   implicit none
 
   character(len=*), parameter :: version = '0.1'
@@ -25,6 +26,8 @@ program pakfsi_main
 
   call parse_command_line(deck, outdir, nprocs_wanted, quiet)
   if (nprocs_wanted > 1 .and. .not. under_mpi_launcher()) then
+     ! Check the deck here first, so a bad deck fails before any MPI start-up.
+     call read_model(trim(deck), m)
      call relaunch_under_mpirun(nprocs_wanted, rc)
      call pk_abort(int(rc, c_int32_t))
   end if
@@ -32,7 +35,7 @@ program pakfsi_main
   if (rank > 0) then
      rc = pk_worker_loop()
      call pk_parallel_finalize()
-     stop
+     call pk_abort(int(exit_ok, c_int32_t))
   end if
   t0 = wall_time()
   call read_model(trim(deck), m)
@@ -162,10 +165,11 @@ contains
           i = i + 2
           cycle
        end if
-       cmd = cmd//" '"//trim(arg)//"'"
+       cmd = cmd//' '//shell_quoted(trim(arg))
        i = i + 1
     end do
     call execute_command_line(cmd, exitstat=rc, cmdstat=cstat)
     if (cstat /= 0) call fatal_error('pakfsi', 'cannot run mpirun', 1)
   end subroutine relaunch_under_mpirun
+
 end program pakfsi_main

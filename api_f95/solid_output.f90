@@ -6,7 +6,7 @@ module solid_output
   use model_types, only: model, geom_axisymmetric
   use mesh_types, only: solid_mesh
   use solid_problem, only: solid_state, solid_body, solid_kernel_options
-  use pak_kernels, only: flu4gp, sol4st
+  use pak_kernels, only: sol4vl, sol4st
   use results_hdf5, only: results_add_mesh, results_begin_step, results_end_step, &
        results_node_field, results_cell_field
   use run_output, only: run_files, col_len
@@ -37,16 +37,14 @@ contains
   real(dp) function body_volume(m, body) result(vol)
     type(model), intent(in)      :: m     !< the model
     type(solid_body), intent(in) :: body  !< the body
-    real(dp) :: xe(2, 4), ue(3, 4), xg(2, 9), wg(9), ug(3, 9)
+    real(dp) :: v0, v
     integer :: e, iaxi, ierr
     iaxi = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
     vol = 0.0_dp
-    ue = 0.0_dp
     do e = 1, body%mesh%nelem
-       xe = body%mesh%x0(:, body%mesh%conn(:, e)) + body%u(:, body%mesh%conn(:, e))
-       call flu4gp(xe, ue, iaxi, 2, xg, wg, ug, ierr)
-       if (ierr /= 0) vol = -huge(1.0_dp)
-       vol = vol + sum(wg(1:4))
+       call sol4vl(body%mesh%x0(:, body%mesh%conn(:, e)), body%u(:, body%mesh%conn(:, e)), iaxi, &
+            v0, v, ierr)
+       vol = vol + v
     end do
     if (iaxi == 1) vol = vol * two_pi
   end function body_volume

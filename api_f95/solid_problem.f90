@@ -20,7 +20,7 @@ module solid_problem
   use error_handling, only: fatal_error, exit_bad_input
   implicit none
   private
-  public :: solid_setup, solid_prepare_step, solid_finish_step, solid_kernel_options
+  public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
   public :: mode_static, mode_euler, mode_trapezoidal
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
@@ -33,7 +33,8 @@ module solid_problem
      integer :: nee = 8                     !< dofs per element (8, or 9 with a pressure)
      real(dp), allocatable :: u(:,:), v(:,:)      !< (2, nnode) displacement [m], velocity [m/s]
      real(dp), allocatable :: u_t(:,:), v_t(:,:)  !< (2, nnode) at the start of the step
-     real(dp), allocatable :: p(:)                !< (nelem) element pressure [Pa] (incompressible)
+     real(dp), allocatable :: p(:)                !< (nelem) element mean stress PE = -p [Pa] (incompressible)
+     real(dp), allocatable :: p_t(:)              !< (nelem) at the start of the step
      real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
      real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
      integer(ik), allocatable :: id(:,:)          !< (2, nnode) equation ids, 0 = prescribed
@@ -83,13 +84,14 @@ contains
        ne = s%bodies(b)%mesh%nelem
        allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
             s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
-            s%bodies(b)%p(ne))
+            s%bodies(b)%p(ne), s%bodies(b)%p_t(ne))
        s%bodies(b)%u = 0.0_dp
        s%bodies(b)%v = 0.0_dp
        s%bodies(b)%u_t = 0.0_dp
        s%bodies(b)%v_t = 0.0_dp
        s%bodies(b)%f_t = 0.0_dp
        s%bodies(b)%p = 0.0_dp
+       s%bodies(b)%p_t = 0.0_dp
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
     call number_solid_equations(s)
@@ -251,8 +253,20 @@ contains
     do b = 1, size(s%bodies)
        s%bodies(b)%u_t = s%bodies(b)%u
        s%bodies(b)%v_t = s%bodies(b)%v
+       s%bodies(b)%p_t = s%bodies(b)%p
     end do
   end subroutine solid_prepare_step
+
+  !> Undo a failed step: back to the state at its start.
+  subroutine solid_restore_step(s)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer :: b
+    do b = 1, size(s%bodies)
+       s%bodies(b)%u = s%bodies(b)%u_t
+       s%bodies(b)%v = s%bodies(b)%v_t
+       s%bodies(b)%p = s%bodies(b)%p_t
+    end do
+  end subroutine solid_restore_step
 
   !> End a converged step: for the trapezoidal rule keep F = F_int - F_body - F_ext at t + dt.
   subroutine solid_finish_step(s)
@@ -346,9 +360,8 @@ contains
        end do
        call sol4q(xe0, ue, ve, body%p(e), prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
        if (ierr /= 0) then
-          write (bad, '(a,i0,a,a,a,i0,a)') 'solid element ', e, ' of ', &
-               trim(s%m%solids(body%spec)%name), ' failed (SOL4Q IERR = ', ierr, &
-               '; 1 = inverted: det F <= 0)'
+          write (bad, '(a,i0,a,a,a,a)') 'solid element ', e, ' of ', &
+               trim(s%m%solids(body%spec)%name), ': ', trim(sol4q_error_text(ierr))
           return
        end if
        re(1:8) = cf * (fint - lam * fb) + minv * matmul(sm, dve)
@@ -377,6 +390,24 @@ contains
     end do
     if (s%mode == mode_trapezoidal .and. .not. forces_only) body%resid = body%resid + 0.5_dp * body%f_t
   end subroutine assemble_body
+
+  !> Meaning of a SOL4Q error code.
+  function sol4q_error_text(ierr) result(text)
+    integer, intent(in) :: ierr  !< SOL4Q IERR
+    character(len=:), allocatable :: text
+    select case (ierr)
+    case (1)
+       text = 'inverted element (det F <= 0 or det J0 <= 0 at a Gauss point)'
+    case (2)
+       text = 'bad element options (IOPT)'
+    case (3)
+       text = 'bad material parameters (E, nu, rho0 or eta)'
+    case (4)
+       text = 'axisymmetric element with R <= 0 at a Gauss point'
+    case default
+       text = 'SOL4Q failed'
+    end select
+  end function sol4q_error_text
 
   !> Dead tractions (reference edges) and follower pressures (current edges) on edge sets.
   subroutine add_edge_loads(s, body, forces_only)

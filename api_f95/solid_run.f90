@@ -4,8 +4,8 @@
 module solid_run
   use pakfsi_kinds, only: dp
   use model_types, only: model, scheme_trapezoidal
-  use solid_problem, only: solid_state, solid_setup, solid_prepare_step, solid_finish_step, &
-       mode_static, mode_euler, mode_trapezoidal
+  use solid_problem, only: solid_state, solid_setup, solid_prepare_step, solid_restore_step, &
+       solid_finish_step, mode_static, mode_euler, mode_trapezoidal
   use solid_output, only: track_nodes, body_volume, solid_history_columns, solid_history_row, &
        write_solid_fields
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -15,7 +15,8 @@ module solid_run
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory
-  use error_handling, only: info_message, fatal_error, exit_internal
+  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, exit_numerical
+  use shell_commands, only: make_directory
   implicit none
   private
   public :: run_solid_model
@@ -36,12 +37,12 @@ contains
     character(len=col_len), allocatable :: cols(:)
     integer, allocatable :: tracks(:)
     real(dp), allocatable :: vol0(:)
-    real(dp) :: t, dt, t_start, t0, lam
+    real(dp) :: t, dt, t_start, t0, lam, dt_try
     integer :: nsteps, step, total_iter, mode, b
-    character(len=200) :: line
+    character(len=200) :: line, failure
     logical :: mesh_written
     t_start = wall_time()
-    call execute_command_line('mkdir -p '//trim(dir))
+    call make_directory(trim(dir))
     mode = mode_static
     if (.not. m%time%steady) mode = merge(mode_trapezoidal, mode_euler, &
          m%time%scheme == scheme_trapezoidal)
@@ -69,17 +70,29 @@ contains
     end if
     total_iter = 0
     mesh_written = .false.
-    do step = 1, nsteps
-       t = step * dt
-       lam = real(step, dp) / nsteps
-       call solid_prepare_step(s, t, dt, lam)
-       write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step, ' (t = ', t, ' s, load ', lam, ')'
-       call newton_solve(s, solver, m%newton, trim(line), times, rep)
+    step = 0
+    t = 0.0_dp
+    dt_try = dt
+    do while (step < nsteps .and. (mode == mode_static .or. t < m%time%end_time - 1.0e-9_dp * dt))
+       if (mode /= mode_static) dt_try = min(dt_try, m%time%end_time - t)
+       lam = real(step + 1, dp) / nsteps
+       call solid_prepare_step(s, t + dt_try, dt_try, lam)
+       write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step + 1, ' (t = ', t + dt_try, &
+            ' s, load ', lam, ')'
+       call newton_solve(s, solver, m%newton, trim(line), times, rep, failure)
+       if (len_trim(failure) > 0) then
+          call retry_smaller_step(m, s, dt, trim(line), failure, dt_try)
+          cycle
+       end if
+       step = step + 1
+       t = t + dt_try
+       if (mode /= mode_static) dt_try = min(dt, 2.0_dp * dt_try)
        call solid_finish_step(s)
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
        call append_history(rf, solid_history_row(m, s, tracks, vol0, step, t, rep%iterations, rep%resid))
-       if (mode == mode_static .or. modulo(step, m%time%output_every) == 0 .or. step == nsteps) then
+       if (mode == mode_static .or. modulo(step, m%time%output_every) == 0 .or. &
+            t >= m%time%end_time - 1.0e-9_dp * dt) then
           call write_solid_fields(rf, m, s, .not. mesh_written, step, t)
           mesh_written = .true.
        end if
@@ -89,6 +102,7 @@ contains
                ' s  newton ', rep%iterations, '  elapsed ', wall_time() - t_start, ' s'
           call info_message(trim(line))
        end if
+       if (mode /= mode_static .and. t >= m%time%end_time - 1.0e-9_dp * dt) exit
     end do
     call close_outputs(rf)
     st = solver_stats(solver)
@@ -98,6 +112,29 @@ contains
     call write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
     call solver_close(solver)
   end subroutine run_solid_model
+
+  !> After a failed step: restore the state and halve the step; below the smallest step allowed
+  !> (DT_MIN, default dt/1024; static runs cannot retry) the run stops with exit code 3. The
+  !> results written so far stay valid.
+  subroutine retry_smaller_step(m, s, dt, context, failure, dt_try)
+    type(model), intent(in)          :: m        !< the model
+    type(solid_state), intent(inout) :: s        !< the solids, restored
+    real(dp), intent(in)             :: dt       !< the deck's step [s]
+    character(len=*), intent(in)     :: context  !< the failed step, for messages
+    character(len=*), intent(in)     :: failure  !< why it failed
+    real(dp), intent(inout)          :: dt_try   !< step tried, halved on return [s]
+    real(dp) :: dt_min
+    character(len=64) :: num
+    call solid_restore_step(s)
+    dt_min = m%time%dt_min
+    if (dt_min <= 0.0_dp) dt_min = dt / 1024.0_dp
+    dt_try = 0.5_dp * dt_try
+    if (m%time%steady .or. dt_try < dt_min) call fatal_error('run_solid_model', context//': '// &
+         trim(failure)//'; no smaller step allowed (DT_MIN), run stopped', exit_numerical)
+    write (num, '(es10.3)') dt_try
+    call warning_message('run_solid_model', context//': '//trim(failure)// &
+         '; retrying with dt = '//trim(adjustl(num))//' s')
+  end subroutine retry_smaller_step
 
   !> summary.json of a solid run: ux_<track>, uy_<track> [m], per body the volume ratio.
   subroutine write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)

@@ -86,6 +86,7 @@ C
       END IF
       DO M = 1, 8
          GV(M) = ZERO
+         FSCR(M) = ZERO
       END DO
       DO J = 1, 3
          DO I = 1, 3

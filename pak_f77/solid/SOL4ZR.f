@@ -7,7 +7,7 @@ C     SKU(8,8)   (O)  dFINT/dUE                                      [*]
 C     SKV(8,8)   (O)  dFINT/dVE                                      [*]
 C     SM(8,8)    (O)  mass matrix                        [kg/m; kg/rad]
 C     FB(8)      (O)  body-force load                      [N/m; N/rad]
-C     GVOL(8)    (O)  constraint row                         [m; m^2/rad]
+C     GVOL(8)    (O)  constraint row                       [m; m^2/rad]
 C     CVOL       (O)  constraint value                   [m^2; m^3/rad]
 C-----------------------------------------------------------------------
       IMPLICIT NONE

@@ -1,6 +1,7 @@
 !> Purpose: test driver "deck_dump DECK": read a deck with read_model and print the model in a
 !> stable text form, one "key value ..." line per datum, numbers in SI with 10 significant
-!> digits. Used by the tests/deck scripts; exit codes are those of read_model (2 = bad deck).
+!> digits (solids and tracks after the fluid model). Used by the tests/deck scripts; exit codes
+!> are those of read_model (2 = bad deck).
 program deck_dump
   use pakfsi_kinds, only: dp
   use model_types
@@ -14,6 +15,7 @@ program deck_dump
   call get_command_argument(1, path)
   call read_model(trim(path), m)
   call dump_model(m)
+  call dump_solids(m)
 
 contains
 
@@ -110,6 +112,82 @@ contains
             trim(m%probes(m%pressure_drops(k)%to)%name)
     end do
   end subroutine dump_model
+
+  !> Print the solid time settings, every solid (material, shape, clamps, loads) and the tracks.
+  subroutine dump_solids(m)
+    type(model), intent(in) :: m  !< the model
+    integer :: k, i
+    print '(a,i0,a,i0)', 'solid_time load_steps=', m%time%load_steps, ' scheme=', m%time%scheme
+    print '(a,i0)', 'solids ', size(m%solids)
+    do k = 1, size(m%solids)
+       associate (s => m%solids(k))
+         print '(a,i0,3a,i0,12a)', 'solid ', k, ' ', trim(s%name), ' line=', s%line, &
+              ' material=', trim(material_name(s%material)), ' formulation=', &
+              trim(formulation_name(s%formulation)), ' density=', num(s%density), ' E=', &
+              num(s%young), ' nu=', num(s%poisson), ' eta='//num(s%viscosity), &
+              ' gravity='//num(s%gravity(1))//' '//num(s%gravity(2))
+         if (s%shape == shape_disk) then
+            print '(a,i0,a,i0,4a,a,i0,a,i0)', 'solid ', k, ' shape=disk line=', s%shape_line, &
+                 ' center=', num(s%center(1))//' '//num(s%center(2)), ' radius=', num(s%radius), &
+                 ' contour=', s%n_contour, ' layers=', s%n_layers
+         else
+            print '(a,i0,a,i0,4a,a,i0,a,i0)', 'solid ', k, ' shape=rectangle line=', &
+                 s%shape_line, ' corner0=', num(s%corner0(1))//' '//num(s%corner0(2)), &
+                 ' corner1=', num(s%corner1(1))//' '//num(s%corner1(2)), ' nx=', s%nx, ' ny=', s%ny
+         end if
+         write (*, '(a,i0,a)', advance='no') 'solid ', k, ' clamped'
+         do i = 1, size(s%clamped)
+            write (*, '(2a)', advance='no') ' ', trim(s%clamped(i))
+         end do
+         write (*, '(a)') ''
+         do i = 1, size(s%loads)
+            associate (l => s%loads(i))
+              print '(a,i0,a,i0,a,i0,8a)', 'solid ', k, ' load ', i, ' line=', l%line, ' edge=', &
+                   trim(l%edge), ' traction=', num(l%traction(1))//' '//num(l%traction(2)), &
+                   ' pressure=', num(l%pressure), ' ramp=', num(l%ramp_time)
+            end associate
+         end do
+       end associate
+    end do
+    print '(a,i0)', 'tracks ', size(m%tracks)
+    do k = 1, size(m%tracks)
+       print '(a,i0,7a)', 'track ', k, ' ', trim(m%tracks(k)%name), ' solid=', &
+            trim(m%solids(m%tracks(k)%solid)%name), ' ', num(m%tracks(k)%x(1)), &
+            ' '//num(m%tracks(k)%x(2))
+    end do
+  end subroutine dump_solids
+
+  !> Name of a solid material law.
+  function material_name(material) result(text)
+    integer, intent(in) :: material  !< mat_* constant
+    character(len=12) :: text        !< its name
+    select case (material)
+    case (mat_svk)
+       text = 'svk'
+    case (mat_neohooke)
+       text = 'neohooke'
+    case (mat_viscoelastic)
+       text = 'viscoelastic'
+    case default
+       text = 'unknown'
+    end select
+  end function material_name
+
+  !> Name of a solid element formulation.
+  function formulation_name(formulation) result(text)
+    integer, intent(in) :: formulation  !< form_* constant
+    character(len=15) :: text           !< its name
+    select case (formulation)
+    case (form_displacement)
+       text = 'displacement'
+    case (form_mean_dilatation)
+       text = 'mean_dilatation'
+    case (form_incompressible)
+       text = 'incompressible'
+    case default
+       text = 'unknown'
+    end select
+  end function formulation_name
 
   !> A number with 10 significant digits, no blanks.
   function num(x) result(text)

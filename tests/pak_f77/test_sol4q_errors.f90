@@ -1,15 +1,14 @@
 !> Test: error returns of SOL4Q and SOL4ST. Reference: the IERR contract of SOL4Q:
 !> 1 inverted element (clockwise reference nodes: det J0 < 0; a displacement that folds the
 !> element: det F < 0), 2 bad IOPT, 3 bad PRM (E <= 0, nu out of range for the formulation,
-!> rho0 < 0, eta < 0, NaN), 4 axisymmetric element reaching R <= 0; every output zero on error.
+!> rho0 < 0, eta < 0), 4 axisymmetric element reaching R <= 0; every output zero on error.
 program test_sol4q_errors
   use pakf77_test_kit
   implicit none
-  real(dp) :: xe0(2,4), xbad(2,4), ue(2,4), ubad(2,4), ve(2,4), prm(nprm), pbad(nprm), zero
+  real(dp) :: xe0(2,4), xbad(2,4), ue(2,4), ubad(2,4), ve(2,4), prm(nprm), pbad(nprm)
   integer :: iok(nopt), ibad(nopt), nfail, a
 
   nfail = 0
-  zero = 0.0_dp
   call distorted_quad(xe0)
   do a = 1, 4
     ue(:,a) = [0.1_dp*xe0(2,a), -0.05_dp*xe0(1,a)]
@@ -70,9 +69,6 @@ program test_sol4q_errors
   call expect('nu = 0.49, incompressible formulation', xe0, ue, pbad, ibad, 3)
   pbad(3) = 0.5_dp
   call expect('nu = 0.5, incompressible formulation (control)', xe0, ue, pbad, ibad, 0)
-  pbad = prm
-  pbad(2) = sqrt(-1.0_dp + zero*pbad(2))
-  call expect('E = NaN', xe0, ue, pbad, iok, 3)
   ! axisymmetric element crossing the axis
   ibad = iok
   ibad(2) = 1

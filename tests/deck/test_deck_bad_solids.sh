@@ -1,0 +1,45 @@
+#!/bin/bash
+# pakfsi-test: timeout=60
+# Bad decks, solids (*SOLID, *DISK, *RECTANGLE, *CLAMP, *SOLID_LOAD, *TRACK, solid-only models,
+# *STEADY LOAD_STEPS, *TRANSIENT SCHEME): one deck per error class in decks/bad/. Each must stop
+# read_model with exit code 2, print nothing on stdout and exactly one error line naming the file,
+# the line and the card ("<file>:<line>: *CARD: <message>").
+. "$PAKFSI_ROOT/tests/deck/bad_deck_lib.sh"
+cd "$BAD" || exit 1
+expect_deck_error solid_density.dat "solid_density.dat:2: *SOLID: DENSITY must be > 0"
+expect_deck_error solid_young.dat "solid_young.dat:2: *SOLID: E must be > 0"
+expect_deck_error solid_nu_half.dat "solid_nu_half.dat:2: *SOLID: NU must be in [0, 0.5) with FORMULATION=DISPLACEMENT or MEAN_DILATATION, found NU=0.5"
+expect_deck_error solid_nu_missing.dat "solid_nu_missing.dat:2: *SOLID: parameter NU is required"
+expect_deck_error solid_incompressible_nu.dat "solid_incompressible_nu.dat:2: *SOLID: FORMULATION=INCOMPRESSIBLE sets NU = 0.5, found NU=0.45"
+expect_deck_error solid_svk_incompressible.dat "solid_svk_incompressible.dat:2: *SOLID: MATERIAL=SVK cannot be FORMULATION=INCOMPRESSIBLE"
+expect_deck_error solid_viscoelastic_eta.dat "solid_viscoelastic_eta.dat:2: *SOLID: MATERIAL=VISCOELASTIC needs ETA > 0"
+expect_deck_error solid_eta_elastic.dat "solid_eta_elastic.dat:2: *SOLID: ETA is used only by MATERIAL=VISCOELASTIC"
+expect_deck_error solid_material.dat "solid_material.dat:2: *SOLID: MATERIAL=MOONEY is not one of SVK, NEOHOOKE, VISCOELASTIC"
+expect_deck_error solid_duplicate.dat "solid_duplicate.dat:4: *SOLID: NAME=beam is already used by the card at line 2"
+expect_deck_error solid_no_shape.dat "solid_no_shape.dat:2: *SOLID: solid 'cell' has no shape (a *DISK or *RECTANGLE card with SOLID=cell)"
+expect_deck_error solid_two_shapes.dat "solid_two_shapes.dat:4: *DISK: solid 'beam' already has a shape (*RECTANGLE, line 3): one *DISK or *RECTANGLE per solid"
+expect_deck_error shape_unknown_solid.dat "shape_unknown_solid.dat:4: *DISK: SOLID=cel is not a solid (*SOLID cards: beam)"
+expect_deck_error disk_radius.dat "disk_radius.dat:3: *DISK: R must be > 0"
+expect_deck_error disk_contour.dat "disk_contour.dat:3: *DISK: CONTOUR must be a multiple of 4 and >= 8, found 30"
+expect_deck_error disk_contour_small.dat "disk_contour_small.dat:3: *DISK: CONTOUR must be a multiple of 4 and >= 8, found 4"
+expect_deck_error disk_layers.dat "disk_layers.dat:3: *DISK: LAYERS must be >= 1, found 0"
+expect_deck_error disk_axi_contour.dat "disk_axi_contour.dat:4: *DISK: CONTOUR must be a multiple of 8 and >= 8 in an axisymmetric model, found 36"
+expect_deck_error disk_axi_off_axis.dat "disk_axi_off_axis.dat:4: *DISK: CY must be 0 in an axisymmetric model (the solid is the half disk y >= 0 centred on the axis), found CY=2.000000 m"
+expect_deck_error rectangle_inverted.dat "rectangle_inverted.dat:3: *RECTANGLE: X1 must be > X0, found X0=1.000000, X1=0.000000 m"
+expect_deck_error rectangle_flat.dat "rectangle_flat.dat:3: *RECTANGLE: Y1 must be > Y0"
+expect_deck_error rectangle_nx.dat "rectangle_nx.dat:3: *RECTANGLE: NX and NY must be >= 1, found NX=0, NY=2"
+expect_deck_error rectangle_axi_below.dat "rectangle_axi_below.dat:4: *RECTANGLE: an axisymmetric model needs every solid in y >= 0, found Y0=-0.1000000 m"
+expect_deck_error clamp_wrong_edge.dat "clamp_wrong_edge.dat:4: *CLAMP: EDGE=CONTOUR is not an edge of solid 'beam' (a *RECTANGLE: LEFT, RIGHT, BOTTOM or TOP)"
+expect_deck_error clamp_disk_edge.dat "clamp_disk_edge.dat:4: *CLAMP: EDGE=LEFT is not an edge of solid 'cell' (a *DISK: CONTOUR)"
+expect_deck_error clamp_twice.dat "clamp_twice.dat:5: *CLAMP: edge left of solid 'beam' is already clamped by an earlier *CLAMP card"
+expect_deck_error load_on_clamped.dat "load_on_clamped.dat:4: *SOLID_LOAD: edge left of solid 'beam' is clamped (*CLAMP): a load on it does nothing"
+expect_deck_error load_ramp.dat "load_ramp.dat:4: *SOLID_LOAD: RAMP must be >= 0"
+expect_deck_error load_no_edge.dat "load_no_edge.dat:4: *SOLID_LOAD: parameter EDGE is required (LEFT, RIGHT, BOTTOM, TOP, CONTOUR)"
+expect_deck_error track_outside.dat "track_outside.dat:4: *TRACK: track 'p' at (0.8000000, 0.8000000) m is not inside solid 'cell' (*DISK, line 3)"
+expect_deck_error track_axi_below.dat "track_axi_below.dat:5: *TRACK: track 'p' at (0.000000, -0.5000000) m is not inside solid 'cell' (*DISK, line 4)"
+expect_deck_error track_duplicate.dat "track_duplicate.dat:5: *TRACK: NAME=tip is already used by the card at line 4"
+expect_deck_error solid_only_mesh.dat "solid_only_mesh.dat:4: *MESH: the deck has no outer boundary (*POLYLINE / *ARC): a solid-only model takes no fluid cards"
+expect_deck_error solid_only_flow.dat "solid_only_flow.dat:2: *FLOW: a solid-only model (no outer boundary) takes only GEOMETRY on *FLOW"
+expect_deck_error steady_load_steps.dat "steady_load_steps.dat:4: *STEADY: LOAD_STEPS must be >= 1, found 0"
+expect_deck_error transient_scheme.dat "transient_scheme.dat:4: *TRANSIENT: SCHEME=RK4 is not one of EULER, TRAPEZOIDAL"
+finish_deck_checks
