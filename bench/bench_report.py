@@ -105,33 +105,40 @@ def plot_error_panels(path, series, panels, peers, xlabel):
     plt.close(figure)
 
 
-def plot_against_parameter(path, groups, x_column, panels, extra_points, xlabel):
-    """Log-log chart of |relative error| against a parameter, one line per group.
+SYMLOG_LINEAR_THRESHOLD = 1e-4         # |error| below this is drawn on a linear scale
 
-    path: PNG file; groups: list of (label, linestyle, rows); x_column: parameter column;
-    panels: list of (column, title); extra_points: list of (label, rows) drawn as single markers;
-    xlabel: x-axis label.
+
+def plot_against_parameter(path, groups, x_column, panels, extra_points, xlabel):
+    """Chart of the signed relative error (symmetric log scale) against a parameter (log scale).
+
+    path: PNG file; groups: list of (label, colour, linestyle, rows), one line each;
+    x_column: parameter column; panels: list of (column, title); extra_points: list of
+    (label, colour, rows) drawn as single open markers; xlabel: x-axis label.
     """
-    figure, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.6))
+    figure, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels) + 3.0, 4.8))
     for axis, (column, title) in zip(axes, panels):
-        for label, style, rows in groups:
-            points = sorted((row[x_column], abs(row[column])) for row in ok_rows(rows)
-                            if is_number(row[column]) and row[column] != 0.0)
+        for label, colour, style, rows in groups:
+            points = sorted((row[x_column], row[column]) for row in ok_rows(rows)
+                            if is_number(row[column]))
             if points:
                 xs, ys = zip(*points)
-                axis.loglog(xs, ys, marker="o", linestyle=style, label=label)
-        for label, rows in extra_points:
-            points = [(row[x_column], abs(row[column])) for row in ok_rows(rows)
-                      if is_number(row[column]) and row[column] != 0.0]
+                axis.plot(xs, ys, marker="o", color=colour, linestyle=style, label=label)
+        for label, colour, rows in extra_points:
+            points = [(row[x_column], row[column]) for row in ok_rows(rows)
+                      if is_number(row[column])]
             if points:
                 xs, ys = zip(*points)
-                axis.loglog(xs, ys, marker="s", markersize=9, linestyle="none",
-                            fillstyle="none", label=label)
+                axis.plot(xs, ys, marker="s", markersize=10, linestyle="none", color=colour,
+                          fillstyle="none", label=label)
+        axis.set_xscale("log")
+        axis.set_yscale("symlog", linthresh=SYMLOG_LINEAR_THRESHOLD)
+        axis.axhline(0.0, color="black", linewidth=0.6)
         axis.set_xlabel(xlabel)
-        axis.set_ylabel("|relative error|")
+        axis.set_ylabel("relative error (signed, symlog)")
         axis.set_title(title)
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=7)
-    figure.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    figure.legend(handles, labels, loc="center right", fontsize=8)
+    figure.tight_layout(rect=(0.0, 0.0, 0.78, 1.0))
     figure.savefig(path, dpi=CHART_DPI)
     plt.close(figure)

@@ -375,7 +375,7 @@ STAB_TABLE = [
     ("unknowns", "unknowns", "%d"), ("cD err", "err_cD", "%+.2e"), ("cL err", "err_cL", "%+.2e"),
     ("dp err", "err_dp", "%+.2e"), ("Newton", "newton_iterations", "%d"),
     ("factor.", "factorizations", "%d"), ("total s", "t_total", "%.2f"),
-    ("load", "loadavg_1min", "%.2f"), ("status", "status", None),
+    ("wall s", "t_wall", "%.2f"), ("load", "loadavg_1min", "%.2f"), ("status", "status", None),
 ]
 
 
@@ -392,6 +392,32 @@ def stab_best(rows):
                 level, column, abs(best[column]), best["tau_scale"], best["element_size"],
                 best["viscous_residual"]))
     return lines
+
+
+LEVEL_LINESTYLES = ("--", "-", ":", "-.")
+ELEMENT_SIZE_COLOURS = {"DIAGONAL": "tab:blue", "AREA": "tab:orange", "FLOW": "tab:green"}
+VISCOUS_NO_COLOURS = ("tab:red", "tab:purple", "tab:brown", "tab:gray")   # one per level
+
+
+def stab_chart_series(rows):
+    """Lines (one per level and element size) and single points (VISCOUS_RESIDUAL=NO)."""
+    levels = list(collections.OrderedDict((row["level"], None) for row in rows))
+    groups = []
+    extra = []
+    for index, level in enumerate(levels):
+        unknowns = next((row["unknowns"] for row in bench_report.ok_rows(rows)
+                         if row["level"] == level), math.nan)
+        tag = "%s (%s unknowns)" % (level, bench_report.csv_cell(unknowns))
+        style = LEVEL_LINESTYLES[index % len(LEVEL_LINESTYLES)]
+        for size in ELEMENT_SIZES:
+            groups.append(("%s %s" % (tag, size), ELEMENT_SIZE_COLOURS[size], style,
+                           [row for row in rows if row["level"] == level
+                            and row["element_size"] == size and row["viscous_residual"] == "YES"]))
+        extra.append(("%s %s, VISCOUS_RESIDUAL=NO" % (tag, DEFAULT_ELEMENT_SIZE),
+                      VISCOUS_NO_COLOURS[index % len(VISCOUS_NO_COLOURS)],
+                      [row for row in rows if row["level"] == level
+                       and row["viscous_residual"] == "NO"]))
+    return groups, extra
 
 
 def stab_report(rows, env, outdir):
@@ -415,21 +441,7 @@ def stab_report(rows, env, outdir):
         failure_markdown(rows, ["level", "tau_scale", "element_size", "viscous_residual"]), ""])
     with open(os.path.join(outdir, "stabilization.md"), "w") as handle:
         handle.write(text)
-    styles = ("--", "-", ":", "-.")
-    levels = list(collections.OrderedDict((row["level"], None) for row in rows))
-    groups = []
-    extra = []
-    for index, level in enumerate(levels):
-        unknowns = next((row["unknowns"] for row in bench_report.ok_rows(rows)
-                         if row["level"] == level), math.nan)
-        tag = "%s (%s unknowns)" % (level, bench_report.csv_cell(unknowns))
-        for size in ELEMENT_SIZES:
-            groups.append(("%s %s" % (tag, size), styles[index % len(styles)],
-                           [row for row in rows if row["level"] == level
-                            and row["element_size"] == size and row["viscous_residual"] == "YES"]))
-        extra.append(("%s %s, VISCOUS_RESIDUAL=NO" % (tag, DEFAULT_ELEMENT_SIZE),
-                      [row for row in rows if row["level"] == level
-                       and row["viscous_residual"] == "NO"]))
+    groups, extra = stab_chart_series(rows)
     bench_report.plot_against_parameter(
         os.path.join(outdir, "stabilization.png"), groups, "tau_scale",
         [("err_dp", "pressure drop dp"), ("err_cL", "lift coefficient cL")], extra,

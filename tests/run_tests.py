@@ -26,6 +26,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -230,9 +231,10 @@ class Reporter:
 def run_all(tests, jobs, root, build_dir, profile):
     """Run the parallel tests (up to jobs at a time), then the serial ones alone; return Reporter."""
     log_dir = os.path.join(build_dir, "test-logs")
-    tmp_root = os.path.join(build_dir, "test-tmp")
     os.makedirs(log_dir, exist_ok=True)
-    os.makedirs(tmp_root, exist_ok=True)
+    os.makedirs(os.path.join(build_dir, "test-tmp"), exist_ok=True)
+    # One scratch root per runner, so two runners at once never share (or delete) a test folder.
+    tmp_root = tempfile.mkdtemp(prefix="run-", dir=os.path.join(build_dir, "test-tmp"))
     reporter = Reporter()
     parallel = [t for t in tests if not t.serial]
     serial = [t for t in tests if t.serial]
@@ -243,6 +245,7 @@ def run_all(tests, jobs, root, build_dir, profile):
             reporter.report(futures[future], future.result())
     for test in serial:
         reporter.report(test, run_one(test, root, build_dir, profile, log_dir, tmp_root))
+    shutil.rmtree(tmp_root, ignore_errors=True)
     return reporter
 
 
