@@ -29,6 +29,9 @@ module solid_meshes
   real(dp), parameter :: max_layer_growth = 1.3_dp
   integer, parameter :: grading_iterations = 200   !< bisection steps for the growth ratio
   integer, parameter :: set_len = 16               !< length of an edge-set name (mesh_types)
+  integer, parameter :: min_disk_contour = 8       !< fewest contour nodes of a disk
+  integer, parameter :: disk_contour_multiple = 4  !< CONTOUR/4 core quads per side
+  integer, parameter :: half_disk_contour_multiple = 8  !< half disk: core n x n/2, n even
   ! Edge sets of a rectangle (indices into set_names) and of a disk.
   integer, parameter :: set_left = 1, set_right = 2, set_bottom = 3, set_top = 4
   integer, parameter :: set_contour = 1, set_axis = 2
@@ -45,14 +48,8 @@ contains
     case (shape_rectangle)
        call build_rectangle(s, mesh)
     case (shape_disk)
-       if (s%n_contour < 8 .or. mod(s%n_contour, 4) /= 0 .or. s%n_layers < 1 .or. &
-            s%radius <= 0.0_dp) call fatal_error(module_name, 'solid '''//trim(s%name)// &
-            ''': disk parameters not checked (CONTOUR a multiple of 4 >= 8, LAYERS >= 1, R > 0)', &
-            exit_internal)
+       call check_disk_parameters(s, axisymmetric)
        if (axisymmetric) then
-          if (mod(s%n_contour, 8) /= 0 .or. s%center(2) /= 0.0_dp) call fatal_error( &
-               module_name, 'solid '''//trim(s%name)//''': a half disk needs CONTOUR a '// &
-               'multiple of 8 and its centre on the axis', exit_internal)
           call build_half_disk(s, mesh)
        else
           call build_disk(s, mesh)
@@ -61,6 +58,22 @@ contains
        call fatal_error(module_name, 'solid '''//trim(s%name)//''' has no shape', exit_internal)
     end select
   end subroutine build_solid_mesh
+
+  !> Fail (internal error: read_disk checks them) on disk parameters the O-grid cannot take.
+  subroutine check_disk_parameters(s, axisymmetric)
+    type(solid_spec), intent(in) :: s             !< the disk solid
+    logical, intent(in)          :: axisymmetric  !< the disk becomes its half y >= 0
+    integer :: multiple
+    multiple = disk_contour_multiple
+    if (axisymmetric) multiple = half_disk_contour_multiple
+    if (s%n_contour < min_disk_contour .or. mod(s%n_contour, multiple) /= 0 .or. &
+         s%n_layers < 1 .or. s%radius <= 0.0_dp) call fatal_error(module_name, 'solid '''// &
+         trim(s%name)//''': disk parameters not checked (CONTOUR a multiple of 4, of 8 if '// &
+         'axisymmetric, >= 8; LAYERS >= 1; R > 0)', exit_internal)
+    ! read_disk sets CY of an axisymmetric disk to exactly 0.
+    if (axisymmetric .and. s%center(2) /= 0.0_dp) call fatal_error(module_name, 'solid '''// &
+         trim(s%name)//''': a half disk needs its centre on the axis (CY = 0)', exit_internal)
+  end subroutine check_disk_parameters
 
   !> Index of the edge set called `name` (case as stored: lower case) in mesh%set_names, 0 if none.
   pure integer function edge_set_index(mesh, name) result(k)

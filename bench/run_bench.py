@@ -347,7 +347,10 @@ def fluid_report(rows, env, outdir):
         "## Runs", "", bench_report.markdown_table(rows, FLUID_TABLE), "",
         "analysis = ordering (METIS for MUMPS, AMD inside UMFPACK) + symbolic analysis; "
         "outside = wall - total - deck reading (process start, MPI_Init/Finalize, the mpirun "
-        "relaunch of --np 2). Peak memory is that of rank 0.", "",
+        "relaunch of --np 2). Peak memory is that of rank 0. load = 1-minute load average just "
+        "before the run; it includes the benchmark's own previous run (a 1-rank MUMPS run "
+        "keeps both cores busy through the OpenBLAS threads), so other users show as load "
+        "well above 2.", "",
         "## Phase shares of the total", "",
         bench_report.markdown_table([ratio_view(row) for row in bench_report.ok_rows(rows)],
                                     FLUID_RATIO_TABLE), "",
