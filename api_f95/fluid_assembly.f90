@@ -21,6 +21,7 @@ module fluid_assembly
      integer(ik), allocatable :: slot(:,:)       !< (nee*nee, nelem) COO index of each element entry, 0 = skipped
      real(dp), allocatable :: vals(:)            !< (nnz) tangent values
      real(dp), allocatable :: resid(:,:)         !< (3, nnode) residual (forces [N/m], continuity [m^2/s])
+     real(dp), allocatable :: resid_abs(:,:)     !< (3, nnode) sums of |element contributions| (scale)
      real(dp), allocatable :: normal(:,:)        !< (2, nedge) outward unit normal of each boundary edge
   end type fluid_system
 
@@ -33,14 +34,15 @@ contains
     type(fluid_system), intent(inout) :: sys  !< receives irow, jcol, slot, vals, resid
     integer(ik) :: eq(nee), k
     integer :: e, i, j
-    if (allocated(sys%slot)) deallocate (sys%slot, sys%irow, sys%jcol, sys%vals, sys%resid)
+    if (allocated(sys%slot)) deallocate (sys%slot, sys%irow, sys%jcol, sys%vals, sys%resid, sys%resid_abs)
     allocate (sys%slot(nee * nee, q%nelem))
     sys%nnz = 0
     do e = 1, q%nelem
        call element_equations(q, d, e, eq)
        sys%nnz = sys%nnz + int(count(eq > 0), ik)**2
     end do
-    allocate (sys%irow(sys%nnz), sys%jcol(sys%nnz), sys%vals(sys%nnz), sys%resid(ndof_node, q%nnode))
+    allocate (sys%irow(sys%nnz), sys%jcol(sys%nnz), sys%vals(sys%nnz), sys%resid(ndof_node, q%nnode), &
+         sys%resid_abs(ndof_node, q%nnode))
     k = 0
     do e = 1, q%nelem
        call element_equations(q, d, e, eq)
@@ -115,6 +117,7 @@ contains
     call kernel_options(m, dt, prm, iopt)
     sys%vals = 0.0_dp
     sys%resid = 0.0_dp
+    sys%resid_abs = 0.0_dp
     bad_elem = 0
     do a = 1, nen
        bf(:, a) = m%fluid%body_force
@@ -135,6 +138,7 @@ contains
        do a = 1, nen
           node = q%conn(a, e)
           sys%resid(:, node) = sys%resid(:, node) + re((a - 1) * ndof_node + 1:a * ndof_node)
+          sys%resid_abs(:, node) = sys%resid_abs(:, node) + abs(re((a - 1) * ndof_node + 1:a * ndof_node))
        end do
        do j = 1, nee
           do i = 1, nee

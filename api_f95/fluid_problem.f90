@@ -31,6 +31,7 @@ module fluid_problem
      procedure :: apply_increment => fluid_apply_increment
      procedure :: state_norms => fluid_state_norms
      procedure :: is_linear => fluid_is_linear
+     procedure :: residual_scale => fluid_residual_scale
   end type fluid_state
 
 contains
@@ -120,6 +121,12 @@ contains
     vmax = maxval(abs(self%u(1:2, :)))
     pmax = maxval(abs(self%u(3, :)))
   end subroutine fluid_state_norms
+
+  !> 2-norm of the summed absolute element contributions at the free dofs.
+  real(dp) function fluid_residual_scale(self)
+    class(fluid_state), intent(in) :: self  !< the fluid system
+    fluid_residual_scale = sqrt(sum(self%sys%resid_abs**2, mask=self%d%id > 0))
+  end function fluid_residual_scale
 
   !> Stokes is linear (tau does not depend on the velocity without convection).
   logical function fluid_is_linear(self)

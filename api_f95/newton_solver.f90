@@ -2,9 +2,13 @@
 !> paper's incremental-iterative form (eq. 4): K dU = -R(U), U <- U + dU. The system (fluid,
 !> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
 !> Convergence test (stated in docs/theory.md):
-!>   ||R_free||_2 <= atol + rtol * ||R_free(U_0)||_2, and, unless the equations are linear
+!>   ||R_free||_2 <= atol + rtol * max(||R_free(U_0)||_2, S), and, unless the equations are linear
 !>   (Stokes), also max|dv| <= utol * max|v| and max|dp| <= utol * max|p| for the last increment
-!>   (v: the velocity-like unknowns, p: the pressure-like ones).
+!>   (v: the velocity-like unknowns, p: the pressure-like ones). S is the system's residual
+!>   scale, the 2-norm of the sums of absolute element contributions: round-off in R is a
+!>   multiple of eps * S, so the test stays reachable when the load is small against the
+!>   internal forces (a stiff beam under its own weight). At round-off (||R|| <= 100 eps S) the
+!>   increment test is waived: a state at rest has no meaningful relative increment.
 !> Factorisation reuse (*NEWTON, REUSE=YES, the default): after an iteration whose residual fell
 !> below reuse_ratio times the previous one, the next increment is solved with the factors of
 !> the last tangent (a chord step: one assembly and one solve, no factorisation); as soon as a
@@ -21,6 +25,9 @@ module newton_solver
   private
   public :: newton_report, newton_solve, nonlinear_system
 
+  !> A residual below roundoff_factor * eps * S is at round-off: no increment can improve the
+  !> state, so the increment test is waived (e.g. a state that does not move, v = 0).
+  real(dp), parameter :: roundoff_factor = 100.0_dp
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
 
@@ -42,6 +49,7 @@ module newton_solver
      procedure(increment_iface), deferred :: apply_increment
      procedure(norms_iface), deferred :: state_norms
      procedure(linear_iface), deferred :: is_linear
+     procedure(scale_iface), deferred :: residual_scale
   end type nonlinear_system
 
   abstract interface
@@ -79,6 +87,11 @@ module newton_solver
        class(nonlinear_system), intent(in) :: self
        real(dp), intent(out) :: vmax, pmax
      end subroutine norms_iface
+     !> The residual scale S of the last assembly (see the module header).
+     real(dp) function scale_iface(self)
+       import :: nonlinear_system, dp
+       class(nonlinear_system), intent(in) :: self
+     end function scale_iface
      !> True when the residual is linear in the state (one solve suffices).
      logical function linear_iface(self)
        import :: nonlinear_system
@@ -161,15 +174,16 @@ contains
     real(dp), intent(in)                :: dvmax, dpmax  !< last increments' max norms
     real(dp) :: vmax, pmax
     logical :: small_residual
-    small_residual = rep%resid <= tol%atol + tol%rtol * rep%resid0
+    small_residual = rep%resid <= tol%atol + tol%rtol * max(rep%resid0, sys%residual_scale())
     if (rep%iterations == 0) then
        converged = rep%resid <= tol%atol
     else if (sys%is_linear()) then
        converged = small_residual
     else
        call sys%state_norms(vmax, pmax)
-       converged = small_residual .and. dvmax <= tol%utol * vmax .and. &
-            dpmax <= tol%utol * max(pmax, tiny(1.0_dp))
+       converged = small_residual .and. ((dvmax <= tol%utol * vmax .and. &
+            dpmax <= tol%utol * max(pmax, tiny(1.0_dp))) .or. &
+            rep%resid <= roundoff_factor * epsilon(1.0_dp) * sys%residual_scale())
     end if
   end function converged
 end module newton_solver

@@ -37,6 +37,7 @@ module solid_problem
      real(dp), allocatable :: p_t(:)              !< (nelem) at the start of the step
      real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
      real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
+     real(dp), allocatable :: resid_abs(:,:)      !< (2, nnode) sums of |element contributions|
      integer(ik), allocatable :: id(:,:)          !< (2, nnode) equation ids, 0 = prescribed
      integer(ik), allocatable :: pid(:)           !< (nelem) pressure equation ids, 0 = none
      integer(ik), allocatable :: slot(:,:)        !< (nee*nee, nelem) COO slots, 0 = skipped
@@ -64,6 +65,7 @@ module solid_problem
      procedure :: apply_increment => solid_apply_increment
      procedure :: state_norms => solid_state_norms
      procedure :: is_linear => solid_is_linear
+     procedure :: residual_scale => solid_residual_scale
   end type solid_state
 
 contains
@@ -84,6 +86,7 @@ contains
        ne = s%bodies(b)%mesh%nelem
        allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
             s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
+            s%bodies(b)%resid_abs(ndim, n), &
             s%bodies(b)%p(ne), s%bodies(b)%p_t(ne))
        s%bodies(b)%u = 0.0_dp
        s%bodies(b)%v = 0.0_dp
@@ -351,6 +354,7 @@ contains
     minv = 0.0_dp
     if (s%mode /= mode_static .and. .not. forces_only) minv = 1.0_dp / s%dt
     body%resid = 0.0_dp
+    body%resid_abs = 0.0_dp
     do e = 1, body%mesh%nelem
        do a = 1, nen
           xe0(:, a) = body%mesh%x0(:, body%mesh%conn(a, e))
@@ -376,6 +380,8 @@ contains
        do a = 1, nen
           body%resid(:, body%mesh%conn(a, e)) = body%resid(:, body%mesh%conn(a, e)) + &
                re(2 * a - 1:2 * a)
+          body%resid_abs(:, body%mesh%conn(a, e)) = body%resid_abs(:, body%mesh%conn(a, e)) + &
+               abs(re(2 * a - 1:2 * a))
        end do
        if (body%nee == 9 .and. .not. forces_only) then
           if (body%pid(e) > 0) s%rfree(body%pid(e)) = re(9)
@@ -457,12 +463,13 @@ contains
     type(solid_body), intent(in)      :: body      !< the body
     integer, intent(in)               :: e         !< boundary edge
     real(dp), intent(in)              :: blk(4, 4) !< values to add
+    integer, parameter :: end_of(4) = [1, 1, 2, 2], comp_of(4) = [1, 2, 1, 2]
     integer :: i, j, li, lj
     integer(ik) :: k
     do j = 1, 4
-       lj = 2 * (body%edge_local((j + 1) / 2, e) - 1) + modulo(j - 1, 2) + 1
+       lj = 2 * (body%edge_local(end_of(j), e) - 1) + comp_of(j)
        do i = 1, 4
-          li = 2 * (body%edge_local((i + 1) / 2, e) - 1) + modulo(i - 1, 2) + 1
+          li = 2 * (body%edge_local(end_of(i), e) - 1) + comp_of(i)
           k = body%slot(li + (lj - 1) * body%nee, body%edge_elem(e))
           if (k > 0) s%vals(k) = s%vals(k) + blk(i, j)
        end do
@@ -556,6 +563,18 @@ contains
        if (size(self%bodies(b)%p) > 0) pmax = max(pmax, maxval(abs(self%bodies(b)%p)))
     end do
   end subroutine solid_state_norms
+
+  !> 2-norm of the summed absolute element contributions at the free node dofs.
+  real(dp) function solid_residual_scale(self)
+    class(solid_state), intent(in) :: self  !< the solid system
+    integer :: b
+    solid_residual_scale = 0.0_dp
+    do b = 1, size(self%bodies)
+       solid_residual_scale = solid_residual_scale + &
+            sum(self%bodies(b)%resid_abs**2, mask=self%bodies(b)%id > 0)
+    end do
+    solid_residual_scale = sqrt(solid_residual_scale)
+  end function solid_residual_scale
 
   !> Large deformation: nonlinear unless there is nothing to solve.
   logical function solid_is_linear(self)
