@@ -50,7 +50,7 @@ module deck_model
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
-       'RECTANGLE', 'CLAMP', 'SOLID_LOAD', 'TRACK']
+       'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
@@ -711,6 +711,7 @@ contains
     end do
     do ic = 1, d%ncards
        if (d%cards(ic)%keyword == 'CLAMP') call read_clamp(d, ic, m)
+       if (d%cards(ic)%keyword == 'SUPPORT') call read_support(d, ic, m)
     end do
     do ic = 1, d%ncards
        select case (d%cards(ic)%keyword)
@@ -765,7 +766,7 @@ contains
     end if
     call get_real(d, ic, 'GX', s%gravity(1), 0.0_dp)
     call get_real(d, ic, 'GY', s%gravity(2), 0.0_dp)
-    allocate (s%clamped(0), s%loads(0))
+    allocate (s%clamped(0), s%loads(0), s%support_x(0), s%support_y(0))
   end subroutine read_solid
 
   !> NU of a *SOLID card: 0 <= NU < 0.5 (required) unless INCOMPRESSIBLE, which sets NU = 0.5.
@@ -865,6 +866,28 @@ contains
       s%clamped = [character(len=name_len) :: s%clamped, edge]
     end associate
   end subroutine read_clamp
+
+  !> *SUPPORT: a roller on an edge set: the X or Y displacement (and velocity) fixed to 0.
+  subroutine read_support(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model (solids and shapes read)
+    character(len=name_len) :: edge
+    integer :: direction
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'DIRECTION'])
+    call require_no_data(d, ic)
+    associate (s => m%solids(existing_solid(d, ic, m)))
+      edge = solid_edge(d, ic, s)
+      call get_choice(d, ic, 'DIRECTION', [character(len=kw) :: 'X', 'Y'], direction)
+      call card_check(d, ic, .not. any(s%clamped == edge), 'edge '//trim(edge)// &
+           ' of solid '''//trim(s%name)//''' is clamped already (*CLAMP)')
+      if (direction == 1) then
+         s%support_x = [character(len=name_len) :: s%support_x, edge]
+      else
+         s%support_y = [character(len=name_len) :: s%support_y, edge]
+      end if
+    end associate
+  end subroutine read_support
 
   !> *SOLID_LOAD: dead traction and/or follower pressure on an edge set of a solid (not clamped).
   subroutine read_solid_load(d, ic, units, m)

@@ -204,6 +204,8 @@ module model_types
      real(dp) :: corner1(2) = 0.0_dp        !< rectangle upper-right corner [m]
      integer :: nx = 0, ny = 0              !< rectangle elements along x and y
      character(len=name_len), allocatable :: clamped(:)  !< edge sets with u = v = 0
+     character(len=name_len), allocatable :: support_x(:)  !< edge sets with u_x = v_x = 0 (rollers)
+     character(len=name_len), allocatable :: support_y(:)  !< edge sets with u_y = v_y = 0 (rollers)
      type(solid_load), allocatable :: loads(:)
   end type solid_spec
 

@@ -166,8 +166,11 @@ contains
     integer :: e, k
     fixed = .false.
     do e = 1, mesh%nedge
-       if (.not. allocated(spec%clamped)) exit
-       if (any(spec%clamped == mesh%set_names(mesh%edge_set(e)))) fixed(:, mesh%edge(:, e)) = .true.
+       associate (set => mesh%set_names(mesh%edge_set(e)))
+         if (any(spec%clamped == set)) fixed(:, mesh%edge(:, e)) = .true.
+         if (any(spec%support_x == set)) fixed(1, mesh%edge(:, e)) = .true.
+         if (any(spec%support_y == set)) fixed(2, mesh%edge(:, e)) = .true.
+       end associate
     end do
     if (m%fluid%geometry == geom_axisymmetric) then
        do k = 1, mesh%nnode
