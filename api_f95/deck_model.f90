@@ -922,7 +922,7 @@ contains
     call check_params(d, ic, [character(len=kw) :: 'NAME', 'SOLID', 'X', 'Y'])
     call require_no_data(d, ic)
     k = card_rank(d, ic)
-    call get_name(d, ic, 'NAME', m%tracks(k)%name, name_len)
+    call get_name(d, ic, 'NAME', m%tracks(k)%name, name_len, keep_case=.true.)
     call check_unique_name(d, ic, m%tracks(k)%name)
     m%tracks(k)%solid = existing_solid(d, ic, m)
     call get_real(d, ic, 'X', m%tracks(k)%x(1), scale=units%length)

@@ -341,18 +341,22 @@ contains
   end subroutine get_yes_no
 
   !> A required name parameter (letters, digits, _; at most max_len characters), lower case.
-  subroutine get_name(d, ic, name, value, max_len)
+  subroutine get_name(d, ic, name, value, max_len, keep_case)
     type(deck), intent(in)        :: d        !< the deck
     integer, intent(in)           :: ic       !< card index
     character(len=*), intent(in)  :: name     !< parameter name, upper case
-    character(len=*), intent(out) :: value    !< the name, lower case
+    character(len=*), intent(out) :: value    !< the name, lower case (as written with keep_case)
     integer, intent(in)           :: max_len  !< longest accepted name
+    logical, intent(in), optional :: keep_case  !< keep the deck's letter case (output labels)
     character(len=value_len) :: text
     call get_text(d, ic, name, text)
     if (.not. is_valid_name(text) .or. len_trim(text) > min(max_len, len(value))) &
          call card_error(d, ic, name//'='//trim(text)//' is not a valid name (letters, '// &
          'digits and _ only, at most '//int_text(min(max_len, len(value)))//' characters)')
     value = lower_case(text)
+    if (present(keep_case)) then
+       if (keep_case) value = text
+    end if
   end subroutine get_name
 
   !> The reals of data line il of card ic (comma- and/or blank-separated), each times scale.
