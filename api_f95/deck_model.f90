@@ -547,7 +547,7 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_scheme(2) = [scheme_euler, scheme_trapezoidal]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME'])
+    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN'])
     call require_no_data(d, ic)
     m%time%steady = .false.
     call get_real(d, ic, 'DT', m%time%dt)
@@ -558,6 +558,9 @@ contains
     call card_check(d, ic, m%time%output_every >= 1, 'OUTPUT_EVERY must be >= 1')
     call get_choice(d, ic, 'SCHEME', [character(len=kw) :: 'EULER', 'TRAPEZOIDAL'], choice, 1)
     m%time%scheme = codes_scheme(choice)
+    call get_real(d, ic, 'DT_MIN', m%time%dt_min, m%time%dt / 1024.0_dp)
+    call card_check(d, ic, m%time%dt_min > 0.0_dp .and. m%time%dt_min <= m%time%dt, &
+         'DT_MIN must be > 0 and <= DT')
   end subroutine read_transient
 
   !> *NEWTON: convergence tolerances and iteration limit.
