@@ -50,7 +50,7 @@ module deck_model
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
-       'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK']
+       'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
@@ -414,6 +414,11 @@ contains
        call read_probe(d, ic, units, m)
     case ('FORCE')
        call read_force(d, ic, m)
+    case ('INITIAL_VELOCITY')
+       call check_params(d, ic, [character(len=kw) :: 'VX', 'VY'])
+       call require_no_data(d, ic)
+       call get_real(d, ic, 'VX', m%initial_velocity(1), 0.0_dp)
+       call get_real(d, ic, 'VY', m%initial_velocity(2), 0.0_dp)
     end select
   end subroutine read_settings_card
 
@@ -715,6 +720,7 @@ contains
     do ic = 1, d%ncards
        if (d%cards(ic)%keyword == 'CLAMP') call read_clamp(d, ic, m)
        if (d%cards(ic)%keyword == 'SUPPORT') call read_support(d, ic, m)
+       if (d%cards(ic)%keyword == 'ANCHOR') call read_anchor(d, ic, units, m)
     end do
     do ic = 1, d%ncards
        select case (d%cards(ic)%keyword)
@@ -769,7 +775,7 @@ contains
     end if
     call get_real(d, ic, 'GX', s%gravity(1), 0.0_dp)
     call get_real(d, ic, 'GY', s%gravity(2), 0.0_dp)
-    allocate (s%clamped(0), s%loads(0), s%support_x(0), s%support_y(0))
+    allocate (s%clamped(0), s%loads(0), s%support_x(0), s%support_y(0), s%anchors(2, 0))
   end subroutine read_solid
 
   !> NU of a *SOLID card: 0 <= NU < 0.5 (required) unless INCOMPRESSIBLE, which sets NU = 0.5.
@@ -891,6 +897,22 @@ contains
       end if
     end associate
   end subroutine read_support
+
+  !> *ANCHOR: hold the solid node nearest to (X, Y) in the reference shape (u = v = 0 there).
+  subroutine read_anchor(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids and shapes read)
+    real(dp) :: x(2)
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'Y'])
+    call require_no_data(d, ic)
+    call get_real(d, ic, 'X', x(1), scale=units%length)
+    call get_real(d, ic, 'Y', x(2), scale=units%length)
+    associate (s => m%solids(existing_solid(d, ic, m)))
+      s%anchors = reshape([reshape(s%anchors, [size(s%anchors)]), x], [2, size(s%anchors, 2) + 1])
+    end associate
+  end subroutine read_anchor
 
   !> *SOLID_LOAD: dead traction and/or follower pressure on an edge set of a solid (not clamped).
   subroutine read_solid_load(d, ic, units, m)

@@ -207,6 +207,7 @@ module model_types
      character(len=name_len), allocatable :: support_x(:)  !< edge sets with u_x = v_x = 0 (rollers)
      character(len=name_len), allocatable :: support_y(:)  !< edge sets with u_y = v_y = 0 (rollers)
      type(solid_load), allocatable :: loads(:)
+     real(dp), allocatable :: anchors(:,:)  !< (2, n) reference points whose nearest node is held (v = 0)
   end type solid_spec
 
   !> A tracked material point: the solid node nearest to x in the reference mesh.
@@ -236,5 +237,6 @@ module model_types
      type(pressure_drop_spec), allocatable :: pressure_drops(:)
      type(solid_spec), allocatable :: solids(:)
      type(track_point), allocatable :: tracks(:)
+     real(dp) :: initial_velocity(2) = 0.0_dp  !< initial velocity of fluid and solids [m/s]
   end type model
 end module model_types

@@ -172,6 +172,10 @@ contains
          if (any(spec%support_y == set)) fixed(2, mesh%edge(:, e)) = .true.
        end associate
     end do
+    do k = 1, size(spec%anchors, 2)
+       fixed(:, minloc(sum((mesh%x0 - spread(spec%anchors(:, k), 2, mesh%nnode))**2, dim=1), dim=1)) &
+            = .true.
+    end do
     if (m%fluid%geometry == geom_axisymmetric) then
        do k = 1, mesh%nnode
           if (mesh%x0(2, k) == 0.0_dp) fixed(2, k) = .true.

@@ -26,9 +26,11 @@ import sys
 import tempfile
 import time
 
-import bench_deck
-import bench_report
-import bench_run
+sys.dont_write_bytecode = True           # no __pycache__ in bench/ (the folder is committed)
+
+import bench_deck  # noqa: E402  (after the bytecode switch)
+import bench_report  # noqa: E402
+import bench_run  # noqa: E402
 
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
