@@ -50,10 +50,10 @@ contains
     call make_fluid_mesh(m, trim(dir)//'/mesh', 'initial mesh', q, times)
     t0 = wall_time()
     call fluid_setup(f, m, q)
-    call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
     call build_bucket_grid(q, grid)
     times%numbering = times%numbering + wall_time() - t0
+    call solver_open(solver, m%solver%kind)
+    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
     write (line, '(a,i0,a,i0,a,i0,a)') 'pakfsi: mesh ', q%nnode, ' nodes, ', q%nelem, &
          ' quads, ', f%d%neq, ' equations'
     call info_message(trim(line))
@@ -94,7 +94,7 @@ contains
     st = solver_stats(solver)
     times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
     times%solve = st%t_solve
-    times%total = times%total + wall_time() - t_start
+    times%total = times%startup + times%deck + wall_time() - t_start
     call write_summary(m, dir, q, int(f%d%neq, kind=8), nsteps, total_iter, qy, st, times)
     call solver_close(solver)
   end subroutine run_fluid_model

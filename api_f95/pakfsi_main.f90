@@ -24,6 +24,7 @@ program pakfsi_main
   type(phase_times) :: times
   real(dp) :: t0
 
+  t0 = wall_time()
   call parse_command_line(deck, outdir, nprocs_wanted, quiet)
   if (nprocs_wanted > 1 .and. .not. under_mpi_launcher()) then
      ! Check the deck here first, so a bad deck fails before any MPI start-up.
@@ -37,6 +38,7 @@ program pakfsi_main
      call pk_parallel_finalize()
      call pk_abort(int(exit_ok, c_int32_t))
   end if
+  times%startup = wall_time() - t0
   t0 = wall_time()
   call read_model(trim(deck), m)
   times%deck = wall_time() - t0
@@ -156,8 +158,9 @@ contains
     integer :: i, cstat
     write (nps, '(i0)') np
     call get_command_argument(0, arg)
-    cmd = 'mpirun --allow-run-as-root --oversubscribe -np '//trim(nps)// &
-         ' -x OPENBLAS_NUM_THREADS=1 '//trim(arg)
+    ! yield_when_idle: the worker ranks wait for rank 0 without spinning on a core.
+    cmd = 'mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np '// &
+         trim(nps)//' -x OPENBLAS_NUM_THREADS=1 '//shell_quoted(trim(arg))
     i = 1
     do while (i <= command_argument_count())
        call get_command_argument(i, arg)

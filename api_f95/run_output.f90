@@ -245,6 +245,7 @@ contains
     call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
     call json_end_object(doc, stat, msg); call check()
     call json_begin_object(doc, 'timing', stat, msg); call check()
+    call json_add(doc, 'startup_s', times%startup, stat, msg); call check()
     call json_add(doc, 'deck_s', times%deck, stat, msg); call check()
     call json_add(doc, 'pslg_s', times%pslg, stat, msg); call check()
     call json_add(doc, 'meshgen_s', times%meshgen, stat, msg); call check()

@@ -8,6 +8,7 @@ module run_timers
 
   !> Accumulated wall time per phase [s].
   type, public :: phase_times
+     real(dp) :: startup = 0.0_dp    !< command line and MPI start-up
      real(dp) :: deck = 0.0_dp       !< reading and checking the deck
      real(dp) :: pslg = 0.0_dp       !< building the PSLG
      real(dp) :: meshgen = 0.0_dp    !< meshgen subprocess
@@ -17,7 +18,7 @@ module run_timers
      real(dp) :: factor = 0.0_dp     !< set values + analysis + factorisation (from the solver)
      real(dp) :: solve = 0.0_dp      !< triangular solves (from the solver)
      real(dp) :: output = 0.0_dp     !< results.h5, history.csv, summary.json
-     real(dp) :: total = 0.0_dp      !< the whole run
+     real(dp) :: total = 0.0_dp      !< the whole run (start-up and deck included)
   end type phase_times
 
 contains

@@ -108,7 +108,7 @@ contains
     st = solver_stats(solver)
     times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
     times%solve = st%t_solve
-    times%total = times%total + wall_time() - t_start
+    times%total = times%startup + times%deck + wall_time() - t_start
     call write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
     call solver_close(solver)
   end subroutine run_solid_model
