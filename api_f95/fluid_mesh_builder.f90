@@ -12,7 +12,7 @@ module fluid_mesh_builder
   use run_timers, only: phase_times, wall_time
   implicit none
   private
-  public :: make_fluid_mesh
+  public :: make_fluid_mesh, mesh_pslg
 
 contains
 
@@ -25,12 +25,27 @@ contains
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< pslg, meshgen, tri2quad times added
     type(pslg) :: g
+    real(dp) :: t0
+    t0 = wall_time()
+    call build_fluid_pslg(m, g)
+    times%pslg = times%pslg + wall_time() - t0
+    call mesh_pslg(m, g, workdir, context, q, times)
+  end subroutine make_fluid_mesh
+
+  !> Mesh the PSLG g: write it, run meshgen and tri2quad in workdir, read the quads and snap
+  !> the nodes of curved parts of m onto their curves.
+  subroutine mesh_pslg(m, g, workdir, context, q, times)
+    type(model), intent(in)          :: m        !< the model (curved parts)
+    type(pslg), intent(in)           :: g        !< the graph to mesh
+    character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
+    character(len=*), intent(in)     :: context  !< e.g. 'step 3', for messages
+    type(quad_mesh), intent(out)     :: q        !< the mesh
+    type(phase_times), intent(inout) :: times    !< times added
     character(len=:), allocatable :: base, log
     real(dp) :: t0
     base = trim(workdir)//'/fluid'
     log = trim(workdir)//'/mesh.log'
     t0 = wall_time()
-    call build_fluid_pslg(m, g)
     call write_pslg(base//'.pslg', g)
     times%pslg = times%pslg + wall_time() - t0
     t0 = wall_time()
@@ -44,7 +59,7 @@ contains
     call read_quad_mesh(base//'.quad', q)
     if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
     times%numbering = times%numbering + wall_time() - t0
-  end subroutine make_fluid_mesh
+  end subroutine mesh_pslg
 
   !> Move the nodes of boundary edges on arcs and circles onto the exact curve (the PSLG
   !> nodes are on it already; this places the edge midpoints tri2quad added).

@@ -14,7 +14,8 @@ module fluid_run
   use fluid_postprocess, only: part_forces, part_fluxes, probe_values
   use point_location, only: bucket_grid, build_bucket_grid
   use run_output, only: run_quantities, run_files, open_history, write_history_row, &
-       write_fields, write_summary, open_results, close_outputs
+       begin_output_step, end_output_step, write_fluid_fields, write_summary, open_results, &
+       close_outputs
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t
   use error_handling, only: info_message, warning_message
@@ -83,7 +84,9 @@ contains
        call write_history_row(m, rf, qy)
        output_step = m%time%steady .or. modulo(step, m%time%output_every) == 0 .or. step == nsteps
        if (output_step) then
-          call write_fields(rf, q, mesh_name, .not. mesh_written, step, t, f%u)
+          call begin_output_step(rf, step, t)
+          call write_fluid_fields(rf, q, mesh_name, .not. mesh_written, f%u)
+          call end_output_step(rf)
           mesh_written = .true.
        end if
        times%output = times%output + wall_time() - t0

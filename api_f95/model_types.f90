@@ -24,6 +24,7 @@ module model_types
   integer, parameter, public :: bc_traction = 3  !< prescribed normal traction t = -p n
   integer, parameter, public :: bc_outflow  = 4  !< do-nothing (natural) outflow
   integer, parameter, public :: bc_symmetry = 5  !< zero normal velocity (axis or mirror line)
+  integer, parameter, public :: bc_interface = 6 !< fluid-solid interface: velocity shared with the solid
   ! Velocity profiles along a part.
   integer, parameter, public :: profile_uniform   = 1  !< v = velocity
   integer, parameter, public :: profile_parabolic = 2  !< v = velocity * 4 s (1 - s), s in [0,1] along the part

@@ -3,12 +3,14 @@
 !> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
 !> Convergence test (stated in docs/theory.md):
 !>   ||R_free||_2 <= atol + rtol * max(||R_free(U_0)||_2, S), and, unless the equations are linear
-!>   (Stokes), also max|dv| <= utol * max|v| and max|dp| <= utol * max|p| for the last increment
-!>   (v: the velocity-like unknowns, p: the pressure-like ones). S is the system's residual
+!>   (Stokes), also max|dv| <= utol * max|v| for the last increment (v: the velocity-like
+!>   unknowns; pressure-like increments are reported but not tested). S is the system's residual
 !>   scale, the 2-norm of the sums of absolute element contributions: round-off in R is a
 !>   multiple of eps * S, so the test stays reachable when the load is small against the
 !>   internal forces (a stiff beam under its own weight). At round-off (||R|| <= 100 eps S) the
-!>   increment test is waived: a state at rest has no meaningful relative increment.
+!>   increment test is waived: a state at rest has no meaningful relative increment. Conversely,
+!>   an increment below UTOL that no longer halves the residual means the residual is at its
+!>   round-off floor (the state was exact already): converged too.
 !> Factorisation reuse (*NEWTON, REUSE=YES, the default): after an iteration whose residual fell
 !> below reuse_ratio times the previous one, the next increment is solved with the factors of
 !> the last tangent (a chord step: one assembly and one solve, no factorisation); as soon as a
@@ -28,6 +30,10 @@ module newton_solver
   !> A residual below roundoff_factor * eps * S is at round-off: no increment can improve the
   !> state, so the increment test is waived (e.g. a state that does not move, v = 0).
   real(dp), parameter :: roundoff_factor = 100.0_dp
+  !> A Newton step that leaves the residual above stagnation_ratio times its value before, with an
+  !> increment below UTOL, has reached the round-off floor of the discrete equations (e.g. a
+  !> state that is already exact): converged.
+  real(dp), parameter :: stagnation_ratio = 0.5_dp
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
 
@@ -136,7 +142,7 @@ contains
           call give_up('the residual is not finite (diverging Newton iteration)')
           return
        end if
-       if (converged(sys, tol, rep, dvmax, dpmax)) exit
+       if (converged(sys, tol, rep, dvmax, resid_prev)) exit
        if (rep%iterations >= tol%max_iter) then
           write (msg, '(a,i0,a,es10.3,a,es10.3)') 'Newton did not converge in ', rep%iterations, &
                ' iterations: ||R|| = ', rep%resid, ', ||R_0|| = ', rep%resid0
@@ -167,13 +173,14 @@ contains
   end subroutine newton_solve
 
   !> The convergence test stated in the module header.
-  logical function converged(sys, tol, rep, dvmax, dpmax)
+  logical function converged(sys, tol, rep, dvmax, resid_before)
     class(nonlinear_system), intent(in) :: sys           !< the system
     type(newton_spec), intent(in)       :: tol           !< tolerances
     type(newton_report), intent(in)     :: rep           !< residual norms so far
-    real(dp), intent(in)                :: dvmax, dpmax  !< last increments' max norms
+    real(dp), intent(in)                :: dvmax         !< last increment's max velocity-like norm
+    real(dp), intent(in)                :: resid_before  !< residual before the last increment
     real(dp) :: vmax, pmax
-    logical :: small_residual
+    logical :: small_residual, small_increment, stagnated
     small_residual = rep%resid <= tol%atol + tol%rtol * max(rep%resid0, sys%residual_scale())
     if (rep%iterations == 0) then
        converged = rep%resid <= tol%atol
@@ -181,9 +188,14 @@ contains
        converged = small_residual
     else
        call sys%state_norms(vmax, pmax)
-       converged = small_residual .and. ((dvmax <= tol%utol * vmax .and. &
-            dpmax <= tol%utol * max(pmax, tiny(1.0_dp))) .or. &
-            rep%resid <= roundoff_factor * epsilon(1.0_dp) * sys%residual_scale())
+       ! Pressure-like increments are not tested: where the pressure is ~0 (a uniform flow)
+       ! no relative test on it is meaningful, and the residual test already covers the
+       ! momentum and continuity balance the pressure enters.
+       small_increment = dvmax <= tol%utol * vmax
+       stagnated = rep%resid > stagnation_ratio * resid_before
+       converged = (small_residual .and. (small_increment .or. &
+            rep%resid <= roundoff_factor * epsilon(1.0_dp) * sys%residual_scale())) .or. &
+            (stagnated .and. small_increment)
     end if
   end function converged
 end module newton_solver

@@ -9,6 +9,7 @@ program pakfsi_main
   use deck_model, only: read_model
   use fluid_run, only: run_fluid_model
   use solid_run, only: run_solid_model
+  use fsi_run, only: run_fsi_model
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
   use error_handling, only: fatal_error, exit_bad_input, exit_ok
@@ -48,7 +49,7 @@ program pakfsi_main
 
 contains
 
-  !> Run the analysis the model asks for: fluid only, solid only (fluid + solids: not yet).
+  !> Run the analysis the model asks for: fluid only, solid only, or fluid-solid interaction.
   subroutine run_model(m, outdir, quiet, times)
     type(model), intent(in)          :: m       !< the model
     character(len=*), intent(in)     :: outdir  !< output folder
@@ -60,8 +61,7 @@ contains
     has_solids = allocated(m%solids)
     if (has_solids) has_solids = size(m%solids) > 0
     if (has_fluid .and. has_solids) then
-       call fatal_error('pakfsi', trim(m%deck_file)//': fluid-solid interaction (fluid geometry '// &
-            'and solids in one deck) is not available yet', exit_bad_input)
+       call run_fsi_model(m, outdir, quiet, times)
     else if (has_solids) then
        call run_solid_model(m, outdir, quiet, times)
     else

@@ -15,7 +15,8 @@ module run_output
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   implicit none
   private
-  public :: run_quantities, open_history, write_history_row, write_fields, write_summary
+  public :: run_quantities, open_history, write_history_row, write_summary
+  public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
   public :: col_len
 
@@ -139,15 +140,33 @@ contains
     if (stat /= 0) call fatal_error('open_results', trim(msg), exit_internal)
   end subroutine open_results
 
-  !> Write the fields of one output step: velocity and pressure on mesh `mesh_name` (added to
-  !> the file when new_mesh).
-  subroutine write_fields(rf, q, mesh_name, new_mesh, step, time, u)
+  !> Open output step `step` at time `time` in results.h5 (fields follow, then end_output_step).
+  subroutine begin_output_step(rf, step, time)
+    type(run_files), intent(inout) :: rf    !< the run's files
+    integer, intent(in)            :: step  !< step number
+    real(dp), intent(in)           :: time  !< time [s]
+    integer :: stat
+    character(len=256) :: msg
+    call results_begin_step(rf%results, step, time, stat, msg)
+    if (stat /= 0) call fatal_error('begin_output_step', trim(msg), exit_internal)
+  end subroutine begin_output_step
+
+  !> Close the output step: flush results.h5 and rewrite results.xdmf.
+  subroutine end_output_step(rf)
+    type(run_files), intent(inout) :: rf  !< the run's files
+    integer :: stat
+    character(len=256) :: msg
+    call results_end_step(rf%results, stat, msg)
+    if (stat /= 0) call fatal_error('end_output_step', trim(msg), exit_internal)
+  end subroutine end_output_step
+
+  !> Write velocity and pressure on fluid mesh `mesh_name` into the open step (the mesh is
+  !> added to the file first when new_mesh).
+  subroutine write_fluid_fields(rf, q, mesh_name, new_mesh, u)
     type(run_files), intent(inout) :: rf         !< the run's files
     type(quad_mesh), intent(in)    :: q          !< the mesh
     character(len=*), intent(in)   :: mesh_name  !< its name in results.h5
     logical, intent(in)            :: new_mesh   !< write the mesh first
-    integer, intent(in)            :: step       !< step number
-    real(dp), intent(in)           :: time       !< time [s]
     real(dp), intent(in)           :: u(:,:)     !< (3, nnode) state
     integer :: stat
     character(len=256) :: msg
@@ -155,22 +174,18 @@ contains
        call results_add_mesh(rf%results, mesh_name, q%x, q%conn, stat, msg, q%node_marker)
        call check(stat, msg)
     end if
-    call results_begin_step(rf%results, step, time, stat, msg)
-    call check(stat, msg)
     call results_node_field(rf%results, 'fluid', mesh_name, 'velocity', u(1:2, :), stat, msg)
     call check(stat, msg)
     call results_node_field(rf%results, 'fluid', mesh_name, 'pressure', u(3:3, :), stat, msg)
-    call check(stat, msg)
-    call results_end_step(rf%results, stat, msg)
     call check(stat, msg)
   contains
     !> Fatal on a writer error.
     subroutine check(s, text)
       integer, intent(in)          :: s
       character(len=*), intent(in) :: text
-      if (s /= 0) call fatal_error('write_fields', trim(text), exit_internal)
+      if (s /= 0) call fatal_error('write_fluid_fields', trim(text), exit_internal)
     end subroutine check
-  end subroutine write_fields
+  end subroutine write_fluid_fields
 
   !> Close history.csv and results.h5.
   subroutine close_outputs(rf)

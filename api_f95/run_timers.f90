@@ -14,6 +14,7 @@ module run_timers
      real(dp) :: meshgen = 0.0_dp    !< meshgen subprocess
      real(dp) :: tri2quad = 0.0_dp   !< tri2quad subprocess
      real(dp) :: numbering = 0.0_dp  !< reading the mesh, numbering, pattern, solver pattern
+     real(dp) :: transfer = 0.0_dp   !< field transfer to a new fluid mesh
      real(dp) :: assembly = 0.0_dp   !< element loop (residual and tangent)
      real(dp) :: factor = 0.0_dp     !< set values + analysis + factorisation (from the solver)
      real(dp) :: solve = 0.0_dp      !< triangular solves (from the solver)

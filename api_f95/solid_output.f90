@@ -7,13 +7,13 @@ module solid_output
   use mesh_types, only: solid_mesh
   use solid_problem, only: solid_state, solid_body, solid_kernel_options
   use pak_kernels, only: sol4vl, sol4st
-  use results_hdf5, only: results_add_mesh, results_begin_step, results_end_step, &
-       results_node_field, results_cell_field
+  use results_hdf5, only: results_add_mesh, results_node_field, results_cell_field
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   implicit none
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
+  public :: body_centroid
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -48,6 +48,30 @@ contains
     end do
     if (iaxi == 1) vol = vol * two_pi
   end function body_volume
+
+  !> Volume-weighted centroid [m] and mean velocity [m/s] of a body in its current shape
+  !> (element centres weighted by the element volumes).
+  subroutine body_centroid(m, body, xc, vc)
+    type(model), intent(in)      :: m       !< the model
+    type(solid_body), intent(in) :: body    !< the body
+    real(dp), intent(out)        :: xc(2), vc(2)  !< centroid, mean velocity
+    real(dp) :: v0, v, vtot
+    integer :: e, iaxi, ierr
+    iaxi = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    xc = 0.0_dp
+    vc = 0.0_dp
+    vtot = 0.0_dp
+    do e = 1, body%mesh%nelem
+       associate (nodes => body%mesh%conn(:, e))
+         call sol4vl(body%mesh%x0(:, nodes), body%u(:, nodes), iaxi, v0, v, ierr)
+         xc = xc + v * sum(body%mesh%x0(:, nodes) + body%u(:, nodes), dim=2) / 4.0_dp
+         vc = vc + v * sum(body%v(:, nodes), dim=2) / 4.0_dp
+         vtot = vtot + v
+       end associate
+    end do
+    xc = xc / vtot
+    vc = vc / vtot
+  end subroutine body_centroid
 
   !> History columns of a solid run.
   subroutine solid_history_columns(m, cols)
@@ -100,14 +124,13 @@ contains
     if (m%fluid%geometry == geom_axisymmetric) f = f * two_pi
   end function clamp_reaction
 
-  !> Write displacement, velocity (nodes) and Cauchy stress, det F (elements) of every body.
-  subroutine write_solid_fields(rf, m, s, new_mesh, step, t)
+  !> Write displacement, velocity (nodes) and Cauchy stress, det F (elements) of every body
+  !> into the open output step.
+  subroutine write_solid_fields(rf, m, s, new_mesh)
     type(run_files), intent(inout) :: rf        !< the run's files
     type(model), intent(in)        :: m         !< the model
     type(solid_state), intent(in)  :: s         !< the solids
     logical, intent(in)            :: new_mesh  !< write the meshes first
-    integer, intent(in)            :: step      !< step number
-    real(dp), intent(in)           :: t         !< time [s]
     real(dp), allocatable :: sig(:,:), detf(:,:)
     real(dp) :: prm(8), sg(4)
     integer :: iopt(8), b, e, stat, ierr
@@ -120,8 +143,6 @@ contains
           call check()
        end do
     end if
-    call results_begin_step(rf%results, step, t, stat, msg)
-    call check()
     do b = 1, size(s%bodies)
        associate (body => s%bodies(b), mesh => s%bodies(b)%mesh)
          name = 'solid_'//trim(m%solids(b)%name)
@@ -147,8 +168,6 @@ contains
          deallocate (sig, detf)
        end associate
     end do
-    call results_end_step(rf%results, stat, msg)
-    call check()
   contains
     !> Fatal on a writer error.
     subroutine check()

@@ -21,7 +21,7 @@ module solid_problem
   implicit none
   private
   public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
-  public :: mode_static, mode_euler, mode_trapezoidal
+  public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
   integer, parameter :: nen = 4, ndim = 2
@@ -44,6 +44,11 @@ module solid_problem
      integer, allocatable :: edge_elem(:)         !< (nedge) element owning each boundary edge
      integer, allocatable :: edge_local(:,:)      !< (2, nedge) local node numbers of its ends there
   end type solid_body
+
+  !> Equation ids given to a body's nodes from outside (the fluid's, at the interface).
+  type, public :: body_ids
+     integer(ik), allocatable :: id(:,:)   !< (2, nnode) 0 = not shared
+  end type body_ids
 
   !> All solid bodies of a model, their assembled system and the step's data.
   type, extends(nonlinear_system), public :: solid_state
@@ -126,17 +131,34 @@ contains
 
   !> Equation ids: clamped edge sets fixed (both components), nodes on the axis of an
   !> axisymmetric model fixed radially; element pressures numbered after each body's nodes.
-  subroutine number_solid_equations(s)
-    type(solid_state), intent(inout) :: s  !< the solid system
+  !> Coupled to a fluid (nfirst, shared present): ids continue after the fluid's nfirst
+  !> equations, and a node with a shared id takes it (its velocity equations are the fluid
+  !> node's); a prescribed solid dof cannot be shared.
+  subroutine number_solid_equations(s, nfirst, shared)
+    type(solid_state), intent(inout)     :: s          !< the solid system
+    integer(ik), intent(in), optional    :: nfirst     !< equations numbered before (fluid)
+    type(body_ids), intent(in), optional :: shared(:)  !< per body, ids to reuse
     integer :: b, node, k, e
     logical, allocatable :: fixed(:,:)
+    s%neq = 0
+    if (present(nfirst)) s%neq = nfirst
     do b = 1, size(s%bodies)
        associate (body => s%bodies(b), spec => s%m%solids(s%bodies(b)%spec))
          allocate (fixed(ndim, body%mesh%nnode))
          call fixed_dofs(s%m, spec, body%mesh, fixed)
+         if (allocated(body%id)) deallocate (body%id, body%pid)
          allocate (body%id(ndim, body%mesh%nnode), body%pid(body%mesh%nelem))
          do node = 1, body%mesh%nnode
             do k = 1, ndim
+               if (present(shared)) then
+                  if (shared(b)%id(k, node) > 0) then
+                     if (fixed(k, node)) call fatal_error('number_solid_equations', 'solid '// &
+                          trim(spec%name)//': a held or clamped node lies on the fluid interface', &
+                          exit_bad_input)
+                     body%id(k, node) = shared(b)%id(k, node)
+                     cycle
+                  end if
+               end if
                if (fixed(k, node)) then
                   body%id(k, node) = 0
                else
@@ -156,6 +178,22 @@ contains
        end associate
     end do
   end subroutine number_solid_equations
+
+  !> Renumber the solids after a fluid of nfluid equations, sharing the given ids, and rebuild
+  !> the COO pattern (every FSI step, after the fluid is remeshed and renumbered).
+  subroutine solid_share_equations(s, nfluid, shared)
+    type(solid_state), intent(inout) :: s          !< the solid system
+    integer(ik), intent(in)          :: nfluid     !< fluid equations (numbered first)
+    type(body_ids), intent(in)       :: shared(:)  !< per body, the fluid ids of contour nodes
+    integer :: b
+    call number_solid_equations(s, nfluid, shared)
+    deallocate (s%irow, s%jcol, s%vals, s%rfree)
+    do b = 1, size(s%bodies)
+       deallocate (s%bodies(b)%slot)
+    end do
+    call build_solid_pattern(s)
+    allocate (s%rfree(s%neq))
+  end subroutine solid_share_equations
 
   !> Which dofs of a body are prescribed (zero velocity and displacement).
   subroutine fixed_dofs(m, spec, mesh, fixed)

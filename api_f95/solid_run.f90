@@ -11,7 +11,7 @@ module solid_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, ordering_name
+       close_outputs, col_len, ordering_name, begin_output_step, end_output_step
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory
@@ -93,7 +93,9 @@ contains
        call append_history(rf, solid_history_row(m, s, tracks, vol0, step, t, rep%iterations, rep%resid))
        if (mode == mode_static .or. modulo(step, m%time%output_every) == 0 .or. &
             t >= m%time%end_time - 1.0e-9_dp * dt) then
-          call write_solid_fields(rf, m, s, .not. mesh_written, step, t)
+          call begin_output_step(rf, step, t)
+          call write_solid_fields(rf, m, s, .not. mesh_written)
+          call end_output_step(rf)
           mesh_written = .true.
        end if
        times%output = times%output + wall_time() - t0

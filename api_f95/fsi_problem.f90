@@ -1,0 +1,111 @@
+!> Purpose: fluid and solids in ONE system (the paper's strong coupling): the fluid equations
+!> first, then the solid ones; a solid contour node takes the velocity equations of its fluid
+!> node, so each interface dof has one equation with the contributions of both domains added.
+module fsi_problem
+  use pakfsi_kinds, only: dp, ik
+  use fluid_problem, only: fluid_state
+  use solid_problem, only: solid_state
+  use linear_solver, only: sparse_solver, solver_factorize
+  use newton_solver, only: nonlinear_system
+  implicit none
+  private
+  public :: fsi_combine_pattern
+
+  !> The coupled system of one step (fluid mesh fixed, solids moving with u = u_t + dt v).
+  type, extends(nonlinear_system), public :: fsi_state
+     type(fluid_state) :: f
+     type(solid_state) :: s
+     integer(ik) :: neq = 0
+     integer(ik), allocatable :: irow(:), jcol(:)   !< fluid entries, then solid entries
+     real(dp), allocatable :: vals(:)
+   contains
+     procedure :: equation_count => fsi_equation_count
+     procedure :: assemble => fsi_assemble
+     procedure :: factorize => fsi_factorize
+     procedure :: apply_increment => fsi_apply_increment
+     procedure :: state_norms => fsi_state_norms
+     procedure :: is_linear => fsi_is_linear
+     procedure :: residual_scale => fsi_residual_scale
+  end type fsi_state
+
+contains
+
+  !> Concatenate the fluid and solid COO patterns (after both are numbered).
+  subroutine fsi_combine_pattern(c)
+    type(fsi_state), intent(inout) :: c  !< the coupled system
+    c%neq = c%s%neq
+    if (allocated(c%irow)) deallocate (c%irow, c%jcol, c%vals)
+    c%irow = [c%f%sys%irow, c%s%irow]
+    c%jcol = [c%f%sys%jcol, c%s%jcol]
+    allocate (c%vals(size(c%irow)))
+  end subroutine fsi_combine_pattern
+
+  !> Number of equations (fluid + solid).
+  function fsi_equation_count(self) result(n)
+    class(fsi_state), intent(in) :: self  !< the coupled system
+    integer(ik) :: n
+    n = self%neq
+  end function fsi_equation_count
+
+  !> Assemble both domains at the current state; the interface rows get both contributions.
+  subroutine fsi_assemble(self, r, bad)
+    class(fsi_state), intent(inout) :: self  !< the coupled system
+    real(dp), intent(out)           :: r(:)  !< (neq) residual
+    character(len=*), intent(out)   :: bad   !< failure text, '' if none
+    real(dp), allocatable :: rs(:)
+    integer(ik) :: nf
+    nf = self%f%d%neq
+    allocate (rs(self%neq))
+    r = 0.0_dp
+    call self%f%assemble(r(1:nf), bad)
+    if (len_trim(bad) > 0) return
+    call self%s%assemble(rs, bad)
+    if (len_trim(bad) > 0) return
+    r = r + rs
+    self%vals(1:size(self%f%sys%vals)) = self%f%sys%vals
+    self%vals(size(self%f%sys%vals) + 1:) = self%s%vals
+  end subroutine fsi_assemble
+
+  !> Factorise the combined tangent.
+  subroutine fsi_factorize(self, solver, context)
+    class(fsi_state), intent(inout)    :: self     !< the coupled system
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: context  !< for messages
+    call solver_factorize(solver, self%vals, context)
+  end subroutine fsi_factorize
+
+  !> Apply the increment to both domains (shared ids update both states alike).
+  subroutine fsi_apply_increment(self, du, dvmax, dpmax)
+    class(fsi_state), intent(inout) :: self          !< the coupled system
+    real(dp), intent(in)            :: du(:)         !< (neq) increment
+    real(dp), intent(out)           :: dvmax, dpmax  !< max velocity and pressure increments
+    real(dp) :: dv2, dp2
+    call self%f%apply_increment(du(1:self%f%d%neq), dvmax, dpmax)
+    call self%s%apply_increment(du, dv2, dp2)
+    dvmax = max(dvmax, dv2)
+    dpmax = max(dpmax, dp2)
+  end subroutine fsi_apply_increment
+
+  !> Max |v| and |p| over both domains.
+  subroutine fsi_state_norms(self, vmax, pmax)
+    class(fsi_state), intent(in) :: self        !< the coupled system
+    real(dp), intent(out)        :: vmax, pmax  !< norms
+    real(dp) :: v2, p2
+    call self%f%state_norms(vmax, pmax)
+    call self%s%state_norms(v2, p2)
+    vmax = max(vmax, v2)
+    pmax = max(pmax, p2)
+  end subroutine fsi_state_norms
+
+  !> Never linear (large deformation).
+  logical function fsi_is_linear(self)
+    class(fsi_state), intent(in) :: self  !< the coupled system
+    fsi_is_linear = self%neq == 0
+  end function fsi_is_linear
+
+  !> Residual scale of both domains together.
+  real(dp) function fsi_residual_scale(self)
+    class(fsi_state), intent(in) :: self  !< the coupled system
+    fsi_residual_scale = hypot(self%f%residual_scale(), self%s%residual_scale())
+  end function fsi_residual_scale
+end module fsi_problem

@@ -1,0 +1,392 @@
+!> Purpose: run a fluid-solid interaction model, the paper's method (section 2): at every step
+!> the fluid mesh is rebuilt around the current solid contours (PSLG -> meshgen -> tri2quad),
+!> the old fluid fields are carried to it, fluid and solids are numbered into one system whose
+!> interface dofs are shared, Newton solves it, and the solids move (u = u_t + dt v).
+module fsi_run
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model, scheme_trapezoidal
+  use mesh_types, only: pslg, quad_mesh
+  use pslg_builder, only: build_fluid_pslg
+  use fluid_mesh_builder, only: mesh_pslg
+  use shell_commands, only: make_directory
+  use fsi_interface, only: interface_map, add_interface_parts, add_solid_holes, match_interface
+  use fsi_problem, only: fsi_state, fsi_combine_pattern
+  use fluid_problem, only: fluid_setup
+  use fluid_dofs, only: apply_dirichlet
+  use fluid_postprocess, only: part_forces, circumference_factor
+  use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, &
+       solid_share_equations, body_ids, mode_euler, mode_trapezoidal
+  use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields
+  use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
+  use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
+  use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
+  use newton_solver, only: newton_report, newton_solve
+  use run_output, only: run_files, open_history_columns, append_history, open_results, &
+       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields
+  use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
+  use run_timers, only: phase_times, wall_time
+  use c_bridge, only: pk_solver_stats_t, pk_peak_memory
+  use error_handling, only: info_message, fatal_error, exit_internal
+  implicit none
+  private
+  public :: run_fsi_model
+
+  !> Node positions of a solid when the previous fluid mesh was made [m].
+  type :: solid_position
+     real(dp), allocatable :: x(:,:)
+  end type solid_position
+
+  !> What one step reports per solid.
+  type :: body_report
+     real(dp) :: xc(2) = 0.0_dp, vc(2) = 0.0_dp  !< centroid [m], mean velocity [m/s]
+     real(dp) :: force(2) = 0.0_dp               !< fluid force on the body [N/m or N]
+     real(dp) :: volume_ratio = 1.0_dp
+  end type body_report
+
+contains
+
+  !> Run FSI model m_in into folder dir.
+  subroutine run_fsi_model(m_in, dir, quiet, times)
+    type(model), intent(in)          :: m_in   !< the model
+    character(len=*), intent(in)     :: dir    !< output folder
+    logical, intent(in)              :: quiet  !< no progress lines
+    type(phase_times), intent(inout) :: times  !< phase timers
+    type(model) :: m
+    type(fsi_state) :: c
+    type(interface_map) :: map
+    type(quad_mesh) :: q, q_old
+    type(sparse_solver) :: solver
+    type(run_files) :: rf
+    type(newton_report) :: rep
+    type(body_report), allocatable :: rep_b(:)
+    real(dp), allocatable :: u_old(:,:), vol0(:), fforce(:,:)
+    type(solid_position), allocatable :: x_prev(:)
+    integer, allocatable :: tracks(:)
+    character(len=col_len), allocatable :: cols(:)
+    real(dp) :: t, dt, t_start, t0
+    integer :: nsteps, step, b, total_iter, mode
+    character(len=200) :: line
+    character(len=32) :: mesh_name
+    t_start = wall_time()
+    m = m_in
+    call add_interface_parts(m, map)
+    call make_directory(trim(dir)//'/mesh')
+    mode = merge(mode_trapezoidal, mode_euler, m%time%scheme == scheme_trapezoidal)
+    call solid_setup(c%s, m, mode)
+    do b = 1, size(c%s%bodies)
+       c%s%bodies(b)%v = spread(m%initial_velocity, 2, c%s%bodies(b)%mesh%nnode)
+    end do
+    call track_nodes(m, c%s, tracks)
+    allocate (vol0(size(c%s%bodies)), rep_b(size(c%s%bodies)), x_prev(size(c%s%bodies)), &
+         fforce(2, size(m%forces)))
+    do b = 1, size(c%s%bodies)
+       vol0(b) = body_volume(m, c%s%bodies(b))
+    end do
+    call fsi_history_columns(m, cols)
+    call open_history_columns(rf, dir, cols)
+    call open_results(rf)
+    call solver_open(solver, m%solver%kind)
+    dt = m%time%dt
+    nsteps = max(1, nint(m%time%end_time / dt))
+    total_iter = 0
+    do step = 1, nsteps
+       t = step * dt
+       write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
+       call solid_prepare_step(c%s, t, dt, 1.0_dp)
+       call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), q, times)
+       t0 = wall_time()
+       call fluid_setup(c%f, m, q)
+       call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, step == 1, times)
+       c%f%uold = c%f%u
+       c%f%dt = dt
+       c%f%t = t
+       c%f%steady = .false.
+       call apply_dirichlet(m, q, c%f%d, t, .false., c%f%u)
+       call share_interface(c, map)
+       call fsi_combine_pattern(c)
+       times%numbering = times%numbering + wall_time() - t0
+       call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
+       call newton_solve(c, solver, m%newton, trim(line), times, rep)
+       call solid_finish_step(c%s)
+       total_iter = total_iter + rep%iterations
+       t0 = wall_time()
+       call report_bodies(m, c, map, vol0, rep_b)
+       if (size(m%forces) > 0) call part_forces(m, q, c%f%sys%resid, fforce)
+       call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, step, t, rep))
+       if (modulo(step, m%time%output_every) == 0 .or. step == nsteps) then
+          write (mesh_name, '(a,i6.6)') 'fluid_', step
+          call begin_output_step(rf, step, t)
+          call write_fluid_fields(rf, q, trim(mesh_name), .true., c%f%u)
+          call write_solid_fields(rf, m, c%s, step == m%time%output_every .or. &
+               (step == nsteps .and. nsteps < m%time%output_every))
+          call end_output_step(rf)
+       end if
+       times%output = times%output + wall_time() - t0
+       if (.not. quiet) call fsi_progress(step, nsteps, t, rep, c%neq, wall_time() - t_start)
+       call keep_for_transfer(c, q, q_old, u_old, x_prev)
+    end do
+    call close_outputs(rf)
+    times%total = times%startup + times%deck + wall_time() - t_start
+    call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, solver_stats(solver), times)
+    call solver_close(solver)
+  end subroutine run_fsi_model
+
+  !> Fluid mesh around the solids' current contours; the interface midpoints placed on the
+  !> solid nodes; the curved walls snapped.
+  subroutine remesh_fluid(m, c, map, workdir, context, q, times)
+    type(model), intent(in)            :: m        !< the model (with interface parts)
+    type(fsi_state), intent(in)        :: c        !< the coupled system (solid positions)
+    type(interface_map), intent(inout) :: map      !< interface map, rebuilt
+    character(len=*), intent(in)       :: workdir  !< mesh folder
+    character(len=*), intent(in)       :: context  !< the step, for messages
+    type(quad_mesh), intent(out)       :: q        !< the new fluid mesh
+    type(phase_times), intent(inout)   :: times    !< timers
+    type(pslg) :: g
+    real(dp) :: t0
+    t0 = wall_time()
+    call build_fluid_pslg(m, g)
+    if (allocated(map%first_seg)) deallocate (map%first_seg, map%ncontour)
+    if (allocated(map%fluid_node)) deallocate (map%fluid_node)
+    call add_solid_holes(c%s, map, g)
+    times%pslg = times%pslg + wall_time() - t0
+    call mesh_pslg(m, g, workdir, context, q, times)
+    call match_interface(c%s, map, q, context)
+  end subroutine remesh_fluid
+
+  !> The fluid state on the new mesh: the initial velocity at the first step, else the old
+  !> fields carried over; nodes the old mesh does not cover (where a solid was) take the
+  !> solid's velocity there and the nearest pressure; interface nodes take the solid velocity.
+  subroutine initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, first, times)
+    type(model), intent(in)              :: m          !< the model
+    type(fsi_state), intent(inout)       :: c          !< the coupled system (fluid state set)
+    type(interface_map), intent(in)      :: map        !< the interface
+    type(quad_mesh), intent(in)          :: q          !< the new fluid mesh
+    type(quad_mesh), intent(in)          :: q_old      !< the previous fluid mesh
+    real(dp), intent(in)                 :: u_old(:,:) !< (3, old nnode) previous fluid state
+    type(solid_position), intent(in)     :: x_prev(:)  !< solid node positions of the old mesh
+    logical, intent(in)                  :: first      !< first step (no old mesh)
+    type(phase_times), intent(inout)     :: times      !< transfer time added
+    type(transfer_report) :: rep
+    logical, allocatable :: found(:)
+    real(dp) :: t0
+    integer :: b, k
+    t0 = wall_time()
+    if (first) then
+       c%f%u(1, :) = m%initial_velocity(1)
+       c%f%u(2, :) = m%initial_velocity(2)
+       c%f%u(3, :) = 0.0_dp
+    else
+       allocate (found(q%nnode))
+       call transfer_fields(q_old, u_old, q, c%f%u, found, rep)
+       if (rep%unresolved > 0) then
+          call fill_from_nearest(q%x, c%f%u, found)
+          call velocity_from_solids(c, q, x_prev)
+       end if
+    end if
+    do b = 1, size(c%s%bodies)
+       do k = 1, map%ncontour(b)
+          c%f%u(1:2, map%fluid_node(k, b)) = c%s%bodies(b)%v(:, c%s%bodies(b)%mesh%contour(k))
+       end do
+    end do
+    times%transfer = times%transfer + wall_time() - t0
+  end subroutine initial_fluid_state
+
+  !> Give fluid nodes that lie inside a solid's previous position that solid's velocity there.
+  subroutine velocity_from_solids(c, q, x_prev)
+    type(fsi_state), intent(inout)   :: c               !< the coupled system
+    type(quad_mesh), intent(in)      :: q               !< the new fluid mesh
+    type(solid_position), intent(in) :: x_prev(:)       !< solid node positions of the old mesh
+    type(quad_mesh) :: sq
+    type(bucket_grid) :: grid
+    real(dp) :: xi(2)
+    integer :: b, i, e
+    do b = 1, size(c%s%bodies)
+       sq%nnode = c%s%bodies(b)%mesh%nnode
+       sq%nelem = c%s%bodies(b)%mesh%nelem
+       sq%x = x_prev(b)%x
+       sq%conn = c%s%bodies(b)%mesh%conn
+       call build_bucket_grid(sq, grid)
+       do i = 1, q%nnode
+          call locate_point(sq, grid, q%x(:, i), e, xi)
+          if (e > 0) c%f%u(1:2, i) = interpolate_nodal(sq, e, xi, c%s%bodies(b)%v)
+       end do
+    end do
+  end subroutine velocity_from_solids
+
+  !> Give the solid contour nodes the fluid's velocity equation ids and renumber the solids.
+  subroutine share_interface(c, map)
+    type(fsi_state), intent(inout)  :: c    !< the coupled system
+    type(interface_map), intent(in) :: map  !< the interface
+    type(body_ids), allocatable :: shared(:)
+    integer :: b, k
+    allocate (shared(size(c%s%bodies)))
+    do b = 1, size(c%s%bodies)
+       allocate (shared(b)%id(2, c%s%bodies(b)%mesh%nnode))
+       shared(b)%id = 0
+       do k = 1, map%ncontour(b)
+          shared(b)%id(:, c%s%bodies(b)%mesh%contour(k)) = c%f%d%id(1:2, map%fluid_node(k, b))
+       end do
+    end do
+    call solid_share_equations(c%s, c%f%d%neq, shared)
+  end subroutine share_interface
+
+  !> Centroid, mean velocity, fluid force (minus the fluid residual at the interface nodes)
+  !> and volume ratio of every solid.
+  subroutine report_bodies(m, c, map, vol0, rep)
+    type(model), intent(in)             :: m       !< the model
+    type(fsi_state), intent(in)         :: c       !< the coupled system
+    type(interface_map), intent(in)     :: map     !< the interface
+    real(dp), intent(in)                :: vol0(:) !< initial volumes
+    type(body_report), intent(out)      :: rep(:)  !< per solid
+    integer :: b, k
+    do b = 1, size(c%s%bodies)
+       call body_centroid(m, c%s%bodies(b), rep(b)%xc, rep(b)%vc)
+       rep(b)%force = 0.0_dp
+       do k = 1, map%ncontour(b)
+          rep(b)%force = rep(b)%force - c%f%sys%resid(1:2, map%fluid_node(k, b))
+       end do
+       rep(b)%force = rep(b)%force * circumference_factor(m)
+       rep(b)%volume_ratio = body_volume(m, c%s%bodies(b)) / vol0(b)
+    end do
+  end subroutine report_bodies
+
+  !> Columns of history.csv of an FSI run.
+  subroutine fsi_history_columns(m, cols)
+    type(model), intent(in) :: m  !< the model
+    character(len=col_len), allocatable, intent(out) :: cols(:)
+    integer :: k
+    character(len=:), allocatable :: n
+    cols = [character(len=col_len) :: 'step', 'time', 'dofs', 'newton_iterations', 'residual']
+    do k = 1, size(m%solids)
+       n = trim(m%solids(k)%name)
+       cols = [character(len=col_len) :: cols, 'x_'//n, 'y_'//n, 'vx_'//n, 'vy_'//n, 'fx_'//n, &
+            'fy_'//n, 'volume_ratio_'//n]
+    end do
+    do k = 1, size(m%tracks)
+       cols = [character(len=col_len) :: cols, 'ux_'//trim(m%tracks(k)%name), 'uy_'//trim(m%tracks(k)%name)]
+    end do
+    do k = 1, size(m%forces)
+       cols = [character(len=col_len) :: cols, 'force_'//trim(m%forces(k)%name)//'_x', &
+            'force_'//trim(m%forces(k)%name)//'_y']
+    end do
+  end subroutine fsi_history_columns
+
+  !> The history row of one step.
+  function fsi_history_row(m, c, tracks, rep_b, fforce, step, t, rep) result(row)
+    type(model), intent(in)         :: m          !< the model
+    type(fsi_state), intent(in)     :: c          !< the coupled system
+    integer, intent(in)             :: tracks(:)  !< tracked nodes
+    type(body_report), intent(in)   :: rep_b(:)   !< per solid
+    real(dp), intent(in)            :: fforce(:,:) !< (2, nforce) fluid forces on force sets
+    integer, intent(in)             :: step       !< step
+    real(dp), intent(in)            :: t          !< time [s]
+    type(newton_report), intent(in) :: rep        !< Newton's report
+    real(dp), allocatable :: row(:)
+    integer :: k
+    row = [real(step, dp), t, real(c%neq, dp), real(rep%iterations, dp), rep%resid]
+    do k = 1, size(rep_b)
+       row = [row, rep_b(k)%xc, rep_b(k)%vc, rep_b(k)%force, rep_b(k)%volume_ratio]
+    end do
+    do k = 1, size(m%tracks)
+       row = [row, c%s%bodies(m%tracks(k)%solid)%u(:, tracks(k))]
+    end do
+    do k = 1, size(m%forces)
+       row = [row, fforce(:, k)]
+    end do
+  end function fsi_history_row
+
+  !> Keep the fluid mesh, its state and the solid node positions for the next transfer.
+  subroutine keep_for_transfer(c, q, q_old, u_old, x_prev)
+    type(fsi_state), intent(in)         :: c          !< the coupled system
+    type(quad_mesh), intent(in)         :: q          !< this step's fluid mesh
+    type(quad_mesh), intent(inout)      :: q_old      !< becomes q
+    real(dp), allocatable, intent(inout) :: u_old(:,:) !< becomes the fluid state
+    type(solid_position), intent(inout) :: x_prev(:)  !< solid node positions of this mesh
+    integer :: b
+    q_old = q
+    u_old = c%f%u
+    do b = 1, size(c%s%bodies)
+       x_prev(b)%x = c%s%bodies(b)%mesh%x0 + c%s%bodies(b)%u_t
+    end do
+  end subroutine keep_for_transfer
+
+  !> Progress line of an FSI step.
+  subroutine fsi_progress(step, nsteps, t, rep, neq, elapsed)
+    integer, intent(in)             :: step, nsteps  !< step and number of steps
+    real(dp), intent(in)            :: t             !< time [s]
+    type(newton_report), intent(in) :: rep           !< Newton's report
+    integer(ik), intent(in)         :: neq           !< equations
+    real(dp), intent(in)            :: elapsed       !< wall time so far [s]
+    character(len=200) :: line
+    write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,i0,a,f9.1,a,f9.1,a)') 'step ', step, '/', nsteps, &
+         '  t = ', t, ' s  dofs ', neq, '  newton ', rep%iterations, '  elapsed ', elapsed, &
+         ' s  left ', elapsed / step * (nsteps - step), ' s'
+    call info_message(trim(line))
+  end subroutine fsi_progress
+
+  !> summary.json of an FSI run.
+  subroutine write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, st, times)
+    type(model), intent(in)             :: m           !< the model
+    type(fsi_state), intent(in)         :: c           !< the coupled system
+    character(len=*), intent(in)        :: dir         !< output folder
+    integer, intent(in)                 :: tracks(:)   !< tracked nodes
+    type(body_report), intent(in)       :: rep_b(:)    !< last step, per solid
+    real(dp), intent(in)                :: fforce(:,:) !< last step, force sets
+    integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
+    type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
+    type(phase_times), intent(in)       :: times       !< timers
+    type(json_doc) :: doc
+    integer :: stat, k
+    character(len=256) :: msg
+    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
+    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
+    call json_add(doc, 'analysis', 'fsi', stat, msg); call check()
+    call json_add(doc, 'dofs', int(c%neq), stat, msg); call check()
+    call json_add(doc, 'steps', nsteps, stat, msg); call check()
+    call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
+    call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
+    do k = 1, size(m%tracks)
+       associate (body => c%s%bodies(m%tracks(k)%solid))
+         call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg); call check()
+         call json_add(doc, 'uy_'//trim(m%tracks(k)%name), body%u(2, tracks(k)), stat, msg); call check()
+       end associate
+    end do
+    call json_begin_object(doc, 'solids', stat, msg); call check()
+    do k = 1, size(rep_b)
+       call json_begin_object(doc, trim(m%solids(k)%name), stat, msg); call check()
+       call json_add(doc, 'centroid', rep_b(k)%xc, stat, msg); call check()
+       call json_add(doc, 'velocity', rep_b(k)%vc, stat, msg); call check()
+       call json_add(doc, 'fluid_force', rep_b(k)%force, stat, msg); call check()
+       call json_add(doc, 'volume_ratio', rep_b(k)%volume_ratio, stat, msg); call check()
+       call json_add(doc, 'max_displacement', maxval(norm2(c%s%bodies(k)%u, dim=1)), stat, msg); call check()
+       call json_end_object(doc, stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'forces', stat, msg); call check()
+    do k = 1, size(m%forces)
+       call json_add(doc, trim(m%forces(k)%name), fforce(:, k), stat, msg); call check()
+    end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'timing', stat, msg); call check()
+    call json_add(doc, 'pslg_s', times%pslg, stat, msg); call check()
+    call json_add(doc, 'meshgen_s', times%meshgen, stat, msg); call check()
+    call json_add(doc, 'tri2quad_s', times%tri2quad, stat, msg); call check()
+    call json_add(doc, 'numbering_s', times%numbering, stat, msg); call check()
+    call json_add(doc, 'transfer_s', times%transfer, stat, msg); call check()
+    call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
+    call json_add(doc, 'csr_s', st%t_pattern + st%t_values, stat, msg); call check()
+    call json_add(doc, 'analysis_s', st%t_ordering + st%t_analysis, stat, msg); call check()
+    call json_add(doc, 'factorization_s', st%t_factor, stat, msg); call check()
+    call json_add(doc, 'solve_s', st%t_solve, stat, msg); call check()
+    call json_add(doc, 'output_s', times%output, stat, msg); call check()
+    call json_add(doc, 'total_s', times%total, stat, msg); call check()
+    call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
+    call json_close(doc, stat, msg); call check()
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('write_fsi_summary', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine write_fsi_summary
+end module fsi_run
