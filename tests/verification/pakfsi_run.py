@@ -123,6 +123,37 @@ def read_fields(out, step=None):
                     step=int(grp.attrs["step"]), time=float(grp.attrs["time"]))
 
 
+def read_solid_fields(out, solid, step=None):
+    """Mesh and fields of solid `solid` (its deck name, lower case) at one output step of
+    results.h5 (default: the last one).
+
+    Returns a dict: xy (n, 2) reference coordinates [m], conn (ne, 4) 0-based, displacement
+    (n, 2) [m], velocity (n, 2) [m/s], stress (ne, 3) Cauchy xx, yy, xy at the element centres
+    [Pa], stress_zz (ne,) [Pa] (out-of-plane, or hoop in axisymmetry), J (ne,) det F [-],
+    step (int), time [s]."""
+    mesh_name = "solid_" + solid
+    with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+        name = sorted(f["steps"])[-1] if step is None else "%06d" % step
+        grp = f["steps"][name]
+        if mesh_name not in grp:
+            raise TestFailure(f"read_solid_fields: {out}/results.h5 step {name} has no group "
+                              f"{mesh_name} (has {sorted(grp)})")
+        fields = grp[mesh_name]
+        mesh = f["meshes"][mesh_name]
+        return dict(xy=mesh["coordinates"][:], conn=mesh["connectivity"][:],
+                    displacement=fields["displacement"][:, :2],
+                    velocity=fields["velocity"][:, :2], stress=fields["stress"][:],
+                    stress_zz=fields["stress_zz"][:], J=fields["J"][:],
+                    step=int(grp.attrs["step"]), time=float(grp.attrs["time"]))
+
+
+def history_column(header, rows, name):
+    """Column `name` of a load_history() result as a 1-D array (TestFailure if absent)."""
+    if name not in header:
+        raise TestFailure(f"history_column: no column '{name}' (columns: {', '.join(header)})")
+    return rows[:, header.index(name)]
+
+
 def relative_l2(a, b):
     """||a - b||_2 / ||b||_2 over all entries (b: the reference)."""
     return float(np.linalg.norm(np.ravel(a) - np.ravel(b)) / np.linalg.norm(np.ravel(b)))
