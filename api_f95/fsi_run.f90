@@ -13,7 +13,7 @@ module fsi_run
   use fsi_problem, only: fsi_state, fsi_combine_pattern
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
-  use fluid_postprocess, only: part_forces, circumference_factor
+  use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, &
        solid_share_equations, body_ids, mode_euler, mode_trapezoidal
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields
@@ -59,7 +59,7 @@ contains
     type(run_files) :: rf
     type(newton_report) :: rep
     type(body_report), allocatable :: rep_b(:)
-    real(dp), allocatable :: u_old(:,:), vol0(:), fforce(:,:)
+    real(dp), allocatable :: u_old(:,:), vol0(:), fforce(:,:), flux(:)
     type(solid_position), allocatable :: x_prev(:)
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
@@ -78,7 +78,7 @@ contains
     end do
     call track_nodes(m, c%s, tracks)
     allocate (vol0(size(c%s%bodies)), rep_b(size(c%s%bodies)), x_prev(size(c%s%bodies)), &
-         fforce(2, size(m%forces)))
+         fforce(2, size(m%forces)), flux(size(m%parts)))
     do b = 1, size(c%s%bodies)
        vol0(b) = body_volume(m, c%s%bodies(b))
     end do
@@ -112,7 +112,8 @@ contains
        t0 = wall_time()
        call report_bodies(m, c, map, vol0, rep_b)
        if (size(m%forces) > 0) call part_forces(m, q, c%f%sys%resid, fforce)
-       call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, step, t, rep))
+       call part_fluxes(m, q, c%f%sys%normal, c%f%u, flux)
+       call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep))
        if (modulo(step, m%time%output_every) == 0 .or. step == nsteps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
           call begin_output_step(rf, step, t)
@@ -269,15 +270,19 @@ contains
        cols = [character(len=col_len) :: cols, 'force_'//trim(m%forces(k)%name)//'_x', &
             'force_'//trim(m%forces(k)%name)//'_y']
     end do
+    do k = 1, size(m%parts)
+       cols = [character(len=col_len) :: cols, 'flux_'//trim(m%parts(k)%name)]
+    end do
   end subroutine fsi_history_columns
 
   !> The history row of one step.
-  function fsi_history_row(m, c, tracks, rep_b, fforce, step, t, rep) result(row)
+  function fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep) result(row)
     type(model), intent(in)         :: m          !< the model
     type(fsi_state), intent(in)     :: c          !< the coupled system
     integer, intent(in)             :: tracks(:)  !< tracked nodes
     type(body_report), intent(in)   :: rep_b(:)   !< per solid
     real(dp), intent(in)            :: fforce(:,:) !< (2, nforce) fluid forces on force sets
+    real(dp), intent(in)            :: flux(:)    !< (nparts) outward flow rates (interfaces too)
     integer, intent(in)             :: step       !< step
     real(dp), intent(in)            :: t          !< time [s]
     type(newton_report), intent(in) :: rep        !< Newton's report
@@ -293,6 +298,7 @@ contains
     do k = 1, size(m%forces)
        row = [row, fforce(:, k)]
     end do
+    row = [row, flux]
   end function fsi_history_row
 
   !> Keep the fluid mesh, its state and the solid node positions for the next transfer.
