@@ -1,26 +1,31 @@
 !> Purpose: the fluid-solid interface of an FSI step (DESIGN.md section 3). The current contour
-!> of every solid becomes a hole of the fluid PSLG through every other contour node; after
-!> meshgen + tri2quad the edge midpoints of those segments are placed exactly on the contour
-!> nodes in between, so every fluid node on a solid contour is a solid contour node and vice
-!> versa. The map fluid node <-> (solid, node) is what the numbering shares equations through.
+!> of every solid becomes part of the fluid PSLG through every other contour node: a free solid
+!> is a hole; a solid clamped to a circle obstacle (a flag on a cylinder) is spliced into the
+!> obstacle's loop, its clamped edge hidden inside. After meshgen + tri2quad the edge midpoints
+!> of those segments are placed exactly on the contour nodes in between, so every fluid node on
+!> a solid contour is a solid contour node and vice versa. The map fluid node <-> contour node is
+!> what the numbering shares equations through.
 module fsi_interface
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_part, bc_interface
-  use mesh_types, only: pslg, quad_mesh
+  use model_types, only: model, boundary_part, bc_interface, obstacle_circle
+  use mesh_types, only: pslg, quad_mesh, solid_mesh
+  use pslg_builder, only: build_fluid_pslg, obstacle_splice
   use solid_problem, only: solid_state
   use error_handling, only: fatal_error, exit_internal, exit_bad_input
   implicit none
   private
-  public :: interface_map, add_interface_parts, add_solid_holes, match_interface
+  public :: interface_map, add_interface_parts, build_fsi_pslg, match_interface
 
   !> Where the fluid mesh meets each solid.
   type, public :: interface_map
      integer, allocatable :: part(:)          !< (nsolid) part index of each solid's interface
-     integer, allocatable :: first_seg(:)     !< (nsolid) first PSLG segment of each solid's hole
-     integer, allocatable :: fluid_node(:,:)  !< per solid b: fluid node of contour node k, in
-                                              !< fluid_node(k, b) (k up to the longest contour)
      integer, allocatable :: ncontour(:)      !< (nsolid) contour nodes of each solid
+     integer, allocatable :: fluid_node(:,:)  !< (max contour, nsolid) fluid node of contour node
+                                              !< k of solid b; 0 where the node is hidden (clamped)
   end type interface_map
+
+  !> Relative tolerance for "a point lies on the obstacle's circle".
+  real(dp), parameter :: on_circle_tol = 1.0e-9_dp
 
 contains
 
@@ -30,7 +35,7 @@ contains
     type(interface_map), intent(out)  :: map  !< part indices set
     type(boundary_part) :: p
     integer :: b
-    allocate (map%part(size(m%solids)))
+    allocate (map%part(size(m%solids)), map%ncontour(size(m%solids)))
     do b = 1, size(m%solids)
        p%name = 'solid_'//trim(m%solids(b)%name)
        p%bc = bc_interface
@@ -40,51 +45,172 @@ contains
     end do
   end subroutine add_interface_parts
 
-  !> Append to the PSLG g one hole per solid: the current contour through its odd-numbered
-  !> nodes (1, 3, ...), clockwise (fluid on the left), and a point inside it; plus a refine
-  !> entry keeping the fluid size near the solid at its contour spacing.
-  subroutine add_solid_holes(s, map, g)
+  !> The fluid PSLG of the step: walls and obstacles of the model, attached solids spliced into
+  !> their obstacle, free solids as holes (through their odd-numbered contour nodes), and a
+  !> refine entry per solid keeping the fluid size near it at its contour spacing.
+  subroutine build_fsi_pslg(m, s, map, g)
+    type(model), intent(in)            :: m    !< the model (with interface parts)
     type(solid_state), intent(in)      :: s    !< the solids (current positions x0 + u)
-    type(interface_map), intent(inout) :: map  !< first_seg, ncontour set
-    type(pslg), intent(inout)          :: g    !< the fluid PSLG, extended
-    integer :: b, n, k, j, node0, nseg_b
-    real(dp) :: h
-    allocate (map%first_seg(size(s%bodies)), map%ncontour(size(s%bodies)))
+    type(interface_map), intent(inout) :: map  !< ncontour set
+    type(pslg), intent(out)            :: g    !< the graph
+    type(obstacle_splice), allocatable :: splices(:)
+    integer, allocatable :: free(:)
+    integer :: b, ob
+    logical, allocatable :: attached(:)
+    allocate (splices(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
-       associate (mesh => s%bodies(b)%mesh, u => s%bodies(b)%u)
-         n = size(mesh%contour)
-         map%ncontour(b) = n
-         if (modulo(n, 2) /= 0) call fatal_error('add_solid_holes', 'solid contour with an odd '// &
-              'number of nodes cannot be matched by the fluid mesh', exit_bad_input)
-         nseg_b = n / 2
-         node0 = g%nnode
-         map%first_seg(b) = g%nseg + 1
-         call grow_pslg(g, nseg_b)
-         ! Hole nodes clockwise: contour nodes 1, n-1, n-3, ..., 3.
-         do j = 1, nseg_b
-            k = hole_contour_index(j, n)
-            g%x(:, node0 + j) = mesh%x0(:, mesh%contour(k)) + u(:, mesh%contour(k))
-            g%seg(:, g%nseg + j) = [node0 + j, node0 + modulo(j, nseg_b) + 1]
-            g%seg_marker(g%nseg + j) = map%part(b)
-         end do
-         g%nnode = node0 + nseg_b
-         g%nseg = g%nseg + nseg_b
-         h = sum(norm2(g%x(:, node0 + 2:node0 + nseg_b) - g%x(:, node0 + 1:node0 + nseg_b - 1), &
-              dim=1)) / (nseg_b - 1)
-         g%hole = reshape([reshape(g%hole, [2 * g%nhole]), interior_point(s, b)], [2, g%nhole + 1])
-         g%nhole = g%nhole + 1
-         g%refine_marker = [g%refine_marker, map%part(b)]
-         g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, 0.2_dp], [3, g%nrefine + 1])
-         g%nrefine = g%nrefine + 1
+       map%ncontour(b) = size(s%bodies(b)%mesh%contour)
+       call free_contour(s, b, free)
+       attached(b) = size(free) < map%ncontour(b) + 1
+       if (.not. attached(b)) cycle
+       ob = attaching_obstacle(m, s, b, free)
+       splices = [splices, obstacle_splice(ob, chain_points(s, b, free), &
+            spread(map%part(b), 1, (size(free) - 1) / 2))]
+    end do
+    call build_fluid_pslg(m, g, splices)
+    do b = 1, size(s%bodies)
+       if (.not. attached(b)) call add_solid_hole(s, b, map%part(b), g)
+       call add_solid_refine(s, b, map%part(b), g)
+    end do
+  end subroutine build_fsi_pslg
+
+  !> Contour indices of the nodes of solid b that face the fluid, in counter-clockwise order:
+  !> the whole contour closed (first repeated at the end) for a free solid; for a solid with a
+  !> clamped edge set, the open run from one end of the clamped run to the other.
+  subroutine free_contour(s, b, free)
+    type(solid_state), intent(in)     :: s        !< the solids
+    integer, intent(in)               :: b        !< the solid
+    integer, allocatable, intent(out) :: free(:)  !< contour indices
+    logical, allocatable :: clamped(:)
+    integer :: n, k, start
+    associate (mesh => s%bodies(b)%mesh, spec => s%m%solids(s%bodies(b)%spec))
+      n = size(mesh%contour)
+      call clamped_contour_nodes(mesh, spec%clamped, clamped)
+      if (.not. any(clamped)) then
+         free = [(k, k = 1, n), 1]
+         return
+      end if
+      start = 0
+      do k = 1, n
+         if (clamped(k) .and. .not. clamped(modulo(k, n) + 1)) start = k
+      end do
+      if (start == 0) call fatal_error('free_contour', 'solid '//trim(spec%name)// &
+           ' is clamped all round its contour: no interface with the fluid', exit_bad_input)
+      free = [start]
+      k = start
+      do
+         k = modulo(k, n) + 1
+         free = [free, k]
+         if (clamped(k)) exit
+      end do
+      if (modulo(size(free) - 1, 2) /= 0) call fatal_error('free_contour', 'solid '// &
+           trim(spec%name)//': its free contour has an odd number of segments; the fluid mesh '// &
+           'needs an even one (e.g. an even NY for a rectangle clamped on LEFT)', exit_bad_input)
+    end associate
+  end subroutine free_contour
+
+  !> Which contour nodes lie on a clamped edge set.
+  subroutine clamped_contour_nodes(mesh, sets, clamped)
+    type(solid_mesh), intent(in)      :: mesh        !< the solid mesh
+    character(len=*), intent(in)      :: sets(:)     !< clamped edge-set names
+    logical, allocatable, intent(out) :: clamped(:)  !< (ncontour)
+    logical :: node_clamped(mesh%nnode)
+    integer :: e
+    node_clamped = .false.
+    do e = 1, mesh%nedge
+       if (any(sets == mesh%set_names(mesh%edge_set(e)))) node_clamped(mesh%edge(:, e)) = .true.
+    end do
+    clamped = node_clamped(mesh%contour)
+  end subroutine clamped_contour_nodes
+
+  !> The circle obstacle both ends of solid b's free run lie on (fatal if none).
+  integer function attaching_obstacle(m, s, b, free) result(ob)
+    type(model), intent(in)       :: m        !< the model
+    type(solid_state), intent(in) :: s        !< the solids
+    integer, intent(in)           :: b        !< the solid
+    integer, intent(in)           :: free(:)  !< its free contour run
+    real(dp) :: p1(2), p2(2)
+    integer :: i
+    p1 = contour_point(s, b, free(1))
+    p2 = contour_point(s, b, free(size(free)))
+    do i = 1, size(m%obstacles)
+       associate (o => m%obstacles(i))
+         if (o%kind /= obstacle_circle) cycle
+         if (abs(norm2(p1 - o%center) - o%radius) <= on_circle_tol * o%radius .and. &
+             abs(norm2(p2 - o%center) - o%radius) <= on_circle_tol * o%radius) then
+            ob = i
+            return
+         end if
        end associate
     end do
-  end subroutine add_solid_holes
+    call fatal_error('attaching_obstacle', 'solid '//trim(m%solids(b)%name)//' is clamped, but '// &
+         'its clamped edge does not end on a circle obstacle (a clamped solid must be attached '// &
+         'to one, as a flag to a cylinder)', exit_bad_input)
+    ob = 0
+  end function attaching_obstacle
 
-  !> Contour index of the j-th hole node (clockwise): 1, n-1, n-3, ..., 3.
-  pure integer function hole_contour_index(j, n) result(k)
-    integer, intent(in) :: j, n  !< hole node (1..n/2), contour length
-    k = modulo(1 - 2 * (j - 1) - 1, n) + 1
-  end function hole_contour_index
+  !> Current position of contour node k of solid b [m].
+  pure function contour_point(s, b, k) result(x)
+    type(solid_state), intent(in) :: s     !< the solids
+    integer, intent(in)           :: b, k  !< solid, contour index
+    real(dp) :: x(2)
+    associate (mesh => s%bodies(b)%mesh)
+      x = mesh%x0(:, mesh%contour(k)) + s%bodies(b)%u(:, mesh%contour(k))
+    end associate
+  end function contour_point
+
+  !> Every other node of an open free run (its 1st, 3rd, ..., last) as chain points.
+  function chain_points(s, b, free) result(x)
+    type(solid_state), intent(in) :: s        !< the solids
+    integer, intent(in)           :: b        !< the solid
+    integer, intent(in)           :: free(:)  !< the free run (odd length)
+    real(dp), allocatable :: x(:,:)
+    integer :: j
+    allocate (x(2, (size(free) + 1) / 2))
+    do j = 1, size(x, 2)
+       x(:, j) = contour_point(s, b, free(2 * j - 1))
+    end do
+  end function chain_points
+
+  !> Append solid b as a hole: contour nodes 1, n-1, n-3, ..., 3 (clockwise) and a point inside.
+  subroutine add_solid_hole(s, b, part, g)
+    type(solid_state), intent(in) :: s     !< the solids
+    integer, intent(in)           :: b     !< the solid
+    integer, intent(in)           :: part  !< its interface part
+    type(pslg), intent(inout)     :: g     !< the PSLG, extended
+    integer :: n, j, node0, nseg_b
+    n = size(s%bodies(b)%mesh%contour)
+    if (modulo(n, 2) /= 0) call fatal_error('add_solid_hole', 'solid contour with an odd '// &
+         'number of nodes cannot be matched by the fluid mesh', exit_bad_input)
+    nseg_b = n / 2
+    node0 = g%nnode
+    call grow_pslg(g, nseg_b)
+    do j = 1, nseg_b
+       g%x(:, node0 + j) = contour_point(s, b, modulo(1 - 2 * (j - 1) - 1, n) + 1)
+       g%seg(:, g%nseg + j) = [node0 + j, node0 + modulo(j, nseg_b) + 1]
+       g%seg_marker(g%nseg + j) = part
+    end do
+    g%nnode = node0 + nseg_b
+    g%nseg = g%nseg + nseg_b
+    g%hole = reshape([reshape(g%hole, [2 * g%nhole]), interior_point(s, b)], [2, g%nhole + 1])
+    g%nhole = g%nhole + 1
+  end subroutine add_solid_hole
+
+  !> Refine the fluid near solid b to its interface spacing (two contour spacings).
+  subroutine add_solid_refine(s, b, part, g)
+    type(solid_state), intent(in) :: s     !< the solids
+    integer, intent(in)           :: b     !< the solid
+    integer, intent(in)           :: part  !< its interface part
+    type(pslg), intent(inout)     :: g     !< the PSLG, extended
+    real(dp) :: h
+    integer :: n, k
+    n = size(s%bodies(b)%mesh%contour)
+    h = 2.0_dp * sum([(norm2(contour_point(s, b, modulo(k, n) + 1) - contour_point(s, b, k)), &
+         k = 1, n)]) / n
+    g%refine_marker = [g%refine_marker, part]
+    g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, 0.2_dp], [3, g%nrefine + 1])
+    g%nrefine = g%nrefine + 1
+  end subroutine add_solid_refine
 
   !> Make room for nadd more nodes and segments in g.
   subroutine grow_pslg(g, nadd)
@@ -111,43 +237,64 @@ contains
     end associate
   end function interior_point
 
-  !> After meshing: find the fluid node of every contour node, move the edge midpoints onto the
-  !> even-numbered contour nodes, and check the conformity both ways (a failure is fatal).
-  subroutine match_interface(s, map, q, context)
+  !> After meshing: for every interface segment (two quad edges start-mid, mid-end) find the
+  !> contour nodes of its ends (by position), put the midpoint exactly on the contour node in
+  !> between, and record the fluid node of every contour node; then check the conformity both
+  !> ways (a failure is fatal).
+  subroutine match_interface(s, map, q, nseg, context)
     type(solid_state), intent(in)      :: s        !< the solids
     type(interface_map), intent(inout) :: map      !< fluid_node set
     type(quad_mesh), intent(inout)     :: q        !< the fluid mesh (midpoints moved)
+    integer, intent(in)                :: nseg     !< segments of the PSLG
     character(len=*), intent(in)       :: context  !< e.g. 'step 12', for messages
-    integer :: b, j, n, nseg_b, e, k_start, k_mid, mid, start
-    logical, allocatable :: on_solid(:)
+    integer :: i, b, ka, kb, kmid, a, mid, bb, n
+    integer, allocatable :: free(:)
+    if (allocated(map%fluid_node)) deallocate (map%fluid_node)
     allocate (map%fluid_node(maxval(map%ncontour), size(s%bodies)))
     map%fluid_node = 0
-    allocate (on_solid(q%nnode))
-    on_solid = .false.
-    do b = 1, size(s%bodies)
+    do i = 1, nseg
+       b = findloc(map%part, q%edge_marker(2 * i - 1), dim=1)
+       if (b == 0) cycle
+       a = q%edge(1, 2 * i - 1)
+       mid = q%edge(2, 2 * i - 1)
+       bb = q%edge(2, 2 * i)
        n = map%ncontour(b)
-       nseg_b = n / 2
-       do j = 1, nseg_b
-          ! Input segment i becomes the quad-mesh edges 2i-1 = (start, mid) and 2i = (mid, end).
-          e = 2 * (map%first_seg(b) + j - 1) - 1
-          start = q%edge(1, e)
-          mid = q%edge(2, e)
-          k_start = hole_contour_index(j, n)
-          k_mid = modulo(k_start - 2, n) + 1
-          map%fluid_node(k_start, b) = start
-          map%fluid_node(k_mid, b) = mid
-          associate (mesh => s%bodies(b)%mesh)
-            q%x(:, mid) = mesh%x0(:, mesh%contour(k_mid)) + s%bodies(b)%u(:, mesh%contour(k_mid))
-          end associate
-          on_solid([start, mid]) = .true.
-       end do
-       if (any(map%fluid_node(1:n, b) == 0)) call fatal_error('match_interface', context// &
-            ': a contour node of solid '//trim(s%m%solids(b)%name)//' has no fluid node', exit_internal)
+       ka = contour_index_at(s, b, q%x(:, a))
+       kb = contour_index_at(s, b, q%x(:, bb))
+       if (ka == 0 .or. kb == 0) call fatal_error('match_interface', context//': an interface '// &
+            'node of solid '//trim(s%m%solids(b)%name)//' is not at a contour node', exit_internal)
+       if (abs(ka - kb) == 2) then
+          kmid = (ka + kb) / 2
+       else
+          kmid = modulo(max(ka, kb), n) + 1
+       end if
+       map%fluid_node([ka, kmid, kb], b) = [a, mid, bb]
+       q%x(:, mid) = contour_point(s, b, kmid)
     end do
-    do e = 1, q%nedge
-       if (any(map%part == q%edge_marker(e)) .and. .not. all(on_solid(q%edge(:, e)))) &
-            call fatal_error('match_interface', context//': a fluid interface node is not a '// &
-            'solid contour node (the fluid mesh does not conform)', exit_internal)
+    do b = 1, size(s%bodies)
+       call free_contour(s, b, free)
+       if (any(map%fluid_node(free, b) == 0)) call fatal_error('match_interface', context// &
+            ': a contour node of solid '//trim(s%m%solids(b)%name)//' has no fluid node '// &
+            '(the fluid mesh does not conform)', exit_internal)
     end do
   end subroutine match_interface
+
+  !> Contour index of solid b whose current position equals x (0 if none).
+  integer function contour_index_at(s, b, x) result(k)
+    type(solid_state), intent(in) :: s     !< the solids
+    integer, intent(in)           :: b     !< the solid
+    real(dp), intent(in)          :: x(2)  !< a fluid node position [m]
+    real(dp) :: tol
+    integer :: j
+    associate (mesh => s%bodies(b)%mesh)
+      tol = 1.0e-12_dp * maxval(abs(mesh%x0))
+      do j = 1, size(mesh%contour)
+         if (all(abs(contour_point(s, b, j) - x) <= tol)) then
+            k = j
+            return
+         end if
+      end do
+    end associate
+    k = 0
+  end function contour_index_at
 end module fsi_interface

@@ -6,10 +6,9 @@ module fsi_run
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, scheme_trapezoidal
   use mesh_types, only: pslg, quad_mesh
-  use pslg_builder, only: build_fluid_pslg
   use fluid_mesh_builder, only: mesh_pslg
   use shell_commands, only: make_directory
-  use fsi_interface, only: interface_map, add_interface_parts, add_solid_holes, match_interface
+  use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_state, fsi_combine_pattern
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
@@ -145,13 +144,10 @@ contains
     type(pslg) :: g
     real(dp) :: t0
     t0 = wall_time()
-    call build_fluid_pslg(m, g)
-    if (allocated(map%first_seg)) deallocate (map%first_seg, map%ncontour)
-    if (allocated(map%fluid_node)) deallocate (map%fluid_node)
-    call add_solid_holes(c%s, map, g)
+    call build_fsi_pslg(m, c%s, map, g)
     times%pslg = times%pslg + wall_time() - t0
     call mesh_pslg(m, g, workdir, context, q, times)
-    call match_interface(c%s, map, q, context)
+    call match_interface(c%s, map, q, g%nseg, context)
   end subroutine remesh_fluid
 
   !> The fluid state on the new mesh: the initial velocity at the first step, else the old
@@ -186,6 +182,7 @@ contains
     end if
     do b = 1, size(c%s%bodies)
        do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
           c%f%u(1:2, map%fluid_node(k, b)) = c%s%bodies(b)%v(:, c%s%bodies(b)%mesh%contour(k))
        end do
     end do
@@ -225,6 +222,7 @@ contains
        allocate (shared(b)%id(2, c%s%bodies(b)%mesh%nnode))
        shared(b)%id = 0
        do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
           shared(b)%id(:, c%s%bodies(b)%mesh%contour(k)) = c%f%d%id(1:2, map%fluid_node(k, b))
        end do
     end do
@@ -244,6 +242,7 @@ contains
        call body_centroid(m, c%s%bodies(b), rep(b)%xc, rep(b)%vc)
        rep(b)%force = 0.0_dp
        do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
           rep(b)%force = rep(b)%force - c%f%sys%resid(1:2, map%fluid_node(k, b))
        end do
        rep(b)%force = rep(b)%force * circumference_factor(m)
@@ -351,6 +350,8 @@ contains
     call json_add(doc, 'steps', nsteps, stat, msg); call check()
     call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
     call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
+    call json_add(doc, 'drag', total_body_force(1), stat, msg); call check()
+    call json_add(doc, 'lift', total_body_force(2), stat, msg); call check()
     do k = 1, size(m%tracks)
        associate (body => c%s%bodies(m%tracks(k)%solid))
          call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg); call check()
@@ -394,5 +395,14 @@ contains
     subroutine check()
       if (stat /= 0) call fatal_error('write_fsi_summary', trim(msg), exit_internal)
     end subroutine check
+    !> Component i of the fluid force on all *FORCE sets and all solids together (drag, lift).
+    real(dp) function total_body_force(i)
+      integer, intent(in) :: i
+      integer :: j
+      total_body_force = sum(fforce(i, :))
+      do j = 1, size(rep_b)
+         total_body_force = total_body_force + rep_b(j)%force(i)
+      end do
+    end function total_body_force
   end subroutine write_fsi_summary
 end module fsi_run

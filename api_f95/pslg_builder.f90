@@ -10,6 +10,16 @@ module pslg_builder
   private
   public :: build_fluid_pslg
 
+  !> Part of an obstacle's boundary replaced by an open chain of points (a solid attached to
+  !> the obstacle, e.g. a flag clamped to a cylinder): the obstacle's loop becomes the chain
+  !> from its first to its last point (both on the obstacle's circle), then the circle arc
+  !> counter-clockwise from the last point back to the first.
+  type, public :: obstacle_splice
+     integer :: obstacle = 0                 !< index into model%obstacles (a circle)
+     real(dp), allocatable :: chain(:,:)     !< (2, n) chain points [m], counter-clockwise around the body
+     integer, allocatable :: chain_marker(:) !< (n-1) part of each chain segment
+  end type obstacle_splice
+
   !> Samples per smallest size along a curve when integrating ds / h.
   integer, parameter :: samples_per_size = 8
   !> Fewest segments on a full circle.
@@ -25,19 +35,26 @@ module pslg_builder
 contains
 
   !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field).
-  subroutine build_fluid_pslg(m, g)
+  subroutine build_fluid_pslg(m, g, splices)
     type(model), intent(in) :: m  !< the model (SI units)
     type(pslg), intent(out) :: g  !< the graph for meshgen
+    type(obstacle_splice), intent(in), optional :: splices(:)  !< obstacles with attached chains
     type(point_list) :: outer
     type(point_list), allocatable :: holes(:)
-    integer :: i, nobs, k
+    integer :: i, nobs, k, j
     call discretise_outer_loop(m, outer)
     if (signed_area(outer) < 0.0_dp) call reverse_loop(outer)
     nobs = 0
     if (allocated(m%obstacles)) nobs = size(m%obstacles)
     allocate (holes(nobs))
     do i = 1, nobs
-       call discretise_obstacle(m, m%obstacles(i), holes(i))
+       j = 0
+       if (present(splices)) j = findloc(splices%obstacle, i, dim=1)
+       if (j > 0) then
+          call discretise_spliced_obstacle(m, m%obstacles(i), splices(j), holes(i))
+       else
+          call discretise_obstacle(m, m%obstacles(i), holes(i))
+       end if
        if (signed_area(holes(i)) > 0.0_dp) call reverse_loop(holes(i))
     end do
     call assemble_pslg(outer, holes, g)
@@ -97,6 +114,47 @@ contains
        end do
     end if
   end subroutine discretise_obstacle
+
+  !> A circle obstacle with a chain attached: the chain's points, then the free arc of the circle
+  !> from the chain's last point counter-clockwise to its first (excluded), spaced by the size field.
+  subroutine discretise_spliced_obstacle(m, o, sp, loop)
+    type(model), intent(in)           :: m     !< the model
+    type(obstacle), intent(in)        :: o     !< the circle
+    type(obstacle_splice), intent(in) :: sp    !< the attached chain
+    type(point_list), intent(inout)   :: loop  !< its loop
+    type(boundary_piece) :: arc
+    real(dp) :: a_first, a_last
+    integer :: j, n
+    n = size(sp%chain, 2)
+    do j = 1, n - 1
+       call push_point(loop, sp%chain(:, j), sp%chain_marker(j))
+    end do
+    a_first = atan2(sp%chain(2, 1) - o%center(2), sp%chain(1, 1) - o%center(1))
+    a_last = atan2(sp%chain(2, n) - o%center(2), sp%chain(1, n) - o%center(1))
+    if (a_first <= a_last) a_first = a_first + 8.0_dp * atan(1.0_dp)
+    arc%kind = piece_arc
+    arc%part = o%part
+    arc%center = o%center
+    arc%radius = o%radius
+    arc%angle_start = a_last
+    arc%angle_end = a_first
+    call push_point(loop, sp%chain(:, n), o%part)
+    call add_curve_interior(m, arc, loop, min_circle_segments)
+  end subroutine discretise_spliced_obstacle
+
+  !> Append the interior points of a curve (both ends excluded), spaced by the size field.
+  subroutine add_curve_interior(m, c, loop, nmin)
+    type(model), intent(in)          :: m     !< the model
+    type(boundary_piece), intent(in) :: c     !< the curve
+    type(point_list), intent(inout)  :: loop  !< the loop being built
+    integer, intent(in)              :: nmin  !< fewest segments
+    real(dp), allocatable :: s(:)
+    integer :: j
+    call spacing_parameters(m, c, nmin, s)
+    do j = 2, size(s) - 1
+       call push_point(loop, curve_point(c, s(j)), c%part)
+    end do
+  end subroutine add_curve_interior
 
   !> Append the points of segment a-b (a included, b excluded) spaced by the size field.
   subroutine add_straight(m, a, b, part, loop)
