@@ -21,9 +21,12 @@ module fsi_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields
+       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields, reopen_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
+  use run_control, only: run_options
+  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
+       ckpt_get_real, ckpt_get_int
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory
   use error_handling, only: info_message, fatal_error, exit_internal
   implicit none
@@ -45,10 +48,10 @@ module fsi_run
 contains
 
   !> Run FSI model m_in into folder dir.
-  subroutine run_fsi_model(m_in, dir, quiet, times)
+  subroutine run_fsi_model(m_in, dir, opts, times)
     type(model), intent(in)          :: m_in   !< the model
     character(len=*), intent(in)     :: dir    !< output folder
-    logical, intent(in)              :: quiet  !< no progress lines
+    type(run_options), intent(in)    :: opts   !< quiet, restart, steps
     type(phase_times), intent(inout) :: times  !< phase timers
     type(model) :: m
     type(fsi_state) :: c
@@ -63,7 +66,8 @@ contains
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
     real(dp) :: t, dt, t_start, t0
-    integer :: nsteps, step, b, total_iter, mode
+    integer :: nsteps, step, b, total_iter, mode, step0
+    logical :: complete
     character(len=200) :: line
     character(len=32) :: mesh_name
     t_start = wall_time()
@@ -82,20 +86,28 @@ contains
        vol0(b) = body_volume(m, c%s%bodies(b))
     end do
     call fsi_history_columns(m, cols)
-    call open_history_columns(rf, dir, cols)
-    call open_results(rf)
+    step0 = 0
+    if (opts%restart) then
+       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step0)
+       call reopen_outputs(rf, dir, cols, step0)
+       write (line, '(a,i0)') 'pakfsi: restarting after step ', step0
+       call info_message(trim(line))
+    else
+       call open_history_columns(rf, dir, cols)
+       call open_results(rf)
+    end if
     call solver_open(solver, m%solver%kind)
     dt = m%time%dt
     nsteps = max(1, nint(m%time%end_time / dt))
     total_iter = 0
-    do step = 1, nsteps
+    do step = step0 + 1, nsteps
        t = step * dt
        write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
        call solid_prepare_step(c%s, t, dt, 1.0_dp)
        call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), q, times)
        t0 = wall_time()
        call fluid_setup(c%f, m, q)
-       call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, step == 1, times)
+       call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
        c%f%uold = c%f%u
        c%f%dt = dt
        c%f%t = t
@@ -113,23 +125,96 @@ contains
        if (size(m%forces) > 0) call part_forces(m, q, c%f%sys%resid, fforce)
        call part_fluxes(m, q, c%f%sys%normal, c%f%u, flux)
        call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep))
-       if (modulo(step, m%time%output_every) == 0 .or. step == nsteps) then
+       call keep_for_transfer(c, q, q_old, u_old, x_prev)
+       if (modulo(step, m%time%output_every) == 0 .or. step == nsteps .or. &
+            step == step0 + opts%max_steps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
           call begin_output_step(rf, step, t)
           call write_fluid_fields(rf, q, trim(mesh_name), .true., c%f%u)
-          call write_solid_fields(rf, m, c%s, step == m%time%output_every .or. &
-               (step == nsteps .and. nsteps < m%time%output_every))
+          call write_solid_fields(rf, m, c%s)
           call end_output_step(rf)
+          call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step)
        end if
        times%output = times%output + wall_time() - t0
-       if (.not. quiet) call fsi_progress(step, nsteps, t, rep, c%neq, wall_time() - t_start)
-       call keep_for_transfer(c, q, q_old, u_old, x_prev)
+       if (.not. opts%quiet) call fsi_progress(step, nsteps, t, rep, c%neq, wall_time() - t_start)
+       if (step == step0 + opts%max_steps) exit
     end do
+    complete = step >= nsteps
+    nsteps = min(step, nsteps)
     call close_outputs(rf)
     times%total = times%startup + times%deck + wall_time() - t_start
-    call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, solver_stats(solver), times)
+    call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
+         solver_stats(solver), times)
     call solver_close(solver)
   end subroutine run_fsi_model
+
+  !> Write the state needed to continue after `step`: the step's fluid mesh and state, the
+  !> solids' states and their positions on that mesh (atomic: a killed run keeps the last one).
+  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step)
+    character(len=*), intent(in)     :: path       !< DIR/checkpoint.bin
+    type(fsi_state), intent(in)      :: c          !< the coupled system
+    type(quad_mesh), intent(in)      :: q          !< the step's fluid mesh
+    real(dp), intent(in)             :: u(:,:)     !< (3, nnode) fluid state
+    type(solid_position), intent(in) :: x_prev(:)  !< solid node positions on q
+    integer, intent(in)              :: step       !< the step
+    type(checkpoint) :: ck
+    integer :: b
+    character(len=16) :: tag
+    call ckpt_put_int(ck, 'step', reshape([step], [1, 1]))
+    call ckpt_put_real(ck, 'fluid_x', q%x)
+    call ckpt_put_int(ck, 'fluid_marker', reshape(q%node_marker, [1, q%nnode]))
+    call ckpt_put_int(ck, 'fluid_conn', q%conn)
+    call ckpt_put_int(ck, 'fluid_edge', q%edge)
+    call ckpt_put_int(ck, 'fluid_edge_marker', reshape(q%edge_marker, [1, q%nedge]))
+    call ckpt_put_real(ck, 'fluid_u', u)
+    do b = 1, size(c%s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_put_real(ck, trim(tag)//'u', c%s%bodies(b)%u)
+       call ckpt_put_real(ck, trim(tag)//'v', c%s%bodies(b)%v)
+       call ckpt_put_real(ck, trim(tag)//'p', reshape(c%s%bodies(b)%p, [1, size(c%s%bodies(b)%p)]))
+       call ckpt_put_real(ck, trim(tag)//'f_t', c%s%bodies(b)%f_t)
+       call ckpt_put_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
+    end do
+    call ckpt_write(ck, path)
+  end subroutine write_fsi_checkpoint
+
+  !> Read what write_fsi_checkpoint wrote (the solids already set up from the deck).
+  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step)
+    character(len=*), intent(in)         :: path       !< DIR/checkpoint.bin
+    type(fsi_state), intent(inout)       :: c          !< the coupled system (solid states set)
+    type(quad_mesh), intent(out)         :: q          !< the last fluid mesh
+    real(dp), allocatable, intent(out)   :: u(:,:)     !< its fluid state
+    type(solid_position), intent(inout)  :: x_prev(:)  !< solid node positions on q
+    integer, intent(out)                 :: step       !< the step the checkpoint ends
+    type(checkpoint) :: ck
+    integer, allocatable :: ia(:,:)
+    real(dp), allocatable :: ra(:,:)
+    integer :: b
+    character(len=16) :: tag
+    call ckpt_read(ck, path)
+    call ckpt_get_int(ck, 'step', ia)
+    step = ia(1, 1)
+    call ckpt_get_real(ck, 'fluid_x', q%x)
+    q%nnode = size(q%x, 2)
+    call ckpt_get_int(ck, 'fluid_marker', ia)
+    q%node_marker = ia(1, :)
+    call ckpt_get_int(ck, 'fluid_conn', q%conn)
+    q%nelem = size(q%conn, 2)
+    call ckpt_get_int(ck, 'fluid_edge', q%edge)
+    q%nedge = size(q%edge, 2)
+    call ckpt_get_int(ck, 'fluid_edge_marker', ia)
+    q%edge_marker = ia(1, :)
+    call ckpt_get_real(ck, 'fluid_u', u)
+    do b = 1, size(c%s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_get_real(ck, trim(tag)//'u', c%s%bodies(b)%u)
+       call ckpt_get_real(ck, trim(tag)//'v', c%s%bodies(b)%v)
+       call ckpt_get_real(ck, trim(tag)//'p', ra)
+       c%s%bodies(b)%p = ra(1, :)
+       call ckpt_get_real(ck, trim(tag)//'f_t', c%s%bodies(b)%f_t)
+       call ckpt_get_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
+    end do
+  end subroutine read_fsi_checkpoint
 
   !> Fluid mesh around the solids' current contours; the interface midpoints placed on the
   !> solid nodes; the curved walls snapped.
@@ -330,7 +415,8 @@ contains
   end subroutine fsi_progress
 
   !> summary.json of an FSI run.
-  subroutine write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, st, times)
+  subroutine write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
+       st, times)
     type(model), intent(in)             :: m           !< the model
     type(fsi_state), intent(in)         :: c           !< the coupled system
     character(len=*), intent(in)        :: dir         !< output folder
@@ -338,6 +424,7 @@ contains
     type(body_report), intent(in)       :: rep_b(:)    !< last step, per solid
     real(dp), intent(in)                :: fforce(:,:) !< last step, force sets
     integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
+    logical, intent(in)                 :: complete    !< every step of the deck done
     type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
     type(phase_times), intent(in)       :: times       !< timers
     type(json_doc) :: doc
@@ -346,6 +433,7 @@ contains
     call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
     call json_add(doc, 'title', trim(m%title), stat, msg); call check()
     call json_add(doc, 'analysis', 'fsi', stat, msg); call check()
+    call json_add(doc, 'complete', complete, stat, msg); call check()
     call json_add(doc, 'dofs', int(c%neq), stat, msg); call check()
     call json_add(doc, 'steps', nsteps, stat, msg); call check()
     call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()

@@ -9,6 +9,7 @@ program pakfsi_main
   use deck_model, only: read_model
   use fluid_run, only: run_fluid_model
   use solid_run, only: run_solid_model
+  use run_control, only: run_options
   use fsi_run, only: run_fsi_model
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
@@ -20,13 +21,13 @@ program pakfsi_main
   character(len=4096) :: deck, outdir
   integer :: nprocs_wanted, rc
   integer(c_int32_t) :: rank, nranks
-  logical :: quiet
+  type(run_options) :: opts
   type(model) :: m
   type(phase_times) :: times
   real(dp) :: t0
 
   t0 = wall_time()
-  call parse_command_line(deck, outdir, nprocs_wanted, quiet)
+  call parse_command_line(deck, outdir, nprocs_wanted, opts)
   if (nprocs_wanted > 1 .and. .not. under_mpi_launcher()) then
      ! Check the deck here first, so a bad deck fails before any MPI start-up.
      call read_model(trim(deck), m)
@@ -43,17 +44,17 @@ program pakfsi_main
   t0 = wall_time()
   call read_model(trim(deck), m)
   times%deck = wall_time() - t0
-  call run_model(m, trim(outdir), quiet, times)
+  call run_model(m, trim(outdir), opts, times)
   call pk_parallel_finalize()
   call pk_abort(int(exit_ok, c_int32_t))
 
 contains
 
   !> Run the analysis the model asks for: fluid only, solid only, or fluid-solid interaction.
-  subroutine run_model(m, outdir, quiet, times)
+  subroutine run_model(m, outdir, opts, times)
     type(model), intent(in)          :: m       !< the model
     character(len=*), intent(in)     :: outdir  !< output folder
-    logical, intent(in)              :: quiet   !< no progress lines
+    type(run_options), intent(in)    :: opts    !< command-line options
     type(phase_times), intent(inout) :: times   !< phase timers
     logical :: has_fluid, has_solids
     has_fluid = allocated(m%pieces)
@@ -61,26 +62,29 @@ contains
     has_solids = allocated(m%solids)
     if (has_solids) has_solids = size(m%solids) > 0
     if (has_fluid .and. has_solids) then
-       call run_fsi_model(m, outdir, quiet, times)
-    else if (has_solids) then
-       call run_solid_model(m, outdir, quiet, times)
+       call run_fsi_model(m, outdir, opts, times)
     else
-       call run_fluid_model(m, outdir, quiet, times)
+       if (opts%restart .or. opts%max_steps > 0) call fatal_error('pakfsi', '--restart and '// &
+            '--steps are available for fluid-solid interaction runs only', exit_bad_input)
+       if (has_solids) then
+          call run_solid_model(m, outdir, opts%quiet, times)
+       else
+          call run_fluid_model(m, outdir, opts%quiet, times)
+       end if
     end if
   end subroutine run_model
 
   !> Read the command line; --help prints the usage and exits 0; errors exit 2.
-  subroutine parse_command_line(deck, outdir, np, quiet)
-    character(len=*), intent(out) :: deck    !< the deck file
-    character(len=*), intent(out) :: outdir  !< the output folder
-    integer, intent(out)          :: np      !< MPI ranks wanted
-    logical, intent(out)          :: quiet   !< no progress lines
+  subroutine parse_command_line(deck, outdir, np, opts)
+    character(len=*), intent(out)  :: deck    !< the deck file
+    character(len=*), intent(out)  :: outdir  !< the output folder
+    integer, intent(out)           :: np      !< MPI ranks wanted
+    type(run_options), intent(out) :: opts    !< the other options
     character(len=4096) :: arg
     integer :: i, ios
     deck = ' '
     outdir = ' '
     np = 1
-    quiet = .false.
     i = 1
     do while (i <= command_argument_count())
        call get_command_argument(i, arg)
@@ -102,7 +106,16 @@ contains
           read (arg, *, iostat=ios) np
           if (ios /= 0 .or. np < 1) call usage_error('--np needs a positive integer, got '//trim(arg))
        case ('--quiet', '-q')
-          quiet = .true.
+          opts%quiet = .true.
+       case ('--restart')
+          opts%restart = .true.
+       case ('--steps')
+          i = i + 1
+          if (i > command_argument_count()) call usage_error('--steps needs a number of steps')
+          call get_command_argument(i, arg)
+          read (arg, *, iostat=ios) opts%max_steps
+          if (ios /= 0 .or. opts%max_steps < 1) call usage_error('--steps needs a positive '// &
+               'integer, got '//trim(arg))
        case default
           if (arg(1:1) == '-') call usage_error('unknown option '//trim(arg))
           if (len_trim(deck) > 0) call usage_error('more than one deck given: '//trim(arg))
@@ -116,7 +129,7 @@ contains
 
   !> Print the usage text.
   subroutine print_usage()
-    write (*, '(a)') 'usage: pakfsi DECK --out DIR [--np N] [--quiet]', &
+    write (*, '(a)') 'usage: pakfsi DECK --out DIR [--np N] [--quiet] [--restart] [--steps K]', &
          '', &
          'Runs the model of the input deck DECK (format: docs/deck.md) and writes into DIR:', &
          '  summary.json   results of the run, sizes, solver facts, timings', &
@@ -128,6 +141,10 @@ contains
          '  --out DIR   output folder (created if missing)', &
          '  --np N      solve with MUMPS on N MPI ranks (relaunches itself under mpirun)', &
          '  --quiet     no progress lines on stderr', &
+         '  --restart   continue a run in DIR from its last checkpoint (DIR/checkpoint.bin,', &
+         '              written at every output step; FSI runs)', &
+         '  --steps K   run at most K steps, write a checkpoint and stop (for a step loop', &
+         '              driven from outside, scripts/run_steps.sh; FSI runs)', &
          '  --version   print the version', &
          '', &
          'exit codes: 0 done, 1 internal or environment failure, 2 bad input (deck, geometry,', &

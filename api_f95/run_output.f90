@@ -5,11 +5,11 @@ module run_output
   use pakfsi_kinds, only: dp
   use model_types, only: model, name_len, solver_mumps, eq_stokes, geom_axisymmetric
   use mesh_types, only: quad_mesh
-  use csv_writer, only: csv_file, csv_open, csv_append_row, csv_close
+  use csv_writer, only: csv_file, csv_open, csv_reopen, csv_append_row, csv_close
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, &
        json_add, json_nonfinite_count
-  use results_hdf5, only: results_file, results_open, results_close, results_add_mesh, &
-       results_begin_step, results_end_step, results_node_field
+  use results_hdf5, only: results_file, results_open, results_reopen, results_close, &
+       results_add_mesh, results_begin_step, results_end_step, results_node_field
   use run_timers, only: phase_times
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory, PK_ORDER_METIS, PK_ORDER_AMD, PK_ORDER_PORD
   use error_handling, only: fatal_error, exit_internal, exit_numerical
@@ -18,7 +18,7 @@ module run_output
   public :: run_quantities, open_history, write_history_row, write_summary
   public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
-  public :: col_len
+  public :: col_len, reopen_outputs
 
   integer, parameter :: col_len = 48
 
@@ -66,6 +66,22 @@ contains
     call csv_open(rf%history, rf%dir//'/history.csv', cols, stat, msg)
     if (stat /= 0) call fatal_error('open_history', trim(msg), exit_internal)
   end subroutine open_history_columns
+
+  !> Continue the history.csv and results.h5 of an interrupted run after its checkpoint at
+  !> step `step`: rows and output steps written after it are dropped.
+  subroutine reopen_outputs(rf, dir, cols, step)
+    type(run_files), intent(inout) :: rf       !< the run's files
+    character(len=*), intent(in)   :: dir      !< output folder
+    character(len=*), intent(in)   :: cols(:)  !< column names (must match the file)
+    integer, intent(in)            :: step     !< last step of the checkpoint
+    integer :: stat
+    character(len=256) :: msg
+    rf%dir = trim(dir)
+    call csv_reopen(rf%history, rf%dir//'/history.csv', cols, stat, msg, keep_rows=step)
+    if (stat /= 0) call fatal_error('reopen_outputs', trim(msg), exit_internal)
+    call results_reopen(rf%results, rf%dir, stat, msg, last_step=step)
+    if (stat /= 0) call fatal_error('reopen_outputs', trim(msg), exit_internal)
+  end subroutine reopen_outputs
 
   !> Append one row of values to history.csv.
   subroutine append_history(rf, row)

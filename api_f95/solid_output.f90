@@ -7,7 +7,7 @@ module solid_output
   use mesh_types, only: solid_mesh
   use solid_problem, only: solid_state, solid_body, solid_kernel_options
   use pak_kernels, only: sol4vl, sol4st
-  use results_hdf5, only: results_add_mesh, results_node_field, results_cell_field
+  use results_hdf5, only: results_add_mesh, results_has_mesh, results_node_field, results_cell_field
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   implicit none
@@ -126,23 +126,21 @@ contains
 
   !> Write displacement, velocity (nodes) and Cauchy stress, det F (elements) of every body
   !> into the open output step.
-  subroutine write_solid_fields(rf, m, s, new_mesh)
+  subroutine write_solid_fields(rf, m, s)
     type(run_files), intent(inout) :: rf        !< the run's files
     type(model), intent(in)        :: m         !< the model
     type(solid_state), intent(in)  :: s         !< the solids
-    logical, intent(in)            :: new_mesh  !< write the meshes first
     real(dp), allocatable :: sig(:,:), detf(:,:)
     real(dp) :: prm(8), sg(4)
     integer :: iopt(8), b, e, stat, ierr
     character(len=256) :: msg
     character(len=:), allocatable :: name
-    if (new_mesh) then
-       do b = 1, size(s%bodies)
-          call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x0, &
-               s%bodies(b)%mesh%conn, stat, msg)
-          call check()
-       end do
-    end if
+    do b = 1, size(s%bodies)
+       if (results_has_mesh(rf%results, 'solid_'//trim(m%solids(b)%name))) cycle
+       call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x0, &
+            s%bodies(b)%mesh%conn, stat, msg)
+       call check()
+    end do
     do b = 1, size(s%bodies)
        associate (body => s%bodies(b), mesh => s%bodies(b)%mesh)
          name = 'solid_'//trim(m%solids(b)%name)

@@ -40,7 +40,6 @@ contains
     real(dp) :: t, dt, t_start, t0, lam, dt_try
     integer :: nsteps, step, total_iter, mode, b
     character(len=200) :: line, failure
-    logical :: mesh_written
     t_start = wall_time()
     call make_directory(trim(dir))
     mode = mode_static
@@ -69,7 +68,6 @@ contains
        nsteps = max(1, nint(m%time%end_time / dt))
     end if
     total_iter = 0
-    mesh_written = .false.
     step = 0
     t = 0.0_dp
     dt_try = dt
@@ -94,9 +92,8 @@ contains
        if (mode == mode_static .or. modulo(step, m%time%output_every) == 0 .or. &
             t >= m%time%end_time - 1.0e-9_dp * dt) then
           call begin_output_step(rf, step, t)
-          call write_solid_fields(rf, m, s, .not. mesh_written)
+          call write_solid_fields(rf, m, s)
           call end_output_step(rf)
-          mesh_written = .true.
        end if
        times%output = times%output + wall_time() - t0
        if (.not. quiet) then

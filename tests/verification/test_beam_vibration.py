@@ -13,9 +13,9 @@ Measured: the period from the up-crossings of x(t) (linear interpolation); the f
 amplitude A by projecting x(t) on cos and sin of 2 pi t / T over two periods (windows [0, 2T]
 and [8T, 10T]: the drift of the energy ~ A^2); for Euler the amplitude ratio of successive
 peaks of x against the backward-Euler amplification (1 + (w dt)^2)^(-T / (2 dt)).
-Pass: trapezoidal period within 2 % of 1/f1; static w_s within 2 % of w_EB; every peak of w
-within 5 % of 2 w_s; first-mode amplitude drift over 10 periods < 1 %; Euler: the peaks of x
-decay, each successive ratio within 5 % of the backward-Euler factor.
+Pass: the trapezoidal run reaches END; its period within 2 % of 1/f1; static w_s within 2 % of
+w_EB; every peak of w within 5 % of 2 w_s; first-mode amplitude drift over 10 periods < 1 %;
+Euler: the peaks of x decay, each successive ratio within 5 % of the backward-Euler factor.
 Run time: about 10 s.
 """
 import math
@@ -33,6 +33,7 @@ TRANSIENT_CARD = "*TRANSIENT, DT=0.130505, END=39.1515, OUTPUT_EVERY=1000, SCHEM
 EULER_CARD = "*TRANSIENT, DT=0.130505, END=19.57575, OUTPUT_EVERY=1000, SCHEME=EULER"
 STATIC_CARD = "*STEADY, LOAD_STEPS=1"
 DT = 0.130505                                   # s (as in the deck)
+END_TRAPEZOIDAL = 39.1515                       # s, 10 periods (as in the deck)
 E, RHO, LENGTH, HEIGHT, TRACTION = 1.0e6, 1000.0, 1.0, 0.05, 0.625   # SI, as in the deck
 BETA1 = 1.875104068711961                       # first root of cos b cosh b = -1
 PERIOD_RTOL = 0.02
@@ -100,6 +101,9 @@ def main():
     summary, wall = pr.run_deck(pr.repo_path(DECK), "trapezoidal")
     t, w = tip_history("trapezoidal")
     x = w - w_s
+    checks.check("trapezoidal run reached END = 10 T1 = %g s" % END_TRAPEZOIDAL,
+                 abs(t[-1] - END_TRAPEZOIDAL) <= 1e-9 * END_TRAPEZOIDAL,
+                 "last time %.9g s after %d steps" % (t[-1], t.size - 1))
     period = upcrossing_period(t, x)
     print("trapezoidal: %d steps, %d Newton iterations, %.1f s" % (summary["steps"],
                                                                   summary["newton_iterations"], wall))

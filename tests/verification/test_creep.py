@@ -12,9 +12,9 @@ Reference (docs/theory.md 2.4, small strain; shear strain here ~1e-3):
 Backward Euler solves eta du/dt + G u = tau h exactly as u_n / u_inf = 1 - (1 + dt / t_r)^(-n):
 its first-order error against the exponential is about (dt / (2 t_r)) (t / t_r) exp(-t / t_r)
 (relative to u_inf): at t = t_r, 0.19 % of u_inf (0.3 % of u) for dt / t_r = 0.0103.
-Pass: u_inf within 0.5 % of tau h / G; u(t) / u_inf within 2 % of 1 - exp(-t / t_r) at
-t / t_r = 0.25, 0.5, 1, 2, 3; and within 1e-5 (absolute) of the backward-Euler sequence (so the
-time integration of the viscous term is the stated scheme).
+Pass: the run reaches END = 3 s; u_inf within 0.5 % of tau h / G; u(t) / u_inf within 2 % of
+1 - exp(-t / t_r) at t / t_r = 0.25, 0.5, 1, 2, 3; and within 1e-5 (absolute) of the
+backward-Euler sequence (so the time integration of the viscous term is the stated scheme).
 Run time: about 1 s.
 """
 import math
@@ -31,6 +31,7 @@ DECK = "inputs/examples/kv_creep.dat"
 TRANSIENT_CARD = "*TRANSIENT, DT=0.01, END=3.0, OUTPUT_EVERY=300, SCHEME=EULER"
 STATIC_CARD = "*STEADY, LOAD_STEPS=1"
 E, NU, ETA, TAU, HEIGHT, DT = 3000.0, 0.45, 1000.0, 1.0, 0.1, 0.01    # SI, as in the deck
+END_TIME = 3.0                                 # s, as in the deck
 TIMES = (0.25, 0.5, 1.0, 2.0, 3.0)             # t / t_r where the creep curve is checked
 U_INF_RTOL = 0.005
 CREEP_RTOL = 0.02
@@ -53,6 +54,8 @@ def main():
     header, rows = pr.load_history("creep")
     t = pr.history_column(header, rows, "time")
     u = pr.history_column(header, rows, "ux_top") / u_inf
+    checks.check("the run reached END = %g s" % END_TIME, abs(t[-1] - END_TIME) <= 1e-9 * END_TIME,
+                 "last time %.9g s after %d steps" % (t[-1], t.size))
     print("creep: t_r = eta / G = %.5f s, dt / t_r = %.4f, %d steps, %.1f s"
           % (t_relax, DT / t_relax, summary["steps"], wall))
     print("   t/t_r    u/u_inf      1-exp(-t/t_r)  rel.err    backward Euler  diff")
