@@ -15,6 +15,7 @@ numdiff="/usr/bin/python3 $root/scripts/numdiff.py --rtol 1e-10 --atol 1e-13"
 fail=0
 check() { if "$@"; then echo "ok   $*"; else echo "FAIL $*"; fail=1; fi; }
 
+rm -rf full killed loop empty
 "$bin/pakfsi" "$deck" --out full --quiet || { echo "FAIL reference run"; exit 1; }
 
 # 1. kill -9 once the step-5 checkpoint exists and the run is beyond it
