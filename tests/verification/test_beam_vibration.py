@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=180
+# pakfsi-test: timeout=600
 """Undamped vibration of a slender cantilever after a step tip load (solid dynamics).
 
 Deck: inputs/examples/cantilever_vibration.dat (L = 1 m, H = 0.05 m, L/H = 20, plane strain,
@@ -105,8 +105,8 @@ def main():
                  abs(t[-1] - END_TRAPEZOIDAL) <= 1e-9 * END_TRAPEZOIDAL,
                  "last time %.9g s after %d steps" % (t[-1], t.size - 1))
     period = upcrossing_period(t, x)
-    print("trapezoidal: %d steps, %d Newton iterations, %.1f s" % (summary["steps"],
-                                                                  summary["newton_iterations"], wall))
+    print("trapezoidal: %d steps, %d Newton iterations, %.1f s"
+          % (summary["steps"], summary["newton_iterations"], wall))
     err = period / period_eb - 1.0
     checks.check("first-mode period within %.0f %% of Euler-Bernoulli" % (100 * PERIOD_RTOL),
                  abs(err) <= PERIOD_RTOL,

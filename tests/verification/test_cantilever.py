@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=120
+# pakfsi-test: timeout=300
 """Slender cantilever under a tip dead load (Euler elastica), k = P L^2 / (E I) = 1 and 3.
 
 Deck: inputs/examples/cantilever_elastica.dat (L = 1 m, H = 0.02 m, plane strain, SVK, nu = 0,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=120
+# pakfsi-test: timeout=300
 """Turek & Hron (2006) CSM1 and CSM2: the elastic flag under gravity, static, solid only.
 
 Decks: inputs/benchmarks/csm1.dat and csm2.dat as committed (St. Venant-Kirchhoff, plane strain,

@@ -27,8 +27,8 @@ import pakfsi_run as pr  # noqa: E402
 DECK = "inputs/examples/lame_tube.dat"
 MATERIAL_CARD = "NU=0.3, FORMULATION=MEAN_DILATATION"
 E, PRESSURE, R_IN, R_OUT = 1.0e6, 100.0, 1.0, 2.0      # Pa, Pa, m, m (as in the deck)
-CASES = ((0.3, "MEAN_DILATATION", True), (0.3, "DISPLACEMENT", True),
-         (0.49, "MEAN_DILATATION", True), (0.49, "DISPLACEMENT", False))   # nu, formulation, asserted
+CASES = ((0.3, "MEAN_DILATATION", True), (0.3, "DISPLACEMENT", True),     # (nu, formulation,
+         (0.49, "MEAN_DILATATION", True), (0.49, "DISPLACEMENT", False))  # asserted?)
 DISPLACEMENT_RTOL = 0.005        # of u(r)
 STRESS_TOL = 0.01                # of p
 

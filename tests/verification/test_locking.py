@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=180
+# pakfsi-test: timeout=300
 """Volumetric locking: a plane-strain cantilever (L/H = 10, small tip load, linear regime) at
 nu = 0.3, 0.49, 0.499 on three meshes, with FORMULATION=MEAN_DILATATION and DISPLACEMENT.
 

@@ -70,7 +70,8 @@ def run_case(checks, tag, replace, pressure, j_ref, volume_tol):
     fields = pr.read_solid_fields(tag, SOLID)
     j_err = float(np.max(np.abs(fields["J"] - j_ref)))
     stress = fields["stress"]
-    s_err = float(max(np.max(np.abs(stress[:, 0] + pressure)), np.max(np.abs(stress[:, 1] + pressure)),
+    s_err = float(max(np.max(np.abs(stress[:, 0] + pressure)),
+                      np.max(np.abs(stress[:, 1] + pressure)),
                       np.max(np.abs(stress[:, 2])))) / pressure
     checks.check("%s: homogeneous state, every element J and sigma = -P I" % tag,
                  j_err <= FIELD_TOL and s_err <= FIELD_TOL,
