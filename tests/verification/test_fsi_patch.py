@@ -21,7 +21,7 @@
    (p linear is in the FE space): tol 1e-4 relative (the compression transient). The compressed
    disk is denser than the fluid by p/K and settles (Stokes-like, ~1e-7 per s): not asserted.
    With FORMULATION=INCOMPRESSIBLE (E = 1e3) the disk stays in place: centroid drift <= 1e-5 R,
-   fluid speed <= 1e-9 rho g R^2 / mu, volume ratio 1 within 1e-10, stress as above (one pressure
+   fluid speed <= 1e-8 rho g R^2 / mu (the discrete deformation settles in 2.5 s), volume ratio 1 within 1e-10, stress as above (one pressure
    per element cannot carry the linear p exactly: 2 % of rho g R).
 Run time: about 15 s.
 """
@@ -46,7 +46,7 @@ BUOYANCY_RTOL = 1e-4
 AREA_RTOL = 1e-2
 STRESS_TOL = 0.02                  # fraction of rho g R
 DRIFT_TOL = 1e-5                   # fraction of R
-REST_TOL = 1e-9                    # fraction of rho g R^2 / mu
+REST_TOL = 1e-8                    # fraction of rho g R^2 / mu (decaying settling transient)
 
 
 def uniform_flow(checks):
