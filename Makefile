@@ -3,8 +3,8 @@
 #   make run        build, then run the default scene (inputs/ctc_capillary.dat, or DECK=...)
 #   make test       build, then run the whole test suite (ends with "N passed, N failed")
 #   make bench      build, then run the benchmarks (bench/)
-#   make debug      build with run-time checks (-fcheck=all -finit-real=snan -ffpe-trap=...);
-#                   run the tests under it with  make test PROFILE=debug
+#   make debug      build with run-time checks (-fcheck=all -finit-real=snan -ffpe-trap=...)
+#                   into build/debug/bin; run the tests under it with  make test PROFILE=debug
 #   make clean      remove bin/ and build/
 include config.mk
 
@@ -12,18 +12,18 @@ DEFAULT_DECK ?= $(firstword $(wildcard inputs/ctc_capillary.dat) inputs/dfg_2d1_
 RUN_OUT      ?= runs/default
 SUBDIRS      := pak_f77 cpp_assembly triangle_quad api_f95 tests
 
-.PHONY: all deps run test bench debug clean $(SUBDIRS) profile-stamp
-all: deps profile-stamp $(SUBDIRS)
+.PHONY: all deps run test bench debug clean $(SUBDIRS) dirs
+all: deps dirs $(SUBDIRS)
 
 deps:
 	@bash scripts/install_deps.sh
 
-# Switching profile (release <-> debug) relinks the programs in bin/ from that profile's objects.
-profile-stamp:
+# Each profile has its own objects and programs (config.mk: BUILD, BIN).
+dirs:
 	@mkdir -p $(BUILD) $(BIN)
-	@if [ "$$(cat $(BIN)/.profile 2>/dev/null)" != "$(PROFILE)" ]; then rm -f $(BIN)/pakfsi $(BIN)/meshgen $(BIN)/tri2quad; echo $(PROFILE) > $(BIN)/.profile; fi
+	@echo $(PROFILE) > $(BIN)/.profile
 
-pak_f77 cpp_assembly triangle_quad: deps profile-stamp
+pak_f77 cpp_assembly triangle_quad: deps dirs
 	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)
 api_f95: pak_f77 cpp_assembly
 	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)

@@ -5,7 +5,13 @@
 TOP      := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 PROFILE  ?= release
 BUILD    := $(TOP)/build/$(PROFILE)
-BIN      := $(TOP)/bin
+# Release programs in bin/; a debug build keeps its own (build/debug/bin), so it never
+# replaces the programs a user runs.
+ifeq ($(PROFILE),release)
+  BIN    := $(TOP)/bin
+else
+  BIN    := $(BUILD)/bin
+endif
 
 FC       ?= gfortran
 ifeq ($(FC),f77)

@@ -135,7 +135,9 @@ def test_environment(root, build_dir, profile, tmp_dir):
     env = dict(os.environ)
     env.update({
         "PAKFSI_ROOT": root,
-        "PAKFSI_BIN": os.path.join(root, "bin"),
+        # The release programs live in <root>/bin, every other profile's in its build folder.
+        "PAKFSI_BIN": os.path.join(root, "bin") if profile == "release"
+        else os.path.join(build_dir, "bin"),
         "PAKFSI_BUILD": build_dir,
         "PAKFSI_TMP": tmp_dir,
         "PAKFSI_PROFILE": profile,

@@ -21,8 +21,9 @@
    (p linear is in the FE space): tol 1e-4 relative (the compression transient). The compressed
    disk is denser than the fluid by p/K and settles (Stokes-like, ~1e-7 per s): not asserted.
    With FORMULATION=INCOMPRESSIBLE (E = 1e3) the disk stays in place: centroid drift <= 1e-5 R,
-   fluid speed <= 1e-8 rho g R^2 / mu (the discrete deformation settles in 2.5 s), volume ratio 1 within 1e-10, stress as above (one pressure
-   per element cannot carry the linear p exactly: 2 % of rho g R).
+   fluid speed <= 1e-8 rho g R^2 / mu after 2.5 s (the small discrete deformation settles), volume
+   ratio 1 within 1e-10, stress as above (one pressure per element cannot carry the linear p
+   exactly: 2 % of rho g R).
 Run time: about 15 s.
 """
 import math
