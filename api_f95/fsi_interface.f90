@@ -1,7 +1,8 @@
 !> Purpose: the fluid-solid interface of an FSI step (DESIGN.md section 3). The current contour
 !> of every solid becomes part of the fluid PSLG through every other contour node: a free solid
 !> is a hole; a solid clamped to a circle obstacle (a flag on a cylinder) is spliced into the
-!> obstacle's loop, its clamped edge hidden inside. After meshgen + tri2quad the edge midpoints
+!> obstacle's loop, its clamped edge hidden inside; a half disk on the axis of an axisymmetric
+!> model interrupts the axis of the outer boundary. After meshgen + tri2quad the edge midpoints
 !> of those segments are placed exactly on the contour nodes in between, so every fluid node on
 !> a solid contour is a solid contour node and vice versa. The map fluid node <-> contour node is
 !> what the numbering shares equations through.
@@ -9,7 +10,7 @@ module fsi_interface
   use pakfsi_kinds, only: dp
   use model_types, only: model, boundary_part, bc_interface, obstacle_circle
   use mesh_types, only: pslg, quad_mesh, solid_mesh
-  use pslg_builder, only: build_fluid_pslg, obstacle_splice
+  use pslg_builder, only: build_fluid_pslg, obstacle_splice, loop_splice
   use solid_problem, only: solid_state
   use error_handling, only: fatal_error, exit_internal, exit_bad_input
   implicit none
@@ -54,20 +55,26 @@ contains
     type(interface_map), intent(inout) :: map  !< ncontour set
     type(pslg), intent(out)            :: g    !< the graph
     type(obstacle_splice), allocatable :: splices(:)
+    type(loop_splice), allocatable :: on_axis(:)
     integer, allocatable :: free(:)
     integer :: b, ob
     logical, allocatable :: attached(:)
-    allocate (splices(0), attached(size(s%bodies)))
+    allocate (splices(0), on_axis(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
        map%ncontour(b) = size(s%bodies(b)%mesh%contour)
        call free_contour(s, b, free)
        attached(b) = size(free) < map%ncontour(b) + 1
        if (.not. attached(b)) cycle
-       ob = attaching_obstacle(m, s, b, free)
-       splices = [splices, obstacle_splice(ob, chain_points(s, b, free), &
-            spread(map%part(b), 1, (size(free) - 1) / 2))]
+       if (sits_on_axis(s%bodies(b)%mesh)) then
+          on_axis = [on_axis, loop_splice(chain_points(s, b, free), &
+               spread(map%part(b), 1, (size(free) - 1) / 2))]
+       else
+          ob = attaching_obstacle(m, s, b, free)
+          splices = [splices, obstacle_splice(ob, chain_points(s, b, free), &
+               spread(map%part(b), 1, (size(free) - 1) / 2))]
+       end if
     end do
-    call build_fluid_pslg(m, g, splices)
+    call build_fluid_pslg(m, g, splices, on_axis)
     do b = 1, size(s%bodies)
        if (.not. attached(b)) call add_solid_hole(s, b, map%part(b), g)
        call add_solid_refine(s, b, map%part(b), g)
@@ -85,6 +92,13 @@ contains
     integer :: n, k, start
     associate (mesh => s%bodies(b)%mesh, spec => s%m%solids(s%bodies(b)%spec))
       n = size(mesh%contour)
+      if (sits_on_axis(mesh)) then
+         ! A half disk of an axisymmetric model: its contour runs from axis to axis.
+         free = [(k, k = 1, n)]
+         if (modulo(n - 1, 2) /= 0) call fatal_error('free_contour', 'solid '//trim(spec%name)// &
+              ': its contour has an odd number of segments', exit_bad_input)
+         return
+      end if
       call clamped_contour_nodes(mesh, spec%clamped, clamped)
       if (.not. any(clamped)) then
          free = [(k, k = 1, n), 1]
@@ -108,6 +122,12 @@ contains
            'needs an even one (e.g. an even NY for a rectangle clamped on LEFT)', exit_bad_input)
     end associate
   end subroutine free_contour
+
+  !> True for a solid mesh with an 'axis' edge set (a half disk on the axis of symmetry).
+  pure logical function sits_on_axis(mesh)
+    type(solid_mesh), intent(in) :: mesh  !< the solid mesh
+    sits_on_axis = any(mesh%set_names == 'axis')
+  end function sits_on_axis
 
   !> Which contour nodes lie on a clamped edge set.
   subroutine clamped_contour_nodes(mesh, sets, clamped)

@@ -10,6 +10,14 @@ module pslg_builder
   private
   public :: build_fluid_pslg
 
+  !> An open chain of points replacing a stretch of a straight piece of the outer boundary
+  !> between the chain's two ends, which lie on that piece (a half cell on the axis of an
+  !> axisymmetric model: the axis is interrupted by the cell's contour).
+  type, public :: loop_splice
+     real(dp), allocatable :: chain(:,:)     !< (2, n) chain points [m], either direction
+     integer, allocatable :: chain_marker(:) !< (n-1) part of each chain segment
+  end type loop_splice
+
   !> Part of an obstacle's boundary replaced by an open chain of points (a solid attached to
   !> the obstacle, e.g. a flag clamped to a cylinder): the obstacle's loop becomes the chain
   !> from its first to its last point (both on the obstacle's circle), then the circle arc
@@ -35,14 +43,19 @@ module pslg_builder
 contains
 
   !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field).
-  subroutine build_fluid_pslg(m, g, splices)
+  subroutine build_fluid_pslg(m, g, splices, loop_splices)
     type(model), intent(in) :: m  !< the model (SI units)
     type(pslg), intent(out) :: g  !< the graph for meshgen
     type(obstacle_splice), intent(in), optional :: splices(:)  !< obstacles with attached chains
+    type(loop_splice), intent(in), optional :: loop_splices(:) !< chains on the outer boundary
     type(point_list) :: outer
     type(point_list), allocatable :: holes(:)
     integer :: i, nobs, k, j
-    call discretise_outer_loop(m, outer)
+    if (present(loop_splices)) then
+       call discretise_outer_loop(m, outer, loop_splices)
+    else
+       call discretise_outer_loop(m, outer)
+    end if
     if (signed_area(outer) < 0.0_dp) call reverse_loop(outer)
     nobs = 0
     if (allocated(m%obstacles)) nobs = size(m%obstacles)
@@ -75,9 +88,10 @@ contains
   end subroutine build_fluid_pslg
 
   !> Discretise the outer-boundary pieces in deck order into one closed loop of points.
-  subroutine discretise_outer_loop(m, loop)
+  subroutine discretise_outer_loop(m, loop, splices)
     type(model), intent(in)         :: m     !< the model
     type(point_list), intent(inout) :: loop  !< the loop (first point not repeated at the end)
+    type(loop_splice), intent(in), optional :: splices(:)  !< chains replacing stretches
     integer :: i, j
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
@@ -85,12 +99,80 @@ contains
             call add_arc(m, p, loop)
          else
             do j = 1, size(p%points, 2) - 1
-               call add_straight(m, p%points(:, j), p%points(:, j + 1), p%part, loop)
+               if (present(splices)) then
+                  call add_straight_spliced(m, p%points(:, j), p%points(:, j + 1), p%part, &
+                       splices, loop)
+               else
+                  call add_straight(m, p%points(:, j), p%points(:, j + 1), p%part, loop)
+               end if
             end do
          end if
        end associate
     end do
   end subroutine discretise_outer_loop
+
+  !> Segment a-b (a included, b excluded) with the chains whose both ends lie on it put in place
+  !> of the stretches between their ends (each chain oriented from a towards b).
+  subroutine add_straight_spliced(m, a, b, part, splices, loop)
+    type(model), intent(in)         :: m           !< the model
+    real(dp), intent(in)            :: a(2), b(2)  !< segment ends [m]
+    integer, intent(in)             :: part        !< its part index
+    type(loop_splice), intent(in)   :: splices(:)  !< candidate chains
+    type(point_list), intent(inout) :: loop        !< the loop being built
+    real(dp) :: t0(size(splices)), t1(size(splices)), cur(2), tol
+    integer :: k, j, n, order(size(splices)), nk, kk
+    logical :: on(size(splices))
+    tol = 1.0e-9_dp * norm2(b - a)
+    do k = 1, size(splices)
+       n = size(splices(k)%chain, 2)
+       t0(k) = along(splices(k)%chain(:, 1))
+       t1(k) = along(splices(k)%chain(:, n))
+       on(k) = off_line(splices(k)%chain(:, 1)) <= tol .and. off_line(splices(k)%chain(:, n)) <= tol &
+            .and. min(t0(k), t1(k)) > 0.0_dp .and. max(t0(k), t1(k)) < 1.0_dp
+    end do
+    nk = 0
+    do k = 1, size(splices)
+       if (.not. on(k)) cycle
+       nk = nk + 1
+       order(nk) = k
+    end do
+    do k = 2, nk
+       do j = k, 2, -1
+          if (min(t0(order(j)), t1(order(j))) >= min(t0(order(j - 1)), t1(order(j - 1)))) exit
+          order([j - 1, j]) = order([j, j - 1])
+       end do
+    end do
+    cur = a
+    do kk = 1, nk
+       k = order(kk)
+       n = size(splices(k)%chain, 2)
+       if (t0(k) < t1(k)) then
+          call add_straight(m, cur, splices(k)%chain(:, 1), part, loop)
+          do j = 1, n - 1
+             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j))
+          end do
+          cur = splices(k)%chain(:, n)
+       else
+          call add_straight(m, cur, splices(k)%chain(:, n), part, loop)
+          do j = n, 2, -1
+             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j - 1))
+          end do
+          cur = splices(k)%chain(:, 1)
+       end if
+    end do
+    call add_straight(m, cur, b, part, loop)
+  contains
+    !> Parameter of the projection of x on a-b.
+    pure real(dp) function along(x)
+      real(dp), intent(in) :: x(2)
+      along = dot_product(x - a, b - a) / dot_product(b - a, b - a)
+    end function along
+    !> Distance of x from the line a-b.
+    pure real(dp) function off_line(x)
+      real(dp), intent(in) :: x(2)
+      off_line = abs((b(1) - a(1)) * (x(2) - a(2)) - (b(2) - a(2)) * (x(1) - a(1))) / norm2(b - a)
+    end function off_line
+  end subroutine add_straight_spliced
 
   !> Discretise one obstacle boundary into a closed loop of points.
   subroutine discretise_obstacle(m, o, loop)
