@@ -9,7 +9,8 @@ module deck_model
        obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        profile_uniform, profile_parabolic, profile_pipe, eq_stokes, eq_navier_stokes, &
        geom_planar, geom_axisymmetric, visc_laplacian, visc_stress, hsize_diagonal, hsize_area, &
-       hsize_flow, solver_mumps, solver_umfpack, solid_spec, solid_load, mat_svk, mat_neohooke, &
+       hsize_flow, solver_mumps, solver_umfpack, coupling_monolithic, coupling_partitioned, &
+       solid_spec, solid_load, mat_svk, mat_neohooke, &
        mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
        shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
@@ -50,7 +51,8 @@ module deck_model
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
-       'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY']
+       'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY', &
+       'COUPLING']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
@@ -414,6 +416,11 @@ contains
        call read_probe(d, ic, units, m)
     case ('FORCE')
        call read_force(d, ic, m)
+    case ('COUPLING')
+       call check_params(d, ic, [character(len=kw) :: 'TYPE'])
+       call require_no_data(d, ic)
+       call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MONOLITHIC', 'PARTITIONED'], choice, 1)
+       m%time%coupling = merge(coupling_monolithic, coupling_partitioned, choice == 1)
     case ('INITIAL_VELOCITY')
        call check_params(d, ic, [character(len=kw) :: 'VX', 'VY'])
        call require_no_data(d, ic)

@@ -4,7 +4,7 @@
 !> interface dofs are shared, Newton solves it, and the solids move (u = u_t + dt v).
 module fsi_run
   use pakfsi_kinds, only: dp, ik
-  use model_types, only: model, scheme_trapezoidal
+  use model_types, only: model, scheme_trapezoidal, coupling_partitioned, bc_noslip
   use mesh_types, only: pslg, quad_mesh
   use fluid_mesh_builder, only: mesh_pslg
   use shell_commands, only: make_directory
@@ -53,11 +53,11 @@ contains
     character(len=*), intent(in)     :: dir    !< output folder
     type(run_options), intent(in)    :: opts   !< quiet, restart, steps
     type(phase_times), intent(inout) :: times  !< phase timers
-    type(model) :: m
+    type(model) :: m, m_walls
     type(fsi_state) :: c
     type(interface_map) :: map
     type(quad_mesh) :: q, q_old
-    type(sparse_solver) :: solver
+    type(sparse_solver) :: solver, solver_s
     type(run_files) :: rf
     type(newton_report) :: rep
     type(body_report), allocatable :: rep_b(:)
@@ -97,6 +97,12 @@ contains
        call open_results(rf)
     end if
     call solver_open(solver, m%solver%kind)
+    if (m%time%coupling == coupling_partitioned) then
+       m_walls = m
+       m_walls%parts(map%part)%bc = bc_noslip
+       call solver_open(solver_s, m%solver%kind)
+       call solver_set_pattern(solver_s, c%s%neq, c%s%irow, c%s%jcol)
+    end if
     dt = m%time%dt
     nsteps = max(1, nint(m%time%end_time / dt))
     total_iter = 0
@@ -105,19 +111,20 @@ contains
        write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
        call solid_prepare_step(c%s, t, dt, 1.0_dp)
        call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), q, times)
-       t0 = wall_time()
-       call fluid_setup(c%f, m, q)
-       call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
-       c%f%uold = c%f%u
-       c%f%dt = dt
-       c%f%t = t
-       c%f%steady = .false.
-       call apply_dirichlet(m, q, c%f%d, t, .false., c%f%u)
-       call share_interface(c, map)
-       call fsi_combine_pattern(c)
-       times%numbering = times%numbering + wall_time() - t0
-       call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
-       call newton_solve(c, solver, m%newton, trim(line), times, rep)
+       if (m%time%coupling == coupling_partitioned) then
+          call partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, t, &
+               dt, trim(line), times, rep)
+       else
+          t0 = wall_time()
+          call fluid_setup(c%f, m, q)
+          call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
+          call start_fluid_step(m, c, q, t, dt)
+          call share_interface(c, map)
+          call fsi_combine_pattern(c)
+          times%numbering = times%numbering + wall_time() - t0
+          call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
+          call newton_solve(c, solver, m%newton, trim(line), times, rep)
+       end if
        call solid_finish_step(c%s)
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
@@ -251,7 +258,6 @@ contains
     type(transfer_report) :: rep
     logical, allocatable :: found(:)
     real(dp) :: t0
-    integer :: b, k
     t0 = wall_time()
     if (first) then
        c%f%u(1, :) = m%initial_velocity(1)
@@ -265,14 +271,77 @@ contains
           call velocity_from_solids(c, q, x_prev)
        end if
     end if
+    call set_interface_velocity(c, map)
+    times%transfer = times%transfer + wall_time() - t0
+  end subroutine initial_fluid_state
+
+  !> The fluid velocity at the interface nodes = the solid velocity at the start of the step.
+  subroutine set_interface_velocity(c, map)
+    type(fsi_state), intent(inout)  :: c    !< the coupled system
+    type(interface_map), intent(in) :: map  !< the interface
+    integer :: b, k
     do b = 1, size(c%s%bodies)
        do k = 1, map%ncontour(b)
           if (map%fluid_node(k, b) == 0) cycle
           c%f%u(1:2, map%fluid_node(k, b)) = c%s%bodies(b)%v(:, c%s%bodies(b)%mesh%contour(k))
        end do
     end do
-    times%transfer = times%transfer + wall_time() - t0
-  end subroutine initial_fluid_state
+  end subroutine set_interface_velocity
+
+  !> Time data of the fluid step and its prescribed values at t.
+  subroutine start_fluid_step(m, c, q, t, dt)
+    type(model), intent(in)        :: m      !< the model whose conditions apply
+    type(fsi_state), intent(inout) :: c      !< the coupled system
+    type(quad_mesh), intent(in)    :: q      !< the fluid mesh
+    real(dp), intent(in)           :: t, dt  !< end of the step and step [s]
+    c%f%uold = c%f%u
+    c%f%dt = dt
+    c%f%t = t
+    c%f%steady = .false.
+    call apply_dirichlet(m, q, c%f%d, t, .false., c%f%u)
+  end subroutine start_fluid_step
+
+  !> One loosely coupled step (explicit Dirichlet-Neumann, for the stability study only): the
+  !> fluid with the interface velocity prescribed from the solid at t, then the solid under the
+  !> fluid forces of that solution. Unstable when the added mass is large (rho_s / rho_f ~ 1).
+  subroutine partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, t, &
+       dt, context, times, rep)
+    type(model), intent(in)             :: m          !< the model
+    type(model), intent(in)             :: m_walls    !< the model with the interfaces as walls
+    type(fsi_state), intent(inout)      :: c          !< fluid and solid states
+    type(interface_map), intent(in)     :: map        !< the interface
+    type(quad_mesh), intent(in)         :: q, q_old   !< new and previous fluid meshes
+    real(dp), allocatable, intent(in)   :: u_old(:,:) !< previous fluid state
+    type(solid_position), intent(in)    :: x_prev(:)  !< solid positions on q_old
+    type(sparse_solver), intent(inout)  :: solver     !< fluid solver
+    type(sparse_solver), intent(inout)  :: solver_s   !< solid solver
+    real(dp), intent(in)                :: t, dt      !< end of the step, step [s]
+    character(len=*), intent(in)        :: context    !< the step, for messages
+    type(phase_times), intent(inout)    :: times      !< timers
+    type(newton_report), intent(out)    :: rep        !< iterations of both solves
+    type(newton_report) :: rep_s
+    real(dp) :: t0
+    integer :: b, k
+    t0 = wall_time()
+    call fluid_setup(c%f, m_walls, q)
+    call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
+    call start_fluid_step(m_walls, c, q, t, dt)
+    call set_interface_velocity(c, map)
+    times%numbering = times%numbering + wall_time() - t0
+    call solver_set_pattern(solver, c%f%d%neq, c%f%sys%irow, c%f%sys%jcol)
+    call newton_solve(c%f, solver, m%newton, context//' (fluid)', times, rep)
+    do b = 1, size(c%s%bodies)
+       c%s%bodies(b)%f_ext = 0.0_dp
+       do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
+          c%s%bodies(b)%f_ext(:, c%s%bodies(b)%mesh%contour(k)) = &
+               -c%f%sys%resid(1:2, map%fluid_node(k, b))
+       end do
+    end do
+    call newton_solve(c%s, solver_s, m%newton, context//' (solid)', times, rep_s)
+    rep%iterations = rep%iterations + rep_s%iterations
+    c%neq = c%f%d%neq + c%s%neq
+  end subroutine partitioned_step
 
   !> Give fluid nodes that lie inside a solid's previous position that solid's velocity there.
   subroutine velocity_from_solids(c, q, x_prev)

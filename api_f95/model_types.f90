@@ -54,6 +54,9 @@ module model_types
   ! Time-integration schemes of the solid (velocity form).
   integer, parameter, public :: scheme_euler = 1        !< backward Euler: u = u_t + dt v (the paper's eq. 5-8)
   integer, parameter, public :: scheme_trapezoidal = 2  !< trapezoidal: u = u_t + dt (v_t + v)/2, forces averaged
+  ! Fluid-solid coupling.
+  integer, parameter, public :: coupling_monolithic = 1  !< one system (the paper's strong coupling)
+  integer, parameter, public :: coupling_partitioned = 2 !< explicit Dirichlet-Neumann, one pass per step
 
   !> One piece of the closed outer boundary of the fluid domain.
   type, public :: boundary_piece
@@ -128,6 +131,7 @@ module model_types
      logical :: steady = .true.
      integer :: load_steps = 1              !< steady/static: load increments (factor k/N)
      integer :: scheme = scheme_euler       !< solid time integration
+     integer :: coupling = coupling_monolithic  !< FSI coupling (*COUPLING)
      real(dp) :: dt = 0.0_dp                !< time step [s]
      real(dp) :: dt_min = 0.0_dp            !< smallest step when retrying a failed one [s] (0: dt/1024)
      real(dp) :: end_time = 0.0_dp          !< [s]

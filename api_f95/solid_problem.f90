@@ -38,6 +38,8 @@ module solid_problem
      real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
      real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
      real(dp), allocatable :: resid_abs(:,:)      !< (2, nnode) sums of |element contributions|
+     real(dp), allocatable :: f_ext(:,:)          !< (2, nnode) nodal external forces (partitioned
+                                                  !< FSI: the fluid's), constant over the step [N/m or N/rad]
      integer(ik), allocatable :: id(:,:)          !< (2, nnode) equation ids, 0 = prescribed
      integer(ik), allocatable :: pid(:)           !< (nelem) pressure equation ids, 0 = none
      integer(ik), allocatable :: slot(:,:)        !< (nee*nee, nelem) COO slots, 0 = skipped
@@ -91,7 +93,7 @@ contains
        ne = s%bodies(b)%mesh%nelem
        allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
             s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
-            s%bodies(b)%resid_abs(ndim, n), &
+            s%bodies(b)%resid_abs(ndim, n), s%bodies(b)%f_ext(ndim, n), &
             s%bodies(b)%p(ne), s%bodies(b)%p_t(ne))
        s%bodies(b)%u = 0.0_dp
        s%bodies(b)%v = 0.0_dp
@@ -100,6 +102,7 @@ contains
        s%bodies(b)%f_t = 0.0_dp
        s%bodies(b)%p = 0.0_dp
        s%bodies(b)%p_t = 0.0_dp
+       s%bodies(b)%f_ext = 0.0_dp
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
     call number_solid_equations(s)
@@ -358,6 +361,8 @@ contains
        call assemble_body(s, s%bodies(b), forces_only, bad)
        if (len_trim(bad) > 0) return
        call add_edge_loads(s, s%bodies(b), forces_only)
+       s%bodies(b)%resid = s%bodies(b)%resid - merge(1.0_dp, 0.5_dp, s%mode /= mode_trapezoidal &
+            .or. forces_only) * s%bodies(b)%f_ext
        call gather_body_residual(s, s%bodies(b), forces_only)
     end do
   end subroutine assemble_all
