@@ -217,6 +217,12 @@ def markdown(rows, environment):
                         100 * r["factorization_share"], 100 * r["solve_share"],
                         100 * r["output_share"], 100 * r["other_share"],
                         r["peak_memory_mb"], r["loadavg_before"], r["loadavg_after"]))
+    cores = os.cpu_count() or 1
+    busy = [r["mesh"] for r in rows if max(r["loadavg_before"], r["loadavg_after"]) > cores]
+    if busy:
+        lines += ["", "Note: %d case(s) ran with a 1-minute load average above the %d cores "
+                  "(other work on the machine): %s. Their times are upper bounds."
+                  % (len(busy), cores, ", ".join(busy))]
     lines += ["", "Fitted exponent of time per step ~ unknowns^a over the three largest cases: "
               + ", ".join("%s a = %.2f" % (p, fitted_exponent(rows, p)) for p in ("cell", "csm1")),
               "", "![time per step against unknowns](solid.png)", ""]

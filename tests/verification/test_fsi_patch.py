@@ -30,6 +30,7 @@ import math
 import os
 import sys
 
+import h5py
 import numpy as np
 
 sys.dont_write_bytecode = True
@@ -87,7 +88,6 @@ def uniform_flow(checks):
 
 def output_steps(out):
     """Step numbers stored in results.h5 of folder out."""
-    import h5py
     with h5py.File(os.path.join(out, "results.h5"), "r") as f:
         return [int(name) for name in sorted(f["steps"])]
 

@@ -1,22 +1,17 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=200
-"""Stability of the monolithic FSI step at rho_s/rho_f = 1 over two decades of DT.
-
-Deck: inputs/examples/fsi_settling_disk.dat (disk R = 0.5 released at rest under gravity g = 1 on
-the solid only, in a box of fluid at rest, rho_s = rho_f = 1, mu = 0.01; flow time scale
-T = sqrt(R/g)). This is the added-mass regime where a partitioned scheme diverges. Runs
-DT = 1e-3 T, 1e-2 T, 1e-1 T, 8 steps each.
-Pass, for every DT: exit 0 (Newton converged every step), every history value finite; the disk
-falls (vy < 0) no faster than free fall (|vy| <= g t, the fluid only resists); its centroid stays
-within 1e-3 R of x = 2 (symmetry) and moves down by at most g t (t + dt) / 2 (free fall under
-backward Euler, y_n = y_n-1 + dt v_n); area within 1e-3; fluid
-force on it bounded by its weight rho_s g A (no growth). For DT = 0.1 T: the mean acceleration over
-the first step, vy/dt, within 15 % of the inviscid added-mass value g / (1 + C_a), C_a = 1.11 (a
-cylinder in a concentric circular box of radius 2.2, (b^2 + a^2)/(b^2 - a^2)).
-Printed, not asserted (known defect, see the report): the first-step acceleration at the
-smaller DT approaches g (1e-3 T: 0.97 g): the fluid's added mass is lost as DT -> 0 (the element
-divergence of the fluid velocity grows from 4 % to 55 % of |v| h).
-Run time: about 10 s.
+# pakfsi-test: timeout=400
+"""Added-mass stability: monolithic against loosely coupled (partitioned) FSI.
+Deck: inputs/examples/fsi_disk_uniform.dat (a disk carried by uniform flow: the exact solution
+is rigid translation, so any transverse velocity vy of the disk is a perturbation grown from
+round-off), coarser mesh (SIZE 0.4), 16 steps.
+Reference: explicit Dirichlet-Neumann coupling amplifies perturbations by a factor growing with
+the added-mass ratio rho_f / rho_s and diverges below some density ratio (Causin, Gerbeau &
+Nobile 2005); the monolithic system has no such limit.
+Checks: (1) monolithic at rho_s/rho_f = 1 stays bounded (max |vy| < 1e-8 U, |vx - U| < 1e-8 U)
+for DT = 0.01, 0.05 and 0.2; (2) partitioned at rho_s/rho_f = 1 diverges: a per-step growth
+factor of |vy| > 1.5 (fitted over the last 8 steps) and |vy| grown by more than 1e6 over the 16
+steps; (3) the growth factor falls as rho_s/rho_f rises (1 > 3 > 10). Growth factors are printed
+for 1, 3, 10, 30 (recorded: at 30 |vy| stays at round-off level within 16 steps).
 """
 import math
 import os
@@ -28,64 +23,52 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pakfsi_run as pr  # noqa: E402
 
-DECK = "inputs/examples/fsi_settling_disk.dat"
-TIME_CARD = "*TRANSIENT, DT=0.0707, END=0.5656, OUTPUT_EVERY=8"
-G, R, RHO, CONTOUR, X0 = 1.0, 0.5, 1.0, 32, 2.0
-T_FLOW = math.sqrt(R / G)
-DT_FRACTIONS = (1e-3, 1e-2, 1e-1)
-STEPS = 8
-C_ADDED = (2.2**2 + R**2) / (2.2**2 - R**2)
-ADDED_MASS_RTOL = 0.15
-SYMMETRY_TOL, AREA_TOL = 1e-3, 1e-3
+DECK = "inputs/examples/fsi_disk_uniform.dat"
+RATIOS = [1.0, 3.0, 10.0, 30.0]
 
 
-def run(fraction):
-    """Run with DT = fraction T; return (history column function, dt)."""
-    dt = fraction * T_FLOW
-    tag = "dt_%g" % fraction
+def run(tag, density, dt, partitioned):
+    """Run one variant; return (vx, vy) histories of the disk."""
+    append = ["*COUPLING, TYPE=PARTITIONED"] if partitioned else []
     deck = pr.derive_deck(DECK, tag + ".dat", replace=[
-        (TIME_CARD, "*TRANSIENT, DT=%.10g, END=%.10g, OUTPUT_EVERY=%d" % (dt, STEPS * dt, STEPS))])
-    summary, wall = pr.run_deck(deck, tag)
-    head, rows = pr.load_history(tag)
-    print("DT = %g T = %.4g s: %d steps, %d unknowns, Newton iterations %d, %.1f s"
-          % (fraction, dt, summary["steps"], summary["dofs"], summary["newton_iterations"], wall))
-    if not np.all(np.isfinite(rows)):
-        raise pr.TestFailure("%s: history.csv has non-finite values" % tag)
-    return (lambda name: pr.history_column(head, rows, name)), dt
+        ("*MESH, SIZE=0.25", "*MESH, SIZE=0.4"),
+        ("DENSITY=1.0, E=100.0", "DENSITY=%g, E=100.0" % density),
+        ("*TRANSIENT, DT=0.05, END=1.0, OUTPUT_EVERY=5",
+         "*TRANSIENT, DT=%g, END=%g, OUTPUT_EVERY=16" % (dt, 16 * dt))], append=append)
+    pr.run_deck(deck, tag)
+    names, hist = pr.load_history(tag)
+    return hist[:, names.index("vx_disk")], hist[:, names.index("vy_disk")]
+
+
+def growth_factor(vy):
+    """Per-step amplification of |vy| fitted (log-linear) over the last 8 steps."""
+    tail = np.abs(vy[-8:]) + 1e-300
+    slope = np.polyfit(np.arange(len(tail)), np.log(tail), 1)[0]
+    return math.exp(slope)
 
 
 def main():
     checks = pr.Checks()
-    weight = RHO * G * 0.5 * CONTOUR * R**2 * math.sin(2 * math.pi / CONTOUR)
-    a_added = G / (1.0 + C_ADDED)
-    for fraction in DT_FRACTIONS:
-        col, dt = run(fraction)
-        t, vy = col("time"), col("vy_disk")
-        tag = "DT = %g T" % fraction
-        checks.check("%s: %d steps done" % (tag, STEPS), len(t) == STEPS, "%d rows" % len(t))
-        checks.check("%s: falls, no faster than free fall (0 < -vy <= g t)" % tag,
-                     bool(np.all(vy < 0) and np.all(-vy <= G * t)),
-                     "-vy/(g t) from %.3f to %.3f" % (np.min(-vy / (G * t)), np.max(-vy / (G * t))))
-        drop = 2.0 - col("y_disk")
-        checks.check("%s: centroid drop within [0, g t (t + dt)/2], |x - 2| <= %g R"
-                     % (tag, SYMMETRY_TOL),
-                     bool(np.all(drop >= 0) and np.all(drop <= 0.5 * G * t * (t + dt))
-                          and np.all(np.abs(col("x_disk") - X0) <= SYMMETRY_TOL * R)),
-                     "final drop %.3e m, max |x - 2| %.2e m" % (drop[-1],
-                                                                 np.max(np.abs(col("x_disk") - X0))))
-        area = float(np.max(np.abs(col("volume_ratio_disk") - 1.0)))
-        force = float(np.max(np.hypot(col("fx_disk"), col("fy_disk"))))
-        checks.check("%s: area within %g, fluid force <= weight %.4f N/m" % (tag, AREA_TOL, weight),
-                     area <= AREA_TOL and force <= weight, "area %.2e, max |F| %.4f N/m"
-                     % (area, force))
-        a_first = -vy[0] / dt
-        print("   first-step acceleration %.4f g (added-mass value %.4f g)" % (a_first / G,
-                                                                             a_added / G))
-        if fraction == DT_FRACTIONS[-1]:
-            checks.check("%s: first-step acceleration = g/(1 + C_a) = %.4f (rtol %g)"
-                         % (tag, a_added, ADDED_MASS_RTOL),
-                         abs(a_first / a_added - 1.0) <= ADDED_MASS_RTOL,
-                         "%.4f, relative difference %.3f" % (a_first, a_first / a_added - 1.0))
+    for dt in (0.01, 0.05, 0.2):
+        vx, vy = run("mono_%g" % dt, 1.0, dt, False)
+        checks.check("monolithic, rho_s/rho_f = 1, DT = %g: bounded" % dt,
+                     np.max(np.abs(vy)) < 1e-8 and np.max(np.abs(vx - 1.0)) < 1e-8,
+                     "max|vy| = %.2e, max|vx - U| = %.2e" % (np.max(np.abs(vy)),
+                                                           np.max(np.abs(vx - 1.0))))
+    factors = {}
+    for ratio in RATIOS:
+        vx, vy = run("part_%g" % ratio, ratio, 0.05, True)
+        factors[ratio] = growth_factor(vy)
+        print("   partitioned, rho_s/rho_f = %4g: max|vy| = %.3e, growth factor per step %.3f"
+              % (ratio, np.max(np.abs(vy)), factors[ratio]))
+        if ratio == 1.0:
+            grown = np.max(np.abs(vy[-3:])) / max(np.abs(vy[0]), 1e-300)
+            checks.check("partitioned diverges at rho_s/rho_f = 1",
+                         factors[ratio] > 1.5 and grown > 1e6,
+                         "factor %.2f per step, |vy| grew %.1e x" % (factors[ratio], grown))
+    checks.check("growth factor falls with the density ratio (1 > 3 > 10)",
+                 factors[1.0] > factors[3.0] > factors[10.0],
+                 "%.2f > %.2f > %.2f" % (factors[1.0], factors[3.0], factors[10.0]))
     return checks.finish()
 
 
