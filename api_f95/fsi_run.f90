@@ -21,13 +21,14 @@ module fsi_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields, reopen_outputs
+       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields, reopen_outputs, &
+       add_timing_block
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
   use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
        ckpt_get_real, ckpt_get_int
-  use c_bridge, only: pk_solver_stats_t, pk_peak_memory
+  use c_bridge, only: pk_solver_stats_t
   use error_handling, only: info_message, fatal_error, exit_internal
   implicit none
   private
@@ -531,21 +532,7 @@ contains
        call json_add(doc, trim(m%forces(k)%name), fforce(:, k), stat, msg); call check()
     end do
     call json_end_object(doc, stat, msg); call check()
-    call json_begin_object(doc, 'timing', stat, msg); call check()
-    call json_add(doc, 'pslg_s', times%pslg, stat, msg); call check()
-    call json_add(doc, 'meshgen_s', times%meshgen, stat, msg); call check()
-    call json_add(doc, 'tri2quad_s', times%tri2quad, stat, msg); call check()
-    call json_add(doc, 'numbering_s', times%numbering, stat, msg); call check()
-    call json_add(doc, 'transfer_s', times%transfer, stat, msg); call check()
-    call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
-    call json_add(doc, 'csr_s', st%t_pattern + st%t_values, stat, msg); call check()
-    call json_add(doc, 'analysis_s', st%t_ordering + st%t_analysis, stat, msg); call check()
-    call json_add(doc, 'factorization_s', st%t_factor, stat, msg); call check()
-    call json_add(doc, 'solve_s', st%t_solve, stat, msg); call check()
-    call json_add(doc, 'output_s', times%output, stat, msg); call check()
-    call json_add(doc, 'total_s', times%total, stat, msg); call check()
-    call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
-    call json_end_object(doc, stat, msg); call check()
+    call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()
   contains
     !> Fatal on a writer error.

@@ -18,7 +18,7 @@ module run_output
   public :: run_quantities, open_history, write_history_row, write_summary
   public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
-  public :: col_len, reopen_outputs
+  public :: col_len, reopen_outputs, add_timing_block
 
   integer, parameter :: col_len = 48
 
@@ -275,6 +275,25 @@ contains
     call json_add(doc, 'analyses', int(st%n_analysis), stat, msg); call check()
     call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
     call json_end_object(doc, stat, msg); call check()
+    call add_timing_block(doc, times, st)
+    call json_close(doc, stat, msg); call check()
+    if (json_nonfinite_count(doc) > 0) call fatal_error('write_summary', &
+         'summary.json holds non-finite values (written as null)', exit_numerical)
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('write_summary', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine write_summary
+
+  !> The 'timing' object of summary.json: wall time per phase [s] and peak memory [bytes]. The
+  !> same keys in every kind of run (phases a run does not have are 0).
+  subroutine add_timing_block(doc, times, st)
+    type(json_doc), intent(inout)       :: doc    !< the open summary
+    type(phase_times), intent(in)       :: times  !< the run's phase timers
+    type(pk_solver_stats_t), intent(in) :: st     !< the linear solver's statistics
+    integer :: stat
+    character(len=256) :: msg
     call json_begin_object(doc, 'timing', stat, msg); call check()
     call json_add(doc, 'startup_s', times%startup, stat, msg); call check()
     call json_add(doc, 'deck_s', times%deck, stat, msg); call check()
@@ -282,6 +301,7 @@ contains
     call json_add(doc, 'meshgen_s', times%meshgen, stat, msg); call check()
     call json_add(doc, 'tri2quad_s', times%tri2quad, stat, msg); call check()
     call json_add(doc, 'numbering_s', times%numbering, stat, msg); call check()
+    call json_add(doc, 'transfer_s', times%transfer, stat, msg); call check()
     call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
     call json_add(doc, 'csr_s', st%t_pattern + st%t_values, stat, msg); call check()
     call json_add(doc, 'ordering_s', st%t_ordering, stat, msg); call check()
@@ -292,15 +312,12 @@ contains
     call json_add(doc, 'total_s', times%total, stat, msg); call check()
     call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
     call json_end_object(doc, stat, msg); call check()
-    call json_close(doc, stat, msg); call check()
-    if (json_nonfinite_count(doc) > 0) call fatal_error('write_summary', &
-         'summary.json holds non-finite values (written as null)', exit_numerical)
   contains
     !> Fatal on a writer error.
     subroutine check()
-      if (stat /= 0) call fatal_error('write_summary', trim(msg), exit_internal)
+      if (stat /= 0) call fatal_error('add_timing_block', trim(msg), exit_internal)
     end subroutine check
-  end subroutine write_summary
+  end subroutine add_timing_block
 
   !> Name of a PK_ORDER_* code.
   function ordering_name(code) result(name)

@@ -11,10 +11,10 @@ module solid_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, ordering_name, begin_output_step, end_output_step
+       close_outputs, col_len, ordering_name, begin_output_step, end_output_step, add_timing_block
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
-  use c_bridge, only: pk_solver_stats_t, pk_peak_memory
+  use c_bridge, only: pk_solver_stats_t
   use error_handling, only: info_message, warning_message, fatal_error, exit_internal, exit_numerical
   use shell_commands, only: make_directory
   implicit none
@@ -175,14 +175,7 @@ contains
     call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
     call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
     call json_end_object(doc, stat, msg); call check()
-    call json_begin_object(doc, 'timing', stat, msg); call check()
-    call json_add(doc, 'assembly_s', times%assembly, stat, msg); call check()
-    call json_add(doc, 'factorization_s', st%t_factor, stat, msg); call check()
-    call json_add(doc, 'solve_s', st%t_solve, stat, msg); call check()
-    call json_add(doc, 'output_s', times%output, stat, msg); call check()
-    call json_add(doc, 'total_s', times%total, stat, msg); call check()
-    call json_add(doc, 'peak_memory_bytes', real(pk_peak_memory(), dp), stat, msg); call check()
-    call json_end_object(doc, stat, msg); call check()
+    call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()
   contains
     !> Fatal on a writer error.
