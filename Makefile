@@ -8,7 +8,9 @@
 #   make clean      remove bin/ and build/
 include config.mk
 
-DEFAULT_DECK ?= $(firstword $(wildcard inputs/ctc_capillary.dat) inputs/dfg_2d1_coarse.dat)
+# The CTC capillary scene (issue 5) becomes the default once it exists; until then the
+# axisymmetric held sphere in a tube (FSI path, ~5 s).
+DEFAULT_DECK ?= $(firstword $(wildcard inputs/ctc_capillary.dat) inputs/examples/fsi_sphere_tube.dat)
 RUN_OUT      ?= runs/default
 SUBDIRS      := pak_f77 cpp_assembly triangle_quad api_f95 tests
 
