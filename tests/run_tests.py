@@ -32,6 +32,9 @@ import time
 
 DEFAULT_TIMEOUT_S = 600.0     # per-test wall-clock limit [s]
 DEFAULT_JOBS = 2              # tests run at the same time
+# Time limits are stated for the release build; other profiles (debug: -O0 and run-time checks)
+# run several times slower, so their limits are multiplied by this factor.
+SLOW_PROFILE_TIMEOUT_FACTOR = 8.0
 DIRECTIVE_LINES = 20          # how many leading lines may hold "# pakfsi-test:" directives
 LOG_TAIL_LINES = 40           # lines of a failing test's log that are printed
 KILL_GRACE_S = 5.0            # wait after SIGTERM before SIGKILL [s]
@@ -125,6 +128,11 @@ def discover_compiled_tests(root, build_dir, default_timeout):
     return found
 
 
+def timeout_factor(profile):
+    """Multiplier of the stated time limits for a build profile (1 for release)."""
+    return 1.0 if profile == "release" else SLOW_PROFILE_TIMEOUT_FACTOR
+
+
 def safe_name(name):
     """File-system-safe form of a test name (used for its log file and scratch folder)."""
     return re.sub(r"[^A-Za-z0-9_.-]", "__", name)
@@ -180,11 +188,12 @@ def run_one(test, root, build_dir, profile, log_dir, tmp_root):
             log.write(f"*ERROR in run_one: cannot start {test.path}: {err}\n".encode())
             return False, "cannot start", time.monotonic() - start, log_path
         try:
-            code = proc.wait(timeout=test.timeout)
+            code = proc.wait(timeout=test.timeout * timeout_factor(profile))
         except subprocess.TimeoutExpired:
             kill_process_group(proc)
             elapsed = time.monotonic() - start
-            log.write(f"\n*ERROR in run_one: timeout after {test.timeout:g} s\n".encode())
+            log.write(f"\n*ERROR in run_one: timeout after "
+                      f"{test.timeout * timeout_factor(profile):g} s\n".encode())
             return False, f"timeout {test.timeout:g} s", elapsed, log_path
         # Stray children of a finished test (e.g. a leftover mpirun) are stopped too.
         kill_process_group(proc)

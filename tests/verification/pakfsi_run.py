@@ -30,6 +30,7 @@ BIN = os.environ.get("PAKFSI_BIN", os.path.join(ROOT, "bin"))
 PAKFSI = os.path.join(BIN, "pakfsi")
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NUMERICAL = 0, 1, 2, 3
 DEFAULT_RUN_TIMEOUT_S = 300.0      # one pakfsi run [s]; the runner's own limit is the real guard
+SLOW_PROFILE_FACTOR = 8.0          # time limits of non-release builds (as tests/run_tests.py)
 
 
 class TestFailure(Exception):
@@ -63,11 +64,16 @@ def derive_deck(source, target, replace=(), append=()):
     return target
 
 
-def run_pakfsi(args, expect_rc=EXIT_OK, timeout=DEFAULT_RUN_TIMEOUT_S):
+def run_pakfsi(args, expect_rc=EXIT_OK, timeout=None):
     """Run bin/pakfsi with the argument list `args`; return (completed process, wall time [s]).
+    timeout: limit [s]; None gives DEFAULT_RUN_TIMEOUT_S (times SLOW_PROFILE_FACTOR for debug).
 
     stdout and stderr are captured as text. When the exit code differs from expect_rc (None: any
     code accepted) the command, code and stderr tail are printed and TestFailure is raised."""
+    if timeout is None:
+        # Stated for the release build; the debug profile runs several times slower.
+        slow = os.environ.get("PAKFSI_PROFILE", "release") != "release"
+        timeout = DEFAULT_RUN_TIMEOUT_S * (SLOW_PROFILE_FACTOR if slow else 1.0)
     cmd = [PAKFSI] + [str(a) for a in args]
     start = time.monotonic()
     try:

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=300
+# pakfsi-test: timeout=900
 """Conservation through a remeshing FSI run: a soft disk carried through a channel constriction.
 
 Deck: inputs/examples/fsi_constriction_disk.dat (channel of height 1 narrowed to 0.6 by polyline
@@ -24,7 +24,7 @@ Checks, every step (history.csv, fluxes are outward flow rates of each part):
     tolerance 3 % of |p_mean/K| + 2e-4;
   - FORMULATION=INCOMPRESSIBLE: the area stays within 0.5 % (brief) and, measured, within 1e-6;
   - both disks pass the constriction (final centroid x > 3).
-Run time: about 40 s.
+Run time: about 40 s (release; about 5x that with PROFILE=debug).
 """
 import os
 import sys

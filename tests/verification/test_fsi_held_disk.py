@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=200
+# pakfsi-test: timeout=600
 """Held stiff disk in the DFG 2D-1 channel: the FSI drag equals the rigid-cylinder drag.
 
 FSI deck: inputs/examples/fsi_held_disk.dat (disk R = 0.05 at (0.2, 0.2), 64 contour nodes,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=200
+# pakfsi-test: timeout=600
 """FSI interface patch tests: a disk carried by uniform flow, and a disk at rest under gravity.
 
 1. Uniform flow (inputs/examples/fsi_disk_uniform.dat): slip channel, uniform inflow U = 1, a

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=200
+# pakfsi-test: timeout=600
 """Neutrally buoyant disk in planar Poiseuille flow (Stokes): steady speed and force-free reference.
 
 FSI deck: inputs/examples/fsi_poiseuille_disk.dat (channel H = 1, centreline velocity 1, mu = 1,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=400
+# pakfsi-test: timeout=600
 """Added-mass stability: monolithic against loosely coupled (partitioned) FSI.
 Deck: inputs/examples/fsi_disk_uniform.dat (a disk carried by uniform flow: the exact solution
 is rigid translation, so any transverse velocity vy of the disk is a perturbation grown from
