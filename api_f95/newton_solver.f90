@@ -34,6 +34,9 @@ module newton_solver
   !> increment below UTOL, has reached the round-off floor of the discrete equations (e.g. a
   !> state that is already exact): converged.
   real(dp), parameter :: stagnation_ratio = 0.5_dp
+  !> Two stagnating steps in a row end the iteration when the residual is below floor_rtol times
+  !> its scale (the round-off floor; see newton_solve).
+  real(dp), parameter :: floor_rtol = 1.0e-6_dp
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
 
@@ -121,6 +124,7 @@ contains
     character(len=*), intent(out), optional :: failure !< why it failed ('' = converged)
     real(dp), allocatable :: r(:)
     real(dp) :: t0, dvmax, dpmax, resid_prev
+    integer :: stagnations
     character(len=200) :: bad
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
@@ -128,6 +132,7 @@ contains
     dvmax = huge(1.0_dp)
     dpmax = huge(1.0_dp)
     resid_prev = huge(1.0_dp)
+    stagnations = 0
     do
        t0 = wall_time()
        call sys%assemble(r, bad)
@@ -142,7 +147,19 @@ contains
           call give_up('the residual is not finite (diverging Newton iteration)')
           return
        end if
+       if (rep%iterations > 0 .and. rep%resid > stagnation_ratio * resid_prev) then
+          stagnations = stagnations + 1
+       else
+          stagnations = 0
+       end if
        if (converged(sys, tol, rep, dvmax, resid_prev)) exit
+       if (stagnations >= 2 .and. rep%resid <= floor_rtol * max(rep%resid0, sys%residual_scale())) then
+          ! Two Newton steps in a row did not reduce a residual that is already 1e-6 of its
+          ! scale: it sits at the round-off floor of the discrete equations (e.g. a stiff,
+          ! incompressible solid at rest, whose velocities are ~0 so no relative increment test
+          ! can pass); further iterations cannot improve the state.
+          exit
+       end if
        if (rep%iterations >= tol%max_iter) then
           write (msg, '(a,i0,a,es10.3,a,es10.3)') 'Newton did not converge in ', rep%iterations, &
                ' iterations: ||R|| = ', rep%resid, ', ||R_0|| = ', rep%resid0

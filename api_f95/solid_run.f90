@@ -71,7 +71,9 @@ contains
     step = 0
     t = 0.0_dp
     dt_try = dt
-    do while (step < nsteps .and. (mode == mode_static .or. t < m%time%end_time - 1.0e-9_dp * dt))
+    ! Statics: LOAD_STEPS increments; dynamics: until END (a cut step makes more steps).
+    do while ((mode == mode_static .and. step < nsteps) .or. &
+         (mode /= mode_static .and. t < m%time%end_time - 1.0e-9_dp * dt))
        if (mode /= mode_static) dt_try = min(dt_try, m%time%end_time - t)
        lam = real(step + 1, dp) / nsteps
        call solid_prepare_step(s, t + dt_try, dt_try, lam)
