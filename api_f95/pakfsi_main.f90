@@ -64,11 +64,11 @@ contains
     if (has_fluid .and. has_solids) then
        call run_fsi_model(m, outdir, opts, times)
     else
-       if (opts%restart .or. opts%max_steps > 0) call fatal_error('pakfsi', '--restart and '// &
-            '--steps are available for fluid-solid interaction runs only', exit_bad_input)
        if (has_solids) then
-          call run_solid_model(m, outdir, opts%quiet, times)
+          call run_solid_model(m, outdir, opts, times)
        else
+          if (opts%restart .or. opts%max_steps > 0) call fatal_error('pakfsi', '--restart and '// &
+               '--steps are available for solid and fluid-solid runs', exit_bad_input)
           call run_fluid_model(m, outdir, opts%quiet, times)
        end if
     end if
@@ -142,9 +142,9 @@ contains
          '  --np N      solve with MUMPS on N MPI ranks (relaunches itself under mpirun)', &
          '  --quiet     no progress lines on stderr', &
          '  --restart   continue a run in DIR from its last checkpoint (DIR/checkpoint.bin,', &
-         '              written at every output step; FSI runs)', &
+         '              written at every output step; solid and FSI runs)', &
          '  --steps K   run at most K steps, write a checkpoint and stop (for a step loop', &
-         '              driven from outside, scripts/run_steps.sh; FSI runs)', &
+         '              driven from outside, scripts/run_steps.sh; solid and FSI runs)', &
          '  --version   print the version', &
          '', &
          'exit codes: 0 done, 1 internal or environment failure, 2 bad input (deck, geometry,', &

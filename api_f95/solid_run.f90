@@ -11,12 +11,17 @@ module solid_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, ordering_name, begin_output_step, end_output_step, add_timing_block
+       close_outputs, col_len, ordering_name, begin_output_step, end_output_step, add_timing_block, &
+       reopen_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t
-  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, exit_numerical
+  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, exit_numerical, &
+       exit_bad_input
   use shell_commands, only: make_directory
+  use run_control, only: run_options
+  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
+       ckpt_get_real, ckpt_get_int
   implicit none
   private
   public :: run_solid_model
@@ -24,10 +29,10 @@ module solid_run
 contains
 
   !> Run solid-only model m into folder dir.
-  subroutine run_solid_model(m, dir, quiet, times)
+  subroutine run_solid_model(m, dir, opts, times)
     type(model), intent(in)          :: m      !< the model
     character(len=*), intent(in)     :: dir    !< output folder
-    logical, intent(in)              :: quiet  !< no progress lines
+    type(run_options), intent(in)    :: opts   !< quiet, restart, steps
     type(phase_times), intent(inout) :: times  !< phase timers
     type(solid_state) :: s
     type(sparse_solver) :: solver
@@ -38,7 +43,7 @@ contains
     integer, allocatable :: tracks(:)
     real(dp), allocatable :: vol0(:)
     real(dp) :: t, dt, t_start, t0, lam, dt_try
-    integer :: nsteps, step, total_iter, mode, b
+    integer :: nsteps, step, total_iter, mode, b, step0
     character(len=200) :: line, failure
     t_start = wall_time()
     call make_directory(trim(dir))
@@ -58,8 +63,21 @@ contains
     write (line, '(a,i0,a,i0,a)') 'pakfsi: ', size(s%bodies), ' solid bodies, ', s%neq, ' equations'
     call info_message(trim(line))
     call solid_history_columns(m, cols)
-    call open_history_columns(rf, dir, cols)
-    call open_results(rf)
+    step = 0
+    t = 0.0_dp
+    dt_try = m%time%dt
+    if (opts%restart) then
+       if (mode == mode_static) call fatal_error('run_solid_model', '--restart needs a '// &
+            '*TRANSIENT run (static runs write no checkpoints)', exit_bad_input)
+       call read_solid_checkpoint(trim(dir)//'/checkpoint.bin', s, step, t, dt_try)
+       call reopen_outputs(rf, dir, cols, step)
+       write (line, '(a,i0)') 'pakfsi: restarting after step ', step
+       call info_message(trim(line))
+    else
+       call open_history_columns(rf, dir, cols)
+       call open_results(rf)
+    end if
+    step0 = step
     if (mode == mode_static) then
        nsteps = m%time%load_steps
        dt = 0.0_dp
@@ -68,9 +86,6 @@ contains
        nsteps = max(1, nint(m%time%end_time / dt))
     end if
     total_iter = 0
-    step = 0
-    t = 0.0_dp
-    dt_try = dt
     ! Statics: LOAD_STEPS increments; dynamics: until END (a cut step makes more steps).
     do while ((mode == mode_static .and. step < nsteps) .or. &
          (mode /= mode_static .and. t < m%time%end_time - 1.0e-9_dp * dt))
@@ -96,27 +111,84 @@ contains
           call begin_output_step(rf, step, t)
           call write_solid_fields(rf, m, s)
           call end_output_step(rf)
+          if (mode /= mode_static) call write_solid_checkpoint(trim(dir)//'/checkpoint.bin', s, &
+               step, t, dt_try)
        end if
        times%output = times%output + wall_time() - t0
-       if (.not. quiet) then
+       if (.not. opts%quiet) then
           write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,f9.1,a)') 'step ', step, '/', nsteps, '  t = ', t, &
                ' s  newton ', rep%iterations, '  elapsed ', wall_time() - t_start, ' s'
           call info_message(trim(line))
        end if
        if (mode /= mode_static .and. t >= m%time%end_time - 1.0e-9_dp * dt) exit
+       if (step == step0 + opts%max_steps) then
+          if (modulo(step, m%time%output_every) /= 0) call write_solid_checkpoint( &
+               trim(dir)//'/checkpoint.bin', s, step, t, dt_try)
+          exit
+       end if
     end do
     call close_outputs(rf)
     st = solver_stats(solver)
     times%factor = st%t_values + st%t_ordering + st%t_analysis + st%t_factor
     times%solve = st%t_solve
     times%total = times%startup + times%deck + wall_time() - t_start
-    call write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
+    call write_solid_summary(m, s, dir, tracks, vol0, step, total_iter, &
+         mode == mode_static .or. t >= m%time%end_time - 1.0e-9_dp * dt, st, times)
     call solver_close(solver)
   end subroutine run_solid_model
 
+  !> Checkpoint of a solid dynamics run after `step` (atomic): every body's u, v, p, F_t, the
+  !> time and the step size in use.
+  subroutine write_solid_checkpoint(path, s, step, t, dt_try)
+    character(len=*), intent(in)  :: path    !< DIR/checkpoint.bin
+    type(solid_state), intent(in) :: s       !< the solids
+    integer, intent(in)           :: step    !< the step
+    real(dp), intent(in)          :: t, dt_try  !< time, step size in use [s]
+    type(checkpoint) :: ck
+    integer :: b
+    character(len=16) :: tag
+    call ckpt_put_int(ck, 'step', reshape([step], [1, 1]))
+    call ckpt_put_real(ck, 'time', reshape([t, dt_try], [2, 1]))
+    do b = 1, size(s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_put_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_put_real(ck, trim(tag)//'v', s%bodies(b)%v)
+       call ckpt_put_real(ck, trim(tag)//'p', reshape(s%bodies(b)%p, [1, size(s%bodies(b)%p)]))
+       call ckpt_put_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
+    end do
+    call ckpt_write(ck, path)
+  end subroutine write_solid_checkpoint
+
+  !> Read what write_solid_checkpoint wrote.
+  subroutine read_solid_checkpoint(path, s, step, t, dt_try)
+    character(len=*), intent(in)     :: path    !< DIR/checkpoint.bin
+    type(solid_state), intent(inout) :: s       !< the solids (meshes set up from the deck)
+    integer, intent(out)             :: step    !< the step
+    real(dp), intent(out)            :: t, dt_try  !< time, step size [s]
+    type(checkpoint) :: ck
+    integer, allocatable :: ia(:,:)
+    real(dp), allocatable :: ra(:,:)
+    integer :: b
+    character(len=16) :: tag
+    call ckpt_read(ck, path)
+    call ckpt_get_int(ck, 'step', ia)
+    step = ia(1, 1)
+    call ckpt_get_real(ck, 'time', ra)
+    t = ra(1, 1)
+    dt_try = ra(2, 1)
+    do b = 1, size(s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_get_real(ck, trim(tag)//'v', s%bodies(b)%v)
+       call ckpt_get_real(ck, trim(tag)//'p', ra)
+       s%bodies(b)%p = ra(1, :)
+       call ckpt_get_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
+    end do
+  end subroutine read_solid_checkpoint
+
   !> After a failed step: restore the state and halve the step; below the smallest step allowed
   !> (DT_MIN, default dt/1024; static runs cannot retry) the run stops with exit code 3. The
-  !> results written so far stay valid.
+  !> results written so far stay valid, and DIR/checkpoint.bin (last output step) restarts it.
   subroutine retry_smaller_step(m, s, dt, context, failure, dt_try)
     type(model), intent(in)          :: m        !< the model
     type(solid_state), intent(inout) :: s        !< the solids, restored
@@ -138,13 +210,14 @@ contains
   end subroutine retry_smaller_step
 
   !> summary.json of a solid run: ux_<track>, uy_<track> [m], per body the volume ratio.
-  subroutine write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, st, times)
+  subroutine write_solid_summary(m, s, dir, tracks, vol0, nsteps, total_iter, complete, st, times)
     type(model), intent(in)             :: m           !< the model
     type(solid_state), intent(in)       :: s           !< the solids
     character(len=*), intent(in)        :: dir         !< output folder
     integer, intent(in)                 :: tracks(:)   !< tracked nodes
     real(dp), intent(in)                :: vol0(:)     !< initial volumes
     integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
+    logical, intent(in)                 :: complete    !< every step of the deck done
     type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
     type(phase_times), intent(in)       :: times       !< timers
     type(json_doc) :: doc
@@ -153,6 +226,7 @@ contains
     call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
     call json_add(doc, 'title', trim(m%title), stat, msg); call check()
     call json_add(doc, 'analysis', 'solid', stat, msg); call check()
+    call json_add(doc, 'complete', complete, stat, msg); call check()
     call json_add(doc, 'dofs', int(s%neq), stat, msg); call check()
     call json_add(doc, 'steps', nsteps, stat, msg); call check()
     call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
