@@ -600,7 +600,7 @@ contains
     integer, parameter :: codes_size(3) = [hsize_diagonal, hsize_area, hsize_flow]
     integer :: choice
     call check_params(d, ic, [character(len=kw) :: 'TAU_SCALE', 'ELEMENT_SIZE', &
-         'VISCOUS_RESIDUAL'])
+         'VISCOUS_RESIDUAL', 'TAU_DT'])
     call require_no_data(d, ic)
     call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, default_tau_scale)
     call card_check(d, ic, m%stab%tau_scale > 0.0_dp, 'TAU_SCALE must be > 0')
@@ -608,6 +608,7 @@ contains
          choice, 2)
     m%stab%element_size = codes_size(choice)
     call get_yes_no(d, ic, 'VISCOUS_RESIDUAL', m%stab%viscous_in_residual, .true.)
+    call get_yes_no(d, ic, 'TAU_DT', m%stab%tau_dt, .true.)
   end subroutine read_stabilization
 
   !> *PROBE: a named point [m] (the next entry of m%probes; checked against the domain later).

@@ -92,7 +92,7 @@ contains
     iopt(4) = m%stab%element_size
     iopt(5) = 1
     iopt(6) = merge(1, 0, m%stab%viscous_in_residual)
-    iopt(7) = 0
+    iopt(7) = merge(1, 0, m%stab%tau_dt)
     iopt(8) = 2
   end subroutine kernel_options
 

@@ -125,6 +125,7 @@ module model_types
      real(dp) :: tau_scale = 0.25_dp        !< factor on tau [-] (choice: bench/stabilization.csv)
      integer :: element_size = hsize_area
      logical :: viscous_in_residual = .true. !< include -div(viscous stress) in the strong residual
+     logical :: tau_dt = .true.             !< include (2 rho / dt)^2 in tau (transient runs)
   end type stabilization_spec
 
   type, public :: time_spec
