@@ -13,10 +13,9 @@ backward Euler, y_n = y_n-1 + dt v_n); area within 1e-3; fluid
 force on it bounded by its weight rho_s g A (no growth). For DT = 0.1 T: the mean acceleration over
 the first step, vy/dt, within 15 % of the inviscid added-mass value g / (1 + C_a), C_a = 1.11 (a
 cylinder in a concentric circular box of radius 2.2, (b^2 + a^2)/(b^2 - a^2)).
-Printed, not asserted (known defect, see the report): the first-step acceleration at the
-smaller DT approaches g (1e-3 T: 0.97 g): the fluid's added mass is lost as DT -> 0 (the element
-divergence of the fluid velocity grows from 4 % to 55 % of |v| h).
-Run time: about 10 s.
+Printed, not asserted: the first-step acceleration at the smaller DT (1e-3 T: 0.91 g). It was
+0.97 g when tau lacked the (2 rho/dt)^2 term, which let PSPG outweigh continuity as DT -> 0; that
+is fixed (TAU_DT=YES, the default). Run time: about 10 s.
 Note: the first-step acceleration is compared with the rigid added-mass value only at the largest
 DT. This disk (E = 1e3, elastic wave speed 32 m/s) is not rigid over shorter steps: its interior
 falls freely until the waves cross it (R / c = 0.016 s), so 0.91 g at DT = 1e-3 T is physical;
