@@ -13,7 +13,7 @@ module fsi_run
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
-  use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, &
+  use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
        solid_share_equations, body_ids, mode_euler, mode_trapezoidal
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
@@ -29,7 +29,8 @@ module fsi_run
   use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
        ckpt_get_real, ckpt_get_int
   use c_bridge, only: pk_solver_stats_t
-  use error_handling, only: info_message, fatal_error, exit_internal
+  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, &
+       exit_numerical
   implicit none
   private
   public :: run_fsi_model
@@ -68,7 +69,9 @@ contains
     character(len=col_len), allocatable :: cols(:)
     real(dp) :: t, dt, t_start, t0
     integer :: nsteps, step, b, total_iter, mode, step0
-    logical :: complete
+    logical :: complete, last
+    real(dp) :: dt_try
+    character(len=200) :: failure
     character(len=200) :: line
     character(len=32) :: mesh_name
     t_start = wall_time()
@@ -88,8 +91,11 @@ contains
     end do
     call fsi_history_columns(m, cols)
     step0 = 0
+    t = 0.0_dp
+    dt_try = m%time%dt
     if (opts%restart) then
-       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step0)
+       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step0, t, &
+            dt_try)
        call reopen_outputs(rf, dir, cols, step0)
        write (line, '(a,i0)') 'pakfsi: restarting after step ', step0
        call info_message(trim(line))
@@ -107,25 +113,35 @@ contains
     dt = m%time%dt
     nsteps = max(1, nint(m%time%end_time / dt))
     total_iter = 0
-    do step = step0 + 1, nsteps
-       t = step * dt
-       write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t, ' s)'
-       call solid_prepare_step(c%s, t, dt, 1.0_dp)
+    step = step0
+    ! The loop runs on time: a failed step is retried with half the step (down to DT_MIN), after
+    ! which the step grows back towards DT.
+    do while (t < m%time%end_time - 1.0e-9_dp * dt)
+       step = step + 1
+       dt_try = min(dt_try, m%time%end_time - t)
+       write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t + dt_try, ' s)'
+       call solid_prepare_step(c%s, t + dt_try, dt_try, 1.0_dp)
        call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), q, times)
-       if (m%time%coupling == coupling_partitioned) then
-          call partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, t, &
-               dt, trim(line), times, rep)
-       else
+       do
+          if (m%time%coupling == coupling_partitioned) then
+             call partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, &
+                  t + dt_try, dt_try, trim(line), times, rep)
+             exit
+          end if
           t0 = wall_time()
           call fluid_setup(c%f, m, q)
           call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
-          call start_fluid_step(m, c, q, t, dt)
+          call start_fluid_step(m, c, q, t + dt_try, dt_try)
           call share_interface(c, map)
           call fsi_combine_pattern(c)
           times%numbering = times%numbering + wall_time() - t0
           call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
-          call newton_solve(c, solver, m%newton, trim(line), times, rep)
-       end if
+          call newton_solve(c, solver, m%newton, trim(line), times, rep, failure)
+          if (len_trim(failure) == 0) exit
+          call retry_smaller_fsi_step(m, c, trim(line), failure, dt_try)
+          write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t + dt_try, ' s)'
+       end do
+       t = t + dt_try
        call solid_finish_step(c%s)
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
@@ -134,21 +150,24 @@ contains
        call part_fluxes(m, q, c%f%sys%normal, c%f%u, flux)
        call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep))
        call keep_for_transfer(c, q, q_old, u_old, x_prev)
-       if (modulo(step, m%time%output_every) == 0 .or. step == nsteps .or. &
-            step == step0 + opts%max_steps) then
+       last = t >= m%time%end_time - 1.0e-9_dp * dt
+       if (modulo(step, m%time%output_every) == 0 .or. last .or. step == step0 + opts%max_steps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
           call begin_output_step(rf, step, t)
           call write_fluid_fields(rf, q, trim(mesh_name), .true., c%f%u)
           call write_solid_fields(rf, m, c%s)
           call end_output_step(rf)
-          call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step)
+          call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step, &
+               t, dt_try)
        end if
        times%output = times%output + wall_time() - t0
-       if (.not. opts%quiet) call fsi_progress(step, nsteps, t, rep, c%neq, wall_time() - t_start)
+       if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
+            wall_time() - t_start)
+       dt_try = min(dt, 2.0_dp * dt_try)
        if (step == step0 + opts%max_steps) exit
     end do
-    complete = step >= nsteps
-    nsteps = min(step, nsteps)
+    complete = t >= m%time%end_time - 1.0e-9_dp * dt
+    nsteps = step
     call close_outputs(rf)
     times%total = times%startup + times%deck + wall_time() - t_start
     call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
@@ -158,17 +177,19 @@ contains
 
   !> Write the state needed to continue after `step`: the step's fluid mesh and state, the
   !> solids' states and their positions on that mesh (atomic: a killed run keeps the last one).
-  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step)
+  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
     character(len=*), intent(in)     :: path       !< DIR/checkpoint.bin
     type(fsi_state), intent(in)      :: c          !< the coupled system
     type(quad_mesh), intent(in)      :: q          !< the step's fluid mesh
     real(dp), intent(in)             :: u(:,:)     !< (3, nnode) fluid state
     type(solid_position), intent(in) :: x_prev(:)  !< solid node positions on q
     integer, intent(in)              :: step       !< the step
+    real(dp), intent(in)             :: t, dt_try  !< time, step size in use [s]
     type(checkpoint) :: ck
     integer :: b
     character(len=16) :: tag
     call ckpt_put_int(ck, 'step', reshape([step], [1, 1]))
+    call ckpt_put_real(ck, 'time', reshape([t, dt_try], [2, 1]))
     call ckpt_put_real(ck, 'fluid_x', q%x)
     call ckpt_put_int(ck, 'fluid_marker', reshape(q%node_marker, [1, q%nnode]))
     call ckpt_put_int(ck, 'fluid_conn', q%conn)
@@ -187,13 +208,14 @@ contains
   end subroutine write_fsi_checkpoint
 
   !> Read what write_fsi_checkpoint wrote (the solids already set up from the deck).
-  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step)
+  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
     character(len=*), intent(in)         :: path       !< DIR/checkpoint.bin
     type(fsi_state), intent(inout)       :: c          !< the coupled system (solid states set)
     type(quad_mesh), intent(out)         :: q          !< the last fluid mesh
     real(dp), allocatable, intent(out)   :: u(:,:)     !< its fluid state
     type(solid_position), intent(inout)  :: x_prev(:)  !< solid node positions on q
     integer, intent(out)                 :: step       !< the step the checkpoint ends
+    real(dp), intent(out)                :: t, dt_try  !< its time and step size [s]
     type(checkpoint) :: ck
     integer, allocatable :: ia(:,:)
     real(dp), allocatable :: ra(:,:)
@@ -202,6 +224,9 @@ contains
     call ckpt_read(ck, path)
     call ckpt_get_int(ck, 'step', ia)
     step = ia(1, 1)
+    call ckpt_get_real(ck, 'time', ra)
+    t = ra(1, 1)
+    dt_try = ra(2, 1)
     call ckpt_get_real(ck, 'fluid_x', q%x)
     q%nnode = size(q%x, 2)
     call ckpt_get_int(ck, 'fluid_marker', ia)
@@ -223,6 +248,26 @@ contains
        call ckpt_get_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
     end do
   end subroutine read_fsi_checkpoint
+
+  !> After a failed coupled step: restore the solids, halve the step and prepare it again on the
+  !> same fluid mesh; below DT_MIN the run stops with exit code 3 (results and the last
+  !> checkpoint kept).
+  subroutine retry_smaller_fsi_step(m, c, context, failure, dt_try)
+    type(model), intent(in)        :: m        !< the model
+    type(fsi_state), intent(inout) :: c        !< the coupled system (solids restored)
+    character(len=*), intent(in)   :: context  !< the failed step, for messages
+    character(len=*), intent(in)   :: failure  !< why it failed
+    real(dp), intent(inout)        :: dt_try   !< step tried, halved on return [s]
+    character(len=32) :: num
+    call solid_restore_step(c%s)
+    dt_try = 0.5_dp * dt_try
+    if (dt_try < m%time%dt_min) call fatal_error('run_fsi_model', context//': '//trim(failure)// &
+         '; no smaller step allowed (DT_MIN), run stopped (last checkpoint kept)', exit_numerical)
+    write (num, '(es10.3)') dt_try
+    call warning_message('run_fsi_model', context//': '//trim(failure)//'; retrying with dt = '// &
+         trim(adjustl(num))//' s')
+    call solid_prepare_step(c%s, c%s%t - c%s%dt + dt_try, dt_try, 1.0_dp)
+  end subroutine retry_smaller_fsi_step
 
   !> Fluid mesh around the solids' current contours; the interface midpoints placed on the
   !> solid nodes; the curved walls snapped.
