@@ -15,7 +15,8 @@ module fsi_run
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
        solid_share_equations, body_ids, mode_euler, mode_trapezoidal
-  use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields
+  use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields, &
+       add_track_keys, put_solid_state, get_solid_state
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -196,12 +197,9 @@ contains
     call ckpt_put_int(ck, 'fluid_edge', q%edge)
     call ckpt_put_int(ck, 'fluid_edge_marker', reshape(q%edge_marker, [1, q%nedge]))
     call ckpt_put_real(ck, 'fluid_u', u)
+    call put_solid_state(ck, c%s)
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
-       call ckpt_put_real(ck, trim(tag)//'u', c%s%bodies(b)%u)
-       call ckpt_put_real(ck, trim(tag)//'v', c%s%bodies(b)%v)
-       call ckpt_put_real(ck, trim(tag)//'p', reshape(c%s%bodies(b)%p, [1, size(c%s%bodies(b)%p)]))
-       call ckpt_put_real(ck, trim(tag)//'f_t', c%s%bodies(b)%f_t)
        call ckpt_put_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
     end do
     call ckpt_write(ck, path)
@@ -238,13 +236,9 @@ contains
     call ckpt_get_int(ck, 'fluid_edge_marker', ia)
     q%edge_marker = ia(1, :)
     call ckpt_get_real(ck, 'fluid_u', u)
+    call get_solid_state(ck, c%s)
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
-       call ckpt_get_real(ck, trim(tag)//'u', c%s%bodies(b)%u)
-       call ckpt_get_real(ck, trim(tag)//'v', c%s%bodies(b)%v)
-       call ckpt_get_real(ck, trim(tag)//'p', ra)
-       c%s%bodies(b)%p = ra(1, :)
-       call ckpt_get_real(ck, trim(tag)//'f_t', c%s%bodies(b)%f_t)
        call ckpt_get_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
     end do
   end subroutine read_fsi_checkpoint
@@ -555,12 +549,7 @@ contains
     call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
     call json_add(doc, 'drag', total_body_force(1), stat, msg); call check()
     call json_add(doc, 'lift', total_body_force(2), stat, msg); call check()
-    do k = 1, size(m%tracks)
-       associate (body => c%s%bodies(m%tracks(k)%solid))
-         call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg); call check()
-         call json_add(doc, 'uy_'//trim(m%tracks(k)%name), body%u(2, tracks(k)), stat, msg); call check()
-       end associate
-    end do
+    call add_track_keys(doc, m, c%s, tracks)
     call json_begin_object(doc, 'solids', stat, msg); call check()
     do k = 1, size(rep_b)
        call json_begin_object(doc, trim(m%solids(k)%name), stat, msg); call check()

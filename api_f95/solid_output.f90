@@ -10,10 +10,12 @@ module solid_output
   use results_hdf5, only: results_add_mesh, results_has_mesh, results_node_field, results_cell_field
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
+  use json_writer, only: json_doc, json_add
+  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_get_real
   implicit none
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
-  public :: body_centroid
+  public :: body_centroid, add_track_keys, put_solid_state, get_solid_state
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -72,6 +74,56 @@ contains
     xc = xc / vtot
     vc = vc / vtot
   end subroutine body_centroid
+
+  !> summary.json keys ux_<track>, uy_<track> [m] of every tracked point.
+  subroutine add_track_keys(doc, m, s, tracks)
+    type(json_doc), intent(inout) :: doc        !< the open summary
+    type(model), intent(in)       :: m          !< the model
+    type(solid_state), intent(in) :: s          !< the solids
+    integer, intent(in)           :: tracks(:)  !< tracked nodes
+    integer :: k, stat
+    character(len=256) :: msg
+    do k = 1, size(m%tracks)
+       associate (body => s%bodies(m%tracks(k)%solid))
+         call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg)
+         if (stat == 0) call json_add(doc, 'uy_'//trim(m%tracks(k)%name), body%u(2, tracks(k)), &
+              stat, msg)
+       end associate
+       if (stat /= 0) call fatal_error('add_track_keys', trim(msg), exit_internal)
+    end do
+  end subroutine add_track_keys
+
+  !> Store every body's state (u, v, element pressures, F_t) in a checkpoint.
+  subroutine put_solid_state(ck, s)
+    type(checkpoint), intent(inout) :: ck  !< the checkpoint being built
+    type(solid_state), intent(in)   :: s   !< the solids
+    integer :: b
+    character(len=16) :: tag
+    do b = 1, size(s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_put_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_put_real(ck, trim(tag)//'v', s%bodies(b)%v)
+       call ckpt_put_real(ck, trim(tag)//'p', reshape(s%bodies(b)%p, [1, size(s%bodies(b)%p)]))
+       call ckpt_put_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
+    end do
+  end subroutine put_solid_state
+
+  !> Restore what put_solid_state stored (the bodies set up from the deck).
+  subroutine get_solid_state(ck, s)
+    type(checkpoint), intent(in)     :: ck  !< the checkpoint read
+    type(solid_state), intent(inout) :: s   !< the solids
+    real(dp), allocatable :: ra(:,:)
+    integer :: b
+    character(len=16) :: tag
+    do b = 1, size(s%bodies)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_get_real(ck, trim(tag)//'v', s%bodies(b)%v)
+       call ckpt_get_real(ck, trim(tag)//'p', ra)
+       s%bodies(b)%p = ra(1, :)
+       call ckpt_get_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
+    end do
+  end subroutine get_solid_state
 
   !> History columns of a solid run.
   subroutine solid_history_columns(m, cols)

@@ -7,7 +7,7 @@ module solid_run
   use solid_problem, only: solid_state, solid_setup, solid_prepare_step, solid_restore_step, &
        solid_finish_step, mode_static, mode_euler, mode_trapezoidal
   use solid_output, only: track_nodes, body_volume, solid_history_columns, solid_history_row, &
-       write_solid_fields
+       write_solid_fields, add_track_keys, put_solid_state, get_solid_state
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
@@ -145,17 +145,9 @@ contains
     integer, intent(in)           :: step    !< the step
     real(dp), intent(in)          :: t, dt_try  !< time, step size in use [s]
     type(checkpoint) :: ck
-    integer :: b
-    character(len=16) :: tag
     call ckpt_put_int(ck, 'step', reshape([step], [1, 1]))
     call ckpt_put_real(ck, 'time', reshape([t, dt_try], [2, 1]))
-    do b = 1, size(s%bodies)
-       write (tag, '(a,i0,a)') 'solid', b, '_'
-       call ckpt_put_real(ck, trim(tag)//'u', s%bodies(b)%u)
-       call ckpt_put_real(ck, trim(tag)//'v', s%bodies(b)%v)
-       call ckpt_put_real(ck, trim(tag)//'p', reshape(s%bodies(b)%p, [1, size(s%bodies(b)%p)]))
-       call ckpt_put_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
-    end do
+    call put_solid_state(ck, s)
     call ckpt_write(ck, path)
   end subroutine write_solid_checkpoint
 
@@ -168,22 +160,13 @@ contains
     type(checkpoint) :: ck
     integer, allocatable :: ia(:,:)
     real(dp), allocatable :: ra(:,:)
-    integer :: b
-    character(len=16) :: tag
     call ckpt_read(ck, path)
     call ckpt_get_int(ck, 'step', ia)
     step = ia(1, 1)
     call ckpt_get_real(ck, 'time', ra)
     t = ra(1, 1)
     dt_try = ra(2, 1)
-    do b = 1, size(s%bodies)
-       write (tag, '(a,i0,a)') 'solid', b, '_'
-       call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
-       call ckpt_get_real(ck, trim(tag)//'v', s%bodies(b)%v)
-       call ckpt_get_real(ck, trim(tag)//'p', ra)
-       s%bodies(b)%p = ra(1, :)
-       call ckpt_get_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
-    end do
+    call get_solid_state(ck, s)
   end subroutine read_solid_checkpoint
 
   !> After a failed step: restore the state and halve the step; below the smallest step allowed
@@ -230,12 +213,7 @@ contains
     call json_add(doc, 'dofs', int(s%neq), stat, msg); call check()
     call json_add(doc, 'steps', nsteps, stat, msg); call check()
     call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
-    do k = 1, size(m%tracks)
-       associate (body => s%bodies(m%tracks(k)%solid))
-         call json_add(doc, 'ux_'//trim(m%tracks(k)%name), body%u(1, tracks(k)), stat, msg); call check()
-         call json_add(doc, 'uy_'//trim(m%tracks(k)%name), body%u(2, tracks(k)), stat, msg); call check()
-       end associate
-    end do
+    call add_track_keys(doc, m, s, tracks)
     call json_begin_object(doc, 'solids', stat, msg); call check()
     do k = 1, size(s%bodies)
        call json_begin_object(doc, trim(m%solids(k)%name), stat, msg); call check()
