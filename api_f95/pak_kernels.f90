@@ -3,7 +3,7 @@
 module pak_kernels
   implicit none
   private
-  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4vl, edg2pr
+  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4vl, edg2pr, sup2sg
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE.
@@ -64,5 +64,12 @@ module pak_kernels
        integer, intent(in)           :: iaxi
        double precision, intent(out) :: fe(4), ske(4,4)
      end subroutine edg2pr
+     !> Elastic support node-segment: forces FE and tangent SKE = dFE/dXE (pak_f77/supports).
+     subroutine sup2sg(xe, prm, iopt, fe, ske, gs, ierr)
+       double precision, intent(in)  :: xe(2,3), prm(4)
+       integer, intent(in)           :: iopt(4)
+       double precision, intent(out) :: fe(6), ske(6,6), gs(2)
+       integer, intent(out)          :: ierr
+     end subroutine sup2sg
   end interface
 end module pak_kernels

@@ -1,0 +1,131 @@
+      SUBROUTINE SUP2SG(XE, PRM, IOPT, FE, SKE, GS, IERR)
+C-----------------------------------------------------------------------
+C     Purpose: elastic support between a node P and a straight segment
+C     S = (A, B) of another body or a wall, in CURRENT positions: the
+C     nodal forces and their exact derivative with respect to the six
+C     node coordinates (solid-solid interaction, docs/theory.md sec. 4).
+C
+C     Geometry: s = (xp - xa).t / |t|^2, t = xb - xa. For 0 <= s <= 1
+C     the closest point is xc = xa + s t and n is the segment normal;
+C     beyond an end (s < 0 or s > 1) s is clamped, xc is that end and
+C     n = sigma (xp - xc)/|xp - xc|. Gap g = (xp - xc).n.
+C     Normal (IOPT(2)):
+C       1 ORIENTED: the segment's body lies on the left of A->B, so
+C         n = (t_y, -t_x)/|t| points out of it; g < 0 is penetration
+C         and the linear law keeps pushing P out (continuous through
+C         g = 0). Beyond an end sigma = sign((xp - xc).(t_y, -t_x)).
+C       2 SIDE OF P: n is the unit normal on the side where P is
+C         (sigma chosen so that g = |xp - xc| >= 0); for segments whose
+C         orientation is unknown. Undefined when P is ON the segment.
+C     Force law (IOPT(1)), active only for g < d, else FE = SKE = 0:
+C       1 LINEAR:  f = k (d - g)
+C       2 BARRIER: f = k d^2 (1/g - 1/d), g in (0, d) (same slope -k at
+C         g = d, infinite at g -> 0, so a gap never closes)
+C     Forces (EXTERNAL forces on the nodes, the sign of EDG2PR: the
+C     assembler SUBTRACTS FE from R = F_int - F_ext and SKE from K):
+C       on P:  +f n,   on A: -(1 - s) f n,   on B: -s f n.
+C     They sum to zero exactly and their moment about any point is
+C     exactly zero, since xp - xc = g n is parallel to n.
+C
+C     XE(2,3)   (I) current coordinates of P, A, B (columns)       [m]
+C     PRM(4)    (I) PRM(1) = d interaction distance > 0            [m]
+C                   PRM(2) = k support stiffness >= 0 (force per
+C                   length of gap per support)              [N/m/m]
+C                   PRM(3:4) spare, must be 0
+C     IOPT(4)   (I) IOPT(1) law: 1 linear, 2 barrier
+C                   IOPT(2) normal: 1 oriented, 2 side of P
+C                   IOPT(3:4) spare, must be 0                    [-]
+C     FE(6)     (O) forces (P x,y, A x,y, B x,y), external     [N/m]
+C     SKE(6,6)  (O) dFE/dXE, columns (xp,yp, xa,ya, xb,yb)   [N/m/m]
+C     GS(2)     (O) GS(1) = gap g [m], GS(2) = clamped s [-] (set
+C                   whenever IERR is 0 or 4)
+C     IERR      (O) 0 ok; 1 degenerate segment |t| <= 1e-12 d; 2 bad
+C                   IOPT; 3 bad PRM; 4 normal undefined (side mode, P
+C                   on the segment) or g <= 0 with the barrier law.
+C                   On error FE = SKE = 0.
+C-----------------------------------------------------------------------
+      IMPLICIT NONE
+      DOUBLE PRECISION XE(2,3), PRM(4), FE(6), SKE(6,6), GS(2)
+      INTEGER IOPT(4), IERR
+      INTEGER LAWLIN, LAWBAR, NRMORI, NRMSID
+      PARAMETER (LAWLIN = 1, LAWBAR = 2, NRMORI = 1, NRMSID = 2)
+      DOUBLE PRECISION ZERO, ONE, EPSSEG
+      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0, EPSSEG = 1.0D-12)
+      DOUBLE PRECISION T(2), W(2), AL2, S, SIGMA, G, F, DF
+      DOUBLE PRECISION AN(2), DG(6), DN(2,6), DS(6), WN(3), DWN(3,6)
+      INTEGER I, Q, IN, IEND
+C
+      CALL SUPZER(FE, SKE)
+      GS(1) = ZERO
+      GS(2) = ZERO
+      IERR = 0
+      IF ((IOPT(1) .NE. LAWLIN .AND. IOPT(1) .NE. LAWBAR) .OR.
+     &    (IOPT(2) .NE. NRMORI .AND. IOPT(2) .NE. NRMSID) .OR.
+     &    IOPT(3) .NE. 0 .OR. IOPT(4) .NE. 0) THEN
+         IERR = 2
+         RETURN
+      END IF
+      IF (.NOT. (PRM(1) .GT. ZERO) .OR. .NOT. (PRM(2) .GE. ZERO) .OR.
+     &    PRM(3) .NE. ZERO .OR. PRM(4) .NE. ZERO) THEN
+         IERR = 3
+         RETURN
+      END IF
+      T(1) = XE(1,3) - XE(1,2)
+      T(2) = XE(2,3) - XE(2,2)
+      AL2 = T(1)**2 + T(2)**2
+      IF (SQRT(AL2) .LE. EPSSEG*PRM(1)) THEN
+         IERR = 1
+         RETURN
+      END IF
+      W(1) = XE(1,1) - XE(1,2)
+      W(2) = XE(2,1) - XE(2,2)
+      S = (W(1)*T(1) + W(2)*T(2))/AL2
+C     Side of P with respect to the oriented normal (t_y, -t_x).
+      IF (W(1)*T(2) - W(2)*T(1) .GE. ZERO) THEN
+         SIGMA = ONE
+      ELSE
+         SIGMA = -ONE
+      END IF
+      IF (S .GE. ZERO .AND. S .LE. ONE) THEN
+         IF (IOPT(2) .EQ. NRMORI) SIGMA = ONE
+         CALL SUPGSG(XE, SIGMA, S, G, AN, DG, DN, DS)
+         IF (IOPT(2) .EQ. NRMSID .AND. G .LE. ZERO) IERR = 4
+      ELSE
+         IF (IOPT(2) .EQ. NRMSID) SIGMA = ONE
+         IF (S .LT. ZERO) THEN
+            IEND = 2
+            S = ZERO
+         ELSE
+            IEND = 3
+            S = ONE
+         END IF
+         CALL SUPGEN(XE, IEND, SIGMA, G, AN, DG, DN)
+         DO Q = 1, 6
+            DS(Q) = ZERO
+         END DO
+      END IF
+      GS(1) = G
+      GS(2) = S
+      IF (IERR .NE. 0) RETURN
+      CALL SUPLAW(IOPT(1), PRM(1), PRM(2), G, F, DF, IERR)
+      IF (IERR .NE. 0) RETURN
+C     Force weights of P, A, B and their derivatives.
+      WN(1) = ONE
+      WN(2) = -(ONE - S)
+      WN(3) = -S
+      DO Q = 1, 6
+         DWN(1,Q) = ZERO
+         DWN(2,Q) = DS(Q)
+         DWN(3,Q) = -DS(Q)
+      END DO
+      DO IN = 1, 3
+         DO I = 1, 2
+            FE(2*(IN-1)+I) = WN(IN)*F*AN(I)
+            DO Q = 1, 6
+               SKE(2*(IN-1)+I,Q) = WN(IN)*(DF*DG(Q)*AN(I) + F*DN(I,Q))
+     &                           + DWN(IN,Q)*F*AN(I)
+            END DO
+         END DO
+      END DO
+      RETURN
+      END

@@ -1,0 +1,66 @@
+!> Helpers shared by the SSI tests in tests/ssi: check reporting, the final verdict, seeded
+!> random numbers, and a random valid support configuration. Test-only module.
+module ssi_test_kit
+  use pakfsi_kinds, only: dp
+  implicit none
+  private
+  public :: check_le, finish, seed_random, uniform, segment_normal
+
+contains
+
+  !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure (NaN fails).
+  subroutine check_le(what, measured, tol, nfail)
+    character(len=*), intent(in) :: what     !< description of the check, with its reference
+    real(dp), intent(in)         :: measured !< measured deviation (same unit as tol)
+    real(dp), intent(in)         :: tol      !< tolerance: pass when measured <= tol
+    integer, intent(inout)       :: nfail    !< failure counter, incremented on failure
+    character(len=4) :: verdict
+    if (measured <= tol) then
+       verdict = 'PASS'
+    else
+       verdict = 'FAIL'
+       nfail = nfail + 1
+    end if
+    write (*, '(a,1x,a,": measured ",es10.3,"  tol ",es9.2)') verdict, what, measured, tol
+  end subroutine check_le
+
+  !> Print the verdict and exit 0 when nfail = 0, else 1.
+  subroutine finish(name, nfail)
+    character(len=*), intent(in) :: name   !< test name
+    integer, intent(in)          :: nfail  !< number of failed checks
+    if (nfail /= 0) then
+       write (*, '(3a,i0,a)') 'FAIL ', name, ': ', nfail, ' checks failed'
+       call exit(1)
+    end if
+    write (*, '(3a)') 'PASS ', name, ': all checks passed'
+  end subroutine finish
+
+  !> Seed the intrinsic generator reproducibly.
+  subroutine seed_random(seed)
+    integer, intent(in) :: seed  !< seed value
+    integer :: n, i
+    integer, allocatable :: put(:)
+    call random_seed(size=n)
+    allocate (put(n))
+    do i = 1, n
+       put(i) = seed + 7919 * i
+    end do
+    call random_seed(put=put)
+  end subroutine seed_random
+
+  !> A uniform random number in [lo, hi).
+  real(dp) function uniform(lo, hi)
+    real(dp), intent(in) :: lo, hi  !< bounds
+    real(dp) :: r
+    call random_number(r)
+    uniform = lo + (hi - lo) * r
+  end function uniform
+
+  !> Unit tangent and oriented outward normal (t_y, -t_x) of segment a -> b.
+  pure subroutine segment_normal(xa, xb, th, an)
+    real(dp), intent(in)  :: xa(2), xb(2)  !< segment ends [m]
+    real(dp), intent(out) :: th(2), an(2)  !< unit tangent, unit normal [-]
+    th = (xb - xa) / norm2(xb - xa)
+    an = [th(2), -th(1)]
+  end subroutine segment_normal
+end module ssi_test_kit
