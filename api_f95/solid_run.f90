@@ -51,6 +51,7 @@ contains
     if (.not. m%time%steady) mode = merge(mode_trapezoidal, mode_euler, &
          m%time%scheme == scheme_trapezoidal)
     t0 = wall_time()
+    if (mode == mode_static) call warn_unsupported_bodies(m)
     call solid_setup(s, m, mode)
     call solver_open(solver, m%solver%kind)
     call solver_set_pattern(solver, s%neq, s%irow, s%jcol)
@@ -136,6 +137,21 @@ contains
          mode == mode_static .or. t >= m%time%end_time - 1.0e-9_dp * dt, st, times)
     call solver_close(solver)
   end subroutine run_solid_model
+
+  !> Statics: warn about a body with no clamp, roller or anchor (its rigid motions are not
+  !> determined; the linear solver then returns one of infinitely many states).
+  subroutine warn_unsupported_bodies(m)
+    type(model), intent(in) :: m  !< the model
+    integer :: b
+    do b = 1, size(m%solids)
+       associate (sp => m%solids(b))
+         if (size(sp%clamped) + size(sp%support_x) + size(sp%support_y) + size(sp%anchors, 2) == 0) &
+              call warning_message('run_solid_model', 'solid '//trim(sp%name)//' has no *CLAMP, '// &
+              '*SUPPORT or *ANCHOR: in a static run its rigid motion is undetermined (the result '// &
+              'is one of many; use *TRANSIENT or hold it)')
+       end associate
+    end do
+  end subroutine warn_unsupported_bodies
 
   !> Checkpoint of a solid dynamics run after `step` (atomic): every body's u, v, p, F_t, the
   !> time and the step size in use.
