@@ -91,7 +91,8 @@ contains
     do while ((mode == mode_static .and. step < nsteps) .or. &
          (mode /= mode_static .and. t < m%time%end_time - 1.0e-9_dp * dt))
        if (mode /= mode_static) dt_try = min(dt_try, m%time%end_time - t)
-       lam = real(step + 1, dp) / nsteps
+       lam = 1.0_dp
+       if (mode == mode_static) lam = real(step + 1, dp) / nsteps
        call solid_prepare_step(s, t + dt_try, dt_try, lam)
        write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step + 1, ' (t = ', t + dt_try, &
             ' s, load ', lam, ')'
