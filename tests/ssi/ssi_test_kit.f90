@@ -1,28 +1,14 @@
-!> Helpers shared by the SSI tests in tests/ssi: check reporting, the final verdict, seeded
+!> Helpers shared by the SSI tests in tests/ssi: check reporting (check_le, from the kernel tests'
+!> kit), the final verdict, seeded
 !> random numbers, and a random valid support configuration. Test-only module.
 module ssi_test_kit
   use pakfsi_kinds, only: dp
+  use pakf77_test_kit, only: check_le
   implicit none
   private
   public :: check_le, finish, seed_random, uniform, segment_normal
 
 contains
-
-  !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure (NaN fails).
-  subroutine check_le(what, measured, tol, nfail)
-    character(len=*), intent(in) :: what     !< description of the check, with its reference
-    real(dp), intent(in)         :: measured !< measured deviation (same unit as tol)
-    real(dp), intent(in)         :: tol      !< tolerance: pass when measured <= tol
-    integer, intent(inout)       :: nfail    !< failure counter, incremented on failure
-    character(len=4) :: verdict
-    if (measured <= tol) then
-       verdict = 'PASS'
-    else
-       verdict = 'FAIL'
-       nfail = nfail + 1
-    end if
-    write (*, '(a,1x,a,": measured ",es10.3,"  tol ",es9.2)') verdict, what, measured, tol
-  end subroutine check_le
 
   !> Print the verdict and exit 0 when nfail = 0, else 1.
   subroutine finish(name, nfail)

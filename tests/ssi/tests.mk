@@ -5,16 +5,20 @@
 .DEFAULT_GOAL := all
 SSI_TEST_SRC := $(TOP)/tests/ssi
 SSI_TEST_OBJ := $(BUILD)/tests/ssi
+# check_le comes from the kernel tests' kit (built by tests/pak_f77/tests.mk).
+SSI_PAKF77_KIT := $(BUILD)/tests/pak_f77
 SSI_TESTS    := test_ssi_kernel_tangent test_ssi_kernel_equilibrium test_ssi_pressed_bodies \
                 test_ssi_search_bruteforce test_ssi_errors
 TEST_PROGRAMS += $(addprefix $(TESTBIN)/,$(SSI_TESTS))
 
-$(SSI_TEST_OBJ)/ssi_test_kit.o: $(SSI_TEST_SRC)/ssi_test_kit.f90 $(PAKAPI_LIB)
+$(SSI_TEST_OBJ)/ssi_test_kit.o: $(SSI_TEST_SRC)/ssi_test_kit.f90 $(PAKAPI_LIB) \
+		$(SSI_PAKF77_KIT)/pakf77_test_kit.o
 	@mkdir -p $(SSI_TEST_OBJ)
-	$(FC) $(F95FLAGS) -I$(MODDIR) -J$(SSI_TEST_OBJ) -c $< -o $@
+	$(FC) $(F95FLAGS) -I$(MODDIR) -I$(SSI_PAKF77_KIT) -J$(SSI_TEST_OBJ) -c $< -o $@
 
 $(addprefix $(TESTBIN)/,$(SSI_TESTS)): $(TESTBIN)/%: $(SSI_TEST_SRC)/%.f90 \
 		$(SSI_TEST_OBJ)/ssi_test_kit.o $(PAKAPI_LIB) $(PAKF77_LIB)
 	@mkdir -p $(TESTBIN)
-	$(FC) $(F95FLAGS) -I$(MODDIR) -I$(SSI_TEST_OBJ) $< $(SSI_TEST_OBJ)/ssi_test_kit.o \
+	$(FC) $(F95FLAGS) -I$(MODDIR) -I$(SSI_TEST_OBJ) -I$(SSI_PAKF77_KIT) $< $(SSI_TEST_OBJ)/ssi_test_kit.o \
+		$(SSI_PAKF77_KIT)/pakf77_test_kit.o \
 		$(PAKAPI_LIB) $(PAKF77_LIB) -o $@
