@@ -23,7 +23,7 @@ module fsi_run
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
        close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields, reopen_outputs, &
-       add_timing_block
+       add_timing_block, begin_run_summary
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
@@ -539,13 +539,7 @@ contains
     type(json_doc) :: doc
     integer :: stat, k
     character(len=256) :: msg
-    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
-    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
-    call json_add(doc, 'analysis', 'fsi', stat, msg); call check()
-    call json_add(doc, 'complete', complete, stat, msg); call check()
-    call json_add(doc, 'dofs', int(c%neq), stat, msg); call check()
-    call json_add(doc, 'steps', nsteps, stat, msg); call check()
-    call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
+    call begin_run_summary(doc, dir, m, 'fsi', complete, int(c%neq), nsteps, total_iter)
     call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
     call json_add(doc, 'drag', total_body_force(1), stat, msg); call check()
     call json_add(doc, 'lift', total_body_force(2), stat, msg); call check()

@@ -18,7 +18,7 @@ module run_output
   public :: run_quantities, open_history, write_history_row, write_summary
   public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
-  public :: col_len, reopen_outputs, add_timing_block
+  public :: col_len, reopen_outputs, add_timing_block, begin_run_summary
 
   integer, parameter :: col_len = 48
 
@@ -285,6 +285,33 @@ contains
       if (stat /= 0) call fatal_error('write_summary', trim(msg), exit_internal)
     end subroutine check
   end subroutine write_summary
+
+  !> Open summary.json of a solid or FSI run and write its common head: title, analysis kind,
+  !> whether every step was done, DOFs, steps and Newton iterations.
+  subroutine begin_run_summary(doc, dir, m, analysis, complete, dofs, steps, iterations)
+    type(json_doc), intent(inout) :: doc         !< the summary, opened here
+    character(len=*), intent(in)  :: dir         !< output folder
+    type(model), intent(in)       :: m           !< the model
+    character(len=*), intent(in)  :: analysis    !< 'solid' or 'fsi'
+    logical, intent(in)           :: complete    !< every step of the deck done
+    integer, intent(in)           :: dofs        !< equations of the last step
+    integer, intent(in)           :: steps       !< steps run
+    integer, intent(in)           :: iterations  !< Newton iterations of the run
+    integer :: stat
+    character(len=256) :: msg
+    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
+    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
+    call json_add(doc, 'analysis', analysis, stat, msg); call check()
+    call json_add(doc, 'complete', complete, stat, msg); call check()
+    call json_add(doc, 'dofs', dofs, stat, msg); call check()
+    call json_add(doc, 'steps', steps, stat, msg); call check()
+    call json_add(doc, 'newton_iterations', iterations, stat, msg); call check()
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('begin_run_summary', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine begin_run_summary
 
   !> The 'timing' object of summary.json: wall time per phase [s] and peak memory [bytes]. The
   !> same keys in every kind of run (phases a run does not have are 0).

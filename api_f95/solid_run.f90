@@ -12,7 +12,7 @@ module solid_run
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, open_history_columns, append_history, open_results, &
        close_outputs, col_len, ordering_name, begin_output_step, end_output_step, add_timing_block, &
-       reopen_outputs
+       reopen_outputs, begin_run_summary
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t
@@ -223,13 +223,7 @@ contains
     type(json_doc) :: doc
     integer :: stat, k
     character(len=256) :: msg
-    call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
-    call json_add(doc, 'title', trim(m%title), stat, msg); call check()
-    call json_add(doc, 'analysis', 'solid', stat, msg); call check()
-    call json_add(doc, 'complete', complete, stat, msg); call check()
-    call json_add(doc, 'dofs', int(s%neq), stat, msg); call check()
-    call json_add(doc, 'steps', nsteps, stat, msg); call check()
-    call json_add(doc, 'newton_iterations', total_iter, stat, msg); call check()
+    call begin_run_summary(doc, dir, m, 'solid', complete, int(s%neq), nsteps, total_iter)
     call add_track_keys(doc, m, s, tracks)
     call json_begin_object(doc, 'solids', stat, msg); call check()
     do k = 1, size(s%bodies)
