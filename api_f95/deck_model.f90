@@ -12,7 +12,8 @@ module deck_model
        hsize_flow, solver_mumps, solver_umfpack, coupling_monolithic, coupling_partitioned, &
        solid_spec, solid_load, mat_svk, mat_neohooke, &
        mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
-       shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal
+       shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal, contact_linear, &
+       contact_barrier, passage_spec
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
        data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
@@ -46,17 +47,22 @@ module deck_model
   integer, parameter :: axisymmetric_contour_multiple = 8 !< half disk: core n x n/2, n even
   real(dp), parameter :: incompressible_poisson = 0.5_dp  !< NU of FORMULATION=INCOMPRESSIBLE
   real(dp), parameter :: solid_relative_tolerance = 1.0e-9_dp  !< length tolerance / solid size
+  real(dp), parameter :: default_contact_distance = 0.75e-6_dp  !< *CONTACT DISTANCE [m]
+  real(dp), parameter :: default_contact_stiffness = 100.0_dp   !< *CONTACT PRESSURE / largest E [-]
+  real(dp), parameter :: default_contact_search = 2.0_dp        !< *CONTACT SEARCH [-]
+  real(dp), parameter :: default_arrest_fraction = 0.01_dp      !< *PASSAGE ARREST_FRACTION [-]
+  integer, parameter :: default_arrest_steps = 10               !< *PASSAGE ARREST_TIME / DT [-]
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
        'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY', &
-       'COUPLING']
+       'COUPLING', 'CONTACT', 'PASSAGE']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
-       'COEFFICIENTS']
+       'COEFFICIENTS', 'CONTACT']
   !> Cards that describe the fluid: refused in a solid-only deck (no outer boundary).
   character(len=kw), parameter :: fluid_keywords(*) = [character(len=kw) :: 'FLUID', 'CIRCLE', &
        'POLYGON', 'MESH', 'REFINE', 'VELOCITY', 'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', &
@@ -738,7 +744,78 @@ contains
           call read_track(d, ic, units, m)
        end select
     end do
+    allocate (m%passages(count_cards(d, 'PASSAGE')))
+    do ic = 1, d%ncards
+       select case (d%cards(ic)%keyword)
+       case ('CONTACT')
+          call read_contact(d, ic, units, m)
+       case ('PASSAGE')
+          call read_passage(d, ic, units, m, m%passages(card_rank(d, ic)))
+       end select
+    end do
   end subroutine read_solids
+
+  !> *CONTACT: elastic supports between bodies and against the NOSLIP walls (docs/theory.md 4).
+  subroutine read_contact(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids read)
+    integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
+    integer :: choice
+    call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
+         'WALLS', 'BODIES'])
+    call require_no_data(d, ic)
+    call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
+    m%contact%active = .true.
+    m%contact%line = d%cards(ic)%line
+    call get_real(d, ic, 'DISTANCE', m%contact%distance, default_contact_distance / &
+         units%length, scale=units%length)
+    call card_check(d, ic, m%contact%distance > 0.0_dp, 'DISTANCE must be > 0')
+    call get_real(d, ic, 'PRESSURE', m%contact%pressure, default_contact_stiffness * &
+         maxval(m%solids%young) / units%pressure, scale=units%pressure)
+    call card_check(d, ic, m%contact%pressure > 0.0_dp, 'PRESSURE must be > 0')
+    call get_choice(d, ic, 'LAW', [character(len=kw) :: 'LINEAR', 'BARRIER'], choice, 1)
+    m%contact%law = codes_law(choice)
+    call get_real(d, ic, 'SEARCH', m%contact%search, default_contact_search)
+    call card_check(d, ic, m%contact%search >= 1.0_dp, 'SEARCH must be >= 1 (a multiple of DISTANCE)')
+    call get_yes_no(d, ic, 'WALLS', m%contact%walls, .true.)
+    call get_yes_no(d, ic, 'BODIES', m%contact%bodies, .true.)
+    call card_check(d, ic, m%contact%walls .or. m%contact%bodies, 'WALLS=NO and BODIES=NO '// &
+         'leave nothing to interact')
+  end subroutine read_contact
+
+  !> *PASSAGE: when a solid counts as passed (its rear beyond X) or arrested (at rest).
+  subroutine read_passage(d, ic, units, m, ps)
+    type(deck), intent(in)          :: d      !< the deck
+    integer, intent(in)             :: ic     !< card index
+    type(deck_units), intent(in)    :: units  !< conversion factors
+    type(model), intent(inout)      :: m      !< the model (solids read)
+    type(passage_spec), intent(out) :: ps     !< the criterion [SI]
+    integer :: choice, j
+    logical :: stop_run
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'DIRECTION', &
+         'ARREST_FRACTION', 'ARREST_TIME', 'STOP'])
+    call require_no_data(d, ic)
+    ps%line = d%cards(ic)%line
+    ps%solid = existing_solid(d, ic, m)
+    do j = 1, card_rank(d, ic) - 1
+       call card_check(d, ic, m%passages(j)%solid /= ps%solid, 'solid '''// &
+            trim(m%solids(ps%solid)%name)//''' has a *PASSAGE card already (line '// &
+            int_text(m%passages(j)%line)//')')
+    end do
+    call get_real(d, ic, 'X', ps%pass_x, scale=units%length)
+    call get_choice(d, ic, 'DIRECTION', [character(len=kw) :: '+X', '-X'], choice, 1)
+    ps%direction = merge(1, -1, choice == 1)
+    call get_real(d, ic, 'ARREST_FRACTION', ps%arrest_fraction, default_arrest_fraction)
+    call card_check(d, ic, ps%arrest_fraction > 0.0_dp .and. ps%arrest_fraction < 1.0_dp, &
+         'ARREST_FRACTION must be in (0, 1)')
+    call card_check(d, ic, .not. m%time%steady, 'needs a *TRANSIENT run')
+    call get_real(d, ic, 'ARREST_TIME', ps%arrest_time, default_arrest_steps * m%time%dt)
+    call card_check(d, ic, ps%arrest_time > 0.0_dp, 'ARREST_TIME must be > 0 [s]')
+    call get_yes_no(d, ic, 'STOP', stop_run, .true.)
+    if (.not. stop_run) m%stop_when_decided = .false.
+  end subroutine read_passage
 
   !> *SOLID: name, material law, density, elastic and viscous constants, formulation, gravity.
   subroutine read_solid(d, ic, units, s)

@@ -57,6 +57,9 @@ module model_types
   ! Fluid-solid coupling.
   integer, parameter, public :: coupling_monolithic = 1  !< one system (the paper's strong coupling)
   integer, parameter, public :: coupling_partitioned = 2 !< explicit Dirichlet-Neumann, one pass per step
+  ! Force laws of the solid-solid interaction (*CONTACT, docs/theory.md section 4).
+  integer, parameter, public :: contact_linear = 1   !< p = P_c (d - g) / d
+  integer, parameter, public :: contact_barrier = 2  !< p = P_c d (1/g - 1/d), a gap never closes
 
   !> One piece of the closed outer boundary of the fluid domain.
   type, public :: boundary_piece
@@ -103,10 +106,19 @@ module model_types
   end type refine_spec
 
   !> Mesh-generation settings (sizes are triangle edge lengths; quads are about half of it).
+  !> Finer mesh near a polyline that is not a part of the deck (a solid contour of an FSI step):
+  !> h = size + growth * distance.
+  type, public :: size_source
+     real(dp), allocatable :: x(:,:)        !< (2, npts) polyline vertices [m]
+     real(dp) :: size = 0.0_dp              !< size on the polyline [m]
+     real(dp) :: growth = 0.2_dp            !< slope dh/dd [-]
+  end type size_source
+
   type, public :: mesh_spec
      real(dp) :: size = 0.0_dp              !< global target triangle edge length [m]
      real(dp) :: min_angle = 28.0_dp        !< minimum triangle angle [deg]
      type(refine_spec), allocatable :: refine(:)
+     type(size_source), allocatable :: near(:)  !< set per FSI step, never by the deck
      logical :: snap_curved = .true.        !< move edge midpoints of arcs/circles onto the curve
      integer :: line = 0
   end type mesh_spec
@@ -152,6 +164,32 @@ module model_types
   type, public :: solver_spec
      integer :: kind = solver_mumps
   end type solver_spec
+
+  !> Solid-solid and solid-wall interaction by elastic supports (*CONTACT): a contour node within
+  !> the interaction distance d of another body's contour or of a wall gets a support normal to
+  !> the nearest segment, carrying the contact pressure p(g) over the node's share of the contour.
+  type, public :: contact_spec
+     logical :: active = .false.
+     integer :: law = contact_linear
+     real(dp) :: distance = 0.75e-6_dp      !< interaction distance d [m]
+     real(dp) :: pressure = 0.0_dp          !< P_c: contact pressure at g = 0 (linear), at g = d/2 (barrier) [Pa]
+     real(dp) :: search = 2.0_dp            !< candidates searched within search * d at the step start [-]
+     logical :: walls = .true.              !< supports against the NOSLIP parts
+     logical :: bodies = .true.             !< supports between bodies
+     integer :: line = 0                    !< deck line of the card
+  end type contact_spec
+
+  !> Passage or arrest of a solid (*PASSAGE): passed when its rearmost point has crossed x = pass_x
+  !> in the flow direction; arrested when every node has moved slower than arrest_fraction times
+  !> the largest centroid speed seen so far, for arrest_time.
+  type, public :: passage_spec
+     integer :: solid = 0                   !< index into model%solids
+     real(dp) :: pass_x = 0.0_dp            !< [m]
+     integer :: direction = 1               !< +1 flow towards +x, -1 towards -x
+     real(dp) :: arrest_fraction = 0.01_dp  !< [-]
+     real(dp) :: arrest_time = 0.0_dp       !< [s]
+     integer :: line = 0                    !< deck line of the card
+  end type passage_spec
 
   !> A point where p and v are reported.
   type, public :: probe
@@ -237,6 +275,9 @@ module model_types
      type(time_spec) :: time
      type(newton_spec) :: newton
      type(solver_spec) :: solver
+     type(contact_spec) :: contact
+     type(passage_spec), allocatable :: passages(:)
+     logical :: stop_when_decided = .true.  !< end the run once every *PASSAGE solid passed or arrested
      type(probe), allocatable :: probes(:)
      type(force_set), allocatable :: forces(:)
      type(coefficient_spec) :: coefficients

@@ -18,13 +18,18 @@ module solid_problem
   use linear_solver, only: sparse_solver, solver_factorize
   use newton_solver, only: nonlinear_system
   use error_handling, only: fatal_error, exit_bad_input
+  use ssi_supports, only: ssi_support
+  use contact_scene, only: contact_set, body_contour, contact_build, contact_search, &
+       contact_evaluate, contact_body_of
   implicit none
   private
   public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
+  public :: solid_refresh_contacts, contact_positions
   public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
   integer, parameter :: nen = 4, ndim = 2
+  integer, parameter :: nsd = 6   !< dofs of a support: node P, segment ends A and B (x, y each)
 
   !> One body: mesh, numbering, state and its COO slots.
   type, public :: solid_body
@@ -65,6 +70,8 @@ module solid_problem
      real(dp) :: dt = 0.0_dp                 !< time step [s]
      real(dp) :: t = 0.0_dp                  !< time at the end of the step [s]
      real(dp) :: load_factor = 1.0_dp        !< static load factor [-]
+     type(contact_set) :: contact            !< elastic supports (*CONTACT), searched per step
+     integer(ik), allocatable :: sup_slot(:,:)  !< (36, nsup) COO slots of the supports, 0 = skipped
    contains
      procedure :: equation_count => solid_equation_count
      procedure :: assemble => solid_assemble
@@ -105,6 +112,7 @@ contains
        s%bodies(b)%f_ext = 0.0_dp
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
+    call setup_contacts(s)
     call number_solid_equations(s)
     call build_solid_pattern(s)
     do b = 1, size(s%bodies)
@@ -112,6 +120,52 @@ contains
     end do
     allocate (s%rfree(s%neq))
   end subroutine solid_setup
+
+  !> The contact scene of the bodies (if *CONTACT) and its supports at the initial positions.
+  subroutine setup_contacts(s)
+    type(solid_state), intent(inout) :: s  !< the solid system (meshes built)
+    type(body_contour), allocatable :: contours(:)
+    integer :: b
+    allocate (contours(size(s%bodies)))
+    do b = 1, size(s%bodies)
+       contours(b)%node = s%bodies(b)%mesh%contour
+       contours(b)%closed = .not. any(s%bodies(b)%mesh%set_names == 'axis')
+       contours(b)%nnode = s%bodies(b)%mesh%nnode
+    end do
+    call contact_build(s%m, contours, s%contact)
+    call contact_search(s%contact, contact_positions(s))
+  end subroutine setup_contacts
+
+  !> Current positions of every node of the contact scene: the bodies' x0 + u, then the walls.
+  function contact_positions(s) result(x)
+    class(solid_state), intent(in) :: s  !< the solid system
+    real(dp), allocatable :: x(:,:)      !< (2, scene nodes) [m]
+    integer :: b
+    if (.not. s%contact%active) then
+       allocate (x(2, 0))
+       return
+    end if
+    allocate (x(2, s%contact%cont%nnode))
+    do b = 1, size(s%bodies)
+       x(:, s%contact%offset(b) + 1:s%contact%offset(b + 1)) = s%bodies(b)%mesh%x0 + s%bodies(b)%u
+    end do
+    x(:, s%contact%offset(size(s%bodies) + 1) + 1:) = s%contact%xwall
+  end function contact_positions
+
+  !> Search the supports at the current positions and rebuild the COO pattern (solid-only runs,
+  !> at the start of every step); true if the pattern changed, so the solver needs it anew.
+  logical function solid_refresh_contacts(s) result(changed)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer :: b
+    changed = s%contact%active
+    if (.not. changed) return
+    call contact_search(s%contact, contact_positions(s))
+    deallocate (s%irow, s%jcol, s%vals)
+    do b = 1, size(s%bodies)
+       deallocate (s%bodies(b)%slot)
+    end do
+    call build_solid_pattern(s)
+  end function solid_refresh_contacts
 
   !> For every boundary edge, the element holding both its nodes and their local numbers.
   subroutine find_edge_owners(body)
@@ -190,6 +244,7 @@ contains
     type(body_ids), intent(in)       :: shared(:)  !< per body, the fluid ids of contour nodes
     integer :: b
     call number_solid_equations(s, nfluid, shared)
+    call contact_search(s%contact, contact_positions(s))
     deallocate (s%irow, s%jcol, s%vals, s%rfree)
     do b = 1, size(s%bodies)
        deallocate (s%bodies(b)%slot)
@@ -240,6 +295,12 @@ contains
        end do
        deallocate (eq)
     end do
+    allocate (eq(nsd))
+    do i = 1, s%contact%sup%n
+       call support_equations(s, i, eq)
+       s%nnz = s%nnz + int(count(eq > 0), ik)**2
+    end do
+    deallocate (eq)
     allocate (s%irow(s%nnz), s%jcol(s%nnz), s%vals(s%nnz))
     k = 0
     do b = 1, size(s%bodies)
@@ -263,7 +324,62 @@ contains
          deallocate (eq)
        end associate
     end do
+    call add_support_pattern(s, k)
   end subroutine build_solid_pattern
+
+  !> Append the couplings of every support (node P and the segment ends) to the COO pattern.
+  subroutine add_support_pattern(s, k)
+    type(solid_state), intent(inout) :: s  !< the solid system (irow, jcol allocated)
+    integer(ik), intent(inout)       :: k  !< entries filled so far
+    integer(ik) :: eq(nsd)
+    integer :: n, i, j
+    if (allocated(s%sup_slot)) deallocate (s%sup_slot)
+    allocate (s%sup_slot(nsd * nsd, s%contact%sup%n))
+    do n = 1, s%contact%sup%n
+       call support_equations(s, n, eq)
+       do j = 1, nsd
+          do i = 1, nsd
+             s%sup_slot(i + (j - 1) * nsd, n) = 0
+             if (eq(i) > 0 .and. eq(j) > 0) then
+                k = k + 1
+                s%irow(k) = eq(i)
+                s%jcol(k) = eq(j)
+                s%sup_slot(i + (j - 1) * nsd, n) = k
+             end if
+          end do
+       end do
+    end do
+  end subroutine add_support_pattern
+
+  !> Node j of a support: 1 the node P, 2 and 3 the segment ends A and B (scene ids).
+  pure integer function support_node(r, j) result(g)
+    type(ssi_support), intent(in) :: r  !< the support
+    integer, intent(in)           :: j  !< 1, 2 or 3
+    select case (j)
+    case (1)
+       g = r%node
+    case (2)
+       g = r%na
+    case default
+       g = r%nb
+    end select
+  end function support_node
+
+  !> Equation numbers of support n's dofs (P x, y, A x, y, B x, y; 0 on walls and fixed dofs).
+  pure subroutine support_equations(s, n, eq)
+    type(solid_state), intent(in) :: s       !< the solid system
+    integer, intent(in)           :: n       !< support
+    integer(ik), intent(out)      :: eq(nsd) !< equation numbers
+    integer :: j, g, b, local
+    associate (r => s%contact%sup%rec(n))
+      do j = 1, 3
+         g = support_node(r, j)
+         call contact_body_of(s%contact, g, b, local)
+         eq(2 * j - 1:2 * j) = 0
+         if (b > 0) eq(2 * j - 1:2 * j) = s%bodies(b)%id(:, local)
+      end do
+    end associate
+  end subroutine support_equations
 
   !> Equation numbers of element e's dofs (node-major ux, uy; then the pressure).
   pure subroutine element_equations(body, e, eq)
@@ -363,9 +479,49 @@ contains
        call add_edge_loads(s, s%bodies(b), forces_only)
        s%bodies(b)%resid = s%bodies(b)%resid - merge(1.0_dp, 0.5_dp, s%mode /= mode_trapezoidal &
             .or. forces_only) * s%bodies(b)%f_ext
+    end do
+    call add_support_forces(s, forces_only, bad)
+    if (len_trim(bad) > 0) return
+    do b = 1, size(s%bodies)
        call gather_body_residual(s, s%bodies(b), forces_only)
     end do
   end subroutine assemble_all
+
+  !> Forces and tangents of the elastic supports (external forces FE: R -= cf FE,
+  !> K -= cf cu dFE/dx).
+  subroutine add_support_forces(s, forces_only, bad)
+    class(solid_state), intent(inout) :: s           !< the solid system
+    logical, intent(in)              :: forces_only  !< no tangent
+    character(len=*), intent(inout)  :: bad          !< failure text
+    real(dp) :: cf, cu
+    integer :: n, j, i, g, b, local
+    integer(ik) :: k
+    if (.not. s%contact%active) return
+    if (s%contact%sup%n == 0) return
+    call contact_evaluate(s%contact, contact_positions(s), bad)
+    if (len_trim(bad) > 0) return
+    call mode_factors(s, forces_only, cf, cu)
+    do n = 1, s%contact%sup%n
+       associate (r => s%contact%sup%rec(n))
+         do j = 1, 3
+            g = support_node(r, j)
+            call contact_body_of(s%contact, g, b, local)
+            if (b == 0) cycle
+            s%bodies(b)%resid(:, local) = s%bodies(b)%resid(:, local) - cf * &
+                 s%contact%fe(2 * j - 1:2 * j, n)
+            s%bodies(b)%resid_abs(:, local) = s%bodies(b)%resid_abs(:, local) + cf * &
+                 abs(s%contact%fe(2 * j - 1:2 * j, n))
+         end do
+       end associate
+       if (forces_only) cycle
+       do j = 1, nsd
+          do i = 1, nsd
+             k = s%sup_slot(i + (j - 1) * nsd, n)
+             if (k > 0) s%vals(k) = s%vals(k) - cf * cu * s%contact%ske(i, j, n)
+          end do
+       end do
+    end do
+  end subroutine add_support_forces
 
   !> Coefficients of the mode: residual factor cf of the forces, du/d(unknown) cu.
   pure subroutine mode_factors(s, forces_only, cf, cu)

@@ -5,7 +5,7 @@ module solid_run
   use pakfsi_kinds, only: dp
   use model_types, only: model, scheme_trapezoidal
   use solid_problem, only: solid_state, solid_setup, solid_prepare_step, solid_restore_step, &
-       solid_finish_step, mode_static, mode_euler, mode_trapezoidal
+       solid_finish_step, mode_static, mode_euler, mode_trapezoidal, solid_refresh_contacts
   use solid_output, only: track_nodes, body_volume, solid_history_columns, solid_history_row, &
        write_solid_fields, add_track_keys, put_solid_state, get_solid_state
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -94,6 +94,7 @@ contains
        lam = 1.0_dp
        if (mode == mode_static) lam = real(step + 1, dp) / nsteps
        call solid_prepare_step(s, t + dt_try, dt_try, lam)
+       if (solid_refresh_contacts(s)) call solver_set_pattern(solver, s%neq, s%irow, s%jcol)
        write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step + 1, ' (t = ', t + dt_try, &
             ' s, load ', lam, ')'
        call newton_solve(s, solver, m%newton, trim(line), times, rep, failure)

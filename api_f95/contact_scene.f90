@@ -1,0 +1,260 @@
+!> Purpose: the solid-solid interaction scene of a run (*CONTACT, docs/theory.md section 4): the
+!> contour chains of the bodies and of the walls in one node numbering, the support search at
+!> the start of a step and the support stiffness of the contact-pressure law. Node numbering:
+!> body b's nodes are offset(b) + 1 .. offset(b) + nnode_b, the wall nodes follow them; wall
+!> nodes never move. The solid system (solid_problem) owns the equations and the assembly.
+module contact_scene
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, contact_linear, contact_barrier, bc_noslip, piece_arc, &
+       obstacle_circle, obstacle_polygon, geom_axisymmetric
+  use boundary_geometry, only: arc_point
+  use ssi_search, only: ssi_contours, ssi_chain, ssi_segments, ssi_candidates, &
+       ssi_build_segments, ssi_find_candidates, ssi_msg_len
+  use ssi_supports, only: ssi_law, ssi_support_set, ssi_build_supports, ssi_evaluate_supports, &
+       ssi_law_linear, ssi_law_barrier, ssi_normal_oriented
+  use error_handling, only: fatal_error, exit_bad_input, exit_internal
+  implicit none
+  private
+  public :: contact_build, contact_search, contact_evaluate, contact_body_of
+
+  real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
+  integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
+  real(dp), parameter :: body_pair_share = 0.5_dp !< each body of a pair carries half the law
+                                                  !< (both directions A->B and B->A are supported)
+
+  !> Contour of one body: its node ids in counter-clockwise order (the body on the left).
+  type, public :: body_contour
+     integer, allocatable :: node(:)   !< local node ids
+     logical :: closed = .true.        !< false for a half disk on the axis (axis to axis)
+     integer :: nnode = 0              !< nodes of the body's mesh
+  end type body_contour
+
+  !> Everything the supports of a run need between steps.
+  type, public :: contact_set
+     logical :: active = .false.
+     integer :: nbody = 0
+     integer, allocatable :: offset(:)        !< (nbody + 1) ids before each body; last: before the walls
+     real(dp), allocatable :: xwall(:,:)      !< (2, nwall) wall node coordinates [m]
+     type(ssi_contours) :: cont               !< the chains, global ids
+     type(ssi_segments) :: segs               !< their segments
+     type(ssi_support_set) :: sup             !< the supports of the current step
+     real(dp), allocatable :: fe(:,:)         !< (6, nsup) last forces [N/m or N/rad]
+     real(dp), allocatable :: ske(:,:,:)      !< (6, 6, nsup) last tangents
+     real(dp), allocatable :: gs(:,:)         !< (2, nsup) last gaps [m] and parameters [-]
+     real(dp) :: distance = 0.0_dp            !< d [m]
+     real(dp) :: stiffness = 0.0_dp           !< P_c / d [Pa/m]
+     real(dp) :: search = 2.0_dp              !< search radius / d
+     integer :: law = contact_linear
+     logical :: axisymmetric = .false.
+  end type contact_set
+
+contains
+
+  !> Build the chains of the bodies (contours) and of the walls (NOSLIP pieces and obstacles,
+  !> their material on the left) of model m.
+  subroutine contact_build(m, contours, cs)
+    type(model), intent(in)          :: m            !< the model (*CONTACT read)
+    type(body_contour), intent(in)   :: contours(:)  !< per body, its contour
+    type(contact_set), intent(out)   :: cs           !< the scene
+    type(ssi_chain), allocatable :: chains(:)
+    real(dp), allocatable :: xw(:,:)
+    integer :: b, ierr
+    character(len=ssi_msg_len) :: msg
+    cs%active = m%contact%active
+    if (.not. cs%active) return
+    cs%nbody = size(contours)
+    cs%distance = m%contact%distance
+    cs%stiffness = m%contact%pressure / m%contact%distance
+    cs%search = m%contact%search
+    cs%law = m%contact%law
+    cs%axisymmetric = m%fluid%geometry == geom_axisymmetric
+    allocate (cs%offset(cs%nbody + 1), chains(0), xw(2, 0))
+    cs%offset(1) = 0
+    do b = 1, cs%nbody
+       cs%offset(b + 1) = cs%offset(b) + contours(b)%nnode
+       chains = [chains, ssi_chain(b, contours(b)%closed, contours(b)%node + cs%offset(b))]
+    end do
+    if (m%contact%walls) call add_wall_chains(m, cs%offset(cs%nbody + 1), chains, xw)
+    cs%xwall = xw
+    cs%cont%nnode = cs%offset(cs%nbody + 1) + size(xw, 2)
+    cs%cont%chain = chains
+    call ssi_build_segments(cs%cont, cs%segs, ierr, msg)
+    if (ierr /= 0) call fatal_error('contact_build', 'contact chains: '//trim(msg), exit_internal)
+    allocate (cs%sup%rec(0), cs%fe(6, 0), cs%ske(6, 6, 0), cs%gs(2, 0))
+  end subroutine contact_build
+
+  !> Append one chain per NOSLIP piece of the outer loop (reversed: the loop is counter-clockwise
+  !> with the fluid on its left) and per NOSLIP obstacle (counter-clockwise, closed).
+  subroutine add_wall_chains(m, first, chains, xw)
+    type(model), intent(in)                 :: m          !< the model (geometry normalised)
+    integer, intent(in)                     :: first      !< ids before the first wall node
+    type(ssi_chain), allocatable, intent(inout) :: chains(:)  !< chains, extended
+    real(dp), allocatable, intent(inout)    :: xw(:,:)    !< wall nodes, extended [m]
+    real(dp), allocatable :: pts(:,:)
+    integer :: i, n0, i1
+    do i = 1, size(m%pieces)
+       if (m%parts(m%pieces(i)%part)%bc /= bc_noslip) cycle
+       call piece_points(m, i, pts)
+       pts = pts(:, size(pts, 2):1:-1)
+       n0 = first + size(xw, 2)
+       chains = [chains, ssi_chain(-m%pieces(i)%part, .false., [(n0 + i1, i1 = 1, size(pts, 2))])]
+       xw = reshape([reshape(xw, [size(xw)]), reshape(pts, [size(pts)])], [2, size(xw, 2) + size(pts, 2)])
+    end do
+    if (.not. allocated(m%obstacles)) return
+    do i = 1, size(m%obstacles)
+       if (m%parts(m%obstacles(i)%part)%bc /= bc_noslip) cycle
+       call obstacle_points(m, i, pts)
+       n0 = first + size(xw, 2)
+       chains = [chains, ssi_chain(-m%obstacles(i)%part, .true., [(n0 + i1, i1 = 1, size(pts, 2))])]
+       xw = reshape([reshape(xw, [size(xw)]), reshape(pts, [size(pts)])], [2, size(xw, 2) + size(pts, 2)])
+    end do
+  end subroutine add_wall_chains
+
+  !> Points of outer piece i in its direction: polyline vertices, or arc chords.
+  subroutine piece_points(m, i, pts)
+    type(model), intent(in)            :: m       !< the model
+    integer, intent(in)                :: i       !< piece index
+    real(dp), allocatable, intent(out) :: pts(:,:) !< (2, n) points [m]
+    integer :: n, j
+    associate (p => m%pieces(i))
+      if (p%kind == piece_arc) then
+         n = max(2, ceiling(wall_arc_chords * abs(p%angle_end - p%angle_start) / (2.0_dp * pi)))
+         allocate (pts(2, n + 1))
+         do j = 0, n
+            pts(:, j + 1) = arc_point(p, real(j, dp) / n)
+         end do
+      else
+         pts = p%points
+      end if
+    end associate
+  end subroutine piece_points
+
+  !> Points of obstacle i counter-clockwise, not closed: polygon vertices or circle chords.
+  subroutine obstacle_points(m, i, pts)
+    type(model), intent(in)            :: m       !< the model
+    integer, intent(in)                :: i       !< obstacle index
+    real(dp), allocatable, intent(out) :: pts(:,:) !< (2, n) points [m]
+    integer :: j
+    associate (o => m%obstacles(i))
+      if (o%kind == obstacle_circle) then
+         allocate (pts(2, wall_arc_chords))
+         do j = 1, wall_arc_chords
+            pts(:, j) = o%center + o%radius * [cos(2.0_dp * pi * (j - 1) / wall_arc_chords), &
+                 sin(2.0_dp * pi * (j - 1) / wall_arc_chords)]
+         end do
+      else
+         pts = o%points
+      end if
+    end associate
+  end subroutine obstacle_points
+
+  !> Search the supports at positions x (the start of a step): per contour node the nearest
+  !> segment of every other part within search * d; each support's stiffness is P_c / d times
+  !> the node's share of its contour projected on the segment (times its radius in axisymmetry,
+  !> times 1/2 between bodies).
+  subroutine contact_search(cs, x)
+    type(contact_set), intent(inout) :: cs      !< the scene
+    real(dp), intent(in)             :: x(:,:)  !< (2, nnode) all node positions [m]
+    type(ssi_candidates) :: cand
+    type(ssi_law) :: law
+    integer, allocatable :: prev(:), next(:)
+    integer :: i, ierr
+    character(len=ssi_msg_len) :: msg
+    if (.not. cs%active) return
+    call ssi_find_candidates(cs%segs, x, cs%search * cs%distance, cand, ierr, msg)
+    if (ierr /= 0) call fatal_error('contact_search', trim(msg), exit_internal)
+    law%law = merge(ssi_law_linear, ssi_law_barrier, cs%law == contact_linear)
+    law%normal = ssi_normal_oriented
+    law%d = cs%distance
+    law%k = cs%stiffness
+    call ssi_build_supports(cs%segs, cand, law, law, cs%sup, ierr, msg)
+    if (ierr /= 0) call fatal_error('contact_search', trim(msg), exit_bad_input)
+    call contour_neighbours(cs, prev, next)
+    do i = 1, cs%sup%n
+       associate (r => cs%sup%rec(i))
+         r%prm(2) = r%prm(2) * projected_share(x, r%node, prev(r%node), next(r%node), r%na, r%nb)
+         if (cs%axisymmetric) r%prm(2) = r%prm(2) * max(x(2, r%node), 0.0_dp)
+         if (.not. r%fixed_segment) r%prm(2) = r%prm(2) * body_pair_share
+       end associate
+    end do
+    if (allocated(cs%fe)) deallocate (cs%fe, cs%ske, cs%gs)
+    allocate (cs%fe(6, cs%sup%n), cs%ske(6, 6, cs%sup%n), cs%gs(2, cs%sup%n))
+    cs%fe = 0.0_dp
+    cs%ske = 0.0_dp
+    cs%gs = 0.0_dp
+  end subroutine contact_search
+
+  !> Contour neighbours of every body node: previous and next node along its chain (0: none).
+  subroutine contour_neighbours(cs, prev, next)
+    type(contact_set), intent(in)     :: cs            !< the scene
+    integer, allocatable, intent(out) :: prev(:), next(:)  !< (nnode) scene ids
+    integer :: c, j, n
+    allocate (prev(cs%cont%nnode), next(cs%cont%nnode))
+    prev = 0
+    next = 0
+    do c = 1, size(cs%cont%chain)
+       associate (ch => cs%cont%chain(c))
+         if (ch%part < 0) cycle
+         n = size(ch%node)
+         do j = 1, n
+            if (j > 1) prev(ch%node(j)) = ch%node(j - 1)
+            if (j < n) next(ch%node(j)) = ch%node(j + 1)
+         end do
+         if (ch%closed) then
+            prev(ch%node(1)) = ch%node(n)
+            next(ch%node(n)) = ch%node(1)
+         end if
+       end associate
+    end do
+  end subroutine contour_neighbours
+
+  !> The share of the contour a support at node p carries [m]: half of each adjacent contour
+  !> segment, projected on the supporting segment (a -> b), so a corner node does not carry the
+  !> side that does not face the segment.
+  pure real(dp) function projected_share(x, p, prev, next, a, b) result(share)
+    real(dp), intent(in) :: x(:,:)          !< (2, nnode) positions [m]
+    integer, intent(in)  :: p, prev, next   !< the node and its neighbours (0: none)
+    integer, intent(in)  :: a, b            !< the supporting segment
+    real(dp) :: n(2), t(2)
+    t = x(:, b) - x(:, a)
+    n = [t(2), -t(1)] / norm2(t)
+    share = 0.0_dp
+    if (prev > 0) share = share + 0.5_dp * abs(cross(x(:, p) - x(:, prev), n))
+    if (next > 0) share = share + 0.5_dp * abs(cross(x(:, next) - x(:, p), n))
+  contains
+    !> z component of the cross product of two plane vectors.
+    pure real(dp) function cross(u, w)
+      real(dp), intent(in) :: u(2), w(2)  !< the vectors
+      cross = u(1) * w(2) - u(2) * w(1)
+    end function cross
+  end function projected_share
+
+  !> Evaluate every support at positions x into cs%fe, cs%ske, cs%gs; bad is set (and the
+  !> step may be retried) when a gap closed under the barrier law or a kernel error occurred.
+  subroutine contact_evaluate(cs, x, bad)
+    type(contact_set), intent(inout) :: cs      !< the scene
+    real(dp), intent(in)             :: x(:,:)  !< (2, nnode) positions [m]
+    character(len=*), intent(out)    :: bad     !< failure text, '' if none
+    integer :: ierr
+    character(len=ssi_msg_len) :: msg
+    bad = ''
+    if (.not. cs%active .or. cs%sup%n == 0) return
+    call ssi_evaluate_supports(cs%sup, x, cs%fe, cs%ske, cs%gs, ierr, msg)
+    if (ierr /= 0) bad = 'contact: '//trim(msg)
+  end subroutine contact_evaluate
+
+  !> Body of global node id g and its local node number (body 0 for a wall node).
+  pure subroutine contact_body_of(cs, g, b, local)
+    type(contact_set), intent(in) :: cs        !< the scene
+    integer, intent(in)           :: g         !< global node id
+    integer, intent(out)          :: b, local  !< body (0: wall) and local node
+    do b = 1, cs%nbody
+       if (g <= cs%offset(b + 1)) then
+          local = g - cs%offset(b)
+          return
+       end if
+    end do
+    b = 0
+    local = g - cs%offset(cs%nbody + 1)
+  end subroutine contact_body_of
+end module contact_scene
