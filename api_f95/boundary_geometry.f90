@@ -100,19 +100,40 @@ contains
   end function distance_to_part
 
   !> The mesh size field (docs/mesh_formats.md), the same formula meshgen evaluates:
-  !> h(x) = min(h_global, min_k [h_k + g_k max(0, d_k(x) - r_k)]) [m].
+  !> h(x) = min(h_global, min_k [h_k + g_k max(0, d_k(x) - r_k)]) [m], and near the polylines
+  !> of m%mesh%near (the solid contours of an FSI step) h_j + g_j d_j(x).
   pure real(dp) function mesh_size_at(m, x) result(h)
     type(model), intent(in) :: m     !< the model
     real(dp), intent(in)    :: x(2)  !< point [m]
     integer :: k
     h = m%mesh%size
-    if (.not. allocated(m%mesh%refine)) return
-    do k = 1, size(m%mesh%refine)
-       associate (r => m%mesh%refine(k))
-         h = min(h, r%size + r%growth * max(0.0_dp, distance_to_part(m, r%part, x) - r%distance))
-       end associate
-    end do
+    if (allocated(m%mesh%refine)) then
+       do k = 1, size(m%mesh%refine)
+          associate (r => m%mesh%refine(k))
+            h = min(h, r%size + r%growth * max(0.0_dp, distance_to_part(m, r%part, x) - r%distance))
+          end associate
+       end do
+    end if
+    if (allocated(m%mesh%near)) then
+       do k = 1, size(m%mesh%near)
+          associate (r => m%mesh%near(k))
+            if (r%size >= h) cycle
+            h = min(h, r%size + r%growth * polyline_distance(x, r%x))
+          end associate
+       end do
+    end if
   end function mesh_size_at
+
+  !> Distance from x to the open polyline through the columns of p [m].
+  pure real(dp) function polyline_distance(x, p) result(d)
+    real(dp), intent(in) :: x(2)    !< point [m]
+    real(dp), intent(in) :: p(:,:)  !< (2, n) vertices [m]
+    integer :: j
+    d = huge(1.0_dp)
+    do j = 1, size(p, 2) - 1
+       d = min(d, segment_distance(x, p(:, j), p(:, j + 1)))
+    end do
+  end function polyline_distance
 
   !> True when part `ipart` has a curved piece (arc) or a circle obstacle.
   pure logical function part_is_curved(m, ipart)

@@ -8,7 +8,7 @@
 !> what the numbering shares equations through.
 module fsi_interface
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_part, bc_interface, obstacle_circle
+  use model_types, only: model, boundary_part, bc_interface, obstacle_circle, size_source
   use mesh_types, only: pslg, quad_mesh, solid_mesh
   use pslg_builder, only: build_fluid_pslg, obstacle_splice, loop_splice
   use solid_problem, only: solid_state
@@ -25,6 +25,8 @@ module fsi_interface
                                               !< k of solid b; 0 where the node is hidden (clamped)
   end type interface_map
 
+  !> Growth of the fluid size away from a solid contour [-].
+  real(dp), parameter :: contour_size_growth = 0.2_dp
   !> Relative tolerance for "a point lies on the obstacle's circle".
   real(dp), parameter :: on_circle_tol = 1.0e-9_dp
 
@@ -59,6 +61,7 @@ contains
     integer, allocatable :: free(:)
     integer :: b, ob
     logical, allocatable :: attached(:)
+    type(model) :: m_near
     allocate (splices(0), on_axis(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
        map%ncontour(b) = size(s%bodies(b)%mesh%contour)
@@ -74,7 +77,9 @@ contains
                spread(map%part(b), 1, (size(free) - 1) / 2))]
        end if
     end do
-    call build_fluid_pslg(m, g, splices, on_axis)
+    m_near = m
+    call add_contour_size_sources(s, m_near)
+    call build_fluid_pslg(m_near, g, splices, on_axis)
     do b = 1, size(s%bodies)
        if (.not. attached(b)) call add_solid_hole(s, b, map%part(b), g)
        call add_solid_refine(s, b, map%part(b), g)
@@ -216,6 +221,35 @@ contains
     g%nhole = g%nhole + 1
   end subroutine add_solid_hole
 
+  !> The walls are discretised finer near the solids: every solid contour becomes a size source
+  !> with the size of its interface segments (a wall beside a cell, across a thin gap, gets
+  !> segments like the cell's, so the film between them meshes with good triangles).
+  subroutine add_contour_size_sources(s, m)
+    type(solid_state), intent(in) :: s  !< the solids (current positions)
+    type(model), intent(inout)    :: m  !< the model copy whose size field is extended
+    integer :: b, k, n
+    allocate (m%mesh%near(size(s%bodies)))
+    do b = 1, size(s%bodies)
+       n = size(s%bodies(b)%mesh%contour)
+       allocate (m%mesh%near(b)%x(2, n + 1))
+       do k = 1, n + 1
+          m%mesh%near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
+       end do
+       m%mesh%near(b)%size = interface_spacing(s, b)
+       m%mesh%near(b)%growth = contour_size_growth
+    end do
+  end subroutine add_contour_size_sources
+
+  !> Length of the fluid's interface segments along solid b: two mean contour spacings [m].
+  real(dp) function interface_spacing(s, b) result(h)
+    type(solid_state), intent(in) :: s  !< the solids
+    integer, intent(in)           :: b  !< the solid
+    integer :: n, k
+    n = size(s%bodies(b)%mesh%contour)
+    h = 2.0_dp * sum([(norm2(contour_point(s, b, modulo(k, n) + 1) - contour_point(s, b, k)), &
+         k = 1, n)]) / n
+  end function interface_spacing
+
   !> Refine the fluid near solid b to its interface spacing (two contour spacings).
   subroutine add_solid_refine(s, b, part, g)
     type(solid_state), intent(in) :: s     !< the solids
@@ -223,12 +257,10 @@ contains
     integer, intent(in)           :: part  !< its interface part
     type(pslg), intent(inout)     :: g     !< the PSLG, extended
     real(dp) :: h
-    integer :: n, k
-    n = size(s%bodies(b)%mesh%contour)
-    h = 2.0_dp * sum([(norm2(contour_point(s, b, modulo(k, n) + 1) - contour_point(s, b, k)), &
-         k = 1, n)]) / n
+    h = interface_spacing(s, b)
     g%refine_marker = [g%refine_marker, part]
-    g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, 0.2_dp], [3, g%nrefine + 1])
+    g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, contour_size_growth], &
+         [3, g%nrefine + 1])
     g%nrefine = g%nrefine + 1
   end subroutine add_solid_refine
 

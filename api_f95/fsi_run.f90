@@ -30,7 +30,9 @@ module fsi_run
   use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
        ckpt_get_real, ckpt_get_int
   use c_bridge, only: pk_solver_stats_t
-  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, &
+  use passage_watch, only: watch_state, watch_step, watch_all_decided, deformation_index, &
+       contact_measures, watch_pack, watch_unpack
+  use error_handling, only: info_message, warning_message, fatal_error, exit_internal, exit_bad_input, &
        exit_numerical
   implicit none
   private
@@ -46,6 +48,9 @@ module fsi_run
      real(dp) :: xc(2) = 0.0_dp, vc(2) = 0.0_dp  !< centroid [m], mean velocity [m/s]
      real(dp) :: force(2) = 0.0_dp               !< fluid force on the body [N/m or N]
      real(dp) :: volume_ratio = 1.0_dp
+     real(dp) :: deformation = 0.0_dp            !< (L - W) / (L + W) [-]
+     real(dp) :: gap = 0.0_dp                    !< smallest support gap [m] (*CONTACT)
+     real(dp) :: contact_force(2) = 0.0_dp       !< force of the supports on the body [N/m or N]
   end type body_report
 
 contains
@@ -64,13 +69,14 @@ contains
     type(run_files) :: rf
     type(newton_report) :: rep
     type(body_report), allocatable :: rep_b(:)
+    type(watch_state), allocatable :: watch(:)
     real(dp), allocatable :: u_old(:,:), vol0(:), fforce(:,:), flux(:)
     type(solid_position), allocatable :: x_prev(:)
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
     real(dp) :: t, dt, t_start, t0
     integer :: nsteps, step, b, total_iter, mode, step0
-    logical :: complete, last
+    logical :: complete, last, decided
     real(dp) :: dt_try
     character(len=200) :: failure
     character(len=200) :: line
@@ -86,7 +92,10 @@ contains
     end do
     call track_nodes(m, c%s, tracks)
     allocate (vol0(size(c%s%bodies)), rep_b(size(c%s%bodies)), x_prev(size(c%s%bodies)), &
-         fforce(2, size(m%forces)), flux(size(m%parts)))
+         fforce(2, size(m%forces)), flux(size(m%parts)), watch(size(m%passages)))
+    if (m%contact%active .and. m%time%coupling == coupling_partitioned) call fatal_error( &
+         'run_fsi_model', trim(m%deck_file)//': *CONTACT needs *COUPLING, TYPE=MONOLITHIC', &
+         exit_bad_input)
     do b = 1, size(c%s%bodies)
        vol0(b) = body_volume(m, c%s%bodies(b))
     end do
@@ -96,7 +105,7 @@ contains
     dt_try = m%time%dt
     if (opts%restart) then
        call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step0, t, &
-            dt_try)
+            dt_try, watch)
        call reopen_outputs(rf, dir, cols, step0)
        write (line, '(a,i0)') 'pakfsi: restarting after step ', step0
        call info_message(trim(line))
@@ -147,11 +156,13 @@ contains
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
        call report_bodies(m, c, map, vol0, rep_b)
+       call watch_passages(m, c, rep_b, t, watch)
+       decided = m%stop_when_decided .and. watch_all_decided(watch)
        if (size(m%forces) > 0) call part_forces(m, q, c%f%sys%resid, fforce)
        call part_fluxes(m, q, c%f%sys%normal, c%f%u, flux)
        call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep))
        call keep_for_transfer(c, q, q_old, u_old, x_prev)
-       last = t >= m%time%end_time - 1.0e-9_dp * dt
+       last = t >= m%time%end_time - 1.0e-9_dp * dt .or. decided
        if (modulo(step, m%time%output_every) == 0 .or. last .or. step == step0 + opts%max_steps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
           call begin_output_step(rf, step, t)
@@ -159,26 +170,32 @@ contains
           call write_solid_fields(rf, m, c%s)
           call end_output_step(rf)
           call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step, &
-               t, dt_try)
+               t, dt_try, watch)
        end if
        times%output = times%output + wall_time() - t0
        if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
             wall_time() - t_start)
        dt_try = min(dt, 2.0_dp * dt_try)
-       if (step == step0 + opts%max_steps) exit
+       if (step == step0 + opts%max_steps .or. decided) exit
     end do
-    complete = t >= m%time%end_time - 1.0e-9_dp * dt
+    decided = watch_all_decided(watch)
+    complete = t >= m%time%end_time - 1.0e-9_dp * dt .or. (decided .and. m%stop_when_decided)
+    if (decided .and. t < m%time%end_time - 1.0e-9_dp * dt) then
+       write (line, '(a,es12.5,a)') 'pakfsi: every *PASSAGE solid passed or arrested at t = ', t, &
+            ' s: run ended'
+       call info_message(trim(line))
+    end if
     nsteps = step
     call close_outputs(rf)
     times%total = times%startup + times%deck + wall_time() - t_start
-    call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
-         solver_stats(solver), times)
+    call write_fsi_summary(m, c, dir, tracks, rep_b, watch, fforce, nsteps, t, total_iter, &
+         complete, solver_stats(solver), times)
     call solver_close(solver)
   end subroutine run_fsi_model
 
   !> Write the state needed to continue after `step`: the step's fluid mesh and state, the
   !> solids' states and their positions on that mesh (atomic: a killed run keeps the last one).
-  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
+  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try, watch)
     character(len=*), intent(in)     :: path       !< DIR/checkpoint.bin
     type(fsi_state), intent(in)      :: c          !< the coupled system
     type(quad_mesh), intent(in)      :: q          !< the step's fluid mesh
@@ -186,6 +203,7 @@ contains
     type(solid_position), intent(in) :: x_prev(:)  !< solid node positions on q
     integer, intent(in)              :: step       !< the step
     real(dp), intent(in)             :: t, dt_try  !< time, step size in use [s]
+    type(watch_state), intent(in)    :: watch(:)   !< the *PASSAGE watches
     type(checkpoint) :: ck
     integer :: b
     character(len=16) :: tag
@@ -198,6 +216,7 @@ contains
     call ckpt_put_int(ck, 'fluid_edge_marker', reshape(q%edge_marker, [1, q%nedge]))
     call ckpt_put_real(ck, 'fluid_u', u)
     call put_solid_state(ck, c%s)
+    call ckpt_put_real(ck, 'passage_watch', watch_pack(watch))
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_put_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
@@ -206,7 +225,7 @@ contains
   end subroutine write_fsi_checkpoint
 
   !> Read what write_fsi_checkpoint wrote (the solids already set up from the deck).
-  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
+  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try, watch)
     character(len=*), intent(in)         :: path       !< DIR/checkpoint.bin
     type(fsi_state), intent(inout)       :: c          !< the coupled system (solid states set)
     type(quad_mesh), intent(out)         :: q          !< the last fluid mesh
@@ -214,6 +233,7 @@ contains
     type(solid_position), intent(inout)  :: x_prev(:)  !< solid node positions on q
     integer, intent(out)                 :: step       !< the step the checkpoint ends
     real(dp), intent(out)                :: t, dt_try  !< its time and step size [s]
+    type(watch_state), intent(inout)     :: watch(:)   !< the *PASSAGE watches
     type(checkpoint) :: ck
     integer, allocatable :: ia(:,:)
     real(dp), allocatable :: ra(:,:)
@@ -237,6 +257,8 @@ contains
     q%edge_marker = ia(1, :)
     call ckpt_get_real(ck, 'fluid_u', u)
     call get_solid_state(ck, c%s)
+    call ckpt_get_real(ck, 'passage_watch', ra)
+    call watch_unpack(ra, watch)
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_get_real(ck, trim(tag)//'x_prev', x_prev(b)%x)
@@ -441,8 +463,38 @@ contains
        end do
        rep(b)%force = rep(b)%force * circumference_factor(m)
        rep(b)%volume_ratio = body_volume(m, c%s%bodies(b)) / vol0(b)
+       rep(b)%deformation = deformation_index(m, c%s%bodies(b))
+       call contact_measures(c%s, b, rep(b)%gap, rep(b)%contact_force)
+       rep(b)%contact_force = rep(b)%contact_force * circumference_factor(m)
     end do
   end subroutine report_bodies
+
+  !> Update the *PASSAGE watches after a converged step ending at t; report what was decided.
+  subroutine watch_passages(m, c, rep_b, t, watch)
+    type(model), intent(in)            :: m         !< the model
+    type(fsi_state), intent(in)        :: c         !< the coupled system
+    type(body_report), intent(in)      :: rep_b(:)  !< this step, per solid
+    real(dp), intent(in)               :: t         !< time [s]
+    type(watch_state), intent(inout)   :: watch(:)  !< the watches
+    character(len=200) :: line
+    integer :: k, b
+    logical :: before
+    do k = 1, size(m%passages)
+       b = m%passages(k)%solid
+       before = watch(k)%passed .or. watch(k)%arrested
+       call watch_step(m%passages(k), c%s%bodies(b), rep_b(b)%xc, rep_b(b)%vc, &
+            rep_b(b)%deformation, t, watch(k))
+       if (before) cycle
+       if (watch(k)%passed) then
+          write (line, '(3a,es12.5,a)') 'pakfsi: solid ', trim(m%solids(b)%name), ' passed at t = ', t, ' s'
+          call info_message(trim(line))
+       else if (watch(k)%arrested) then
+          write (line, '(3a,es12.5,a,es12.5,a)') 'pakfsi: solid ', trim(m%solids(b)%name), &
+               ' arrested at t = ', t, ' s, centroid x = ', rep_b(b)%xc(1), ' m'
+          call info_message(trim(line))
+       end if
+    end do
+  end subroutine watch_passages
 
   !> Columns of history.csv of an FSI run.
   subroutine fsi_history_columns(m, cols)
@@ -454,7 +506,9 @@ contains
     do k = 1, size(m%solids)
        n = trim(m%solids(k)%name)
        cols = [character(len=col_len) :: cols, 'x_'//n, 'y_'//n, 'vx_'//n, 'vy_'//n, 'fx_'//n, &
-            'fy_'//n, 'volume_ratio_'//n]
+            'fy_'//n, 'volume_ratio_'//n, 'deformation_'//n]
+       if (m%contact%active) cols = [character(len=col_len) :: cols, 'gap_min_'//n, &
+            'contact_fx_'//n, 'contact_fy_'//n]
     end do
     do k = 1, size(m%tracks)
        cols = [character(len=col_len) :: cols, 'ux_'//trim(m%tracks(k)%name), 'uy_'//trim(m%tracks(k)%name)]
@@ -483,7 +537,9 @@ contains
     integer :: k
     row = [real(step, dp), t, real(c%neq, dp), real(rep%iterations, dp), rep%resid]
     do k = 1, size(rep_b)
-       row = [row, rep_b(k)%xc, rep_b(k)%vc, rep_b(k)%force, rep_b(k)%volume_ratio]
+       row = [row, rep_b(k)%xc, rep_b(k)%vc, rep_b(k)%force, rep_b(k)%volume_ratio, &
+            rep_b(k)%deformation]
+       if (m%contact%active) row = [row, rep_b(k)%gap, rep_b(k)%contact_force]
     end do
     do k = 1, size(m%tracks)
        row = [row, c%s%bodies(m%tracks(k)%solid)%u(:, tracks(k))]
@@ -524,15 +580,17 @@ contains
   end subroutine fsi_progress
 
   !> summary.json of an FSI run.
-  subroutine write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
-       st, times)
+  subroutine write_fsi_summary(m, c, dir, tracks, rep_b, watch, fforce, nsteps, t, total_iter, &
+       complete, st, times)
     type(model), intent(in)             :: m           !< the model
     type(fsi_state), intent(in)         :: c           !< the coupled system
     character(len=*), intent(in)        :: dir         !< output folder
     integer, intent(in)                 :: tracks(:)   !< tracked nodes
     type(body_report), intent(in)       :: rep_b(:)    !< last step, per solid
+    type(watch_state), intent(in)       :: watch(:)    !< the *PASSAGE watches
     real(dp), intent(in)                :: fforce(:,:) !< last step, force sets
     integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
+    real(dp), intent(in)                :: t           !< time reached [s]
     logical, intent(in)                 :: complete    !< every step of the deck done
     type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
     type(phase_times), intent(in)       :: times       !< timers
@@ -540,7 +598,8 @@ contains
     integer :: stat, k
     character(len=256) :: msg
     call begin_run_summary(doc, dir, m, 'fsi', complete, int(c%neq), nsteps, total_iter)
-    call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
+    call json_add(doc, 'time', t, stat, msg); call check()
+    if (size(watch) > 0) call add_outcome_keys()
     call json_add(doc, 'drag', total_body_force(1), stat, msg); call check()
     call json_add(doc, 'lift', total_body_force(2), stat, msg); call check()
     call add_track_keys(doc, m, c%s, tracks)
@@ -552,6 +611,11 @@ contains
        call json_add(doc, 'fluid_force', rep_b(k)%force, stat, msg); call check()
        call json_add(doc, 'volume_ratio', rep_b(k)%volume_ratio, stat, msg); call check()
        call json_add(doc, 'max_displacement', maxval(norm2(c%s%bodies(k)%u, dim=1)), stat, msg); call check()
+       call json_add(doc, 'deformation', rep_b(k)%deformation, stat, msg); call check()
+       if (m%contact%active) then
+          call json_add(doc, 'gap_min', rep_b(k)%gap, stat, msg); call check()
+       end if
+       call add_passage_keys(k)
        call json_end_object(doc, stat, msg); call check()
     end do
     call json_end_object(doc, stat, msg); call check()
@@ -567,6 +631,39 @@ contains
     subroutine check()
       if (stat /= 0) call fatal_error('write_fsi_summary', trim(msg), exit_internal)
     end subroutine check
+    !> Top-level outcome of the *PASSAGE solids: passed (all passed; absent while undecided),
+    !> arrested (any arrested), outcome 'passed' | 'arrested' | 'undecided'.
+    subroutine add_outcome_keys()
+      if (watch_all_decided(watch)) then
+         call json_add(doc, 'passed', all(watch%passed), stat, msg); call check()
+      end if
+      call json_add(doc, 'arrested', any(watch%arrested), stat, msg); call check()
+      if (any(watch%arrested)) then
+         call json_add(doc, 'outcome', 'arrested', stat, msg); call check()
+      else if (watch_all_decided(watch)) then
+         call json_add(doc, 'outcome', 'passed', stat, msg); call check()
+      else
+         call json_add(doc, 'outcome', 'undecided', stat, msg); call check()
+      end if
+    end subroutine add_outcome_keys
+    !> Passage keys of solid k if it has a *PASSAGE card.
+    subroutine add_passage_keys(k)
+      integer, intent(in) :: k  !< the solid
+      integer :: j
+      do j = 1, size(m%passages)
+         if (m%passages(j)%solid /= k) cycle
+         call json_add(doc, 'passed', watch(j)%passed, stat, msg); call check()
+         call json_add(doc, 'arrested', watch(j)%arrested, stat, msg); call check()
+         if (watch(j)%passed) then
+            call json_add(doc, 'passage_time', watch(j)%time_passed, stat, msg); call check()
+         end if
+         if (watch(j)%arrested) then
+            call json_add(doc, 'arrest_time', watch(j)%time_arrested, stat, msg); call check()
+            call json_add(doc, 'arrest_position', watch(j)%arrest_x, stat, msg); call check()
+         end if
+         call json_add(doc, 'max_deformation', watch(j)%max_deformation, stat, msg); call check()
+      end do
+    end subroutine add_passage_keys
     !> Component i of the fluid force on all *FORCE sets and all solids together (drag, lift).
     real(dp) function total_body_force(i)
       integer, intent(in) :: i
