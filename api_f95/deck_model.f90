@@ -565,7 +565,8 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_scheme(2) = [scheme_euler, scheme_trapezoidal]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN'])
+    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN', &
+         'MAX_MOVE'])
     call require_no_data(d, ic)
     m%time%steady = .false.
     call get_real(d, ic, 'DT', m%time%dt)
@@ -579,6 +580,8 @@ contains
     call get_real(d, ic, 'DT_MIN', m%time%dt_min, m%time%dt / 1024.0_dp)
     call card_check(d, ic, m%time%dt_min > 0.0_dp .and. m%time%dt_min <= m%time%dt, &
          'DT_MIN must be > 0 and <= DT')
+    call get_real(d, ic, 'MAX_MOVE', m%time%max_move, 0.0_dp)
+    call card_check(d, ic, m%time%max_move >= 0.0_dp, 'MAX_MOVE must be >= 0 (0: fixed DT)')
   end subroutine read_transient
 
   !> *NEWTON: convergence tolerances and iteration limit.

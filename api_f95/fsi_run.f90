@@ -175,7 +175,7 @@ contains
        times%output = times%output + wall_time() - t0
        if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
             wall_time() - t_start)
-       dt_try = min(dt, 2.0_dp * dt_try)
+       dt_try = next_step_size(m, c, dt_try)
        if (step == step0 + opts%max_steps .or. decided) exit
     end do
     decided = watch_all_decided(watch)
@@ -284,6 +284,29 @@ contains
          trim(adjustl(num))//' s')
     call solid_prepare_step(c%s, c%s%t - c%s%dt + dt_try, dt_try, 1.0_dp)
   end subroutine retry_smaller_fsi_step
+
+  !> The step after a converged one of size dt_done: it grows back by at most 2 towards DT (after
+  !> a cut step) and, with MAX_MOVE > 0, is the size at which the fastest solid node would move
+  !> MAX_MOVE times its body's mean contour spacing, never below DT_MIN.
+  real(dp) function next_step_size(m, c, dt_done) result(dt_next)
+    type(model), intent(in)     :: m        !< the model
+    type(fsi_state), intent(in) :: c        !< the coupled system after the step
+    real(dp), intent(in)        :: dt_done  !< the step just done [s]
+    real(dp) :: vmax, spacing
+    integer :: b, n, k
+    dt_next = min(m%time%dt, 2.0_dp * dt_done)
+    if (m%time%max_move <= 0.0_dp) return
+    do b = 1, size(c%s%bodies)
+       associate (body => c%s%bodies(b), ct => c%s%bodies(b)%mesh%contour)
+         n = size(ct)
+         spacing = sum([(norm2(body%mesh%x0(:, ct(modulo(k, n) + 1)) + body%u(:, ct(modulo(k, n) &
+              + 1)) - body%mesh%x0(:, ct(k)) - body%u(:, ct(k))), k = 1, n)]) / n
+         vmax = maxval(norm2(body%v, dim=1))
+         if (vmax > 0.0_dp) dt_next = min(dt_next, m%time%max_move * spacing / vmax)
+       end associate
+    end do
+    dt_next = max(dt_next, m%time%dt_min)
+  end function next_step_size
 
   !> Fluid mesh around the solids' current contours; the interface midpoints placed on the
   !> solid nodes; the curved walls snapped.

@@ -147,6 +147,8 @@ module model_types
      integer :: coupling = coupling_monolithic  !< FSI coupling (*COUPLING)
      real(dp) :: dt = 0.0_dp                !< time step [s]
      real(dp) :: dt_min = 0.0_dp            !< smallest step when retrying a failed one [s] (0: dt/1024)
+     real(dp) :: max_move = 0.0_dp          !< FSI: a step moves no solid node more than this fraction
+                                            !< of its interface spacing (0: fixed DT) [-]
      real(dp) :: end_time = 0.0_dp          !< [s]
      integer :: output_every = 1            !< write fields every this many steps
   end type time_spec
