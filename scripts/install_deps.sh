@@ -7,7 +7,7 @@
 set -eu
 PKGS="gfortran g++ make pkg-config openmpi-bin libopenmpi-dev libmumps-dev libmetis-dev
 libsuitesparse-dev libhdf5-dev libcgal-dev libgmp-dev libmpfr-dev libopenblas0-pthread
-libopenblas-pthread-dev python3 python3-numpy python3-h5py python3-matplotlib time"
+libopenblas-pthread-dev python3 python3-numpy python3-h5py python3-matplotlib python3-pil time"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
