@@ -16,7 +16,7 @@ module deck_model
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
        data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
-       real_text, is_valid_name, location_error, has_param
+       real_text, is_valid_name, location_error, has_param, parameter_pairs
   use geometry_check, only: check_geometry, point_in_fluid
   implicit none
   private
@@ -75,13 +75,16 @@ module deck_model
 contains
 
   !> Read the deck `path` into m, converted to SI and fully validated (exit 2 on any error).
-  subroutine read_model(path, m)
+  subroutine read_model(path, m, overrides)
     character(len=*), intent(in) :: path  !< deck file
     type(model), intent(out)     :: m     !< the model the deck describes [SI]
+    character(len=*), intent(in), optional :: overrides(:)  !< "NAME=VALUE" deck parameter
+                                                            !< overrides (--set)
     type(deck) :: d
     type(deck_units) :: units
     integer :: ic, nparts
-    call read_deck(path, routine_name, d)
+    call read_deck(path, routine_name, d, overrides)
+    call parameter_pairs(d, m%parameters)
     m%deck_file = path
     m%fluid%equations = eq_navier_stokes
     call check_keywords(d)

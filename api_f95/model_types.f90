@@ -244,5 +244,7 @@ module model_types
      type(solid_spec), allocatable :: solids(:)
      type(track_point), allocatable :: tracks(:)
      real(dp) :: initial_velocity(2) = 0.0_dp  !< initial velocity of fluid and solids [m/s]
+     character(len=title_len), allocatable :: parameters(:,:)  !< (2, n) deck parameters in force
+                                            !< (*PARAMETER, --set): name as written, value text
   end type model
 end module model_types

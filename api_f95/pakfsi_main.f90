@@ -1,4 +1,5 @@
-!> Purpose: the pakfsi program: bin/pakfsi DECK --out DIR [--np N] [--quiet] [--help].
+!> Purpose: the pakfsi program: bin/pakfsi DECK --out DIR [--np N] [--set NAME=VALUE ...]
+!> [--quiet] [--help].
 !> Rank 0 reads the deck and runs the model; ranks > 0 serve the MUMPS calls. With --np N > 1
 !> and no MPI launcher around it, the program starts itself again under mpirun with N ranks.
 !> Exit codes: 0 done, 1 internal/environment failure, 2 bad input, 3 numerical failure.
@@ -9,7 +10,8 @@ program pakfsi_main
   use deck_model, only: read_model
   use fluid_run, only: run_fluid_model
   use solid_run, only: run_solid_model
-  use run_control, only: run_options
+  use run_control, only: run_options, setting_len
+  use deck_reader, only: is_valid_name, int_text
   use fsi_run, only: run_fsi_model
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
@@ -30,7 +32,7 @@ program pakfsi_main
   call parse_command_line(deck, outdir, nprocs_wanted, opts)
   if (nprocs_wanted > 1 .and. .not. under_mpi_launcher()) then
      ! Check the deck here first, so a bad deck fails before any MPI start-up.
-     call read_model(trim(deck), m)
+     call read_model(trim(deck), m, opts%settings)
      call relaunch_under_mpirun(nprocs_wanted, rc)
      call pk_abort(int(rc, c_int32_t))
   end if
@@ -42,7 +44,7 @@ program pakfsi_main
   end if
   times%startup = wall_time() - t0
   t0 = wall_time()
-  call read_model(trim(deck), m)
+  call read_model(trim(deck), m, opts%settings)
   times%deck = wall_time() - t0
   call run_model(m, trim(outdir), opts, times)
   call pk_parallel_finalize()
@@ -85,6 +87,7 @@ contains
     deck = ' '
     outdir = ' '
     np = 1
+    allocate (opts%settings(0))
     i = 1
     do while (i <= command_argument_count())
        call get_command_argument(i, arg)
@@ -105,6 +108,11 @@ contains
           call get_command_argument(i, arg)
           read (arg, *, iostat=ios) np
           if (ios /= 0 .or. np < 1) call usage_error('--np needs a positive integer, got '//trim(arg))
+       case ('--set')
+          i = i + 1
+          if (i > command_argument_count()) call usage_error('--set needs NAME=VALUE')
+          call get_command_argument(i, arg)
+          call add_setting(opts, arg)
        case ('--quiet', '-q')
           opts%quiet = .true.
        case ('--restart')
@@ -127,9 +135,25 @@ contains
     if (len_trim(outdir) == 0) call usage_error('no output folder given (--out DIR)')
   end subroutine parse_command_line
 
+  !> Append a --set NAME=VALUE text to the options after checking its form (NAME: a deck
+  !> parameter name; whether the deck defines it is checked when the deck is read).
+  subroutine add_setting(opts, setting)
+    type(run_options), intent(inout) :: opts     !< the options; one setting appended
+    character(len=*), intent(in)     :: setting  !< the argument after --set
+    integer :: eq
+    eq = index(setting, '=')
+    if (eq <= 1) call usage_error('--set needs NAME=VALUE, got '//trim(setting))
+    if (.not. is_valid_name(adjustl(setting(1:eq - 1))) .or. len_trim(setting(eq + 1:)) == 0) &
+         call usage_error('--set needs NAME=VALUE, got '//trim(setting))
+    if (len_trim(setting) > setting_len) call usage_error('--set '//setting(1:eq - 1)// &
+         ': longer than '//int_text(setting_len)//' characters')
+    opts%settings = [character(len=setting_len) :: opts%settings, setting]
+  end subroutine add_setting
+
   !> Print the usage text.
   subroutine print_usage()
-    write (*, '(a)') 'usage: pakfsi DECK --out DIR [--np N] [--quiet] [--restart] [--steps K]', &
+    write (*, '(a)') 'usage: pakfsi DECK --out DIR [--np N] [--set NAME=VALUE ...] [--quiet]', &
+         '              [--restart] [--steps K]', &
          '', &
          'Runs the model of the input deck DECK (format: docs/deck.md) and writes into DIR:', &
          '  summary.json   results of the run, sizes, solver facts, timings', &
@@ -140,6 +164,9 @@ contains
          'options:', &
          '  --out DIR   output folder (created if missing)', &
          '  --np N      solve with MUMPS on N MPI ranks (relaunches itself under mpirun)', &
+         '  --set NAME=VALUE   replace the value of deck parameter NAME (a *PARAMETER card of', &
+         '              the deck must define it); repeatable. Parameters are used in the deck', &
+         '              as {NAME} or {expression}, e.g. {D_CELL/2} (docs/deck.md)', &
          '  --quiet     no progress lines on stderr', &
          '  --restart   continue a run in DIR from its last checkpoint (DIR/checkpoint.bin,', &
          '              written at every output step; solid and FSI runs)', &

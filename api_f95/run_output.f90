@@ -13,6 +13,7 @@ module run_output
   use run_timers, only: phase_times
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory, PK_ORDER_METIS, PK_ORDER_AMD, PK_ORDER_PORD
   use error_handling, only: fatal_error, exit_internal, exit_numerical
+  use deck_reader, only: parse_real
   implicit none
   private
   public :: run_quantities, open_history, write_history_row, write_summary
@@ -230,6 +231,8 @@ contains
     character(len=256) :: msg
     call json_open(doc, trim(dir)//'/summary.json', stat, msg); call check()
     call json_add(doc, 'title', trim(m%title), stat, msg); call check()
+    call json_add(doc, 'complete', .true., stat, msg); call check()
+    call add_parameters_block(doc, m)
     call json_add(doc, 'equations', trim(merge('stokes       ', 'navier_stokes', &
          m%fluid%equations == eq_stokes)), stat, msg); call check()
     call json_add(doc, 'geometry', trim(merge('axisymmetric', 'planar      ', &
@@ -287,7 +290,7 @@ contains
   end subroutine write_summary
 
   !> Open summary.json of a solid or FSI run and write its common head: title, analysis kind,
-  !> whether every step was done, DOFs, steps and Newton iterations.
+  !> whether every step was done, DOFs, steps, Newton iterations and the deck parameters.
   subroutine begin_run_summary(doc, dir, m, analysis, complete, dofs, steps, iterations)
     type(json_doc), intent(inout) :: doc         !< the summary, opened here
     character(len=*), intent(in)  :: dir         !< output folder
@@ -306,12 +309,42 @@ contains
     call json_add(doc, 'dofs', dofs, stat, msg); call check()
     call json_add(doc, 'steps', steps, stat, msg); call check()
     call json_add(doc, 'newton_iterations', iterations, stat, msg); call check()
+    call add_parameters_block(doc, m)
   contains
     !> Fatal on a writer error.
     subroutine check()
       if (stat /= 0) call fatal_error('begin_run_summary', trim(msg), exit_internal)
     end subroutine check
   end subroutine begin_run_summary
+
+  !> The 'parameters' object of summary.json: each deck parameter in force (*PARAMETER, --set)
+  !> under its name as written in the deck, a number if its value text is one, else a string.
+  subroutine add_parameters_block(doc, m)
+    type(json_doc), intent(inout) :: doc  !< the open summary
+    type(model), intent(in)       :: m    !< the model (m%parameters may be unallocated: none)
+    integer :: stat, k
+    character(len=256) :: msg
+    real(dp) :: value
+    logical :: numeric
+    call json_begin_object(doc, 'parameters', stat, msg); call check()
+    if (allocated(m%parameters)) then
+       do k = 1, size(m%parameters, 2)
+          call parse_real(m%parameters(2, k), value, numeric)
+          if (numeric) then
+             call json_add(doc, trim(m%parameters(1, k)), value, stat, msg)
+          else
+             call json_add(doc, trim(m%parameters(1, k)), trim(m%parameters(2, k)), stat, msg)
+          end if
+          call check()
+       end do
+    end if
+    call json_end_object(doc, stat, msg); call check()
+  contains
+    !> Fatal on a writer error.
+    subroutine check()
+      if (stat /= 0) call fatal_error('add_parameters_block', trim(msg), exit_internal)
+    end subroutine check
+  end subroutine add_parameters_block
 
   !> The 'timing' object of summary.json: wall time per phase [s] and peak memory [bytes]. The
   !> same keys in every kind of run (phases a run does not have are 0).

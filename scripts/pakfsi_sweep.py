@@ -1,0 +1,550 @@
+"""pakfsi_sweep: parameter sweeps and critical-value searches over pakfsi decks.
+
+Shared by scripts/sweep and scripts/critical_pressure (docs/sweeps.md); importable from Python:
+
+    import sys; sys.path.insert(0, "<repo>/scripts"); import pakfsi_sweep as ps
+    run = ps.PakfsiRunner(deck, "runs/crit_d12", "P_CMH2O", settings={"D_CELL": "12"})
+    result = ps.find_critical(run, lo=2.0, hi=20.0, rtol=0.05)
+    result["critical"], result["bracket"]
+
+find_critical only calls run_case(value) -> bool (or a dict with a boolean "passed"), so it also
+searches any Python function; PakfsiRunner objects are picklable, so several searches run in
+parallel with concurrent.futures (one per core, each with its own folder).
+Only the standard library is used.
+"""
+
+import csv
+import fcntl
+import itertools
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+EXIT_OK, EXIT_INTERNAL, EXIT_USAGE, EXIT_SEARCH_FAILED = 0, 1, 2, 3
+STDERR_TAIL_LINES = 40          # lines of a failed run's stderr kept in its stderr.txt
+KILL_GRACE_S = 5.0              # wait after SIGTERM before SIGKILL on a timeout [s]
+DEFAULT_MAX_WIDEN = 3           # bracket widenings (lo/2 or 2 hi) before giving up
+NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")   # a deck parameter name (docs/deck.md)
+UNSAFE_FOLDER_CHARS = re.compile(r"[^A-Za-z0-9._+=-]")
+REPO_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_PAKFSI = os.path.join(REPO_ROOT, "bin", "pakfsi")
+
+
+class SweepError(Exception):
+    """A user-facing failure: bad command line, missing file, a search that cannot finish.
+
+    exit_code: EXIT_USAGE (2) for bad input, EXIT_SEARCH_FAILED (3) for a search that failed."""
+
+    def __init__(self, message, exit_code=EXIT_USAGE):
+        super().__init__(message)
+        self.exit_code = exit_code
+
+
+class UndecidedRun(SweepError):
+    """A run whose outcome is unknown: it crashed, or its summary.json has no boolean outcome."""
+
+    def __init__(self, message):
+        super().__init__(message, EXIT_SEARCH_FAILED)
+
+
+def error_line(routine, message):
+    """The house error line: '*ERROR in <routine>: <message>'."""
+    return f"*ERROR in {routine}: {message}"
+
+
+# ---------------------------------------------------------------------------------------------
+# Parameters and cases
+# ---------------------------------------------------------------------------------------------
+
+def parse_param_spec(spec):
+    """'NAME=v1,v2,...' -> (NAME, [v1, v2, ...]) with the values as text (passed to --set)."""
+    name, sep, values = spec.partition("=")
+    name = name.strip()
+    if not sep or not NAME_RE.match(name):
+        raise SweepError(f"--param {spec!r}: expected NAME=v1,v2,... (NAME: a letter, then "
+                         "letters, digits and _)")
+    items = [v.strip() for v in values.split(",")]
+    if not items or any(not v or " " in v or "{" in v or "}" in v for v in items):
+        raise SweepError(f"--param {spec!r}: empty value, blank or brace in a value")
+    if len(set(items)) != len(items):
+        raise SweepError(f"--param {spec!r}: a value is repeated")
+    return name, items
+
+
+def parse_setting(spec):
+    """'NAME=VALUE' -> (NAME, VALUE) for --set."""
+    name, sep, value = spec.partition("=")
+    name, value = name.strip(), value.strip()
+    if not sep or not NAME_RE.match(name) or not value:
+        raise SweepError(f"--set {spec!r}: expected NAME=VALUE")
+    return name, value
+
+
+def build_cases(params, zipped=False):
+    """The cases of a sweep, in order: a list of dicts {NAME: value text}.
+
+    params: [(NAME, [values])] in command-line order; zipped: pair the i-th values of every
+    parameter (all lists must have one length) instead of the Cartesian product (the last
+    parameter varies fastest)."""
+    if not params:
+        raise SweepError("no --param given")
+    names = [name for name, _ in params]
+    if len({n.upper() for n in names}) != len(names):
+        raise SweepError(f"a parameter is swept twice: {', '.join(names)}")
+    lists = [values for _, values in params]
+    if zipped:
+        if len({len(v) for v in lists}) != 1:
+            raise SweepError("--zip needs the same number of values for every --param, got "
+                             + ", ".join(f"{n}: {len(v)}" for n, v in params))
+        combos = zip(*lists)
+    else:
+        combos = itertools.product(*lists)
+    return [dict(zip(names, combo)) for combo in combos]
+
+
+def case_folder_name(case):
+    """Folder name of a case from its values, e.g. 'L=4__XP=3' (unsafe characters -> '_')."""
+    return "__".join(UNSAFE_FOLDER_CHARS.sub("_", f"{name}={value}")
+                     for name, value in case.items())
+
+
+def check_unique_folders(cases):
+    """Fail if two cases map to one folder name."""
+    seen = {}
+    for index, case in enumerate(cases):
+        folder = case_folder_name(case)
+        if folder in seen:
+            raise SweepError(f"cases {seen[folder]} and {index} share the folder {folder!r}")
+        seen[folder] = index
+
+
+# ---------------------------------------------------------------------------------------------
+# Running pakfsi
+# ---------------------------------------------------------------------------------------------
+
+def pakfsi_command(pakfsi, deck, out_dir, settings, np_ranks=1):
+    """The command line of one run: pakfsi DECK --out DIR --quiet --set N=V ... [--np N]."""
+    cmd = [pakfsi, deck, "--out", out_dir, "--quiet"]
+    for name, value in settings.items():
+        cmd += ["--set", f"{name}={value}"]
+    if np_ranks > 1:
+        cmd += ["--np", str(np_ranks)]
+    return cmd
+
+
+def run_command(cmd, stderr_path, timeout=None, env=None):
+    """Run cmd in its own process group with stderr into stderr_path.
+
+    Returns (status, exit code or None, wall time [s]); status is 'ok', 'failed:<code>' or
+    'timeout'. On a timeout the whole process group (the run and, under --np, its mpirun and
+    ranks) gets SIGTERM, then SIGKILL after KILL_GRACE_S."""
+    start = time.monotonic()
+    with open(stderr_path, "wb") as err:
+        try:
+            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err,
+                                    start_new_session=True, env=env)
+        except OSError as exc:
+            err.write(f"cannot start {cmd[0]}: {exc}\n".encode())
+            return f"failed:{EXIT_INTERNAL}", EXIT_INTERNAL, time.monotonic() - start
+        try:
+            code = proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            stop_process_group(proc)
+            return "timeout", None, time.monotonic() - start
+    wall = time.monotonic() - start
+    return ("ok" if code == 0 else f"failed:{code}"), code, wall
+
+
+def stop_process_group(proc):
+    """SIGTERM the process group of proc (started with start_new_session), then SIGKILL."""
+    for sig, grace in ((signal.SIGTERM, KILL_GRACE_S), (signal.SIGKILL, None)):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            proc.wait(timeout=grace)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def keep_stderr_tail(stderr_path, lines=STDERR_TAIL_LINES):
+    """Cut the file to its last `lines` lines; return them as text."""
+    try:
+        with open(stderr_path, "r", encoding="utf-8", errors="replace") as handle:
+            tail = handle.readlines()[-lines:]
+    except OSError:
+        return ""
+    with open(stderr_path, "w", encoding="utf-8") as handle:
+        handle.writelines(tail)
+    return "".join(tail)
+
+
+def read_summary(run_dir):
+    """summary.json of a run folder as a dict, or None if missing or unreadable."""
+    try:
+        with open(os.path.join(run_dir, "summary.json"), "r", encoding="utf-8") as handle:
+            data = json.load(handle)
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def remove_if_present(path):
+    """Delete a file if it exists."""
+    try:
+        os.remove(path)
+    except FileNotFoundError:
+        pass
+
+
+def child_environment(threads_per_run):
+    """Environment of the runs: OPENBLAS_NUM_THREADS so that runs x threads <= cores, unless
+    the caller set it."""
+    env = dict(os.environ)
+    env.setdefault("OPENBLAS_NUM_THREADS", str(max(1, threads_per_run)))
+    return env
+
+
+# ---------------------------------------------------------------------------------------------
+# summary.json keys
+# ---------------------------------------------------------------------------------------------
+
+def lookup_key(summary, path):
+    """Value at a dotted key path ('flux.outlet', 'probes.upstream.2'); None if absent."""
+    node = summary
+    for part in path.split("."):
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            return None
+    return node
+
+
+def top_level_scalars(summaries):
+    """Keys of the top-level numbers, booleans and strings of the summaries, first seen first."""
+    keys = []
+    for summary in summaries:
+        for key, value in summary.items():
+            if isinstance(value, (int, float, str, bool)) and key not in keys:
+                keys.append(key)
+    return keys
+
+
+def csv_cell(value):
+    """Text of a summary value in results.csv: repr of numbers, true/false, JSON of objects."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, (int, str)):
+        return str(value)
+    return json.dumps(value, separators=(",", ":"))
+
+
+# ---------------------------------------------------------------------------------------------
+# Sweep
+# ---------------------------------------------------------------------------------------------
+
+CASE_RECORD = "case.json"       # per case folder: status, exit code, wall time, settings
+
+
+class Sweep:
+    """A sweep: the deck, its cases, where they run and how."""
+
+    def __init__(self, deck, cases, out_dir, pakfsi=DEFAULT_PAKFSI, np_ranks=1, settings=None,
+                 keys=None, timeout=None):
+        self.deck = os.path.abspath(deck)
+        self.cases = cases                      # [ {NAME: value} ]
+        self.out_dir = os.path.abspath(out_dir)
+        self.pakfsi = pakfsi
+        self.np_ranks = np_ranks
+        self.settings = dict(settings or {})    # fixed --set values of every case
+        self.keys = keys                        # summary keys for results.csv (None: default)
+        self.timeout = timeout
+        check_unique_folders(cases)
+
+    def case_dir(self, index):
+        """Folder of case `index`."""
+        return os.path.join(self.out_dir, case_folder_name(self.cases[index]))
+
+    def is_complete(self, index):
+        """True if the case's summary.json says "complete": true."""
+        summary = read_summary(self.case_dir(index))
+        return bool(summary) and summary.get("complete") is True
+
+    def run_case(self, index, threads_per_run=1):
+        """Run case `index` (whatever its state); return its record (also in case.json)."""
+        folder = self.case_dir(index)
+        os.makedirs(folder, exist_ok=True)
+        remove_if_present(os.path.join(folder, "summary.json"))
+        stderr_path = os.path.join(folder, "stderr.txt")
+        settings = dict(self.settings)
+        settings.update(self.cases[index])
+        cmd = pakfsi_command(self.pakfsi, self.deck, folder, settings, self.np_ranks)
+        status, code, wall = run_command(cmd, stderr_path, self.timeout,
+                                         child_environment(threads_per_run))
+        if status == "ok":
+            remove_if_present(stderr_path)
+        else:
+            keep_stderr_tail(stderr_path)
+        record = {"case": index, "status": status, "exit_code": code, "wall_s": wall,
+                  "settings": settings}
+        with open(os.path.join(folder, CASE_RECORD), "w", encoding="utf-8") as handle:
+            json.dump(record, handle, indent=1)
+        return record
+
+    def case_record(self, index):
+        """The stored record of a case (case.json), or a 'pending' one if it never ran."""
+        try:
+            with open(os.path.join(self.case_dir(index), CASE_RECORD), "r",
+                      encoding="utf-8") as handle:
+                record = json.load(handle)
+        except (OSError, ValueError):
+            return {"case": index, "status": "pending", "exit_code": None, "wall_s": None}
+        if record.get("status") == "ok" and not self.is_complete(index):
+            record["status"] = "incomplete"
+        return record
+
+    def write_results(self):
+        """Write DIR/results.csv from the case folders (under a lock, atomically); return the
+        path. Columns: case, folder, the swept parameters, status, wall_s, the summary keys."""
+        path = os.path.join(self.out_dir, "results.csv")
+        os.makedirs(self.out_dir, exist_ok=True)
+        with open(os.path.join(self.out_dir, ".results.lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            records = [self.case_record(i) for i in range(len(self.cases))]
+            summaries = [read_summary(self.case_dir(i)) if r["status"] == "ok" else None
+                         for i, r in enumerate(records)]
+            keys = self.keys
+            if keys is None:
+                keys = top_level_scalars([s for s in summaries if s])
+            names = list(self.cases[0].keys()) if self.cases else []
+            tmp = path + ".tmp"
+            with open(tmp, "w", newline="", encoding="utf-8") as handle:
+                writer = csv.writer(handle)
+                writer.writerow(["case", "folder"] + names + ["status", "wall_s"] + keys)
+                for i, (record, summary) in enumerate(zip(records, summaries)):
+                    wall = record.get("wall_s")
+                    row = [i, case_folder_name(self.cases[i])]
+                    row += [self.cases[i][n] for n in names]
+                    row += [record["status"], "" if wall is None else f"{wall:.3f}"]
+                    row += [csv_cell(lookup_key(summary, k)) if summary else "" for k in keys]
+                    writer.writerow(row)
+            os.replace(tmp, path)
+        return path
+
+    def run(self, jobs, only_case=None, log=sys.stderr):
+        """Run every case not yet complete (or only case `only_case`), `jobs` at a time, with a
+        progress line per case; then write results.csv. Returns the list of records."""
+        import concurrent.futures
+        indices = range(len(self.cases)) if only_case is None else [only_case]
+        todo, records = [], {}
+        done = 0
+        for i in indices:
+            if self.is_complete(i):
+                done += 1
+                records[i] = self.case_record(i)
+                print(f"[{done}/{len(indices)}] case {i} {case_folder_name(self.cases[i])} "
+                      "skipped (complete)", file=log, flush=True)
+            else:
+                todo.append(i)
+        cores = os.cpu_count() or 1
+        threads = max(1, cores // max(1, min(jobs, len(todo) or 1) * self.np_ranks))
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+            futures = {pool.submit(self.run_case, i, threads): i for i in todo}
+            for future in concurrent.futures.as_completed(futures):
+                i = futures[future]
+                record = future.result()
+                records[i] = record
+                done += 1
+                print(f"[{done}/{len(indices)}] case {i} {case_folder_name(self.cases[i])} "
+                      f"{record['status']} {record['wall_s']:.1f} s", file=log, flush=True)
+        self.write_results()
+        return [records[i] for i in indices]
+
+
+def slurm_script(sweep_argv, n_cases, out_dir, np_ranks, job_name, timeout=None):
+    """Text of a Slurm job-array script: one array task per case, each running
+    'scripts/sweep <same arguments> --case $SLURM_ARRAY_TASK_ID'."""
+    def quote(arg):
+        return "'" + arg.replace("'", "'\\''") + "'"
+    lines = ["#!/bin/bash",
+             f"#SBATCH --job-name={job_name}",
+             f"#SBATCH --array=0-{n_cases - 1}",
+             f"#SBATCH --ntasks={np_ranks}",
+             "#SBATCH --cpus-per-task=1",
+             f"#SBATCH --output={out_dir}/slurm_%A_%a.out"]
+    if timeout:
+        minutes = int(math.ceil(timeout / 60.0)) + 1
+        lines.append(f"#SBATCH --time={minutes}")
+    lines += ["# Written by scripts/sweep --slurm: one array task per case (docs/sweeps.md).",
+              "# Each task runs one case and rewrites results.csv from the finished cases.",
+              "set -eu",
+              "exec " + " ".join(quote(a) for a in sweep_argv)
+              + ' --case "$SLURM_ARRAY_TASK_ID"', ""]
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------------------------
+# Critical-value search
+# ---------------------------------------------------------------------------------------------
+
+def outcome_of(result):
+    """The boolean outcome of a run_case result (a bool, or a dict with 'passed')."""
+    value = result.get("passed") if isinstance(result, dict) else result
+    if not isinstance(value, bool):
+        raise UndecidedRun(f"run_case returned {result!r}, not a boolean outcome")
+    return value
+
+
+def converged(lo, hi, tol, rtol):
+    """True when the bracket [lo, hi] is within tol (absolute) or rtol * |hi| (relative)."""
+    width = hi - lo
+    if tol is not None:
+        return width <= tol
+    return width <= rtol * abs(hi)
+
+
+def widened_down(lo, hi):
+    """A lower end below lo: lo/2 when lo > 0, else lo - (hi - lo)."""
+    return lo / 2.0 if lo > 0 else lo - (hi - lo)
+
+
+def widened_up(lo, hi):
+    """An upper end above hi: 2 hi when hi > 0, else hi + (hi - lo)."""
+    return 2.0 * hi if hi > 0 else hi + (hi - lo)
+
+
+def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=DEFAULT_MAX_WIDEN,
+                  log=None):
+    """Smallest value at which run_case passes, by bisection.
+
+    run_case(value) -> bool, or a dict with a boolean 'passed' (other entries are kept in the run
+    list); it raises UndecidedRun (or returns a non-boolean) when the outcome is unknown, which
+    stops the search. The outcome must be monotone: fails below the critical value, passes at
+    and above it. lo must fail and hi pass; otherwise the bracket is widened (lo -> lo/2 or
+    hi -> 2 hi, at most max_widen times each, told on `log`), then SweepError. Stops when
+    hi - lo <= tol (absolute, if given) or <= rtol * |hi|; SweepError if that takes more than
+    max_runs runs.
+    Returns a dict: critical (= hi, the smallest value seen to pass), midpoint, bracket [lo, hi],
+    tol, rtol, runs [{value, passed, ...}], widened [text], n_runs."""
+    if not (lo < hi):
+        raise SweepError(f"the bracket needs lo < hi, got lo={lo!r}, hi={hi!r}")
+    if tol is not None and not tol > 0:
+        raise SweepError(f"the tolerance must be > 0, got {tol!r}")
+    if tol is None and not (rtol is not None and rtol > 0):
+        raise SweepError(f"the relative tolerance must be > 0, got {rtol!r}")
+    runs, widened = [], []
+
+    def evaluate(value):
+        if len(runs) >= max_runs:
+            raise SweepError(f"{max_runs} runs done and the bracket [{lo!r}, {hi!r}] is not "
+                             "within the tolerance yet (raise --max-runs)", EXIT_SEARCH_FAILED)
+        result = run_case(value)
+        passed = outcome_of(result)
+        entry = {"value": value, "passed": passed}
+        if isinstance(result, dict):
+            entry.update({k: v for k, v in result.items() if k not in entry})
+        runs.append(entry)
+        return passed
+
+    def say(text):
+        widened.append(text)
+        if log is not None:
+            print(text, file=log, flush=True)
+
+    for attempt in range(max_widen + 1):
+        if not evaluate(lo):
+            break
+        if attempt == max_widen:
+            raise SweepError(f"every lower end passes, down to {lo!r} (widened {max_widen} "
+                             "times): no bracket", EXIT_SEARCH_FAILED)
+        new_lo = widened_down(lo, hi)
+        say(f"lower end {lo!r} passes: widening the bracket to [{new_lo!r}, {lo!r}]")
+        lo, hi = new_lo, lo
+    hi_known = any(r["value"] == hi and r["passed"] for r in runs)
+    for attempt in range(max_widen + 1):
+        if hi_known or evaluate(hi):
+            break
+        if attempt == max_widen:
+            raise SweepError(f"no upper end passes, up to {hi!r} (widened {max_widen} times): "
+                             "no bracket", EXIT_SEARCH_FAILED)
+        new_hi = widened_up(lo, hi)
+        say(f"upper end {hi!r} does not pass: widening the bracket to [{hi!r}, {new_hi!r}]")
+        lo, hi = hi, new_hi
+    while not converged(lo, hi, tol, rtol):
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break                    # the bracket is as narrow as floating point allows
+        if evaluate(mid):
+            hi = mid
+        else:
+            lo = mid
+    return {"critical": hi, "midpoint": 0.5 * (lo + hi), "bracket": [lo, hi], "tol": tol,
+            "rtol": None if tol is not None else rtol, "runs": runs, "widened": widened,
+            "n_runs": len(runs)}
+
+
+def value_text(value):
+    """Shortest text that reads back as the same float (for --set and folder names)."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+class PakfsiRunner:
+    """run_case for find_critical: one pakfsi run per value in OUT/run_<k>_<value>.
+
+    Calling it with a value runs 'pakfsi DECK --out OUT/run_<k>_<value> --quiet --set
+    PARAM=value --set ...' and returns {"passed", "folder", "wall_s"}; a non-zero exit or a
+    summary.json without a boolean `outcome_key` raises UndecidedRun naming the folder."""
+
+    def __init__(self, deck, out_dir, param, settings=None, pakfsi=DEFAULT_PAKFSI, np_ranks=1,
+                 outcome_key="passed", timeout=None, blas_threads=None):
+        if not NAME_RE.match(param):
+            raise SweepError(f"--param {param!r} is not a parameter name")
+        self.deck = os.path.abspath(deck)
+        self.out_dir = os.path.abspath(out_dir)
+        self.param = param
+        self.settings = dict(settings or {})
+        self.pakfsi = pakfsi
+        self.np_ranks = np_ranks
+        self.outcome_key = outcome_key
+        self.timeout = timeout
+        # BLAS threads per run: all cores for one search; pass 1 when searches run in parallel.
+        self.blas_threads = blas_threads or max(1, (os.cpu_count() or 1) // max(1, np_ranks))
+        self.count = 0
+
+    def __call__(self, value):
+        self.count += 1
+        text = value_text(value)
+        folder = os.path.join(self.out_dir, f"run_{self.count}_{UNSAFE_FOLDER_CHARS.sub('_', text)}")
+        os.makedirs(folder, exist_ok=True)
+        remove_if_present(os.path.join(folder, "summary.json"))
+        settings = dict(self.settings)
+        settings[self.param] = text
+        cmd = pakfsi_command(self.pakfsi, self.deck, folder, settings, self.np_ranks)
+        stderr_path = os.path.join(folder, "stderr.txt")
+        status, _, wall = run_command(cmd, stderr_path, self.timeout,
+                                      child_environment(self.blas_threads))
+        if status != "ok":
+            tail = keep_stderr_tail(stderr_path).strip().splitlines()
+            last = tail[-1] if tail else "(no stderr)"
+            raise UndecidedRun(f"run {folder} ({self.param}={text}): {status}; its last stderr "
+                               f"line: {last}")
+        summary = read_summary(folder)
+        outcome = lookup_key(summary, self.outcome_key) if summary else None
+        if not isinstance(outcome, bool):
+            raise UndecidedRun(f"run {folder} ({self.param}={text}): summary.json has no boolean "
+                               f"'{self.outcome_key}' (undecided run): not guessing")
+        return {"passed": outcome, "folder": folder, "wall_s": wall}

@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+# pakfsi-test: timeout=60
+"""scripts/critical_pressure and pakfsi_sweep.find_critical against a fake solver (docs/sweeps.md).
+
+The fake (tests/scripts/fake_pakfsi.py) writes summary.json with passed = P >= 3.7 (the
+reference critical value), complete: true. Checks:
+1. --lo 1 --hi 10 (default rtol 0.05): exit 0, 3.7 in the final bracket (lo, hi], hi - lo <=
+   0.05 hi, critical (= hi) - 3.7 <= 0.05 critical; critical.json holds the bracket, the
+   tolerance, every run (value, outcome, folder, wall time) and the total wall time; every run
+   folder is DIR/run_<k>_<value>; a one-line result on stdout;
+2. --tol 0.01 (absolute): critical - 3.7 in [0, 0.01];
+3. widening: --lo 5 (passes) is widened to 2.5 and --hi 2 (fails) to 4, each said on stderr,
+   and the result is still within tolerance of 3.7; --lo 100 --hi 200 cannot be bracketed
+   (100 -> 50 -> 25 -> 12.5 all pass): exit 3 and '*ERROR in critical_pressure: ... no bracket';
+4. an undecided fake run (no 'passed' in summary.json) and a crashed one (exit 3): exit 3 with
+   one *ERROR line naming the run folder;
+5. --max-runs 4 with --tol 1e-6: exit 3 ('raise --max-runs');
+6. find_critical from Python on f(x) = x >= 3.7 (no subprocess): number of runs = 2 +
+   ceil(log2((hi - lo) / tol)), result within tol; 4 searches with thresholds 1.5, 2.5, 3.5,
+   4.5 in parallel (a process pool, each through the fake solver in its own folder) each find
+   their own threshold within rtol.
+Run time: about 3 s.
+"""
+
+import concurrent.futures
+import json
+import math
+import os
+import subprocess
+import sys
+
+ROOT = os.environ["PAKFSI_ROOT"]
+TMP = os.environ["PAKFSI_TMP"]
+SCRIPT = os.path.join(ROOT, "scripts", "critical_pressure")
+FAKE = os.path.join(ROOT, "tests", "scripts", "fake_pakfsi.py")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import pakfsi_sweep as ps  # noqa: E402
+
+CRITICAL = 3.7          # the fake solver's threshold
+DEFAULT_RTOL = 0.05
+EXIT_SEARCH_FAILED = 3
+
+failures = []
+
+
+def check(condition, label, detail=""):
+    """Print one check and count it."""
+    print(f"  {'ok  ' if condition else 'FAIL'} {label}" + (f": {detail}" if detail else ""))
+    if not condition:
+        failures.append(label)
+
+
+def fake_deck():
+    """A deck file for the fake solver (it only checks that the file exists)."""
+    path = os.path.join(TMP, "fake.dat")
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("*HEADING\nfake\n")
+    return path
+
+
+def search(out, *args):
+    """Run critical_pressure with the fake solver; return (exit code, stdout, stderr, json)."""
+    cmd = [SCRIPT, fake_deck(), "--param", "P", "--out", os.path.join(TMP, out),
+           "--pakfsi", FAKE] + list(args)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=50)
+    record = None
+    path = os.path.join(TMP, out, "critical.json")
+    if proc.returncode == 0 and os.path.exists(path):
+        with open(path, encoding="utf-8") as handle:
+            record = json.load(handle)
+    return proc.returncode, proc.stdout, proc.stderr, record
+
+
+def test_default_search():
+    """1. default relative tolerance."""
+    print(f"check 1: --lo 1 --hi 10, rtol {DEFAULT_RTOL}: critical within rtol of {CRITICAL}")
+    rc, out, err, rec = search("default", "--lo", "1", "--hi", "10")
+    print(f"  measured: exit {rc}; {out.strip()}")
+    check(rc == 0 and rec is not None, "exit 0 and critical.json written", err)
+    if rec is None:
+        return
+    lo, hi = rec["bracket"]
+    check(lo < CRITICAL <= hi and hi - lo <= DEFAULT_RTOL * hi, "3.7 in a bracket within rtol",
+          f"({lo}, {hi}]")
+    check(0 <= rec["critical"] - CRITICAL <= DEFAULT_RTOL * rec["critical"],
+          "critical within tolerance", f"{rec['critical']}")
+    runs = rec["runs"]
+    check(all(r["passed"] == (r["value"] >= CRITICAL) for r in runs) and
+          all(os.path.basename(r["folder"]) == f"run_{k + 1}_{ps.value_text(r['value'])}"
+              for k, r in enumerate(runs)) and all(r["wall_s"] >= 0 for r in runs),
+          "every run recorded with value, outcome, folder run_<k>_<value>, wall time")
+    check(rec["rtol"] == DEFAULT_RTOL and rec["tol"] is None and rec["total_wall_s"] > 0,
+          "tolerance and total wall time recorded")
+    check(len(out.strip().splitlines()) == 1 and out.startswith("critical P = "),
+          "one-line result")
+
+
+def test_absolute_and_widening():
+    """2-3. absolute tolerance, widening, no bracket."""
+    print("check 2: --tol 0.01: critical - 3.7 in [0, 0.01]")
+    rc, out, err, rec = search("absolute", "--lo", "1", "--hi", "10", "--tol", "0.01")
+    print(f"  measured: exit {rc}; {out.strip()}")
+    check(rc == 0 and rec and 0 <= rec["critical"] - CRITICAL <= 0.01, "absolute tolerance")
+    print("check 3: widening of a lower end that passes (5 -> 2.5) and an upper end that fails "
+          "(2 -> 4)")
+    for name, lo, hi, said in (("widen_lo", "5", "10", "lower end 5.0 passes"),
+                               ("widen_hi", "1", "2", "upper end 2.0 does not pass")):
+        rc, out, err, rec = search(name, "--lo", lo, "--hi", hi)
+        print(f"  measured: exit {rc}; stderr: {err.strip()}; {out.strip()}")
+        check(rc == 0 and said in err and rec and rec["widened"] and
+              0 <= rec["critical"] - CRITICAL <= DEFAULT_RTOL * rec["critical"],
+              f"bracket [{lo}, {hi}] widened and the result within tolerance")
+    rc, out, err, rec = search("no_bracket", "--lo", "100", "--hi", "200")
+    print(f"  measured: exit {rc}; stderr: {err.strip()}")
+    errors = [e for e in err.splitlines() if e.startswith("*ERROR in critical_pressure: ")]
+    check(rc == EXIT_SEARCH_FAILED and len(errors) == 1 and "no bracket" in errors[0] and
+          err.count("widening") == 3, "no bracket after 3 widenings: exit 3")
+
+
+def test_undecided_and_crash():
+    """4-5. undecided and crashed runs, run budget."""
+    for name, extra, expected in (("undecided", "UNDECIDED=1", "no boolean 'passed'"),
+                                  ("crashed", "CRASH=1", "failed:3")):
+        print(f"check 4: {name} run -> exit 3, one *ERROR line naming the run folder")
+        rc, out, err, rec = search(name, "--lo", "1", "--hi", "10", "--set", extra)
+        folder = os.path.join(TMP, name, "run_1_1")
+        errors = [e for e in err.splitlines() if e.startswith("*ERROR in critical_pressure: ")]
+        print(f"  measured: exit {rc}; {err.strip()}")
+        check(rc == EXIT_SEARCH_FAILED and len(errors) == 1 and folder in errors[0] and
+              expected in errors[0] and rec is None, f"{name} run reported")
+    print("check 5: --max-runs 4 --tol 1e-6 -> exit 3")
+    rc, out, err, rec = search("budget", "--lo", "1", "--hi", "10", "--tol", "1e-6",
+                               "--max-runs", "4")
+    print(f"  measured: exit {rc}; {err.strip()}")
+    check(rc == EXIT_SEARCH_FAILED and "raise --max-runs" in err, "run budget enforced")
+
+
+def threshold_search(threshold):
+    """One search through the fake solver with its own threshold and folder (process pool)."""
+    runner = ps.PakfsiRunner(fake_deck(), os.path.join(TMP, f"parallel_{threshold}"), "P",
+                             settings={"THRESHOLD": str(threshold)}, pakfsi=FAKE,
+                             blas_threads=1)
+    return threshold, ps.find_critical(runner, 1.0, 8.0, rtol=DEFAULT_RTOL)
+
+
+def test_python_api():
+    """6. find_critical from Python, serial and in parallel."""
+    lo, hi, tol = 1.0, 10.0, 1.0e-3
+    calls = []
+
+    def passes(x):
+        calls.append(x)
+        return x >= CRITICAL
+
+    result = ps.find_critical(passes, lo, hi, tol=tol)
+    expected_runs = 2 + math.ceil(math.log2((hi - lo) / tol))
+    print(f"check 6: find_critical(x >= 3.7, 1, 10, tol 1e-3): measured critical "
+          f"{result['critical']!r} in {len(calls)} runs (reference {expected_runs} runs)")
+    check(len(calls) == expected_runs and 0 <= result["critical"] - CRITICAL <= tol,
+          "bisection count and tolerance")
+    thresholds = [1.5, 2.5, 3.5, 4.5]
+    with concurrent.futures.ProcessPoolExecutor(max_workers=len(thresholds)) as pool:
+        results = list(pool.map(threshold_search, thresholds))
+    for threshold, res in results:
+        print(f"  measured: threshold {threshold}: critical {res['critical']:.5f}, bracket "
+              f"{res['bracket']}, {res['n_runs']} runs")
+        check(0 <= res["critical"] - threshold <= DEFAULT_RTOL * res["critical"],
+              f"parallel search for {threshold}")
+
+
+def main():
+    """Run every check; exit 0 if all pass."""
+    test_default_search()
+    test_absolute_and_widening()
+    test_undecided_and_crash()
+    test_python_api()
+    print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
+    print("FAIL" if failures else "PASS")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
