@@ -182,6 +182,35 @@ contains
           end associate
        end do
     end if
+    if (best >= straight_distance(m, ipart, x)) return
     if (best < huge(1.0_dp) .and. norm2(x - c) > 0.0_dp) y = c + r * (x - c) / norm2(x - c)
   end function project_on_curved_part
+
+  !> Distance from x to the straight pieces (polylines, polygon obstacles) of part ipart [m];
+  !> huge if it has none. A point on a straight piece of a part that also has arcs is not snapped.
+  pure real(dp) function straight_distance(m, ipart, x) result(d)
+    type(model), intent(in) :: m      !< the model
+    integer, intent(in)     :: ipart  !< part index
+    real(dp), intent(in)    :: x(2)   !< point [m]
+    integer :: i, j, n
+    d = huge(1.0_dp)
+    do i = 1, size(m%pieces)
+       associate (p => m%pieces(i))
+         if (p%part /= ipart .or. p%kind == piece_arc) cycle
+         do j = 1, size(p%points, 2) - 1
+            d = min(d, segment_distance(x, p%points(:, j), p%points(:, j + 1)))
+         end do
+       end associate
+    end do
+    if (.not. allocated(m%obstacles)) return
+    do i = 1, size(m%obstacles)
+       associate (o => m%obstacles(i))
+         if (o%part /= ipart .or. o%kind /= obstacle_polygon) cycle
+         n = size(o%points, 2)
+         do j = 1, n
+            d = min(d, segment_distance(x, o%points(:, j), o%points(:, modulo(j, n) + 1)))
+         end do
+       end associate
+    end do
+  end function straight_distance
 end module boundary_geometry

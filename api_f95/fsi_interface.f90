@@ -12,7 +12,9 @@ module fsi_interface
   use mesh_types, only: pslg, quad_mesh, solid_mesh
   use pslg_builder, only: build_fluid_pslg, obstacle_splice, loop_splice
   use solid_problem, only: solid_state
-  use error_handling, only: fatal_error, exit_internal, exit_bad_input
+  use error_handling, only: fatal_error, exit_internal, exit_bad_input, exit_numerical, &
+       warning_message
+  use mesh_repair, only: repair_inverted_elements
   implicit none
   private
   public :: interface_map, add_interface_parts, build_fsi_pslg, match_interface
@@ -329,7 +331,24 @@ contains
             ': a contour node of solid '//trim(s%m%solids(b)%name)//' has no fluid node '// &
             '(the fluid mesh does not conform)', exit_internal)
     end do
+    call repair_after_snapping(q, context)
   end subroutine match_interface
+
+  !> Elements inverted by the midpoint placement are repaired by smoothing the interior nodes
+  !> around them; a mesh that stays inverted stops the run (exit 3, last checkpoint kept).
+  subroutine repair_after_snapping(q, context)
+    type(quad_mesh), intent(inout) :: q        !< the fluid mesh
+    character(len=*), intent(in)   :: context  !< the step, for messages
+    integer :: nbad, nleft, nmoved
+    character(len=160) :: line
+    call repair_inverted_elements(q, nbad, nleft, nmoved)
+    if (nbad == 0) return
+    write (line, '(i0,a,i0,a)') nbad, ' fluid elements inverted or degenerate after placing the '// &
+         'interface midpoints; ', nmoved, ' interior nodes smoothed'
+    if (nleft > 0) call fatal_error('match_interface', context//': '//trim(line)//', still '// &
+         'inverted: the solid contour is too coarse for the gap (more CONTOUR nodes)', exit_numerical)
+    call warning_message('match_interface', context//': '//trim(line))
+  end subroutine repair_after_snapping
 
   !> Contour index of solid b whose current position equals x (0 if none).
   integer function contour_index_at(s, b, x) result(k)

@@ -1,0 +1,145 @@
+!> Purpose: repair of a fluid quad mesh whose elements were inverted by placing the interface
+!> midpoints on the solid contour nodes (a strongly curved contour across a thin film): the
+!> interior nodes of the bad elements and their interior neighbours are moved to the mean of
+!> their edge neighbours (Laplacian smoothing, boundary nodes fixed) until every element has
+!> positive corner Jacobians, or the sweeps run out (then the caller's check fails).
+module mesh_repair
+  use pakfsi_kinds, only: dp
+  use mesh_types, only: quad_mesh
+  implicit none
+  private
+  public :: repair_inverted_elements, count_inverted_elements
+
+  integer, parameter :: max_sweeps = 30           !< smoothing sweeps at most
+  real(dp), parameter :: min_corner_ratio = 1.0e-3_dp  !< corner cross product / (mean edge length)^2
+
+contains
+
+  !> Smooth around inverted elements of q; nbad_after is 0 when the repair succeeded.
+  subroutine repair_inverted_elements(q, nbad_before, nbad_after, nmoved)
+    type(quad_mesh), intent(inout) :: q            !< the mesh (interior nodes may move)
+    integer, intent(out)           :: nbad_before  !< inverted or degenerate elements found
+    integer, intent(out)           :: nbad_after   !< left after the repair
+    integer, intent(out)           :: nmoved       !< distinct nodes moved
+    integer, allocatable :: nb_start(:), nb(:)
+    logical, allocatable :: bad(:), active(:), moved(:)
+    integer :: sweep
+    allocate (bad(q%nelem), active(q%nnode), moved(q%nnode))
+    call mark_bad(q, bad)
+    nbad_before = count(bad)
+    nbad_after = nbad_before
+    nmoved = 0
+    if (nbad_before == 0) return
+    call node_neighbours(q, nb_start, nb)
+    moved = .false.
+    do sweep = 1, max_sweeps
+       call active_nodes(q, bad, nb_start, nb, active)
+       if (.not. any(active)) exit
+       call smooth_nodes(q, nb_start, nb, active)
+       moved = moved .or. active
+       call mark_bad(q, bad)
+       if (.not. any(bad)) exit
+    end do
+    nbad_after = count(bad)
+    nmoved = count(moved)
+  end subroutine repair_inverted_elements
+
+  !> Number of inverted or degenerate elements of q.
+  integer function count_inverted_elements(q) result(n)
+    type(quad_mesh), intent(in) :: q  !< the mesh
+    logical :: bad(q%nelem)
+    call mark_bad(q, bad)
+    n = count(bad)
+  end function count_inverted_elements
+
+  !> bad(e): some corner of element e has a cross product of its edges below
+  !> min_corner_ratio times the squared mean edge length (inverted or nearly degenerate).
+  subroutine mark_bad(q, bad)
+    type(quad_mesh), intent(in) :: q         !< the mesh
+    logical, intent(out)        :: bad(:)    !< (nelem)
+    real(dp) :: x(2, 4), e1(2), e2(2), lmean
+    integer :: e, a
+    do e = 1, q%nelem
+       x = q%x(:, q%conn(:, e))
+       lmean = 0.25_dp * sum([(norm2(x(:, modulo(a, 4) + 1) - x(:, a)), a = 1, 4)])
+       bad(e) = .false.
+       do a = 1, 4
+          e1 = x(:, modulo(a, 4) + 1) - x(:, a)
+          e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
+          if (e1(1) * e2(2) - e1(2) * e2(1) <= min_corner_ratio * lmean**2) bad(e) = .true.
+       end do
+    end do
+  end subroutine mark_bad
+
+  !> Edge neighbours of every node (CSR: nb(nb_start(i):nb_start(i+1)-1)), duplicates kept.
+  subroutine node_neighbours(q, nb_start, nb)
+    type(quad_mesh), intent(in)       :: q            !< the mesh
+    integer, allocatable, intent(out) :: nb_start(:)  !< (nnode + 1) offsets
+    integer, allocatable, intent(out) :: nb(:)        !< neighbour node ids
+    integer, allocatable :: fill(:)
+    integer :: e, a, i
+    allocate (nb_start(q%nnode + 1), fill(q%nnode))
+    nb_start = 0
+    do e = 1, q%nelem
+       do a = 1, 4
+          i = q%conn(a, e)
+          nb_start(i + 1) = nb_start(i + 1) + 2
+       end do
+    end do
+    nb_start(1) = 1
+    do i = 1, q%nnode
+       nb_start(i + 1) = nb_start(i + 1) + nb_start(i)
+    end do
+    allocate (nb(nb_start(q%nnode + 1) - 1))
+    fill = nb_start(1:q%nnode)
+    do e = 1, q%nelem
+       do a = 1, 4
+          i = q%conn(a, e)
+          nb(fill(i)) = q%conn(modulo(a + 2, 4) + 1, e)
+          nb(fill(i) + 1) = q%conn(modulo(a, 4) + 1, e)
+          fill(i) = fill(i) + 2
+       end do
+    end do
+  end subroutine node_neighbours
+
+  !> Interior nodes of the bad elements and their interior edge neighbours.
+  subroutine active_nodes(q, bad, nb_start, nb, active)
+    type(quad_mesh), intent(in) :: q                    !< the mesh
+    logical, intent(in)         :: bad(:)               !< (nelem) bad elements
+    integer, intent(in)         :: nb_start(:), nb(:)   !< node neighbours
+    logical, intent(out)        :: active(:)            !< (nnode) nodes to move
+    logical :: seed(q%nnode)
+    integer :: e, i, k
+    seed = .false.
+    do e = 1, q%nelem
+       if (bad(e)) seed(q%conn(:, e)) = .true.
+    end do
+    active = seed
+    do i = 1, q%nnode
+       if (.not. seed(i)) cycle
+       do k = nb_start(i), nb_start(i + 1) - 1
+          active(nb(k)) = .true.
+       end do
+    end do
+    active = active .and. q%node_marker == 0
+  end subroutine active_nodes
+
+  !> One Jacobi sweep: every active node to the mean of its edge neighbours.
+  subroutine smooth_nodes(q, nb_start, nb, active)
+    type(quad_mesh), intent(inout) :: q                   !< the mesh
+    integer, intent(in)            :: nb_start(:), nb(:)  !< node neighbours
+    logical, intent(in)            :: active(:)           !< (nnode) nodes to move
+    real(dp) :: xnew(2, q%nnode)
+    integer :: i, k
+    xnew = q%x
+    do i = 1, q%nnode
+       if (.not. active(i)) cycle
+       xnew(:, i) = 0.0_dp
+       do k = nb_start(i), nb_start(i + 1) - 1
+          xnew(:, i) = xnew(:, i) + q%x(:, nb(k))
+       end do
+       xnew(:, i) = xnew(:, i) / (nb_start(i + 1) - nb_start(i))
+    end do
+    q%x = xnew
+  end subroutine smooth_nodes
+end module mesh_repair
