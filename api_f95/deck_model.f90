@@ -13,6 +13,7 @@ module deck_model
        solid_spec, solid_load, mat_svk, mat_neohooke, &
        mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
        shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal
+  use model_types, only: remesh_every_step, remesh_on_demand
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
        data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
@@ -46,17 +47,19 @@ module deck_model
   integer, parameter :: axisymmetric_contour_multiple = 8 !< half disk: core n x n/2, n even
   real(dp), parameter :: incompressible_poisson = 0.5_dp  !< NU of FORMULATION=INCOMPRESSIBLE
   real(dp), parameter :: solid_relative_tolerance = 1.0e-9_dp  !< length tolerance / solid size
+  real(dp), parameter :: default_move_fraction = 0.3_dp   !< *REMESH MOVE_FRACTION [-]
+  real(dp), parameter :: default_min_quality = 0.2_dp     !< *REMESH MIN_QUALITY [-]
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
        'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY', &
-       'COUPLING']
+       'COUPLING', 'REMESH']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
-       'COEFFICIENTS']
+       'COEFFICIENTS', 'REMESH']
   !> Cards that describe the fluid: refused in a solid-only deck (no outer boundary).
   character(len=kw), parameter :: fluid_keywords(*) = [character(len=kw) :: 'FLUID', 'CIRCLE', &
        'POLYGON', 'MESH', 'REFINE', 'VELOCITY', 'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', &
@@ -421,6 +424,8 @@ contains
        call require_no_data(d, ic)
        call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MONOLITHIC', 'PARTITIONED'], choice, 1)
        m%time%coupling = merge(coupling_monolithic, coupling_partitioned, choice == 1)
+    case ('REMESH')
+       call read_remesh(d, ic, m)
     case ('INITIAL_VELOCITY')
        call check_params(d, ic, [character(len=kw) :: 'VX', 'VY'])
        call require_no_data(d, ic)
@@ -574,6 +579,26 @@ contains
     call card_check(d, ic, m%time%dt_min > 0.0_dp .and. m%time%dt_min <= m%time%dt, &
          'DT_MIN must be > 0 and <= DT')
   end subroutine read_transient
+
+  !> *REMESH: when the fluid mesh of an FSI run is rebuilt (every step, or on demand with ALE
+  !> motion in between) and the on-demand criterion.
+  subroutine read_remesh(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    integer, parameter :: codes_strategy(2) = [remesh_every_step, remesh_on_demand]
+    integer :: choice
+    call check_params(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
+    call require_no_data(d, ic)
+    call get_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], choice, 1)
+    m%remesh%strategy = codes_strategy(choice)
+    call get_real(d, ic, 'MOVE_FRACTION', m%remesh%move_fraction, default_move_fraction)
+    call card_check(d, ic, m%remesh%move_fraction > 0.0_dp, 'MOVE_FRACTION must be > 0, found '// &
+         real_text(m%remesh%move_fraction))
+    call get_real(d, ic, 'MIN_QUALITY', m%remesh%min_quality, default_min_quality)
+    call card_check(d, ic, m%remesh%min_quality >= 0.0_dp .and. m%remesh%min_quality < 1.0_dp, &
+         'MIN_QUALITY must be in [0, 1), found '//real_text(m%remesh%min_quality))
+  end subroutine read_remesh
 
   !> *NEWTON: convergence tolerances and iteration limit.
   subroutine read_newton(d, ic, m)

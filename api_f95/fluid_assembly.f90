@@ -98,8 +98,9 @@ contains
 
   !> Assemble residual (and tangent values) at state u. bad_elem > 0 returns the first element
   !> whose Jacobian is not positive (nothing else is then valid). The body force is the
-  !> model's constant one, or the nodal field bforce when given (manufactured solutions).
-  subroutine assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad_elem, bforce)
+  !> model's constant one, or the nodal field bforce when given (manufactured solutions). On a
+  !> moving mesh (ALE between remeshes) wmesh is the nodal mesh velocity; absent means w = 0.
+  subroutine assemble_fluid(m, q, u, uold, dt, t, steady, sys, bad_elem, bforce, wmesh)
     type(model), intent(in)           :: m         !< the model
     type(quad_mesh), intent(in)       :: q         !< the mesh
     real(dp), intent(in)              :: u(:,:)    !< (3, nnode) current iterate
@@ -110,7 +111,8 @@ contains
     type(fluid_system), intent(inout) :: sys       !< receives vals and resid
     integer, intent(out)              :: bad_elem  !< 0 ok, else an inverted element
     real(dp), intent(in), optional    :: bforce(:,:) !< (2, nnode) body force per volume [N/m^3]
-    real(dp) :: prm(8), xe(2, nen), ue(ndof_node, nen), vold(2, nen), bf(2, nen)
+    real(dp), intent(in), optional    :: wmesh(:,:)  !< (2, nnode) mesh velocity [m/s]
+    real(dp) :: prm(8), xe(2, nen), ue(ndof_node, nen), vold(2, nen), bf(2, nen), we(2, nen)
     real(dp) :: ske(nee, nee), re(nee)
     integer :: iopt(8), e, a, node, ierr, i, j
     integer(ik) :: k
@@ -122,6 +124,7 @@ contains
     do a = 1, nen
        bf(:, a) = m%fluid%body_force
     end do
+    we = 0.0_dp
     do e = 1, q%nelem
        do a = 1, nen
           node = q%conn(a, e)
@@ -129,8 +132,9 @@ contains
           ue(:, a) = u(:, node)
           vold(:, a) = uold(1:2, node)
           if (present(bforce)) bf(:, a) = bforce(:, node)
+          if (present(wmesh)) we(:, a) = wmesh(:, node)
        end do
-       call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+       call flu4q(xe, ue, vold, we, bf, prm, iopt, ske, re, ierr)
        if (ierr /= 0) then
           bad_elem = e
           return

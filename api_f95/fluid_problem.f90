@@ -21,6 +21,7 @@ module fluid_problem
      real(dp), allocatable :: u(:,:)        !< (3, nnode) current state
      real(dp), allocatable :: uold(:,:)     !< (3, nnode) state at the start of the step
      real(dp), allocatable :: bforce(:,:)   !< (2, nnode) nodal body force, if any [N/m^3]
+     real(dp), allocatable :: wmesh(:,:)    !< (2, nnode) mesh velocity, if the mesh moves [m/s]
      real(dp) :: dt = 0.0_dp                !< time step [s], 0 = steady
      real(dp) :: t = 0.0_dp                 !< time at the end of the step [s]
      logical :: steady = .true.
@@ -64,13 +65,9 @@ contains
     character(len=*), intent(out)     :: bad   !< failure text, '' if none
     integer :: bad_elem, node, k
     bad = ''
-    if (allocated(self%bforce)) then
-       call assemble_fluid(self%m, self%q, self%u, self%uold, self%dt, self%t, self%steady, &
-            self%sys, bad_elem, self%bforce)
-    else
-       call assemble_fluid(self%m, self%q, self%u, self%uold, self%dt, self%t, self%steady, &
-            self%sys, bad_elem)
-    end if
+    ! An unallocated bforce or wmesh is an absent optional argument (Fortran 2008).
+    call assemble_fluid(self%m, self%q, self%u, self%uold, self%dt, self%t, self%steady, &
+         self%sys, bad_elem, self%bforce, self%wmesh)
     if (bad_elem > 0) then
        write (bad, '(a,i0,a)') 'fluid element ', bad_elem, &
             ' has a non-positive Jacobian (inverted or degenerate)'

@@ -2,9 +2,14 @@
 !> the fluid mesh is rebuilt around the current solid contours (PSLG -> meshgen -> tri2quad),
 !> the old fluid fields are carried to it, fluid and solids are numbered into one system whose
 !> interface dofs are shared, Newton solves it, and the solids move (u = u_t + dt v).
+!> With *REMESH, STRATEGY=ON_DEMAND the mesh is instead moved with the solids between remeshes
+!> (mesh_motion; the mesh velocity enters the fluid equations, ALE) until the criterion trips.
 module fsi_run
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, scheme_trapezoidal, coupling_partitioned, bc_noslip
+  use model_types, only: remesh_on_demand
+  use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, worst_quality, &
+       interface_motion_ratio, mesh_velocity
   use mesh_types, only: pslg, quad_mesh
   use fluid_mesh_builder, only: mesh_pslg
   use shell_commands, only: make_directory
@@ -72,6 +77,8 @@ contains
     integer :: nsteps, step, b, total_iter, mode, step0
     logical :: complete, last
     real(dp) :: dt_try
+    type(motion_reference) :: motion
+    logical :: remeshed
     character(len=200) :: failure
     character(len=200) :: line
     character(len=32) :: mesh_name
@@ -95,8 +102,8 @@ contains
     t = 0.0_dp
     dt_try = m%time%dt
     if (opts%restart) then
-       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step0, t, &
-            dt_try)
+       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, x_prev, motion, &
+            map, step0, t, dt_try)
        call reopen_outputs(rf, dir, cols, step0)
        write (line, '(a,i0)') 'pakfsi: restarting after step ', step0
        call info_message(trim(line))
@@ -122,16 +129,18 @@ contains
        dt_try = min(dt_try, m%time%end_time - t)
        write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t + dt_try, ' s)'
        call solid_prepare_step(c%s, t + dt_try, dt_try, 1.0_dp)
-       call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), q, times)
+       call remesh_fluid(m, c, map, trim(dir)//'/mesh', trim(line), allocated(u_old), q_old, &
+            motion, q, remeshed, times)
        do
           if (m%time%coupling == coupling_partitioned) then
-             call partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, &
-                  t + dt_try, dt_try, trim(line), times, rep)
+             call partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, remeshed, solver, &
+                  solver_s, t + dt_try, dt_try, trim(line), times, rep)
              exit
           end if
           t0 = wall_time()
           call fluid_setup(c%f, m, q)
-          call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
+          call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), &
+               remeshed, dt_try, times)
           call start_fluid_step(m, c, q, t + dt_try, dt_try)
           call share_interface(c, map)
           call fsi_combine_pattern(c)
@@ -149,7 +158,8 @@ contains
        call report_bodies(m, c, map, vol0, rep_b)
        if (size(m%forces) > 0) call part_forces(m, q, c%f%sys%resid, fforce)
        call part_fluxes(m, q, c%f%sys%normal, c%f%u, flux)
-       call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep))
+       call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep, &
+            remeshed))
        call keep_for_transfer(c, q, q_old, u_old, x_prev)
        last = t >= m%time%end_time - 1.0e-9_dp * dt
        if (modulo(step, m%time%output_every) == 0 .or. last .or. step == step0 + opts%max_steps) then
@@ -158,8 +168,8 @@ contains
           call write_fluid_fields(rf, q, trim(mesh_name), .true., c%f%u)
           call write_solid_fields(rf, m, c%s)
           call end_output_step(rf)
-          call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', c, q_old, u_old, x_prev, step, &
-               t, dt_try)
+          call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, x_prev, &
+               motion, map, step, t, dt_try)
        end if
        times%output = times%output + wall_time() - t0
        if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
@@ -172,18 +182,22 @@ contains
     call close_outputs(rf)
     times%total = times%startup + times%deck + wall_time() - t_start
     call write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
-         solver_stats(solver), times)
+         solver_stats(solver), motion%remesh_count, times)
     call solver_close(solver)
   end subroutine run_fsi_model
 
   !> Write the state needed to continue after `step`: the step's fluid mesh and state, the
-  !> solids' states and their positions on that mesh (atomic: a killed run keeps the last one).
-  subroutine write_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
+  !> solids' states and their positions on that mesh, the remesh count and (ON_DEMAND) the mesh
+  !> of the last remesh and the interface map (atomic: a killed run keeps the last one).
+  subroutine write_fsi_checkpoint(path, m, c, q, u, x_prev, motion, map, step, t, dt_try)
     character(len=*), intent(in)     :: path       !< DIR/checkpoint.bin
+    type(model), intent(in)          :: m          !< the model
     type(fsi_state), intent(in)      :: c          !< the coupled system
     type(quad_mesh), intent(in)      :: q          !< the step's fluid mesh
     real(dp), intent(in)             :: u(:,:)     !< (3, nnode) fluid state
     type(solid_position), intent(in) :: x_prev(:)  !< solid node positions on q
+    type(motion_reference), intent(in) :: motion   !< the mesh of the last remesh
+    type(interface_map), intent(in)  :: map        !< the interface of q
     integer, intent(in)              :: step       !< the step
     real(dp), intent(in)             :: t, dt_try  !< time, step size in use [s]
     type(checkpoint) :: ck
@@ -197,6 +211,12 @@ contains
     call ckpt_put_int(ck, 'fluid_edge', q%edge)
     call ckpt_put_int(ck, 'fluid_edge_marker', reshape(q%edge_marker, [1, q%nedge]))
     call ckpt_put_real(ck, 'fluid_u', u)
+    call ckpt_put_int(ck, 'remesh_count', reshape([motion%remesh_count], [1, 1]))
+    if (m%remesh%strategy == remesh_on_demand) then
+       call ckpt_put_real(ck, 'fluid_x_ref', motion%x_ref)
+       call ckpt_put_int(ck, 'interface_ncontour', reshape(map%ncontour, [1, size(map%ncontour)]))
+       call ckpt_put_int(ck, 'interface_fluid_node', map%fluid_node)
+    end if
     call put_solid_state(ck, c%s)
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
@@ -206,15 +226,19 @@ contains
   end subroutine write_fsi_checkpoint
 
   !> Read what write_fsi_checkpoint wrote (the solids already set up from the deck).
-  subroutine read_fsi_checkpoint(path, c, q, u, x_prev, step, t, dt_try)
+  subroutine read_fsi_checkpoint(path, m, c, q, u, x_prev, motion, map, step, t, dt_try)
     character(len=*), intent(in)         :: path       !< DIR/checkpoint.bin
+    type(model), intent(in)              :: m          !< the model
     type(fsi_state), intent(inout)       :: c          !< the coupled system (solid states set)
     type(quad_mesh), intent(out)         :: q          !< the last fluid mesh
     real(dp), allocatable, intent(out)   :: u(:,:)     !< its fluid state
     type(solid_position), intent(inout)  :: x_prev(:)  !< solid node positions on q
+    type(motion_reference), intent(inout) :: motion    !< the mesh of the last remesh
+    type(interface_map), intent(inout)   :: map        !< the interface of q (ON_DEMAND)
     integer, intent(out)                 :: step       !< the step the checkpoint ends
     real(dp), intent(out)                :: t, dt_try  !< its time and step size [s]
     type(checkpoint) :: ck
+    type(quad_mesh) :: q_ref
     integer, allocatable :: ia(:,:)
     real(dp), allocatable :: ra(:,:)
     integer :: b
@@ -236,6 +260,16 @@ contains
     call ckpt_get_int(ck, 'fluid_edge_marker', ia)
     q%edge_marker = ia(1, :)
     call ckpt_get_real(ck, 'fluid_u', u)
+    if (m%remesh%strategy == remesh_on_demand) then
+       q_ref = q
+       call ckpt_get_real(ck, 'fluid_x_ref', q_ref%x)
+       call start_motion_reference(q_ref, .false., motion)
+       call ckpt_get_int(ck, 'interface_ncontour', ia)
+       map%ncontour = ia(1, :)
+       call ckpt_get_int(ck, 'interface_fluid_node', map%fluid_node)
+    end if
+    call ckpt_get_int(ck, 'remesh_count', ia)
+    motion%remesh_count = ia(1, 1)
     call get_solid_state(ck, c%s)
     do b = 1, size(c%s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
@@ -263,29 +297,81 @@ contains
     call solid_prepare_step(c%s, c%s%t - c%s%dt + dt_try, dt_try, 1.0_dp)
   end subroutine retry_smaller_fsi_step
 
-  !> Fluid mesh around the solids' current contours; the interface midpoints placed on the
-  !> solid nodes; the curved walls snapped.
-  subroutine remesh_fluid(m, c, map, workdir, context, q, times)
-    type(model), intent(in)            :: m        !< the model (with interface parts)
-    type(fsi_state), intent(in)        :: c        !< the coupled system (solid positions)
-    type(interface_map), intent(inout) :: map      !< interface map, rebuilt
-    character(len=*), intent(in)       :: workdir  !< mesh folder
-    character(len=*), intent(in)       :: context  !< the step, for messages
-    type(quad_mesh), intent(out)       :: q        !< the new fluid mesh
-    type(phase_times), intent(inout)   :: times    !< timers
+  !> The step's fluid mesh. EVERY_STEP (and the first step): a new mesh around the solids'
+  !> current contours, the interface midpoints placed on the solid nodes, the curved walls
+  !> snapped. ON_DEMAND: the previous mesh moved with the solids (mesh_motion), unless an
+  !> interface node has moved more than MOVE_FRACTION x its local size since the last remesh,
+  !> or the worst element quality is below MIN_QUALITY (or <= 0: inverted): then a new mesh.
+  subroutine remesh_fluid(m, c, map, workdir, context, have_old, q_old, motion, q, remeshed, &
+       times)
+    type(model), intent(in)               :: m         !< the model (with interface parts)
+    type(fsi_state), intent(in)           :: c         !< the coupled system (solid positions)
+    type(interface_map), intent(inout)    :: map       !< interface map, rebuilt on a remesh
+    character(len=*), intent(in)          :: workdir   !< mesh folder
+    character(len=*), intent(in)          :: context   !< the step, for messages
+    logical, intent(in)                   :: have_old  !< q_old holds the previous step's mesh
+    type(quad_mesh), intent(in)           :: q_old     !< the previous step's mesh
+    type(motion_reference), intent(inout) :: motion    !< the mesh of the last remesh
+    type(quad_mesh), intent(out)          :: q         !< the step's fluid mesh
+    logical, intent(out)                  :: remeshed  !< a new mesh was made
+    type(phase_times), intent(inout)      :: times     !< timers (motion counts as transfer)
     type(pslg) :: g
-    real(dp) :: t0
+    integer, allocatable :: nodes(:)
+    real(dp), allocatable :: x_target(:,:)
+    real(dp) :: t0, ratio, qual
+    integer :: worst_elem
+    character(len=200) :: why
+    if (have_old .and. m%remesh%strategy == remesh_on_demand) then
+       t0 = wall_time()
+       call interface_targets(c, map, nodes, x_target)
+       q = q_old
+       call move_mesh(motion, nodes, x_target, q)
+       ratio = interface_motion_ratio(motion, nodes, x_target)
+       call worst_quality(q, qual, worst_elem)
+       times%transfer = times%transfer + wall_time() - t0
+       remeshed = .not. (ratio <= m%remesh%move_fraction .and. qual >= m%remesh%min_quality &
+            .and. qual > 0.0_dp)
+       if (.not. remeshed) return
+       write (why, '(a,a,f7.3,a,f7.3,a,i0,a)') context, ': remeshing (interface moved', ratio, &
+            ' x local size, worst quality', qual, ' at element ', worst_elem, ')'
+       call info_message(trim(why))
+    end if
     t0 = wall_time()
     call build_fsi_pslg(m, c%s, map, g)
     times%pslg = times%pslg + wall_time() - t0
     call mesh_pslg(m, g, workdir, context, q, times)
     call match_interface(c%s, map, q, g%nseg, context)
+    remeshed = .true.
+    call start_motion_reference(q, .true., motion)
   end subroutine remesh_fluid
 
-  !> The fluid state on the new mesh: the initial velocity at the first step, else the old
-  !> fields carried over; nodes the old mesh does not cover (where a solid was) take the
-  !> solid's velocity there and the nearest pressure; interface nodes take the solid velocity.
-  subroutine initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, first, times)
+  !> The fluid interface nodes and the current positions of their solid contour nodes (the
+  !> positions the PSLG of a remesh would use, bit for bit).
+  subroutine interface_targets(c, map, nodes, x_target)
+    type(fsi_state), intent(in)        :: c              !< the coupled system
+    type(interface_map), intent(in)    :: map            !< the interface
+    integer, allocatable, intent(out)  :: nodes(:)       !< fluid node ids
+    real(dp), allocatable, intent(out) :: x_target(:,:)  !< (2, size(nodes)) positions [m]
+    integer :: b, k, n, kc
+    allocate (nodes(count(map%fluid_node > 0)), x_target(2, count(map%fluid_node > 0)))
+    n = 0
+    do b = 1, size(c%s%bodies)
+       do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
+          n = n + 1
+          kc = c%s%bodies(b)%mesh%contour(k)
+          nodes(n) = map%fluid_node(k, b)
+          x_target(:, n) = c%s%bodies(b)%mesh%x0(:, kc) + c%s%bodies(b)%u(:, kc)
+       end do
+    end do
+  end subroutine interface_targets
+
+  !> The fluid state on the step's mesh: the initial velocity at the first step; on a new mesh
+  !> the old fields carried over (nodes the old mesh does not cover, where a solid was, take the
+  !> solid's velocity there and the nearest pressure); on a moved mesh (no remesh) the old
+  !> nodal values as they are, with the mesh velocity w = (x - x_old)/dt (ALE). Interface
+  !> nodes take the solid velocity.
+  subroutine initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, first, remeshed, dt, times)
     type(model), intent(in)              :: m          !< the model
     type(fsi_state), intent(inout)       :: c          !< the coupled system (fluid state set)
     type(interface_map), intent(in)      :: map        !< the interface
@@ -294,6 +380,8 @@ contains
     real(dp), intent(in)                 :: u_old(:,:) !< (3, old nnode) previous fluid state
     type(solid_position), intent(in)     :: x_prev(:)  !< solid node positions of the old mesh
     logical, intent(in)                  :: first      !< first step (no old mesh)
+    logical, intent(in)                  :: remeshed   !< q is a new mesh (else q_old moved)
+    real(dp), intent(in)                 :: dt         !< the step [s]
     type(phase_times), intent(inout)     :: times      !< transfer time added
     type(transfer_report) :: rep
     logical, allocatable :: found(:)
@@ -303,6 +391,9 @@ contains
        c%f%u(1, :) = m%initial_velocity(1)
        c%f%u(2, :) = m%initial_velocity(2)
        c%f%u(3, :) = 0.0_dp
+    else if (.not. remeshed) then
+       c%f%u = u_old
+       call mesh_velocity(q_old%x, q%x, dt, c%f%wmesh)
     else
        allocate (found(q%nnode))
        call transfer_fields(q_old, u_old, q, c%f%u, found, rep)
@@ -344,8 +435,8 @@ contains
   !> One loosely coupled step (explicit Dirichlet-Neumann, for the stability study only): the
   !> fluid with the interface velocity prescribed from the solid at t, then the solid under the
   !> fluid forces of that solution. Unstable when the added mass is large (rho_s / rho_f ~ 1).
-  subroutine partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, solver, solver_s, t, &
-       dt, context, times, rep)
+  subroutine partitioned_step(m, m_walls, c, map, q, q_old, u_old, x_prev, remeshed, solver, &
+       solver_s, t, dt, context, times, rep)
     type(model), intent(in)             :: m          !< the model
     type(model), intent(in)             :: m_walls    !< the model with the interfaces as walls
     type(fsi_state), intent(inout)      :: c          !< fluid and solid states
@@ -353,6 +444,7 @@ contains
     type(quad_mesh), intent(in)         :: q, q_old   !< new and previous fluid meshes
     real(dp), allocatable, intent(in)   :: u_old(:,:) !< previous fluid state
     type(solid_position), intent(in)    :: x_prev(:)  !< solid positions on q_old
+    logical, intent(in)                 :: remeshed   !< q is a new mesh (else q_old moved)
     type(sparse_solver), intent(inout)  :: solver     !< fluid solver
     type(sparse_solver), intent(inout)  :: solver_s   !< solid solver
     real(dp), intent(in)                :: t, dt      !< end of the step, step [s]
@@ -364,7 +456,8 @@ contains
     integer :: b, k
     t0 = wall_time()
     call fluid_setup(c%f, m_walls, q)
-    call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), times)
+    call initial_fluid_state(m, c, map, q, q_old, u_old, x_prev, .not. allocated(u_old), &
+         remeshed, dt, times)
     call start_fluid_step(m_walls, c, q, t, dt)
     call set_interface_velocity(c, map)
     times%numbering = times%numbering + wall_time() - t0
@@ -450,7 +543,8 @@ contains
     character(len=col_len), allocatable, intent(out) :: cols(:)
     integer :: k
     character(len=:), allocatable :: n
-    cols = [character(len=col_len) :: 'step', 'time', 'dofs', 'newton_iterations', 'residual']
+    cols = [character(len=col_len) :: 'step', 'time', 'dofs', 'newton_iterations', 'residual', &
+         'remeshed']
     do k = 1, size(m%solids)
        n = trim(m%solids(k)%name)
        cols = [character(len=col_len) :: cols, 'x_'//n, 'y_'//n, 'vx_'//n, 'vy_'//n, 'fx_'//n, &
@@ -469,7 +563,7 @@ contains
   end subroutine fsi_history_columns
 
   !> The history row of one step.
-  function fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep) result(row)
+  function fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep, remeshed) result(row)
     type(model), intent(in)         :: m          !< the model
     type(fsi_state), intent(in)     :: c          !< the coupled system
     integer, intent(in)             :: tracks(:)  !< tracked nodes
@@ -479,9 +573,11 @@ contains
     integer, intent(in)             :: step       !< step
     real(dp), intent(in)            :: t          !< time [s]
     type(newton_report), intent(in) :: rep        !< Newton's report
+    logical, intent(in)             :: remeshed   !< the step made a new fluid mesh
     real(dp), allocatable :: row(:)
     integer :: k
-    row = [real(step, dp), t, real(c%neq, dp), real(rep%iterations, dp), rep%resid]
+    row = [real(step, dp), t, real(c%neq, dp), real(rep%iterations, dp), rep%resid, &
+         merge(1.0_dp, 0.0_dp, remeshed)]
     do k = 1, size(rep_b)
        row = [row, rep_b(k)%xc, rep_b(k)%vc, rep_b(k)%force, rep_b(k)%volume_ratio]
     end do
@@ -525,7 +621,7 @@ contains
 
   !> summary.json of an FSI run.
   subroutine write_fsi_summary(m, c, dir, tracks, rep_b, fforce, nsteps, total_iter, complete, &
-       st, times)
+       st, remesh_count, times)
     type(model), intent(in)             :: m           !< the model
     type(fsi_state), intent(in)         :: c           !< the coupled system
     character(len=*), intent(in)        :: dir         !< output folder
@@ -535,6 +631,7 @@ contains
     integer, intent(in)                 :: nsteps, total_iter  !< steps, Newton iterations
     logical, intent(in)                 :: complete    !< every step of the deck done
     type(pk_solver_stats_t), intent(in) :: st          !< solver statistics
+    integer, intent(in)                 :: remesh_count !< fluid meshes made (first one included)
     type(phase_times), intent(in)       :: times       !< timers
     type(json_doc) :: doc
     integer :: stat, k
@@ -543,6 +640,7 @@ contains
     call json_add(doc, 'time', nsteps * m%time%dt, stat, msg); call check()
     call json_add(doc, 'drag', total_body_force(1), stat, msg); call check()
     call json_add(doc, 'lift', total_body_force(2), stat, msg); call check()
+    call json_add(doc, 'remesh_count', remesh_count, stat, msg); call check()
     call add_track_keys(doc, m, c%s, tracks)
     call json_begin_object(doc, 'solids', stat, msg); call check()
     do k = 1, size(rep_b)

@@ -153,6 +153,20 @@ module model_types
      integer :: kind = solver_mumps
   end type solver_spec
 
+  ! Fluid remeshing strategies of an FSI run (*REMESH).
+  integer, parameter, public :: remesh_every_step = 1  !< rebuild the fluid mesh every step (the paper's)
+  integer, parameter, public :: remesh_on_demand = 2   !< move it (ALE) until the criterion trips
+
+  !> *REMESH: when the FSI fluid mesh is rebuilt (fsi_run, mesh_motion). ON_DEMAND remeshes
+  !> when an interface node has moved more than move_fraction x its local element size since
+  !> the last remesh, or the smallest element quality (min corner scaled Jacobian) falls below
+  !> min_quality, or an element inverts.
+  type, public :: remesh_spec
+     integer :: strategy = remesh_every_step
+     real(dp) :: move_fraction = 0.3_dp     !< allowed interface motion / local size [-]
+     real(dp) :: min_quality = 0.2_dp       !< smallest accepted element quality [-]
+  end type remesh_spec
+
   !> A point where p and v are reported.
   type, public :: probe
      character(len=name_len) :: name = ' '
@@ -236,6 +250,7 @@ module model_types
      type(stabilization_spec) :: stab
      type(time_spec) :: time
      type(newton_spec) :: newton
+     type(remesh_spec) :: remesh
      type(solver_spec) :: solver
      type(probe), allocatable :: probes(:)
      type(force_set), allocatable :: forces(:)

@@ -6,9 +6,10 @@ module pak_kernels
   public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4vl, edg2pr, sup2sg
 
   interface
-     !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE.
-     subroutine flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
-       double precision, intent(in)  :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(8)
+     !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE; we = nodal
+     !> mesh velocity (ALE, 0 on a fixed mesh).
+     subroutine flu4q(xe, ue, vold, we, bf, prm, iopt, ske, re, ierr)
+       double precision, intent(in)  :: xe(2,4), ue(3,4), vold(2,4), we(2,4), bf(2,4), prm(8)
        integer, intent(in)           :: iopt(8)
        double precision, intent(out) :: ske(12,12), re(12)
        integer, intent(out)          :: ierr

@@ -13,11 +13,22 @@ share of total_s, the Newton iterations, peak memory and the load average before
 run; it compares the per-step time with the anchor (FreeFEM remesh + unsteady Stokes P2/P1 loop,
 reference BLAS: 0.26 s/step at ~9 k unknowns, 1.67 s at ~33 k; power-law interpolation
 t = 0.26 (n/9000)^alpha, alpha = ln(1.67/0.26)/ln(33/9)).
-Transfer error of a linear field: not measurable from pakfsi's outputs (the transferred fields
-are not written; only the solved ones), said so in fsi.md.
-Writes DIR/fsi.csv and DIR/fsi.md (DIR default: bench/). Exit 0 when the benchmark ran (a failed
-run is recorded in its row with its exit code), 2 on a bad command line, 1 when pakfsi or the
-base deck is missing.
+Further studies (--studies, default all of phases,remesh,transfer,scaling):
+remesh    remesh every step against on demand (*REMESH, STRATEGY=ON_DEMAND, MOVE_FRACTION in
+          REMESH_FRACTIONS) on the base deck, 12 steps of DT: time per step and per phase,
+          remeshes, and the accuracy: max |x_c - x_ref| / R and max |vx - vx_ref| / U_c of the
+          disk's history against a fine-dt (DT/4) every-step reference and against every-step
+          at the same DT; table fsi_remesh.csv and chart fsi_remesh.png.
+transfer  transfer error per remesh and its accumulation (build/<profile>/tests/transfer_bench
+          chain): the smooth field sin(3x) cos(2y) + xy/2 carried through TRANSFER_REMESHES
+          meshes of the channel [0,5]x[0,1] whose hole (R = 0.1) moves by a tenth of its radius
+          per remesh, at 3 mesh sizes (observed order), and the actual velocity field of the
+          every-step run carried to the next step's mesh and back (transfer_bench roundtrip);
+          fsi_transfer.csv.
+scaling   transfer time against nodes (~30 k to ~1.9 M), fitted exponent; fsi_scaling.csv.
+Writes DIR/fsi.csv (+ the study CSVs, chart) and DIR/fsi.md from every CSV present (DIR default:
+bench/). Exit 0 when the benchmark ran (a failed run is recorded in its row with its exit code),
+2 on a bad command line, 1 when pakfsi or the base deck is missing.
 """
 
 import argparse
@@ -29,6 +40,10 @@ import subprocess
 import sys
 import tempfile
 import time
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fsi_ale_study as ale_study  # noqa: E402
 
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
@@ -47,6 +62,7 @@ PHASES = ("pslg", "meshgen", "tri2quad", "numbering", "transfer", "assembly", "c
           "factorization", "solve", "output")
 ANCHOR = ((9000, 0.26), (33000, 1.67))    # FreeFEM: (unknowns, s per step)
 RUN_TIMEOUT_S = 1800.0
+STUDIES = ("phases", "remesh", "transfer", "scaling")
 
 
 def fail(message, code):
@@ -62,11 +78,16 @@ def parse_args(argv):
     parser.add_argument("--levels", default="L1,L2,L3", help="comma-separated levels (L1,L2,L3)")
     parser.add_argument("--outdir", default=BENCH_DIR, help="folder of fsi.csv and fsi.md")
     parser.add_argument("--scratch", default=None, help="folder for decks and run outputs")
+    parser.add_argument("--studies", default=",".join(STUDIES),
+                        help="comma-separated studies (%s)" % ",".join(STUDIES))
     try:
         args = parser.parse_args(argv)
     except SystemExit as err:
         sys.exit(EXIT_BAD_INPUT if err.code else 0)
     args.levels = [name.strip() for name in args.levels.split(",") if name.strip()]
+    args.studies = [name.strip() for name in args.studies.split(",") if name.strip()]
+    if any(name not in STUDIES for name in args.studies):
+        fail("bad --studies %s (studies: %s)" % (args.studies, ", ".join(STUDIES)), EXIT_BAD_INPUT)
     bad = [name for name in args.levels if name not in LEVELS]
     if bad or args.steps < 1:
         fail("bad --levels %s or --steps %d (levels: %s)" % (bad, args.steps, ", ".join(LEVELS)),
@@ -194,14 +215,7 @@ def write_markdown(path, rows, steps, load_start, load_end):
         cells = [r["level"], str(r["ranks"])]
         cells += ["%.1f" % (100 * r[p + "_share"]) for p in PHASES + ("other",)]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "## Transfer error of a linear field", "",
-              "Not measurable from the outputs: results.h5 holds the solved fields of each step, "
-              "not the fields as transferred to the new mesh before the solve, and no deck "
-              "option prescribes a field to carry. Indirect evidence (tests/verification/"
-              "test_fsi_patch.py): a uniform velocity survives 20 remeshes to 2e-15, and the "
-              "linear hydrostatic pressure stays within 1.7e-9 Pa of rho g (H - y) over 5 "
-              "remeshes (transfer and solve together). A direct measurement needs a transfer "
-              "dump (e.g. a debug option writing the transferred state) in api_f95.", ""]
+    lines += ale_study.markdown_sections(os.path.dirname(path))
     with open(path, "w", encoding="utf-8") as handle:
         handle.write("\n".join(lines))
 
@@ -216,6 +230,16 @@ def main(argv):
     os.makedirs(args.outdir, exist_ok=True)
     load_start = os.getloadavg()[0]
     rows = []
+    for study in ("remesh", "transfer", "scaling"):
+        if study in args.studies:
+            getattr(ale_study, study + "_study")(scratch, args.outdir, run_case)
+    if "phases" not in args.studies:
+        rows = ale_study.read_csv_rows(os.path.join(args.outdir, "fsi.csv"))
+        steps = int(rows[0]["steps"]) if rows else args.steps
+        write_markdown(os.path.join(args.outdir, "fsi.md"), rows, steps, load_start,
+                       os.getloadavg()[0])
+        print("wrote %s/fsi.md (scratch %s)" % (args.outdir, scratch))
+        return 0
     for level in args.levels:
         size, contour, target = LEVELS[level]
         deck = os.path.join(scratch, "%s.dat" % level)

@@ -1,16 +1,17 @@
       SUBROUTINE FLGALK(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
-     &                  VG, GV, PG, FG, VOG, SKE, RE)
+     &                  VG, AC, GV, PG, FG, VOG, SKE, RE)
 C-----------------------------------------------------------------------
 C     Purpose: add the Galerkin residual and its exact tangent at one
 C     Gauss point to the element arrays of the 4-node fluid quad:
-C       R_a,i = int [ N_a (rho (v-v_old)/dt + c rho grad v.v - f)_i
+C       R_a,i = int [ N_a (rho (v-v_old)/dt + rho grad v.a - f)_i
 C                     + visc(N_a, v)_i - p (dN_a/dx_i + d_i2 N_a/r) ]
 C       R_a,p = int N_a div v,   div v = v_x,x + v_y,y + v_y/r
 C     visc(N_a, v)_i: Laplacian  mu grad N_a . grad v_i
 C                                + d_i2 mu N_a v_y/r^2,
 C                     stress     mu grad N_a . (grad v_i + d_i v)
 C                                + d_i2 2 mu N_a v_y/r^2.
-C     Planar: RINV = 0 (no hoop terms).
+C     a = c v - w is the convective velocity relative to the mesh
+C     (a = c v on a fixed mesh). Planar: RINV = 0 (no hoop terms).
 C
 C     W          (I)  integration weight (w det J, times r if axi)
 C                                                           [m^2 or m^3]
@@ -23,6 +24,7 @@ C     RINV       (I)  1/r (axisymmetric) or 0 (planar)             [1/m]
 C     SN(4)      (I)  shape functions                                [-]
 C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
 C     VG(2)      (I)  velocity                                     [m/s]
+C     AC(2)      (I)  convective velocity c v - w                  [m/s]
 C     GV(2,2)    (I)  velocity gradient dv_i/dx_j                  [1/s]
 C     PG         (I)  pressure                                      [Pa]
 C     FG(2)      (I)  body force                                 [N/m^3]
@@ -33,6 +35,7 @@ C-----------------------------------------------------------------------
       IMPLICIT NONE
       INTEGER ICONV, IVISC
       DOUBLE PRECISION W, RHO, AMU, DT, RINV, SN(4), DNX(2,4), VG(2)
+      DOUBLE PRECISION AC(2)
       DOUBLE PRECISION GV(2,2), PG, FG(2), VOG(2), SKE(12,12), RE(12)
       DOUBLE PRECISION ZERO, TWO
       PARAMETER (ZERO = 0.0D0, TWO = 2.0D0)
@@ -61,7 +64,7 @@ C        Pressure test direction: grad N_a plus the hoop part.
          DNA(2) = DNX(2,IA) + SN(IA)*RINV
          DO I = 1, 2
             RE(JA+I) = RE(JA+I) + W*(SN(IA)*(RDT*(VG(I) - VOG(I))
-     &           + RC*(GV(I,1)*VG(1) + GV(I,2)*VG(2)) - FG(I))
+     &           + RHO*(GV(I,1)*AC(1) + GV(I,2)*AC(2)) - FG(I))
      &           + DNX(1,IA)*SIGV(I,1) + DNX(2,IA)*SIGV(I,2)
      &           - PG*DNA(I))
          END DO
@@ -72,7 +75,7 @@ C
             JB = 3*(IB - 1)
             DNB(1) = DNX(1,IB)
             DNB(2) = DNX(2,IB) + SN(IB)*RINV
-            VDN = VG(1)*DNX(1,IB) + VG(2)*DNX(2,IB)
+            VDN = AC(1)*DNX(1,IB) + AC(2)*DNX(2,IB)
             GNN = DNX(1,IA)*DNX(1,IB) + DNX(2,IA)*DNX(2,IB)
             DO I = 1, 2
                DO J = 1, 2
@@ -80,7 +83,7 @@ C
                   IF (IVISC .EQ. 1)
      &               AKIJ = AKIJ + AMU*DNX(J,IA)*DNX(I,IB)
                   IF (I .EQ. J) AKIJ = AKIJ + SN(IA)*(RDT*SN(IB)
-     &                               + RC*VDN) + AMU*GNN
+     &                               + RHO*VDN) + AMU*GNN
                   SKE(JA+I,JB+J) = SKE(JA+I,JB+J) + W*AKIJ
                END DO
                SKE(JA+I,JB+3) = SKE(JA+I,JB+3) - W*DNA(I)*SN(IB)

@@ -1,5 +1,5 @@
-      SUBROUTINE FLGPST(XE, UE, VOLD, BF, SN, DNX, VG, GV, PG, GP, FG,
-     &                  VOG, RG)
+      SUBROUTINE FLGPST(XE, UE, VOLD, WE, BF, SN, DNX, VG, GV, PG, GP,
+     &                  FG, VOG, WG, RG)
 C-----------------------------------------------------------------------
 C     Purpose: interpolate the fluid state of a 4-node quadrilateral to
 C     one Gauss point.
@@ -7,6 +7,7 @@ C
 C     XE(2,4)    (I)  node coordinates                               [m]
 C     UE(3,4)    (I)  nodal vx, vy, p                          [m/s, Pa]
 C     VOLD(2,4)  (I)  nodal velocity at the start of the step      [m/s]
+C     WE(2,4)    (I)  nodal mesh velocity                          [m/s]
 C     BF(2,4)    (I)  nodal body force per unit volume           [N/m^3]
 C     SN(4)      (I)  shape functions at the point                   [-]
 C     DNX(2,4)   (I)  physical shape-function derivatives          [1/m]
@@ -16,13 +17,15 @@ C     PG         (O)  pressure                                      [Pa]
 C     GP(2)      (O)  pressure gradient                           [Pa/m]
 C     FG(2)      (O)  body force                                 [N/m^3]
 C     VOG(2)     (O)  velocity at the start of the step            [m/s]
+C     WG(2)      (O)  mesh velocity                                [m/s]
 C     RG        (O) second coordinate y (the radius r when
 C                   axisymmetric)                                  [m]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION XE(2,4), UE(3,4), VOLD(2,4), BF(2,4), SN(4)
+      DOUBLE PRECISION XE(2,4), UE(3,4), VOLD(2,4), WE(2,4), BF(2,4)
+      DOUBLE PRECISION SN(4)
       DOUBLE PRECISION DNX(2,4), VG(2), GV(2,2), PG, GP(2), FG(2)
-      DOUBLE PRECISION VOG(2), RG
+      DOUBLE PRECISION VOG(2), WG(2), RG
       DOUBLE PRECISION ZERO
       PARAMETER (ZERO = 0.0D0)
       INTEGER I, J, IA
@@ -34,6 +37,7 @@ C
          GP(I) = ZERO
          FG(I) = ZERO
          VOG(I) = ZERO
+         WG(I) = ZERO
          DO J = 1, 2
             GV(I,J) = ZERO
          END DO
@@ -46,6 +50,7 @@ C
             GP(I) = GP(I) + DNX(I,IA)*UE(3,IA)
             FG(I) = FG(I) + SN(IA)*BF(I,IA)
             VOG(I) = VOG(I) + SN(IA)*VOLD(I,IA)
+            WG(I) = WG(I) + SN(IA)*WE(I,IA)
             DO J = 1, 2
                GV(I,J) = GV(I,J) + DNX(J,IA)*UE(I,IA)
             END DO

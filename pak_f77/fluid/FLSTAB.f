@@ -5,8 +5,10 @@ C     Purpose: add the PSPG term (always) and the SUPG term (when
 C     ICONV = 1) at one Gauss point, with their exact tangent, to the
 C     element arrays of the 4-node fluid quad:
 C       R_a,p += int TAUM grad N_a . R_M
-C       R_a,i += int rho TAUM (v . grad N_a) R_M,i       (SUPG)
-C     The tangent includes dTAUM/dU and d(v . grad N_a)/dU.
+C       R_a,i += int rho TAUM (a . grad N_a) R_M,i       (SUPG)
+C     with a = v - w the velocity relative to the mesh (w = 0 on a
+C     fixed mesh). The tangent includes dTAUM/dU and d(a . grad N_a)/dU
+C     (= N_b grad N_a, w does not depend on U).
 C
 C     W          (I)  integration weight (w det J, times r if axi)
 C                                                           [m^2 or m^3]
@@ -18,7 +20,7 @@ C     RM(2)      (I)  strong momentum residual (FLRMOM)          [N/m^3]
 C     DRM(2,12)  (I)  dRM/dUE                                        [*]
 C     SN(4)      (I)  shape functions                                [-]
 C     DNX(2,4)   (I)  dN/dx, dN/dy                                 [1/m]
-C     VG(2)      (I)  velocity                                     [m/s]
+C     VG(2)      (I)  convective velocity of SUPG, v - w           [m/s]
 C     SKE(12,12) (IO) element tangent, contributions added           [*]
 C     RE(12)     (IO) element residual, contributions added          [*]
 C-----------------------------------------------------------------------

@@ -1,19 +1,25 @@
-      SUBROUTINE FLU4Q(XE, UE, VOLD, BF, PRM, IOPT, SKE, RE, IERR)
+      SUBROUTINE FLU4Q(XE, UE, VOLD, WE, BF, PRM, IOPT, SKE, RE, IERR)
 C-----------------------------------------------------------------------
 C     Purpose: residual and exact tangent of the 4-node quadrilateral
 C     fluid element (equal-order v-p, PSPG/SUPG-stabilised Stokes or
-C     Navier-Stokes, planar or axisymmetric, backward Euler in time).
+C     Navier-Stokes, planar or axisymmetric, backward Euler in time,
+C     on a fixed (WE = 0) or moving (ALE, WE /= 0) mesh).
 C     R = Galerkin terms + stabilisation terms - body-force load; at
 C     a Dirichlet node R_a is the reaction (force of the boundary on
 C     the fluid). SKE = dRE/dUE exactly (consistent Newton). Unknown
 C     order node-major: (vx1, vy1, p1, vx2, ..., p4). Axisymmetric:
 C     x axial, y = r radial, integrals weighted with r (not 2 pi r).
-C     Theory: docs/theory.md, section "Fluid element".
+C     ALE: VOLD is the value at the same (moving) node, so the time
+C     derivative is taken along the mesh motion and v is convected by
+C     c v - w (Navier-Stokes: v - w; Stokes: -w); SUPG and tau use
+C     c (v - w). WE = 0 gives the Eulerian element bit for bit.
+C     Theory: docs/theory.md, sections "Fluid element" and 3.7 (ALE).
 C
 C     XE(2,4)   (I) node coordinates, counter-clockwise            [m]
 C     UE(3,4)   (I) current iterate per node: vx, vy, p      [m/s, Pa]
 C     VOLD(2,4) (I) velocity at the start of the step (unused when
 C                   DT = 0)                                        [m/s]
+C     WE(2,4)   (I) mesh velocity at the nodes (0: fixed mesh)     [m/s]
 C     BF(2,4)   (I) body force per unit volume at the nodes,
 C                   interpolated bilinearly                      [N/m^3]
 C     PRM(8)    (I) 1 rho [kg/m^3] (>= 0), 2 mu [Pa s] (> 0),
@@ -38,7 +44,8 @@ C                   4 axisymmetric with r <= 0 at a Gauss point.
 C                   SKE and RE are zero when IERR /= 0.            [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION XE(2,4), UE(3,4), VOLD(2,4), BF(2,4), PRM(8)
+      DOUBLE PRECISION XE(2,4), UE(3,4), VOLD(2,4), WE(2,4), BF(2,4)
+      DOUBLE PRECISION PRM(8)
       DOUBLE PRECISION SKE(12,12), RE(12)
       INTEGER IOPT(8), IERR
 C     Defaults for PRM entries given as 0, and option values.
@@ -52,7 +59,7 @@ C     Element-size options (option 2, sqrt(4A/pi), is the default).
       DOUBLE PRECISION XGP(3), WGP(3), SN(4), DNXI(2,4), D2NXI(3,4)
       DOUBLE PRECISION DNX(2,4), D2NX(3,4), DETJ, W, RINV
       DOUBLE PRECISION VG(2), GV(2,2), PG, GP(2), FG(2), VOG(2), RG
-      DOUBLE PRECISION VT(2)
+      DOUBLE PRECISION VT(2), WG(2), AC(2)
       DOUBLE PRECISION HDIA, HARE, H, DHDV(2), TAUM, DTAUDV(2)
       DOUBLE PRECISION DM(2,2,4), RM(2), DRM(2,12), DTAU(12)
       INTEGER I, J, IG, JG, IB
@@ -92,8 +99,14 @@ C
             CALL SHP4Q(XGP(IG), XGP(JG), SN, DNXI, D2NXI)
             CALL JAC4Q(XE, DNXI, D2NXI, DNX, D2NX, DETJ, IERR)
             IF (IERR .NE. 0) GOTO 900
-            CALL FLGPST(XE, UE, VOLD, BF, SN, DNX, VG, GV, PG, GP, FG,
-     &                  VOG, RG)
+            CALL FLGPST(XE, UE, VOLD, WE, BF, SN, DNX, VG, GV, PG, GP,
+     &                  FG, VOG, WG, RG)
+C           Velocity that convects v relative to the mesh, c v - w; the
+C           stabilisation sees c (v - w) only: Stokes stays linear.
+            DO I = 1, 2
+               AC(I) = DBLE(ICONV)*VG(I) - WG(I)
+               VT(I) = DBLE(ICONV)*(VG(I) - WG(I))
+            END DO
             W = WGP(IG)*WGP(JG)*DETJ
             RINV = ZERO
             IF (IAXI .EQ. IAXSYM) THEN
@@ -105,15 +118,11 @@ C
                RINV = ONE/RG
             END IF
             CALL FLGALK(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
-     &                  VG, GV, PG, FG, VOG, SKE, RE)
+     &                  VG, AC, GV, PG, FG, VOG, SKE, RE)
             IF (ISTAB .EQ. 1) THEN
                DHDV(1) = ZERO
                DHDV(2) = ZERO
                H = HARE
-C              Tau sees the convective velocity only when convection is
-C              on: Stokes stays linear.
-               VT(1) = DBLE(ICONV)*VG(1)
-               VT(2) = DBLE(ICONV)*VG(2)
                IF (IHOPT .EQ. IHDIA) THEN
                   H = HDIA
                ELSE IF (IHOPT .EQ. IHFLO) THEN
@@ -128,9 +137,9 @@ C              on: Stokes stays linear.
                END DO
                CALL FLDVIS(IVISC, AMU, RINV, SN, DNX, D2NX, DM)
                CALL FLRMOM(RHO, DT, ICONV, IVSTR, UE, SN, DNX, DM, VG,
-     &                     GV, GP, FG, VOG, RM, DRM)
+     &                     AC, GV, GP, FG, VOG, RM, DRM)
                CALL FLSTAB(W, RHO, ICONV, TAUM, DTAU, RM, DRM, SN, DNX,
-     &                     VG, SKE, RE)
+     &                     VT, SKE, RE)
             END IF
          END DO
       END DO

@@ -5,11 +5,13 @@ module pakf77_test_kit
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl
-  public :: dp, distorted_quad, check_le, nopt, nprm
+  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh
 
   integer, parameter :: dp = kind(1.0d0)
   integer, parameter :: nopt = 8   !< length of IOPT
   integer, parameter :: nprm = 8   !< length of PRM
+  !> Nodal mesh velocity WE of FLU4Q on a fixed (Eulerian) mesh [m/s].
+  real(dp), parameter :: fixed_mesh(2,4) = 0.0_dp
 
   interface
     subroutine shp4q(xi, eta, sn, dnxi, d2nxi)
@@ -35,9 +37,9 @@ module pakf77_test_kit
       real(dp), intent(in) :: amu, rinv, sn(4), dnx(2,4), d2nx(3,4)
       real(dp), intent(out) :: dm(2,2,4)
     end subroutine fldvis
-    subroutine flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+    subroutine flu4q(xe, ue, vold, we, bf, prm, iopt, ske, re, ierr)
       import :: dp
-      real(dp), intent(in) :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(8)
+      real(dp), intent(in) :: xe(2,4), ue(3,4), vold(2,4), we(2,4), bf(2,4), prm(8)
       integer, intent(in) :: iopt(8)
       real(dp), intent(out) :: ske(12,12), re(12)
       integer, intent(out) :: ierr

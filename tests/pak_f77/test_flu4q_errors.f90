@@ -82,7 +82,7 @@ contains
     real(dp), intent(in) :: prm(8)         !< FLU4Q parameters
     integer, intent(in) :: iopt(8)         !< FLU4Q options
     integer, intent(in) :: iexp            !< expected IERR
-    call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+    call flu4q(xe, ue, vold, fixed_mesh, bf, prm, iopt, ske, re, ierr)
     write(*,'(a,i2,a,i2)') what//': IERR =', ierr, ', expected', iexp
     call check_le(what//': |IERR - expected| + max|SKE| + max|RE|', &
                   real(abs(ierr - iexp), dp) + maxval(abs(ske)) + maxval(abs(re)), 0.0_dp, nfail)

@@ -7,6 +7,9 @@
 !> Lap v_r = v_r,rr + v_r,r/r - v_r/r^2 = 0 - b/(2r) + b/(2r) = 0.
 !> Body force f = rho (v - v_old)/dt + c rho grad v . v + grad p, linear in x, with
 !> v_old = v - dt k (k constant), so the bilinear interpolation of f is exact.
+!> Moving mesh (ALE, every combination again): nodal mesh velocities w_a differing per node; the
+!> convective velocity is c v - w, so f gets - rho grad v . w, which is bilinear (grad v is
+!> constant) and therefore interpolated exactly too: the ALE element passes the same patch test.
 !> Pass: |R_interior| <= 1e-12 * S for every option combination, S = max over element rows of
 !> sum_j |K_ij U_j| (the size of the terms that cancel; separately for momentum and continuity).
 program test_flu4q_patch
@@ -17,19 +20,22 @@ program test_flu4q_patch
   ! 3 x 3 patch, nodes row-major, interior node 5; element connectivity counter-clockwise.
   integer, parameter :: conn(4,4) = reshape([1,2,5,4, 2,3,6,5, 4,5,8,7, 5,6,9,8], [4,4])
   integer, parameter :: centre = 5
-  real(dp) :: xn(2,9), un(3,9), von(2,9), bfn(2,9), prm(nprm)
+  real(dp) :: xn(2,9), un(3,9), von(2,9), bfn(2,9), wn(2,9), prm(nprm)
   real(dp) :: ske(12,12), re(12), rint(3), rscale(2)
-  integer :: iopt(nopt), iconv, iaxi, ivisc, ih, istab, itime, ing, ie, a, la, ierr
+  integer :: iopt(nopt), iconv, iaxi, ivisc, ih, istab, itime, ing, ie, a, la, ierr, iw
   integer :: nfail, ncomb, nbad
   real(dp) :: worst(0:1), err
   character(len=12), parameter :: geom(0:1) = ['planar      ', 'axisymmetric']
+  character(len=14), parameter :: mesh_kind(0:1) = [' fixed mesh   ', ' moving mesh  ']
 
   nfail = 0
   ncomb = 0
   write(*,'(a)') 'FLU4Q patch test: exact linear-velocity solution, interior-node residual (ref 0)'
   write(*,'(a,es8.1,a)') 'tolerance ', tol_rel, ' x max_i sum_j |K_ij U_j| (momentum / continuity rows)'
+  do iw = 0, 1
   do iaxi = 0, 1
     call patch_nodes(iaxi, xn)
+    call patch_mesh_velocity(iw, xn, wn)
     worst = 0.0_dp
     nbad = 0
     do iconv = 0, 1
@@ -43,12 +49,12 @@ program test_flu4q_patch
       prm(1) = rho
       prm(2) = mu
       prm(3) = merge(dt_transient, 0.0_dp, itime == 1)
-      call exact_state(iaxi, iconv, prm(3), xn, un, von, bfn)
+      call exact_state(iaxi, iconv, prm(3), xn, wn, un, von, bfn)
       rint = 0.0_dp
       rscale = 0.0_dp
       do ie = 1, 4
-        call flu4q(xn(:,conn(:,ie)), un(:,conn(:,ie)), von(:,conn(:,ie)), bfn(:,conn(:,ie)), &
-                   prm, iopt, ske, re, ierr)
+        call flu4q(xn(:,conn(:,ie)), un(:,conn(:,ie)), von(:,conn(:,ie)), wn(:,conn(:,ie)), &
+                   bfn(:,conn(:,ie)), prm, iopt, ske, re, ierr)
         if (ierr /= 0) then
           write(*,'(a,i2)') 'FAIL: FLU4Q returned IERR =', ierr
           call exit(1)
@@ -74,9 +80,10 @@ program test_flu4q_patch
     end do
     end do
     end do
-    write(*,'(3x,a,a,es10.3,a,es10.3,a,i3)') geom(iaxi), ': worst |R|/scale Stokes', worst(0), &
-      ', Navier-Stokes', worst(1), '; failed combos', nbad
+    write(*,'(3x,a,a,a,es10.3,a,es10.3,a,i3)') geom(iaxi), mesh_kind(iw), &
+      ': worst |R|/scale Stokes', worst(0), ', Navier-Stokes', worst(1), '; failed combos', nbad
     nfail = nfail + nbad
+  end do
   end do
   write(*,'(a,i4)') 'combinations ', ncomb
   if (nfail /= 0) then
@@ -104,11 +111,26 @@ contains
     if (iaxi == 1) xn(2,:) = xn(2,:) + 0.5_dp
   end subroutine patch_nodes
 
+  !> Nodal mesh velocity of the patch: 0 (iw = 0) or different at every node (iw = 1) [m/s].
+  subroutine patch_mesh_velocity(iw, xn, wn)
+    integer, intent(in) :: iw              !< 0 fixed mesh, 1 moving mesh
+    real(dp), intent(in) :: xn(2,9)        !< node coordinates [m]
+    real(dp), intent(out) :: wn(2,9)       !< nodal mesh velocity [m/s]
+    integer :: n
+    wn = 0.0_dp
+    if (iw == 0) return
+    do n = 1, 9
+      wn(1,n) = 0.5_dp + 0.3_dp*sin(2.0_dp*xn(2,n) + n)
+      wn(2,n) = -0.4_dp + 0.2_dp*cos(1.5_dp*xn(1,n) - n)
+    end do
+  end subroutine patch_mesh_velocity
+
   !> Nodal values of the exact solution, old velocity and matching body force.
-  subroutine exact_state(iaxi, iconv, dt, xn, un, von, bfn)
+  subroutine exact_state(iaxi, iconv, dt, xn, wn, un, von, bfn)
     integer, intent(in) :: iaxi, iconv     !< geometry (0/1), convection (0/1)
     real(dp), intent(in) :: dt             !< time step [s], 0 = steady
     real(dp), intent(in) :: xn(2,9)        !< node coordinates [m]
+    real(dp), intent(in) :: wn(2,9)        !< nodal mesh velocity [m/s]
     real(dp), intent(out) :: un(3,9)       !< nodal vx, vy [m/s], p [Pa]
     real(dp), intent(out) :: von(2,9)      !< nodal old velocity [m/s]
     real(dp), intent(out) :: bfn(2,9)      !< nodal body force [N/m^3]
@@ -131,7 +153,7 @@ contains
         un(2,n) = -0.5_dp*cb*xn(2,n)
       end if
       un(3,n) = p0 + g1*xn(1,n) + g2*xn(2,n)
-      bfn(:,n) = [g1, g2] + iconv*rho*matmul(gv, un(1:2,n))
+      bfn(:,n) = [g1, g2] + rho*matmul(gv, iconv*un(1:2,n) - wn(:,n))
       if (dt > 0.0_dp) then
         von(:,n) = un(1:2,n) - dt*acc
         bfn(:,n) = bfn(:,n) + rho*acc

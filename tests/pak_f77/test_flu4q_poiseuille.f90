@@ -106,7 +106,7 @@ contains
           xe(:,a) = xn(:,(dofs(3*a) + 2)/3)
           ue(:,a) = u(dofs(3*a-2:3*a))
         end do
-        call flu4q(xe, ue, vz, vz, prm, iopt, ske, re, ierr)
+        call flu4q(xe, ue, vz, fixed_mesh, vz, prm, iopt, ske, re, ierr)
         if (ierr /= 0) then
           write(*,'(a,i2)') 'FAIL: FLU4Q returned IERR =', ierr
           call exit(1)

@@ -28,7 +28,7 @@ program test_flu4q_symmetry
     prm(1) = 1.0_dp
     prm(2) = 0.02_dp
     prm(3) = merge(0.05_dp, 0.0_dp, itime == 1)
-    call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+    call flu4q(xe, ue, vold, fixed_mesh, bf, prm, iopt, ske, re, ierr)
     if (ierr /= 0) then
       write(*,'(a,i2)') 'FAIL: FLU4Q returned IERR =', ierr
       call exit(1)
@@ -46,7 +46,7 @@ program test_flu4q_symmetry
   end do
   ! Control: convection makes A non-symmetric, so the check above can detect asymmetry.
   iopt = [1, 0, 0, 2, 0, 0, 0, 2]
-  call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+  call flu4q(xe, ue, vold, fixed_mesh, bf, prm, iopt, ske, re, ierr)
   easym = maxval(abs(ske(ivel,ivel) - transpose(ske(ivel,ivel))))/maxval(abs(ske))
   write(*,'(a,es10.3,a)') 'control: Navier-Stokes |A - A^T|/max|K| = ', easym, ' (must exceed 1e-3)'
   if (.not. (easym > 1.0e-3_dp)) nfail = nfail + 1

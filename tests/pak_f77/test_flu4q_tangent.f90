@@ -1,7 +1,8 @@
 !> Test: the tangent SKE of FLU4Q equals the central finite-difference derivative of its residual
 !> RE, on a strongly distorted element with element Reynolds number ~50, for every combination of
 !> convection x geometry x viscous form x steady/transient x element size x viscous term in the
-!> strong residual x dt term in tau x stabilisation on/off x 2x2/3x3 Gauss.
+!> strong residual x dt term in tau x stabilisation on/off x 2x2/3x3 Gauss, each on a fixed mesh
+!> (WE = 0) and on a moving one (ALE: nodal mesh velocities WE of the size of v, varying per node).
 !> Reference: K_ij = dR_i/dU_j (exact Newton). Pass: max|K - K_fd| <= 1e-6 max|K| per combination.
 program test_flu4q_tangent
   use pakf77_test_kit
@@ -9,9 +10,9 @@ program test_flu4q_tangent
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
   real(dp), parameter :: tol_rel = 1.0e-6_dp      ! tolerance relative to max|K|
   real(dp), parameter :: rho = 1.0_dp, mu = 0.02_dp, dt_transient = 0.05_dp
-  real(dp) :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(nprm)
+  real(dp) :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(nprm), we(2,4)
   integer :: iopt(nopt)
-  integer :: iconv, iaxi, ivisc, itime, ih, ivstr, idt, istab, ing, ncomb, nfail, ibad
+  integer :: iconv, iaxi, ivisc, itime, ih, ivstr, idt, istab, ing, ncomb, nfail, ibad, iw
   real(dp) :: err, kmax, worst, worst_rel
   character(len=160) :: label, worst_label
 
@@ -24,6 +25,8 @@ program test_flu4q_tangent
   write(*,'(a)') 'FLU4Q tangent vs central FD of the residual, distorted quad, Re_h ~ 50'
   write(*,'(a,es8.1,a,es8.1)') 'relative FD step ', rel_step, ', tolerance max|K-Kfd| <= ', tol_rel
   write(*,'(a)') '   (x max|K|), worst entry per group of 64 combinations:'
+  do iw = 0, 1
+  call mesh_velocity(iw, xe, we)
   do iconv = 0, 1
   do iaxi = 0, 1
   do ivisc = 0, 1
@@ -40,9 +43,9 @@ program test_flu4q_tangent
       prm(1) = rho
       prm(2) = mu
       prm(3) = merge(dt_transient, 0.0_dp, itime == 1)
-      call tangent_error(xe, ue, vold, bf, prm, iopt, err, kmax)
+      call tangent_error(xe, ue, vold, we, bf, prm, iopt, err, kmax)
       ncomb = ncomb + 1
-      write(label,'(a,8i2)') 'IOPT =', iopt
+      write(label,'(a,8i2,a,i2)') 'IOPT =', iopt, ' moving mesh', iw
       if (.not. (err <= tol_rel*kmax)) then
         ibad = ibad + 1
         write(*,'(3x,a,a,es10.3,a,es10.3)') trim(label), ' FAIL max|K-Kfd| =', err, &
@@ -58,9 +61,10 @@ program test_flu4q_tangent
     end do
     end do
     end do
-    write(*,'(3x,a,i2,a,i2,a,i2,a,i2,a,es10.3,a,i3)') 'conv', iconv, ' axi', iaxi, ' visc', ivisc, &
-      ' h', ih, ': worst max|K-Kfd|/max|K| =', worst, '  failed combos', ibad
+    write(*,'(3x,a,i2,a,i2,a,i2,a,i2,a,i2,a,es10.3,a,i3)') 'w', iw, ' conv', iconv, ' axi', iaxi, &
+      ' visc', ivisc, ' h', ih, ': worst max|K-Kfd|/max|K| =', worst, '  failed combos', ibad
     nfail = nfail + ibad
+  end do
   end do
   end do
   end do
@@ -94,15 +98,29 @@ contains
     end do
   end subroutine element_state
 
+  !> Nodal mesh velocity: 0 (iw = 0), or of the size of v and different at every node (iw = 1).
+  subroutine mesh_velocity(iw, xe, we)
+    integer, intent(in) :: iw            !< 0 fixed mesh, 1 moving mesh
+    real(dp), intent(in) :: xe(2,4)      !< node coordinates [m]
+    real(dp), intent(out) :: we(2,4)     !< nodal mesh velocity [m/s]
+    integer :: a
+    we = 0.0_dp
+    if (iw == 0) return
+    do a = 1, 4
+      we(1,a) = 0.6_dp - 0.2_dp*xe(2,a) + 0.07_dp*a
+      we(2,a) = -0.3_dp + 0.25_dp*xe(1,a) - 0.04_dp*a**2
+    end do
+  end subroutine mesh_velocity
+
   !> Maximum entry-wise difference between SKE and the central-difference Jacobian of RE.
-  subroutine tangent_error(xe, ue, vold, bf, prm, iopt, err, kmax)
-    real(dp), intent(in) :: xe(2,4), ue(3,4), vold(2,4), bf(2,4), prm(8)  !< FLU4Q inputs
+  subroutine tangent_error(xe, ue, vold, we, bf, prm, iopt, err, kmax)
+    real(dp), intent(in) :: xe(2,4), ue(3,4), vold(2,4), we(2,4), bf(2,4), prm(8)  !< FLU4Q inputs
     integer, intent(in) :: iopt(8)                                        !< FLU4Q options
     real(dp), intent(out) :: err    !< max |K - K_fd| [mixed units]
     real(dp), intent(out) :: kmax   !< max |K|
     real(dp) :: ske(12,12), re(12), skd(12,12), rp(12), rm(12), up(3,4), um(3,4), dlt
     integer :: ierr, k, i, a
-    call flu4q(xe, ue, vold, bf, prm, iopt, ske, re, ierr)
+    call flu4q(xe, ue, vold, we, bf, prm, iopt, ske, re, ierr)
     if (ierr /= 0) then
       write(*,'(a,i2,a,8i2)') 'FAIL: FLU4Q returned IERR =', ierr, ' for IOPT =', iopt
       call exit(1)
@@ -115,12 +133,12 @@ contains
       um = ue
       up(i,a) = ue(i,a) + dlt
       um(i,a) = ue(i,a) - dlt
-      call flu4q(xe, up, vold, bf, prm, iopt, skd, rp, ierr)
-      call flu4q(xe, um, vold, bf, prm, iopt, skd, rm, ierr)
+      call flu4q(xe, up, vold, we, bf, prm, iopt, skd, rp, ierr)
+      call flu4q(xe, um, vold, we, bf, prm, iopt, skd, rm, ierr)
       skd(:,k) = 0.0_dp
       ske(:,k) = ske(:,k) - (rp - rm)/(2.0_dp*dlt)
     end do
-    call flu4q(xe, ue, vold, bf, prm, iopt, skd, re, ierr)
+    call flu4q(xe, ue, vold, we, bf, prm, iopt, skd, re, ierr)
     err = maxval(abs(ske))
     kmax = maxval(abs(skd))
   end subroutine tangent_error
