@@ -14,6 +14,7 @@ module deck_model
        mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
        shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal, contact_linear, &
        contact_barrier, passage_spec
+  use model_types, only: remesh_every_step, remesh_on_demand
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
        data_error, deck_file_error, deck_line_error, data_reals, require_no_data, lower_case, int_text, &
@@ -52,17 +53,19 @@ module deck_model
   real(dp), parameter :: default_contact_search = 2.0_dp        !< *CONTACT SEARCH [-]
   real(dp), parameter :: default_arrest_fraction = 0.01_dp      !< *PASSAGE ARREST_FRACTION [-]
   integer, parameter :: default_arrest_steps = 10               !< *PASSAGE ARREST_TIME / DT [-]
+  real(dp), parameter :: default_move_fraction = 0.3_dp   !< *REMESH MOVE_FRACTION [-]
+  real(dp), parameter :: default_min_quality = 0.2_dp     !< *REMESH MIN_QUALITY [-]
 
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'POLYLINE', 'ARC', 'CIRCLE', 'POLYGON', 'MESH', 'REFINE', 'VELOCITY', &
        'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', &
        'STABILIZATION', 'PROBE', 'FORCE', 'COEFFICIENTS', 'PRESSURE_DROP', 'SOLID', 'DISK', &
        'RECTANGLE', 'CLAMP', 'SUPPORT', 'SOLID_LOAD', 'TRACK', 'ANCHOR', 'INITIAL_VELOCITY', &
-       'COUPLING', 'CONTACT', 'PASSAGE']
+       'COUPLING', 'CONTACT', 'PASSAGE', 'REMESH']
   !> Cards that may appear at most once.
   character(len=kw), parameter :: single_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &
        'FLUID', 'FLOW', 'MESH', 'STEADY', 'TRANSIENT', 'NEWTON', 'SOLVER', 'STABILIZATION', &
-       'COEFFICIENTS', 'CONTACT']
+       'COEFFICIENTS', 'CONTACT', 'REMESH']
   !> Cards that describe the fluid: refused in a solid-only deck (no outer boundary).
   character(len=kw), parameter :: fluid_keywords(*) = [character(len=kw) :: 'FLUID', 'CIRCLE', &
        'POLYGON', 'MESH', 'REFINE', 'VELOCITY', 'NOSLIP', 'TRACTION', 'OUTFLOW', 'SYMMETRY', &
@@ -430,6 +433,8 @@ contains
        call require_no_data(d, ic)
        call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MONOLITHIC', 'PARTITIONED'], choice, 1)
        m%time%coupling = merge(coupling_monolithic, coupling_partitioned, choice == 1)
+    case ('REMESH')
+       call read_remesh(d, ic, m)
     case ('INITIAL_VELOCITY')
        call check_params(d, ic, [character(len=kw) :: 'VX', 'VY'])
        call require_no_data(d, ic)
@@ -586,6 +591,26 @@ contains
     call get_real(d, ic, 'MAX_MOVE', m%time%max_move, 0.0_dp)
     call card_check(d, ic, m%time%max_move >= 0.0_dp, 'MAX_MOVE must be >= 0 (0: fixed DT)')
   end subroutine read_transient
+
+  !> *REMESH: when the fluid mesh of an FSI run is rebuilt (every step, or on demand with ALE
+  !> motion in between) and the on-demand criterion.
+  subroutine read_remesh(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    integer, parameter :: codes_strategy(2) = [remesh_every_step, remesh_on_demand]
+    integer :: choice
+    call check_params(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
+    call require_no_data(d, ic)
+    call get_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], choice, 1)
+    m%remesh%strategy = codes_strategy(choice)
+    call get_real(d, ic, 'MOVE_FRACTION', m%remesh%move_fraction, default_move_fraction)
+    call card_check(d, ic, m%remesh%move_fraction > 0.0_dp, 'MOVE_FRACTION must be > 0, found '// &
+         real_text(m%remesh%move_fraction))
+    call get_real(d, ic, 'MIN_QUALITY', m%remesh%min_quality, default_min_quality)
+    call card_check(d, ic, m%remesh%min_quality >= 0.0_dp .and. m%remesh%min_quality < 1.0_dp, &
+         'MIN_QUALITY must be in [0, 1), found '//real_text(m%remesh%min_quality))
+  end subroutine read_remesh
 
   !> *NEWTON: convergence tolerances and iteration limit.
   subroutine read_newton(d, ic, m)
