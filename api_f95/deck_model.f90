@@ -487,7 +487,7 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    call check_params(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP'])
+    call check_params(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP', 'SOLID_GROWTH'])
     call require_no_data(d, ic)
     call get_real(d, ic, 'SIZE', m%mesh%size, scale=units%length)
     call card_check(d, ic, m%mesh%size > 0.0_dp, 'SIZE must be > 0')
@@ -495,6 +495,8 @@ contains
     call card_check(d, ic, m%mesh%min_angle > 0.0_dp .and. m%mesh%min_angle <= max_min_angle, &
          'MIN_ANGLE must be in (0, '//real_text(max_min_angle)//'] degrees')
     call get_yes_no(d, ic, 'SNAP', m%mesh%snap_curved, .true.)
+    call get_real(d, ic, 'SOLID_GROWTH', m%mesh%solid_growth, default_growth)
+    call card_check(d, ic, m%mesh%solid_growth > 0.0_dp, 'SOLID_GROWTH must be > 0')
     m%mesh%line = d%cards(ic)%line
   end subroutine read_mesh
 

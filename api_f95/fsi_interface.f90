@@ -27,8 +27,6 @@ module fsi_interface
                                               !< k of solid b; 0 where the node is hidden (clamped)
   end type interface_map
 
-  !> Growth of the fluid size away from a solid contour [-].
-  real(dp), parameter :: contour_size_growth = 0.2_dp
   !> Relative tolerance for "a point lies on the obstacle's circle".
   real(dp), parameter :: on_circle_tol = 1.0e-9_dp
 
@@ -238,7 +236,7 @@ contains
           m%mesh%near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
        end do
        m%mesh%near(b)%size = interface_spacing(s, b)
-       m%mesh%near(b)%growth = contour_size_growth
+       m%mesh%near(b)%growth = m%mesh%solid_growth
     end do
   end subroutine add_contour_size_sources
 
@@ -261,7 +259,7 @@ contains
     real(dp) :: h
     h = interface_spacing(s, b)
     g%refine_marker = [g%refine_marker, part]
-    g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, contour_size_growth], &
+    g%refine = reshape([reshape(g%refine, [3 * g%nrefine]), h, 0.0_dp, s%m%mesh%solid_growth], &
          [3, g%nrefine + 1])
     g%nrefine = g%nrefine + 1
   end subroutine add_solid_refine

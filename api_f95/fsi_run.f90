@@ -753,10 +753,12 @@ contains
     subroutine check()
       if (stat /= 0) call fatal_error('write_fsi_summary', trim(msg), exit_internal)
     end subroutine check
-    !> Top-level outcome of the *PASSAGE solids: passed (all passed; absent while undecided),
-    !> arrested (any arrested), outcome 'passed' | 'arrested' | 'undecided'.
+    !> Top-level outcome of the *PASSAGE solids: passed (all passed; false too when the run
+    !> reached END with a solid neither passed nor arrested; absent while a cut run is
+    !> undecided), arrested (any arrested), outcome 'passed' | 'arrested' | 'not_passed_by_end'
+    !> | 'undecided'.
     subroutine add_outcome_keys()
-      if (watch_all_decided(watch)) then
+      if (watch_all_decided(watch) .or. complete) then
          call json_add(doc, 'passed', all(watch%passed), stat, msg); call check()
       end if
       call json_add(doc, 'arrested', any(watch%arrested), stat, msg); call check()
@@ -764,6 +766,8 @@ contains
          call json_add(doc, 'outcome', 'arrested', stat, msg); call check()
       else if (watch_all_decided(watch)) then
          call json_add(doc, 'outcome', 'passed', stat, msg); call check()
+      else if (complete) then
+         call json_add(doc, 'outcome', 'not_passed_by_end', stat, msg); call check()
       else
          call json_add(doc, 'outcome', 'undecided', stat, msg); call check()
       end if

@@ -119,6 +119,7 @@ module model_types
      real(dp) :: min_angle = 28.0_dp        !< minimum triangle angle [deg]
      type(refine_spec), allocatable :: refine(:)
      type(size_source), allocatable :: near(:)  !< set per FSI step, never by the deck
+     real(dp) :: solid_growth = 0.2_dp      !< FSI: growth of the size away from a solid contour [-]
      logical :: snap_curved = .true.        !< move edge midpoints of arcs/circles onto the curve
      integer :: line = 0
   end type mesh_spec
