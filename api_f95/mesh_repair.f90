@@ -1,8 +1,10 @@
 !> Purpose: repair of a fluid quad mesh whose elements were inverted by placing the interface
 !> midpoints on the solid contour nodes (a strongly curved contour across a thin film): the
-!> interior nodes of the bad elements and their interior neighbours are moved to the mean of
-!> their edge neighbours (Laplacian smoothing, boundary nodes fixed) until every element has
-!> positive corner Jacobians, or the sweeps run out (then the caller's check fails).
+!> interior nodes of the bad elements and their interior neighbours are moved, boundary nodes
+!> fixed, first to the mean of their edge neighbours (Laplacian smoothing), then, where that
+!> does not untangle them, each by a pattern search that maximises the smallest corner cross
+!> product of its elements, until every element has positive corner Jacobians or the sweeps run
+!> out (then the caller's check fails).
 module mesh_repair
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
@@ -21,7 +23,7 @@ contains
     integer, intent(out)           :: nbad_before  !< inverted or degenerate elements found
     integer, intent(out)           :: nbad_after   !< left after the repair
     integer, intent(out)           :: nmoved       !< distinct nodes moved
-    integer, allocatable :: nb_start(:), nb(:)
+    integer, allocatable :: nb_start(:), nb(:), el_start(:), el(:)
     logical, allocatable :: bad(:), active(:), moved(:)
     integer :: sweep
     allocate (bad(q%nelem), active(q%nnode), moved(q%nnode))
@@ -40,6 +42,17 @@ contains
        call mark_bad(q, bad)
        if (.not. any(bad)) exit
     end do
+    if (any(bad)) then
+       call node_elements(q, el_start, el)
+       do sweep = 1, max_sweeps
+          call active_nodes(q, bad, nb_start, nb, active)
+          if (.not. any(active)) exit
+          call untangle_nodes(q, el_start, el, active)
+          moved = moved .or. active
+          call mark_bad(q, bad)
+          if (.not. any(bad)) exit
+       end do
+    end if
     nbad_after = count(bad)
     nmoved = count(moved)
   end subroutine repair_inverted_elements
@@ -123,6 +136,103 @@ contains
     end do
     active = active .and. q%node_marker == 0
   end subroutine active_nodes
+
+  !> Elements of every node (CSR: el(el_start(i):el_start(i+1)-1)).
+  subroutine node_elements(q, el_start, el)
+    type(quad_mesh), intent(in)       :: q            !< the mesh
+    integer, allocatable, intent(out) :: el_start(:)  !< (nnode + 1) offsets
+    integer, allocatable, intent(out) :: el(:)        !< element ids
+    integer, allocatable :: fill(:)
+    integer :: e, a, i
+    allocate (el_start(q%nnode + 1), fill(q%nnode))
+    el_start = 0
+    do e = 1, q%nelem
+       do a = 1, 4
+          el_start(q%conn(a, e) + 1) = el_start(q%conn(a, e) + 1) + 1
+       end do
+    end do
+    el_start(1) = 1
+    do i = 1, q%nnode
+       el_start(i + 1) = el_start(i + 1) + el_start(i)
+    end do
+    allocate (el(el_start(q%nnode + 1) - 1))
+    fill = el_start(1:q%nnode)
+    do e = 1, q%nelem
+       do a = 1, 4
+          i = q%conn(a, e)
+          el(fill(i)) = e
+          fill(i) = fill(i) + 1
+       end do
+    end do
+  end subroutine node_elements
+
+  !> Each active node in turn by a compass search (8 directions, step halved on failure) to the
+  !> position that maximises the smallest corner cross product of its elements.
+  subroutine untangle_nodes(q, el_start, el, active)
+    type(quad_mesh), intent(inout) :: q                   !< the mesh
+    integer, intent(in)            :: el_start(:), el(:)  !< node elements
+    logical, intent(in)            :: active(:)           !< (nnode) nodes to move
+    integer, parameter :: max_halvings = 12
+    real(dp), parameter :: dirs(2, 8) = reshape([1.0_dp, 0.0_dp, -1.0_dp, 0.0_dp, 0.0_dp, 1.0_dp, &
+         0.0_dp, -1.0_dp, 0.7071_dp, 0.7071_dp, -0.7071_dp, 0.7071_dp, 0.7071_dp, -0.7071_dp, &
+         -0.7071_dp, -0.7071_dp], [2, 8])
+    real(dp) :: best, trial, step, x0(2)
+    integer :: i, k, h
+    logical :: improved
+    do i = 1, q%nnode
+       if (.not. active(i)) cycle
+       step = 0.5_dp * local_length(q, el_start, el, i)
+       best = worst_corner(q, el_start, el, i)
+       do h = 1, max_halvings
+          improved = .false.
+          do k = 1, 8
+             x0 = q%x(:, i)
+             q%x(:, i) = x0 + step * dirs(:, k)
+             trial = worst_corner(q, el_start, el, i)
+             if (trial > best) then
+                best = trial
+                improved = .true.
+             else
+                q%x(:, i) = x0
+             end if
+          end do
+          if (.not. improved) step = 0.5_dp * step
+       end do
+    end do
+  end subroutine untangle_nodes
+
+  !> Smallest corner cross product of the elements of node i [m^2].
+  real(dp) function worst_corner(q, el_start, el, i) result(w)
+    type(quad_mesh), intent(in) :: q                   !< the mesh
+    integer, intent(in)         :: el_start(:), el(:)  !< node elements
+    integer, intent(in)         :: i                   !< the node
+    real(dp) :: x(2, 4), e1(2), e2(2)
+    integer :: k, a
+    w = huge(1.0_dp)
+    do k = el_start(i), el_start(i + 1) - 1
+       x = q%x(:, q%conn(:, el(k)))
+       do a = 1, 4
+          e1 = x(:, modulo(a, 4) + 1) - x(:, a)
+          e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
+          w = min(w, e1(1) * e2(2) - e1(2) * e2(1))
+       end do
+    end do
+  end function worst_corner
+
+  !> Mean edge length of the elements of node i [m].
+  real(dp) function local_length(q, el_start, el, i) result(l)
+    type(quad_mesh), intent(in) :: q                   !< the mesh
+    integer, intent(in)         :: el_start(:), el(:)  !< node elements
+    integer, intent(in)         :: i                   !< the node
+    integer :: k, a
+    l = 0.0_dp
+    do k = el_start(i), el_start(i + 1) - 1
+       do a = 1, 4
+          l = l + norm2(q%x(:, q%conn(modulo(a, 4) + 1, el(k))) - q%x(:, q%conn(a, el(k))))
+       end do
+    end do
+    l = l / (4 * max(1, el_start(i + 1) - el_start(i)))
+  end function local_length
 
   !> One Jacobi sweep: every active node to the mean of its edge neighbours.
   subroutine smooth_nodes(q, nb_start, nb, active)
