@@ -1,6 +1,8 @@
 !> Purpose: Newton's method for one time step (or a steady state) of any assembled system, the
 !> paper's incremental-iterative form (eq. 4): K dU = -R(U), U <- U + dU. The system (fluid,
 !> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
+!> Backtracking: when the assembly fails after an increment (an element inverted by a too long
+!> Newton step), the increment is halved, at most max_backtracks times, before the step fails.
 !> Convergence test (stated in docs/theory.md):
 !>   ||R_free||_2 <= atol + rtol * max(||R_free(U_0)||_2, S), and, unless the equations are linear
 !>   (Stokes), also max|dv| <= utol * max|v| for the last increment (v: the velocity-like
@@ -39,6 +41,9 @@ module newton_solver
   real(dp), parameter :: floor_rtol = 1.0e-6_dp
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
+  !> An increment after which the assembly fails (an inverted element) is halved, at most this
+  !> many times, before the step counts as failed.
+  integer, parameter :: max_backtracks = 4
 
   !> What one Newton solve did.
   type :: newton_report
@@ -122,9 +127,9 @@ contains
     type(phase_times), intent(inout)       :: times    !< assembly time accumulated here
     type(newton_report), intent(out)       :: rep      !< iterations and residual norms
     character(len=*), intent(out), optional :: failure !< why it failed ('' = converged)
-    real(dp), allocatable :: r(:)
+    real(dp), allocatable :: r(:), du(:)
     real(dp) :: t0, dvmax, dpmax, resid_prev
-    integer :: stagnations
+    integer :: stagnations, backtracks
     character(len=200) :: bad
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
@@ -133,14 +138,24 @@ contains
     dpmax = huge(1.0_dp)
     resid_prev = huge(1.0_dp)
     stagnations = 0
+    backtracks = 0
     do
        t0 = wall_time()
        call sys%assemble(r, bad)
        times%assembly = times%assembly + wall_time() - t0
        if (len_trim(bad) > 0) then
+          if (rep%iterations > 0 .and. backtracks < max_backtracks) then
+             ! The full Newton step went too far (e.g. it inverted an element): go back half of it.
+             backtracks = backtracks + 1
+             du = 0.5_dp * du
+             call sys%apply_increment(-du, dvmax, dpmax)
+             dvmax = huge(1.0_dp)
+             cycle
+          end if
           call give_up(trim(bad))
           return
        end if
+       backtracks = 0
        rep%resid = norm2(r)
        if (rep%iterations == 0) rep%resid0 = rep%resid
        if (.not. ieee_is_finite(rep%resid)) then
@@ -174,7 +189,8 @@ contains
        resid_prev = rep%resid
        r = -r
        call solver_solve(solver, r, context)
-       call sys%apply_increment(r, dvmax, dpmax)
+       du = r
+       call sys%apply_increment(du, dvmax, dpmax)
        rep%iterations = rep%iterations + 1
     end do
   contains

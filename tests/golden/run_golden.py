@@ -80,6 +80,15 @@ def program_command():
     return [os.path.join(bin_dir, "pakfsi")]
 
 
+def reproducible_environment():
+    """The environment of a case run: one BLAS thread, as in tests/run_tests.py, so a reference
+    made with --update from a shell and its comparison under the test runner sum in the same
+    order (FSI runs remesh at every step: round-off in the solid positions changes the mesh)."""
+    env = dict(os.environ)
+    env["OPENBLAS_NUM_THREADS"] = "1"
+    return env
+
+
 def run_case(case_dir, deck, cmd_args, out_dir, timeout):
     """Run the deck into out_dir; return (ok, text describing a failure)."""
     cmd = program_command() + [os.path.abspath(deck), "--out", out_dir] + cmd_args
@@ -88,7 +97,8 @@ def run_case(case_dir, deck, cmd_args, out_dir, timeout):
     try:
         with open(log_path, "wb") as log:
             proc = subprocess.run(cmd, cwd=case_dir, stdout=log, stderr=subprocess.STDOUT,
-                                  stdin=subprocess.DEVNULL, timeout=timeout, check=False)
+                                  stdin=subprocess.DEVNULL, timeout=timeout, check=False,
+                                  env=reproducible_environment())
     except FileNotFoundError:
         return False, f"program not found: {cmd[0]}"
     except subprocess.TimeoutExpired:

@@ -16,11 +16,11 @@ rm -rf crush creep_full creep_split
 
 "$bin/pakfsi" "$root/inputs/examples/solid_inverting_block.dat" --out crush --quiet 2> err1.txt; rc=$?
 check test "$rc" -eq 3
-check grep -q '^\*ERROR in run_solid_model: step 15 ' err1.txt
+check grep -q '^\*ERROR in run_solid_model: step 21 ' err1.txt
 check grep -q 'retrying with dt' err1.txt
 rows=$(($(wc -l < crush/history.csv) - 1))
 echo "rows kept: $rows"
-check test "$rows" -eq 14
+check test "$rows" -eq 20
 check /usr/bin/python3 -c "
 import h5py, sys
 f = h5py.File('crush/results.h5', 'r')
@@ -29,8 +29,8 @@ sys.exit(0 if steps and all('solid_block' in f['steps'][s] for s in steps) else 
 cp crush/history.csv history_before.csv
 "$bin/pakfsi" "$root/inputs/examples/solid_inverting_block.dat" --out crush --restart --quiet 2> err2.txt; rc=$?
 check test "$rc" -eq 3
-check grep -q 'restarting after step 10' err2.txt
-check grep -q '^\*ERROR in run_solid_model: step 15 ' err2.txt
+check grep -q 'restarting after step 20' err2.txt
+check grep -q '^\*ERROR in run_solid_model: step 21 ' err2.txt
 check /usr/bin/python3 "$root/scripts/numdiff.py" --rtol 1e-12 --atol 1e-15 history_before.csv crush/history.csv
 
 "$bin/pakfsi" "$root/inputs/examples/kv_creep.dat" --out creep_full --quiet
