@@ -5,8 +5,8 @@
 !> nodes never move. The solid system (solid_problem) owns the equations and the assembly.
 module contact_scene
   use pakfsi_kinds, only: dp
-  use model_types, only: model, contact_linear, contact_barrier, bc_noslip, piece_arc, &
-       obstacle_circle, obstacle_polygon, geom_axisymmetric
+  use model_types, only: model, contact_linear, contact_barrier, bc_noslip, bc_symmetry, &
+       piece_arc, obstacle_circle, obstacle_polygon, geom_axisymmetric
   use boundary_geometry, only: arc_point
   use ssi_search, only: ssi_contours, ssi_chain, ssi_segments, ssi_candidates, &
        ssi_build_segments, ssi_find_candidates, ssi_msg_len
@@ -21,6 +21,7 @@ module contact_scene
   integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
   real(dp), parameter :: body_pair_share = 0.5_dp !< each body of a pair carries half the law
                                                   !< (both directions A->B and B->A are supported)
+  real(dp), parameter :: axis_fraction = 0.1_dp   !< interaction distance of the axis / d
 
   !> Contour of one body: its node ids in counter-clockwise order (the body on the left).
   type, public :: body_contour
@@ -44,8 +45,10 @@ module contact_scene
      real(dp) :: distance = 0.0_dp            !< d [m]
      real(dp) :: stiffness = 0.0_dp           !< P_c / d [Pa/m]
      real(dp) :: search = 2.0_dp              !< search radius / d
+     real(dp) :: onset = 0.0_dp               !< onset width of the linear law [m]
      integer :: law = contact_linear
      logical :: axisymmetric = .false.
+     integer, allocatable :: axis_parts(:)    !< part ids of the axis chains (axisymmetric)
   end type contact_set
 
 contains
@@ -66,6 +69,7 @@ contains
     cs%distance = m%contact%distance
     cs%stiffness = m%contact%pressure / m%contact%distance
     cs%search = m%contact%search
+    cs%onset = m%contact%onset * m%contact%distance
     cs%law = m%contact%law
     cs%axisymmetric = m%fluid%geometry == geom_axisymmetric
     allocate (cs%offset(cs%nbody + 1), chains(0), xw(2, 0))
@@ -75,6 +79,7 @@ contains
        chains = [chains, ssi_chain(b, contours(b)%closed, contours(b)%node + cs%offset(b))]
     end do
     if (m%contact%walls) call add_wall_chains(m, cs%offset(cs%nbody + 1), chains, xw)
+    call add_axis_chains(m, cs, chains, xw)
     cs%xwall = xw
     cs%cont%nnode = cs%offset(cs%nbody + 1) + size(xw, 2)
     cs%cont%chain = chains
@@ -109,6 +114,29 @@ contains
        xw = reshape([reshape(xw, [size(xw)]), reshape(pts, [size(pts)])], [2, size(xw, 2) + size(pts, 2)])
     end do
   end subroutine add_wall_chains
+
+  !> Axisymmetric models: the SYMMETRY pieces on the axis become chains too (material below, as
+  !> for walls), with supports of axis_fraction times the distance, so that no contour node of a
+  !> body crosses the axis (a folded tip would give the fluid mesh r < 0).
+  subroutine add_axis_chains(m, cs, chains, xw)
+    type(model), intent(in)                     :: m          !< the model (geometry normalised)
+    type(contact_set), intent(inout)            :: cs         !< axis_parts set
+    type(ssi_chain), allocatable, intent(inout) :: chains(:)  !< chains, extended
+    real(dp), allocatable, intent(inout)        :: xw(:,:)    !< wall nodes, extended [m]
+    real(dp), allocatable :: pts(:,:)
+    integer :: i, n0, i1
+    allocate (cs%axis_parts(0))
+    if (.not. cs%axisymmetric) return
+    do i = 1, size(m%pieces)
+       if (m%parts(m%pieces(i)%part)%bc /= bc_symmetry .or. m%pieces(i)%kind == piece_arc) cycle
+       if (any(m%pieces(i)%points(2, :) /= 0.0_dp)) cycle
+       pts = m%pieces(i)%points(:, size(m%pieces(i)%points, 2):1:-1)
+       n0 = cs%offset(cs%nbody + 1) + size(xw, 2)
+       chains = [chains, ssi_chain(-m%pieces(i)%part, .false., [(n0 + i1, i1 = 1, size(pts, 2))])]
+       xw = reshape([reshape(xw, [size(xw)]), reshape(pts, [size(pts)])], [2, size(xw, 2) + size(pts, 2)])
+       cs%axis_parts = [cs%axis_parts, m%pieces(i)%part]
+    end do
+  end subroutine add_axis_chains
 
   !> Points of outer piece i in its direction: polyline vertices, or arc chords.
   subroutine piece_points(m, i, pts)
@@ -175,6 +203,13 @@ contains
          r%prm(2) = r%prm(2) * projected_share(x, r%node, prev(r%node), next(r%node), r%na, r%nb)
          if (cs%axisymmetric) r%prm(2) = r%prm(2) * max(x(2, r%node), 0.0_dp)
          if (.not. r%fixed_segment) r%prm(2) = r%prm(2) * body_pair_share
+         if (cs%law == contact_linear) r%prm(3) = cs%onset
+         if (any(-r%other == cs%axis_parts)) then
+            ! Same contact pressure at closure over a tenth of the distance.
+            r%prm(1) = axis_fraction * r%prm(1)
+            r%prm(2) = r%prm(2) / axis_fraction
+            r%prm(3) = axis_fraction * r%prm(3)
+         end if
        end associate
     end do
     if (allocated(cs%fe)) deallocate (cs%fe, cs%ske, cs%gs)

@@ -51,6 +51,7 @@ module deck_model
   real(dp), parameter :: default_contact_distance = 0.75e-6_dp  !< *CONTACT DISTANCE [m]
   real(dp), parameter :: default_contact_stiffness = 100.0_dp   !< *CONTACT PRESSURE / largest E [-]
   real(dp), parameter :: default_contact_search = 2.0_dp        !< *CONTACT SEARCH [-]
+  real(dp), parameter :: default_contact_onset = 0.1_dp         !< *CONTACT ONSET (LINEAR) [-]
   real(dp), parameter :: default_arrest_fraction = 0.01_dp      !< *PASSAGE ARREST_FRACTION [-]
   integer, parameter :: default_arrest_steps = 10               !< *PASSAGE ARREST_TIME / DT [-]
   real(dp), parameter :: default_move_fraction = 0.3_dp   !< *REMESH MOVE_FRACTION [-]
@@ -797,7 +798,7 @@ contains
     integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
     integer :: choice
     call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
-         'WALLS', 'BODIES'])
+         'WALLS', 'BODIES', 'ONSET'])
     call require_no_data(d, ic)
     call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
     m%contact%active = .true.
@@ -810,6 +811,12 @@ contains
     call card_check(d, ic, m%contact%pressure > 0.0_dp, 'PRESSURE must be > 0')
     call get_choice(d, ic, 'LAW', [character(len=kw) :: 'LINEAR', 'BARRIER'], choice, 1)
     m%contact%law = codes_law(choice)
+    call get_real(d, ic, 'ONSET', m%contact%onset, merge(default_contact_onset, 0.0_dp, &
+         m%contact%law == contact_linear))
+    call card_check(d, ic, m%contact%onset >= 0.0_dp .and. m%contact%onset < 1.0_dp, &
+         'ONSET must be in [0, 1) (a fraction of DISTANCE)')
+    call card_check(d, ic, m%contact%onset == 0.0_dp .or. m%contact%law == contact_linear, &
+         'ONSET is a parameter of LAW=LINEAR only')
     call get_real(d, ic, 'SEARCH', m%contact%search, default_contact_search)
     call card_check(d, ic, m%contact%search >= 1.0_dp, 'SEARCH must be >= 1 (a multiple of DISTANCE)')
     call get_yes_no(d, ic, 'WALLS', m%contact%walls, .true.)

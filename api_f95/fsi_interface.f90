@@ -14,7 +14,7 @@ module fsi_interface
   use solid_problem, only: solid_state
   use error_handling, only: fatal_error, exit_internal, exit_bad_input, exit_numerical, &
        warning_message
-  use mesh_repair, only: repair_inverted_elements
+  use mesh_repair, only: repair_inverted_elements, first_bad_element
   implicit none
   private
   public :: interface_map, add_interface_parts, build_fsi_pslg, match_interface
@@ -337,14 +337,21 @@ contains
   subroutine repair_after_snapping(q, context)
     type(quad_mesh), intent(inout) :: q        !< the fluid mesh
     character(len=*), intent(in)   :: context  !< the step, for messages
-    integer :: nbad, nleft, nmoved
+    integer :: nbad, nleft, nmoved, e
     character(len=160) :: line
+    character(len=96) :: where
     call repair_inverted_elements(q, nbad, nleft, nmoved)
     if (nbad == 0) return
     write (line, '(i0,a,i0,a)') nbad, ' fluid elements inverted or degenerate after placing the '// &
          'interface midpoints; ', nmoved, ' interior nodes smoothed'
-    if (nleft > 0) call fatal_error('match_interface', context//': '//trim(line)//', still '// &
-         'inverted: the solid contour is too coarse for the gap (more CONTOUR nodes)', exit_numerical)
+    if (nleft > 0) then
+       e = first_bad_element(q)
+       write (where, '(a,i0,a,es12.5,a,es12.5,a)') 'element ', e, ' at (', &
+            sum(q%x(1, q%conn(:, e))) / 4, ', ', sum(q%x(2, q%conn(:, e))) / 4, ') m'
+       call fatal_error('match_interface', context//': '//trim(line)//', still inverted: '// &
+            trim(where)//'; the solid contour is too coarse for the gap (more CONTOUR nodes)', &
+            exit_numerical)
+    end if
     call warning_message('match_interface', context//': '//trim(line))
   end subroutine repair_after_snapping
 

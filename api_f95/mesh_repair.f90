@@ -10,7 +10,7 @@ module mesh_repair
   use mesh_types, only: quad_mesh
   implicit none
   private
-  public :: repair_inverted_elements, count_inverted_elements
+  public :: repair_inverted_elements, count_inverted_elements, first_bad_element
 
   integer, parameter :: max_sweeps = 30           !< smoothing sweeps at most
   real(dp), parameter :: min_corner_ratio = 1.0e-3_dp  !< corner cross product / (mean edge length)^2
@@ -56,6 +56,14 @@ contains
     nbad_after = count(bad)
     nmoved = count(moved)
   end subroutine repair_inverted_elements
+
+  !> The first inverted or degenerate element of q (0 if none).
+  integer function first_bad_element(q) result(e)
+    type(quad_mesh), intent(in) :: q  !< the mesh
+    logical :: bad(q%nelem)
+    call mark_bad(q, bad)
+    e = findloc(bad, .true., dim=1)
+  end function first_bad_element
 
   !> Number of inverted or degenerate elements of q.
   integer function count_inverted_elements(q) result(n)

@@ -18,7 +18,8 @@ C       2 SIDE OF P: n is the unit normal on the side where P is
 C         (sigma chosen so that g = |xp - xc| >= 0); for segments whose
 C         orientation is unknown. Undefined when P is ON the segment.
 C     Force law (IOPT(1)), active only for g < d, else FE = SKE = 0:
-C       1 LINEAR:  f = k (d - g)
+C       1 LINEAR:  f = k (d - g), or with an onset width e = PRM(3)
+C         > 0 the C1 law f = k s^2/(2e) (s = d - g < e), k (s - e/2)
 C       2 BARRIER: f = k d^2 (1/g - 1/d), g in (0, d) (same slope -k at
 C         g = d, infinite at g -> 0, so a gap never closes)
 C     Forces (EXTERNAL forces on the nodes, the sign of EDG2PR: the
@@ -31,7 +32,9 @@ C     XE(2,3)   (I) current coordinates of P, A, B (columns)       [m]
 C     PRM(4)    (I) PRM(1) = d interaction distance > 0            [m]
 C                   PRM(2) = k support stiffness >= 0 (force per
 C                   length of gap per support)              [N/m/m]
-C                   PRM(3:4) spare, must be 0
+C                   PRM(3) = e onset width of the linear law,
+C                   0 <= e < d (must be 0 with the barrier law)    [m]
+C                   PRM(4) spare, must be 0
 C     IOPT(4)   (I) IOPT(1) law: 1 linear, 2 barrier
 C                   IOPT(2) normal: 1 oriented, 2 side of P
 C                   IOPT(3:4) spare, must be 0                    [-]
@@ -66,7 +69,9 @@ C
          RETURN
       END IF
       IF (.NOT. (PRM(1) .GT. ZERO) .OR. .NOT. (PRM(2) .GE. ZERO) .OR.
-     &    PRM(3) .NE. ZERO .OR. PRM(4) .NE. ZERO) THEN
+     &    .NOT. (PRM(3) .GE. ZERO .AND. PRM(3) .LT. PRM(1)) .OR.
+     &    (IOPT(1) .EQ. LAWBAR .AND. PRM(3) .NE. ZERO) .OR.
+     &    PRM(4) .NE. ZERO) THEN
          IERR = 3
          RETURN
       END IF
@@ -107,7 +112,7 @@ C     Side of P with respect to the oriented normal (t_y, -t_x).
       GS(1) = G
       GS(2) = S
       IF (IERR .NE. 0) RETURN
-      CALL SUPLAW(IOPT(1), PRM(1), PRM(2), G, F, DF, IERR)
+      CALL SUPLAW(IOPT(1), PRM(1), PRM(2), PRM(3), G, F, DF, IERR)
       IF (IERR .NE. 0) RETURN
 C     Force weights of P, A, B and their derivatives.
       WN(1) = ONE

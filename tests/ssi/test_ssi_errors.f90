@@ -58,6 +58,12 @@ program test_ssi_errors
   call kernel_case('k < 0', xe, pbad, iopt, ssi_kerr_param)
   pbad = prm
   pbad(3) = 1.0_dp
+  call kernel_case('onset width >= d', xe, pbad, iopt, ssi_kerr_param)
+  pbad = prm
+  pbad(3) = -0.1_dp * prm(1)
+  call kernel_case('onset width < 0', xe, pbad, iopt, ssi_kerr_param)
+  pbad = prm
+  pbad(4) = 1.0_dp
   call kernel_case('spare parameter non-zero', xe, pbad, iopt, ssi_kerr_param)
   ibad = iopt
   ibad(1) = ssi_law_barrier

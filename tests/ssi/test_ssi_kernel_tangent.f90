@@ -17,38 +17,46 @@ program test_ssi_kernel_tangent
   real(dp), parameter :: stiff = 2.0e3_dp      !< stiffness k [N/m/m]
   real(dp), parameter :: rel_step = 1.0e-6_dp  !< FD step / d
   real(dp), parameter :: tol_rel = 1.0e-6_dp   !< tolerance / max|SKE|
+  real(dp), parameter :: onset_fraction = 0.9_dp  !< onset width of the smoothed linear law / d
   character(len=*), parameter :: case_name(ncase) = [character(len=22) :: &
        'inside the segment', 'near end b (s < 1)', 'beyond end b (s > 1)', &
        'beyond end a (s < 0)', 'penetrating (g < 0)']
-  integer :: law, nrm, icase, nfail, ntest
-  real(dp) :: worst
+  integer :: law, nrm, icase, nfail, ntest, ion
+  real(dp) :: worst, onset
   character(len=120) :: label
 
   nfail = 0
   call seed_random(12345)
   do law = ssi_law_linear, ssi_law_barrier
+   do ion = 0, merge(1, 0, law == ssi_law_linear)
+     ! The linear law plain (kink at g = d) and with the C1 onset width 0.9 d (most random
+     ! gaps then fall in its quadratic part).
+     onset = ion * onset_fraction * dist
      do nrm = ssi_normal_oriented, ssi_normal_side
         do icase = 1, ncase
            if (icase == 5 .and. (law == ssi_law_barrier .or. nrm == ssi_normal_side)) cycle
-           call run_case(law, nrm, icase, worst, ntest)
-           write (label, '(a,i0,a,i0,3a,i0,a)') 'law ', law, ' normal ', nrm, ', ', &
-                trim(case_name(icase)), ': max |SKE - FD|/max|SKE| over ', ntest, ' configs'
+           call run_case(law, nrm, icase, onset, worst, ntest)
+           write (label, '(a,i0,a,f4.2,a,i0,3a,i0,a)') 'law ', law, ' onset/d ', onset / dist, &
+                ' normal ', nrm, ', ', trim(case_name(icase)), ': max |SKE - FD|/max|SKE| over ', &
+                ntest, ' configs'
            call check_le(trim(label), worst, tol_rel, nfail)
         end do
      end do
+   end do
   end do
   call finish('test_ssi_kernel_tangent', nfail)
 
 contains
 
   !> Worst relative tangent error over ntrial random configurations of one case.
-  subroutine run_case(law, nrm, icase, worst, ntest)
+  subroutine run_case(law, nrm, icase, onset, worst, ntest)
     integer, intent(in)   :: law, nrm, icase  !< kernel law, normal choice, placement case
+    real(dp), intent(in)  :: onset            !< onset width of the linear law [m]
     real(dp), intent(out) :: worst            !< worst relative error [-]
     integer, intent(out)  :: ntest            !< configurations tested (active supports)
     real(dp) :: xe(2,3), prm(4), fe(6), ske(6,6), gs(2), kfd(6,6), err
     integer :: iopt(4), it, ierr
-    prm = [dist, stiff, 0.0_dp, 0.0_dp]
+    prm = [dist, stiff, onset, 0.0_dp]
     iopt = [law, nrm, 0, 0]
     worst = 0.0_dp
     ntest = 0

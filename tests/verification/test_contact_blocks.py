@@ -6,6 +6,8 @@ Deck: inputs/examples/contact_blocks.dat (non-matching contour nodes, uniaxial s
 traction t = 50 Pa on the upper block, *CONTACT d = 0.75 um, P_c = 500 Pa).
 References (docs/theory.md section 4, the contact-pressure laws):
   linear  p = P_c (d - g) / d = t       =>  g = d (1 - t / P_c)   = 0.675 um
+  linear with onset e = 0.1 d (C1 start; s = d - g >= e here): p = P_c (s - e/2) / d = t
+                                        =>  g = d (1 - t / P_c) - e/2 = 0.6375 um
   barrier p = P_c d (1/g - 1/d) = t     =>  g = d / (1 + t / P_c) = 0.681818 um
   equilibrium: the contact force equals the applied force, so every horizontal cut of both
   blocks carries sigma_yy = -t.
@@ -27,6 +29,7 @@ import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/examples/contact_blocks.dat"
 D, PC, T = 0.75e-6, 500.0, 50.0          # m, Pa, Pa (as in the deck)
+ONSET = 0.1                               # e / d of the smoothed linear case
 Y_LOWER_TOP, Y_UPPER_BOTTOM = 4.0e-6, 4.375e-6
 GAP_RTOL, STRESS_RTOL = 0.01, 0.01
 
@@ -42,7 +45,7 @@ def surface(out, solid, y0):
 
 def run_case(checks, tag, law, g_ref):
     """Run the deck with one law and check the gap and the stresses."""
-    deck = pr.derive_deck(DECK, tag + ".dat", replace=[("LAW=LINEAR", "LAW=" + law)])
+    deck = pr.derive_deck(DECK, tag + ".dat", replace=[("LAW=LINEAR, ONSET=0.0", law)])
     pr.run_deck(deck, tag)
     lower, f_low = surface(tag, "lower", Y_LOWER_TOP)
     upper, f_up = surface(tag, "upper", Y_UPPER_BOTTOM)
@@ -61,8 +64,9 @@ def run_case(checks, tag, law, g_ref):
 
 def main():
     checks = pr.Checks()
-    run_case(checks, "linear", "LINEAR", D * (1.0 - T / PC))
-    run_case(checks, "barrier", "BARRIER", D / (1.0 + T / PC))
+    run_case(checks, "linear", "LAW=LINEAR, ONSET=0.0", D * (1.0 - T / PC))
+    run_case(checks, "linear_onset", "LAW=LINEAR, ONSET=0.1", D * (1.0 - T / PC) - 0.5 * ONSET * D)
+    run_case(checks, "barrier", "LAW=BARRIER", D / (1.0 + T / PC))
     return checks.finish()
 
 
