@@ -15,7 +15,7 @@ module contact_scene
   use error_handling, only: fatal_error, exit_bad_input, exit_internal
   implicit none
   private
-  public :: contact_build, contact_search, contact_evaluate, contact_body_of
+  public :: contact_build, contact_search, contact_evaluate, contact_body_of, contact_on_axis
 
   real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
   integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
@@ -204,7 +204,7 @@ contains
          if (cs%axisymmetric) r%prm(2) = r%prm(2) * max(x(2, r%node), 0.0_dp)
          if (.not. r%fixed_segment) r%prm(2) = r%prm(2) * body_pair_share
          if (cs%law == contact_linear) r%prm(3) = cs%onset
-         if (any(-r%other == cs%axis_parts)) then
+         if (contact_on_axis(cs, i)) then
             ! Same contact pressure at closure over a tenth of the distance.
             r%prm(1) = axis_fraction * r%prm(1)
             r%prm(2) = r%prm(2) / axis_fraction
@@ -212,6 +212,9 @@ contains
          end if
        end associate
     end do
+    ! A support of zero stiffness (a node on the axis: radius 0) does nothing: drop it.
+    cs%sup%rec = pack(cs%sup%rec(1:cs%sup%n), cs%sup%rec(1:cs%sup%n)%prm(2) > 0.0_dp)
+    cs%sup%n = size(cs%sup%rec)
     if (allocated(cs%fe)) deallocate (cs%fe, cs%ske, cs%gs)
     allocate (cs%fe(6, cs%sup%n), cs%ske(6, 6, cs%sup%n), cs%gs(2, cs%sup%n))
     cs%fe = 0.0_dp
@@ -277,6 +280,14 @@ contains
     call ssi_evaluate_supports(cs%sup, x, cs%fe, cs%ske, cs%gs, ierr, msg)
     if (ierr /= 0) bad = 'contact: '//trim(msg)
   end subroutine contact_evaluate
+
+  !> True for support n against the axis of an axisymmetric model (not a wall: it only keeps
+  !> contour nodes off r < 0, and is left out of the reported gaps and contact forces).
+  pure logical function contact_on_axis(cs, n)
+    type(contact_set), intent(in) :: cs  !< the scene
+    integer, intent(in)           :: n   !< support
+    contact_on_axis = any(-cs%sup%rec(n)%other == cs%axis_parts)
+  end function contact_on_axis
 
   !> Body of global node id g and its local node number (body 0 for a wall node).
   pure subroutine contact_body_of(cs, g, b, local)

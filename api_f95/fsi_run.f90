@@ -176,7 +176,7 @@ contains
        if (modulo(step, m%time%output_every) == 0 .or. last .or. step == step0 + opts%max_steps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
           call begin_output_step(rf, step, t)
-          call write_fluid_fields(rf, q, trim(mesh_name), .true., c%f%u)
+          call write_fluid_fields(rf, mesh_at_step_end(c, map, q), trim(mesh_name), .true., c%f%u)
           call write_solid_fields(rf, m, c%s)
           call end_output_step(rf)
           call write_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, x_prev, &
@@ -390,6 +390,23 @@ contains
     remeshed = .true.
     call start_motion_reference(q, .true., motion)
   end subroutine remesh_fluid
+
+  !> The step's fluid mesh moved with the solids to the end of the step, for the output: the
+  !> interface nodes onto the contour at t_n, the interior nodes by the motion of *REMESH
+  !> ON_DEMAND, the walls fixed; so fluid and solids in results.h5 are at the same time.
+  function mesh_at_step_end(c, map, q) result(q_end)
+    type(fsi_state), intent(in)     :: c      !< the coupled system after the step
+    type(interface_map), intent(in) :: map    !< the interface of q
+    type(quad_mesh), intent(in)     :: q      !< the step's mesh (solids at the step start)
+    type(quad_mesh) :: q_end
+    type(motion_reference) :: ref
+    integer, allocatable :: nodes(:)
+    real(dp), allocatable :: x_target(:,:)
+    q_end = q
+    call start_motion_reference(q, .false., ref)
+    call interface_targets(c, map, nodes, x_target)
+    call move_mesh(ref, nodes, x_target, q_end)
+  end function mesh_at_step_end
 
   !> The fluid interface nodes and the current positions of their solid contour nodes (the
   !> positions the PSLG of a remesh would use, bit for bit).

@@ -6,7 +6,7 @@ module passage_watch
   use pakfsi_kinds, only: dp
   use model_types, only: model, passage_spec, geom_axisymmetric
   use solid_problem, only: solid_body, solid_state
-  use contact_scene, only: contact_body_of
+  use contact_scene, only: contact_body_of, contact_on_axis
   implicit none
   private
   public :: watch_step, watch_all_decided, deformation_index, contact_measures
@@ -89,7 +89,8 @@ contains
 
   !> Smallest support gap of body b (its nodes against walls and other bodies, and the other
   !> bodies' nodes against it) and the total contact force on it (per unit depth, or per radian
-  !> in axisymmetry); gap = the search radius when no support is near [m, N/m or N/rad].
+  !> in axisymmetry); gap = the search radius when no support is near [m, N/m or N/rad]. The
+  !> supports against the axis are not counted (contact_on_axis).
   subroutine contact_measures(s, b, gap, force)
     type(solid_state), intent(in) :: s         !< the solids (supports evaluated)
     integer, intent(in)           :: b         !< the body
@@ -101,6 +102,7 @@ contains
     if (.not. s%contact%active) return
     gap = s%contact%search * s%contact%distance
     do n = 1, s%contact%sup%n
+       if (contact_on_axis(s%contact, n)) cycle
        associate (r => s%contact%sup%rec(n))
          g = [r%node, r%na, r%nb]
          do j = 1, 3
