@@ -21,7 +21,7 @@ module contact_scene
   integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
   real(dp), parameter :: body_pair_share = 0.5_dp !< each body of a pair carries half the law
                                                   !< (both directions A->B and B->A are supported)
-  real(dp), parameter :: axis_fraction = 0.1_dp   !< interaction distance of the axis / d
+  real(dp), parameter :: axis_fraction = 0.5_dp   !< interaction distance of the axis / d
 
   !> Contour of one body: its node ids in counter-clockwise order (the body on the left).
   type, public :: body_contour
@@ -186,6 +186,7 @@ contains
     type(ssi_candidates) :: cand
     type(ssi_law) :: law
     integer, allocatable :: prev(:), next(:)
+    real(dp) :: share
     integer :: i, ierr
     character(len=ssi_msg_len) :: msg
     if (.not. cs%active) return
@@ -200,8 +201,12 @@ contains
     call contour_neighbours(cs, prev, next)
     do i = 1, cs%sup%n
        associate (r => cs%sup%rec(i))
-         r%prm(2) = r%prm(2) * projected_share(x, r%node, prev(r%node), next(r%node), r%na, r%nb)
-         if (cs%axisymmetric) r%prm(2) = r%prm(2) * max(x(2, r%node), 0.0_dp)
+         share = projected_share(x, r%node, prev(r%node), next(r%node), r%na, r%nb)
+         r%prm(2) = r%prm(2) * share
+         ! Axisymmetric: per radian, times the radius of the node's ring; near the axis at least
+         ! a quarter of its share (a node on the axis carries a ring of that mean radius, and a
+         ! support that vanished with r could not keep a contour node off the axis).
+         if (cs%axisymmetric) r%prm(2) = r%prm(2) * max(x(2, r%node), 0.25_dp * share)
          if (.not. r%fixed_segment) r%prm(2) = r%prm(2) * body_pair_share
          if (cs%law == contact_linear) r%prm(3) = cs%onset
          if (contact_on_axis(cs, i)) then
