@@ -32,7 +32,8 @@ contains
     nbad_after = nbad_before
     nmoved = 0
     if (nbad_before == 0) return
-    call node_neighbours(q, nb_start, nb)
+    call node_elements(q, el_start, el)
+    call node_neighbours(q, el_start, el, nb_start, nb)
     moved = .false.
     do sweep = 1, max_sweeps
        call active_nodes(q, bad, nb_start, nb, active)
@@ -43,7 +44,6 @@ contains
        if (.not. any(bad)) exit
     end do
     if (any(bad)) then
-       call node_elements(q, el_start, el)
        do sweep = 1, max_sweeps
           call active_nodes(q, bad, nb_start, nb, active)
           if (.not. any(active)) exit
@@ -92,33 +92,23 @@ contains
     end do
   end subroutine mark_bad
 
-  !> Edge neighbours of every node (CSR: nb(nb_start(i):nb_start(i+1)-1)), duplicates kept.
-  subroutine node_neighbours(q, nb_start, nb)
-    type(quad_mesh), intent(in)       :: q            !< the mesh
-    integer, allocatable, intent(out) :: nb_start(:)  !< (nnode + 1) offsets
-    integer, allocatable, intent(out) :: nb(:)        !< neighbour node ids
-    integer, allocatable :: fill(:)
-    integer :: e, a, i
-    allocate (nb_start(q%nnode + 1), fill(q%nnode))
-    nb_start = 0
-    do e = 1, q%nelem
-       do a = 1, 4
-          i = q%conn(a, e)
-          nb_start(i + 1) = nb_start(i + 1) + 2
-       end do
-    end do
-    nb_start(1) = 1
+  !> Edge neighbours of every node (CSR: nb(nb_start(i):nb_start(i+1)-1)), duplicates kept: the
+  !> two corners next to the node in each of its elements.
+  subroutine node_neighbours(q, el_start, el, nb_start, nb)
+    type(quad_mesh), intent(in)       :: q                   !< the mesh
+    integer, intent(in)               :: el_start(:), el(:)  !< node elements (node_elements)
+    integer, allocatable, intent(out) :: nb_start(:)         !< (nnode + 1) offsets
+    integer, allocatable, intent(out) :: nb(:)               !< neighbour node ids
+    integer :: i, k, a, n
+    nb_start = 2 * el_start - 1
+    allocate (nb(2 * (el_start(q%nnode + 1) - 1)))
+    n = 0
     do i = 1, q%nnode
-       nb_start(i + 1) = nb_start(i + 1) + nb_start(i)
-    end do
-    allocate (nb(nb_start(q%nnode + 1) - 1))
-    fill = nb_start(1:q%nnode)
-    do e = 1, q%nelem
-       do a = 1, 4
-          i = q%conn(a, e)
-          nb(fill(i)) = q%conn(modulo(a + 2, 4) + 1, e)
-          nb(fill(i) + 1) = q%conn(modulo(a, 4) + 1, e)
-          fill(i) = fill(i) + 2
+       do k = el_start(i), el_start(i + 1) - 1
+          a = findloc(q%conn(:, el(k)), i, dim=1)
+          nb(n + 1) = q%conn(modulo(a + 2, 4) + 1, el(k))
+          nb(n + 2) = q%conn(modulo(a, 4) + 1, el(k))
+          n = n + 2
        end do
     end do
   end subroutine node_neighbours

@@ -284,7 +284,7 @@ contains
     type(solid_state), intent(inout) :: s  !< the solid system
     integer(ik), allocatable :: eq(:)
     integer(ik) :: k
-    integer :: b, e, i, j, nee
+    integer :: b, e, i, nee
     s%nnz = 0
     do b = 1, size(s%bodies)
        nee = s%bodies(b)%nee
@@ -309,17 +309,7 @@ contains
          allocate (eq(nee), body%slot(nee * nee, body%mesh%nelem))
          do e = 1, body%mesh%nelem
             call element_equations(body, e, eq)
-            do j = 1, nee
-               do i = 1, nee
-                  body%slot(i + (j - 1) * nee, e) = 0
-                  if (eq(i) > 0 .and. eq(j) > 0) then
-                     k = k + 1
-                     s%irow(k) = eq(i)
-                     s%jcol(k) = eq(j)
-                     body%slot(i + (j - 1) * nee, e) = k
-                  end if
-               end do
-            end do
+            call append_block(eq, k, s%irow, s%jcol, body%slot(:, e))
          end do
          deallocate (eq)
        end associate
@@ -332,24 +322,36 @@ contains
     type(solid_state), intent(inout) :: s  !< the solid system (irow, jcol allocated)
     integer(ik), intent(inout)       :: k  !< entries filled so far
     integer(ik) :: eq(nsd)
-    integer :: n, i, j
+    integer :: n
     if (allocated(s%sup_slot)) deallocate (s%sup_slot)
     allocate (s%sup_slot(nsd * nsd, s%contact%sup%n))
     do n = 1, s%contact%sup%n
        call support_equations(s, n, eq)
-       do j = 1, nsd
-          do i = 1, nsd
-             s%sup_slot(i + (j - 1) * nsd, n) = 0
-             if (eq(i) > 0 .and. eq(j) > 0) then
-                k = k + 1
-                s%irow(k) = eq(i)
-                s%jcol(k) = eq(j)
-                s%sup_slot(i + (j - 1) * nsd, n) = k
-             end if
-          end do
-       end do
+       call append_block(eq, k, s%irow, s%jcol, s%sup_slot(:, n))
     end do
   end subroutine add_support_pattern
+
+  !> Append the couplings of the free dofs eq of one block (element or support) to the COO
+  !> pattern; slot(i + (j-1) n) is the entry of (eq(i), eq(j)), 0 where one of them is fixed.
+  pure subroutine append_block(eq, k, irow, jcol, slot)
+    integer(ik), intent(in)    :: eq(:)    !< (n) equation numbers, 0 = prescribed
+    integer(ik), intent(inout) :: k        !< entries filled so far
+    integer(ik), intent(inout) :: irow(:), jcol(:)  !< the COO pattern
+    integer(ik), intent(out)   :: slot(:)  !< (n*n) entries of the block
+    integer :: i, j, n
+    n = size(eq)
+    do j = 1, n
+       do i = 1, n
+          slot(i + (j - 1) * n) = 0
+          if (eq(i) > 0 .and. eq(j) > 0) then
+             k = k + 1
+             irow(k) = eq(i)
+             jcol(k) = eq(j)
+             slot(i + (j - 1) * n) = k
+          end if
+       end do
+    end do
+  end subroutine append_block
 
   !> Node j of a support: 1 the node P, 2 and 3 the segment ends A and B (scene ids).
   pure integer function support_node(r, j) result(g)
