@@ -7,7 +7,7 @@
 cd "$BAD" || exit 1
 expect_deck_error no_such_deck.dat "no_such_deck.dat: cannot open the deck file"
 expect_deck_error unknown_keyword.dat "unknown_keyword.dat:2: unknown keyword *FLIUD (known: *HEADING"
-expect_deck_error unknown_parameter.dat "unknown_parameter.dat:15: *MESH: unknown parameter SIZ (known: SIZE, MIN_ANGLE, SNAP)"
+expect_deck_error unknown_parameter.dat "unknown_parameter.dat:15: *MESH: unknown parameter SIZ (known: SIZE, MIN_ANGLE, SNAP, SOLID_GROWTH)"
 expect_deck_error missing_parameter.dat "missing_parameter.dat:2: *FLUID: parameter VISCOSITY is required"
 expect_deck_error not_a_number.dat "not_a_number.dat:15: *MESH: SIZE=abc is not a number"
 expect_deck_error bad_data_count.dat "bad_data_count.dat:5: *POLYLINE: data line: expected 2 values"
