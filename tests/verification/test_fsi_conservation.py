@@ -52,11 +52,12 @@ def bulk_modulus():
 def contour_mean_pressure(out, step):
     """Mean fluid pressure over the fluid nodes on the disk contour at output step `step`.
 
-    The step's fluid mesh lies at the start-of-step solid positions u - dt v."""
+    The fluid mesh written for a step is moved with the solids to the end of the step, so its
+    interface nodes are the contour nodes at x0 + u."""
     s = pr.read_solid_fields(out, "disk", step)
     f = pr.read_fields(out, step)
     contour = contour_nodes(out)
-    x = s["xy"][contour] + s["displacement"][contour] - DT * s["velocity"][contour]
+    x = s["xy"][contour] + s["displacement"][contour]
     dist = ((f["xy"][None, :, :] - x[:, None, :])**2).sum(axis=2)
     nearest = dist.argmin(axis=1)
     gap = float(np.sqrt(dist.min(axis=1).max()))
