@@ -8,8 +8,10 @@ A case folder holds
   reference/        outputs produced by the code, checked by hand, committed
   tolerances.json   {"<file>": {"rtol": .., "atol": .., "columns": {..}, "keys": {..},
                                 "ignore": [..]}, ...,  "cmd_args": ["--np", "2"]}
-                    every key but "cmd_args" names an output file to compare (see
-                    scripts/numdiff.py for the meaning of the entries)
+                    every key but "cmd_args" and "profiles" names an output file to
+                    compare (see scripts/numdiff.py for the meaning of the entries);
+                    "profiles": ["release"] limits the comparison to those build profiles
+                    (other profiles skip the case: FSI meshes follow the round-off)
 The case runs as   $PAKFSI_BIN/pakfsi CASE_DIR/deck.dat --out OUT [cmd_args...]   (cwd CASE_DIR);
 the environment variable PAKFSI_GOLDEN_CMD (a shell-quoted command) replaces the program, for
 tests of this driver. OUT is a fresh folder under --out (default $PAKFSI_TMP, else a temporary
@@ -38,6 +40,7 @@ DECK_NAME = "deck.dat"
 REFERENCE_DIR = "reference"
 TOLERANCES_NAME = "tolerances.json"
 CMD_ARGS_KEY = "cmd_args"
+PROFILES_KEY = "profiles"   # optional: the build profiles whose round-off the reference is of
 DEFAULT_TIMEOUT_S = 600.0
 LOG_TAIL_LINES = 40
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_CASE = 0, 1, 2
@@ -61,6 +64,10 @@ def load_case(case_dir):
     if not isinstance(spec, dict):
         raise BadCase(f"{tol_path}: top level must be an object")
     cmd_args = spec.pop(CMD_ARGS_KEY, [])
+    profiles = spec.pop(PROFILES_KEY, None)
+    if profiles is not None and (not isinstance(profiles, list)
+                                 or not all(isinstance(p, str) for p in profiles)):
+        raise BadCase(f"{tol_path}: {PROFILES_KEY} must be a list of profile names")
     if not isinstance(cmd_args, list) or not all(isinstance(a, str) for a in cmd_args):
         raise BadCase(f"{tol_path}: {CMD_ARGS_KEY} must be a list of strings")
     if not spec:
@@ -68,7 +75,7 @@ def load_case(case_dir):
     for name, entry in spec.items():
         if not isinstance(entry, dict) or os.path.basename(name) != name:
             raise BadCase(f"{tol_path}: entry {name!r} must be a plain file name -> object")
-    return deck, spec, cmd_args
+    return deck, spec, cmd_args, profiles
 
 
 def program_command():
@@ -148,10 +155,17 @@ def compare_outputs(case_dir, spec, out_dir):
 def golden_case(case_dir, update, out_root, timeout):
     """Run one case and compare (or update) its outputs; return the exit code."""
     try:
-        deck, spec, cmd_args = load_case(case_dir)
+        deck, spec, cmd_args, profiles = load_case(case_dir)
     except BadCase as err:
         print(f"*ERROR in run_golden: {err}")
         return EXIT_BAD_CASE
+    profile = os.environ.get("PAKFSI_PROFILE", "release")
+    if profiles is not None and profile not in profiles and not update:
+        # An FSI case that remeshes every step: -O0 round-off in the solid positions gives the
+        # mesh generator other input bits, hence another mesh; the reference is of its profile.
+        print(f"run_golden: SKIP {case_dir}: reference made with the {', '.join(profiles)} "
+              f"build, this is {profile}")
+        return EXIT_PASS
     out_dir = tempfile.mkdtemp(prefix=os.path.basename(os.path.abspath(case_dir)) + "-",
                                dir=out_root)
     ok, why = run_case(case_dir, deck, cmd_args, out_dir, timeout)
