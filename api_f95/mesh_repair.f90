@@ -24,9 +24,8 @@ contains
     integer, intent(out)           :: nbad_after   !< left after the repair
     integer, intent(out)           :: nmoved       !< distinct nodes moved
     integer, allocatable :: nb_start(:), nb(:), el_start(:), el(:)
-    logical, allocatable :: bad(:), active(:), moved(:)
-    integer :: sweep
-    allocate (bad(q%nelem), active(q%nnode), moved(q%nnode))
+    logical, allocatable :: bad(:), moved(:)
+    allocate (bad(q%nelem), moved(q%nnode))
     call mark_bad(q, bad)
     nbad_before = count(bad)
     nbad_after = nbad_before
@@ -35,27 +34,47 @@ contains
     call node_elements(q, el_start, el)
     call node_neighbours(q, el_start, el, nb_start, nb)
     moved = .false.
+    call sweep_until_valid(q, bad, nb_start, nb, el_start, el, .false., moved)
+    if (any(bad)) call sweep_until_valid(q, bad, nb_start, nb, el_start, el, .true., moved)
+    nbad_after = count(bad)
+    nmoved = count(moved)
+  end subroutine repair_inverted_elements
+
+  !> Up to max_sweeps sweeps over the nodes around the bad elements, Laplacian (untangle false)
+  !> or by the compass search (untangle true), until no element is bad; bad and moved updated.
+  subroutine sweep_until_valid(q, bad, nb_start, nb, el_start, el, untangle, moved)
+    type(quad_mesh), intent(inout) :: q                   !< the mesh
+    logical, intent(inout)         :: bad(:)              !< (nelem) bad elements
+    integer, intent(in)            :: nb_start(:), nb(:)  !< node neighbours
+    integer, intent(in)            :: el_start(:), el(:)  !< node elements
+    logical, intent(in)            :: untangle            !< compass search instead of Laplacian
+    logical, intent(inout)         :: moved(:)            !< (nnode) nodes moved so far
+    logical :: active(q%nnode)
+    integer :: sweep
     do sweep = 1, max_sweeps
        call active_nodes(q, bad, nb_start, nb, active)
        if (.not. any(active)) exit
-       call smooth_nodes(q, nb_start, nb, active)
+       if (untangle) then
+          call untangle_nodes(q, el_start, el, active)
+       else
+          call smooth_nodes(q, nb_start, nb, active)
+       end if
        moved = moved .or. active
        call mark_bad(q, bad)
        if (.not. any(bad)) exit
     end do
-    if (any(bad)) then
-       do sweep = 1, max_sweeps
-          call active_nodes(q, bad, nb_start, nb, active)
-          if (.not. any(active)) exit
-          call untangle_nodes(q, el_start, el, active)
-          moved = moved .or. active
-          call mark_bad(q, bad)
-          if (.not. any(bad)) exit
-       end do
-    end if
-    nbad_after = count(bad)
-    nmoved = count(moved)
-  end subroutine repair_inverted_elements
+  end subroutine sweep_until_valid
+
+  !> Cross product of the two edges at corner a of a counter-clockwise quad x (next edge x
+  !> previous edge): > 0 for a convex corner [m^2].
+  pure real(dp) function corner_cross(x, a) result(c)
+    real(dp), intent(in) :: x(2, 4)  !< corner coordinates [m]
+    integer, intent(in)  :: a        !< the corner
+    real(dp) :: e1(2), e2(2)
+    e1 = x(:, modulo(a, 4) + 1) - x(:, a)
+    e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
+    c = e1(1) * e2(2) - e1(2) * e2(1)
+  end function corner_cross
 
   !> The first inverted or degenerate element of q (0 if none).
   integer function first_bad_element(q) result(e)
@@ -78,17 +97,12 @@ contains
   subroutine mark_bad(q, bad)
     type(quad_mesh), intent(in) :: q         !< the mesh
     logical, intent(out)        :: bad(:)    !< (nelem)
-    real(dp) :: x(2, 4), e1(2), e2(2), lmean
+    real(dp) :: x(2, 4), lmean
     integer :: e, a
     do e = 1, q%nelem
        x = q%x(:, q%conn(:, e))
        lmean = 0.25_dp * sum([(norm2(x(:, modulo(a, 4) + 1) - x(:, a)), a = 1, 4)])
-       bad(e) = .false.
-       do a = 1, 4
-          e1 = x(:, modulo(a, 4) + 1) - x(:, a)
-          e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
-          if (e1(1) * e2(2) - e1(2) * e2(1) <= min_corner_ratio * lmean**2) bad(e) = .true.
-       end do
+       bad(e) = any([(corner_cross(x, a) <= min_corner_ratio * lmean**2, a = 1, 4)])
     end do
   end subroutine mark_bad
 
@@ -204,16 +218,10 @@ contains
     type(quad_mesh), intent(in) :: q                   !< the mesh
     integer, intent(in)         :: el_start(:), el(:)  !< node elements
     integer, intent(in)         :: i                   !< the node
-    real(dp) :: x(2, 4), e1(2), e2(2)
     integer :: k, a
     w = huge(1.0_dp)
     do k = el_start(i), el_start(i + 1) - 1
-       x = q%x(:, q%conn(:, el(k)))
-       do a = 1, 4
-          e1 = x(:, modulo(a, 4) + 1) - x(:, a)
-          e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
-          w = min(w, e1(1) * e2(2) - e1(2) * e2(1))
-       end do
+       w = min(w, minval([(corner_cross(q%x(:, q%conn(:, el(k))), a), a = 1, 4)]))
     end do
   end function worst_corner
 
