@@ -26,9 +26,9 @@ module fsi_run
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
-  use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, begin_output_step, end_output_step, write_fluid_fields, reopen_outputs, &
-       add_timing_block, begin_run_summary
+  use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
+       end_output_step, write_fluid_fields, add_timing_block, begin_run_summary, &
+       start_run_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
@@ -110,16 +110,9 @@ contains
     step0 = 0
     t = 0.0_dp
     dt_try = m%time%dt
-    if (opts%restart) then
-       call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, x_prev, motion, &
-            map, step0, t, dt_try, watch)
-       call reopen_outputs(rf, dir, cols, step0)
-       write (line, '(a,i0)') 'pakfsi: restarting after step ', step0
-       call info_message(trim(line))
-    else
-       call open_history_columns(rf, dir, cols)
-       call open_results(rf)
-    end if
+    if (opts%restart) call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, &
+         x_prev, motion, map, step0, t, dt_try, watch)
+    call start_run_outputs(rf, dir, cols, opts%restart, step0)
     call solver_open(solver, m%solver%kind)
     if (m%time%coupling == coupling_partitioned) then
        m_walls = m

@@ -12,14 +12,14 @@ module run_output
        results_add_mesh, results_begin_step, results_end_step, results_node_field
   use run_timers, only: phase_times
   use c_bridge, only: pk_solver_stats_t, pk_peak_memory, PK_ORDER_METIS, PK_ORDER_AMD, PK_ORDER_PORD
-  use error_handling, only: fatal_error, exit_internal, exit_numerical
+  use error_handling, only: fatal_error, exit_internal, exit_numerical, info_message
   use deck_reader, only: parse_real
   implicit none
   private
   public :: run_quantities, open_history, write_history_row, write_summary
   public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
-  public :: col_len, reopen_outputs, add_timing_block, begin_run_summary
+  public :: col_len, reopen_outputs, add_timing_block, begin_run_summary, start_run_outputs
 
   integer, parameter :: col_len = 48
 
@@ -67,6 +67,25 @@ contains
     call csv_open(rf%history, rf%dir//'/history.csv', cols, stat, msg)
     if (stat /= 0) call fatal_error('open_history', trim(msg), exit_internal)
   end subroutine open_history_columns
+
+  !> Outputs of a transient run: new history.csv and results.h5, or, when restarting after the
+  !> checkpoint of step `step`, the old ones continued (reopen_outputs) and said so.
+  subroutine start_run_outputs(rf, dir, cols, restart, step)
+    type(run_files), intent(inout) :: rf       !< the run's files
+    character(len=*), intent(in)   :: dir      !< output folder
+    character(len=*), intent(in)   :: cols(:)  !< column names
+    logical, intent(in)            :: restart  !< continue after the checkpoint
+    integer, intent(in)            :: step     !< last step of the checkpoint (restart)
+    character(len=64) :: line
+    if (restart) then
+       call reopen_outputs(rf, dir, cols, step)
+       write (line, '(a,i0)') 'pakfsi: restarting after step ', step
+       call info_message(trim(line))
+    else
+       call open_history_columns(rf, dir, cols)
+       call open_results(rf)
+    end if
+  end subroutine start_run_outputs
 
   !> Continue the history.csv and results.h5 of an interrupted run after its checkpoint at
   !> step `step`: rows and output steps written after it are dropped.

@@ -10,9 +10,9 @@ module solid_run
        write_solid_fields, add_track_keys, put_solid_state, get_solid_state
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
-  use run_output, only: run_files, open_history_columns, append_history, open_results, &
-       close_outputs, col_len, ordering_name, begin_output_step, end_output_step, add_timing_block, &
-       reopen_outputs, begin_run_summary
+  use run_output, only: run_files, append_history, close_outputs, col_len, ordering_name, &
+       begin_output_step, end_output_step, add_timing_block, begin_run_summary, &
+       start_run_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_solver_stats_t
@@ -71,13 +71,8 @@ contains
        if (mode == mode_static) call fatal_error('run_solid_model', '--restart needs a '// &
             '*TRANSIENT run (static runs write no checkpoints)', exit_bad_input)
        call read_solid_checkpoint(trim(dir)//'/checkpoint.bin', s, step, t, dt_try)
-       call reopen_outputs(rf, dir, cols, step)
-       write (line, '(a,i0)') 'pakfsi: restarting after step ', step
-       call info_message(trim(line))
-    else
-       call open_history_columns(rf, dir, cols)
-       call open_results(rf)
     end if
+    call start_run_outputs(rf, dir, cols, opts%restart, step)
     step0 = step
     if (mode == mode_static) then
        nsteps = m%time%load_steps
