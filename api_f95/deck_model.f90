@@ -13,7 +13,7 @@ module deck_model
        solid_spec, solid_load, mat_svk, mat_neohooke, &
        mat_viscoelastic, form_displacement, form_mean_dilatation, form_incompressible, &
        shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal, contact_linear, &
-       contact_barrier, passage_spec
+       contact_barrier, passage_spec, arrest_by_nodes, arrest_by_centroid
   use model_types, only: remesh_every_step, remesh_on_demand
   use deck_reader, only: deck, key_len, value_len, read_deck, check_params, get_real, &
        get_integer, get_text, get_choice, get_yes_no, get_name, card_check, card_error, &
@@ -835,7 +835,7 @@ contains
     integer :: choice, j
     logical :: stop_run
     call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'DIRECTION', &
-         'ARREST_FRACTION', 'ARREST_TIME', 'STOP'])
+         'ARREST_FRACTION', 'ARREST_TIME', 'ARREST_MEASURE', 'STOP'])
     call require_no_data(d, ic)
     ps%line = d%cards(ic)%line
     ps%solid = existing_solid(d, ic, m)
@@ -853,6 +853,9 @@ contains
     call card_check(d, ic, .not. m%time%steady, 'needs a *TRANSIENT run')
     call get_real(d, ic, 'ARREST_TIME', ps%arrest_time, default_arrest_steps * m%time%dt)
     call card_check(d, ic, ps%arrest_time > 0.0_dp, 'ARREST_TIME must be > 0 [s]')
+    call get_choice(d, ic, 'ARREST_MEASURE', [character(len=kw) :: 'NODES', 'CENTROID'], &
+         choice, 1)
+    ps%measure = merge(arrest_by_nodes, arrest_by_centroid, choice == 1)
     call get_yes_no(d, ic, 'STOP', stop_run, .true.)
     if (.not. stop_run) m%stop_when_decided = .false.
   end subroutine read_passage

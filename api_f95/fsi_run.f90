@@ -19,7 +19,7 @@ module fsi_run
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
-       solid_share_equations, body_ids, mode_euler, mode_trapezoidal
+       solid_share_equations, body_ids, mode_euler, mode_trapezoidal, solid_body
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields, &
        add_track_keys, put_solid_state, get_solid_state
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
@@ -149,6 +149,7 @@ contains
           times%numbering = times%numbering + wall_time() - t0
           call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
           call newton_solve(c, solver, m%newton, trim(line), times, rep, failure)
+          if (len_trim(failure) == 0) failure = excess_solid_motion(m, c)
           if (len_trim(failure) == 0) exit
           call retry_smaller_fsi_step(m, c, trim(line), failure, dt_try)
           write (line, '(a,i0,a,es12.5,a)') 'step ', step, ' (t = ', t + dt_try, ' s)'
@@ -313,6 +314,44 @@ contains
     call solid_prepare_step(c%s, c%s%t - c%s%dt + dt_try, dt_try, 1.0_dp)
   end subroutine retry_smaller_fsi_step
 
+  !> With MAX_MOVE > 0: why a converged step is not accepted ('' if it is): a solid node moved
+  !> more than move_excess x MAX_MOVE x its body's mean contour spacing in the step (the step
+  !> size was chosen for MAX_MOVE: a jump far beyond it is a sudden fold, e.g. a cell's tip
+  !> shooting along the axis, that a smaller step may avoid).
+  function excess_solid_motion(m, c) result(failure)
+    type(model), intent(in)     :: m        !< the model
+    type(fsi_state), intent(in) :: c        !< the coupled system after Newton
+    character(len=200) :: failure
+    real(dp), parameter :: move_excess = 4.0_dp
+    real(dp) :: jump
+    integer :: b, node
+    failure = ''
+    if (m%time%max_move <= 0.0_dp) return
+    do b = 1, size(c%s%bodies)
+       associate (body => c%s%bodies(b))
+         node = maxloc(norm2(body%u - body%u_t, dim=1), dim=1)
+         jump = norm2(body%u(:, node) - body%u_t(:, node))
+         if (jump > move_excess * m%time%max_move * mean_contour_spacing(body)) then
+            write (failure, '(a,i0,3a,f0.2,a,f0.2,a)') 'node ', node, ' of solid ', &
+                 trim(m%solids(body%spec)%name), ' moved ', jump / mean_contour_spacing(body), &
+                 ' contour spacings in the step (MAX_MOVE ', m%time%max_move, ')'
+            return
+         end if
+       end associate
+    end do
+  end function excess_solid_motion
+
+  !> Mean distance between consecutive contour nodes of a body in its current position [m].
+  real(dp) function mean_contour_spacing(body) result(spacing)
+    type(solid_body), intent(in) :: body  !< the body
+    integer :: k, n
+    associate (ct => body%mesh%contour)
+      n = size(ct)
+      spacing = sum([(norm2(body%mesh%x0(:, ct(modulo(k, n) + 1)) + body%u(:, ct(modulo(k, n) &
+           + 1)) - body%mesh%x0(:, ct(k)) - body%u(:, ct(k))), k = 1, n)]) / n
+    end associate
+  end function mean_contour_spacing
+
   !> The step after a converged one of size dt_done: it grows back by at most 2 towards DT (after
   !> a cut step) and, with MAX_MOVE > 0, is the size at which the fastest solid node would move
   !> MAX_MOVE times its body's mean contour spacing, never below DT_MIN.
@@ -320,18 +359,14 @@ contains
     type(model), intent(in)     :: m        !< the model
     type(fsi_state), intent(in) :: c        !< the coupled system after the step
     real(dp), intent(in)        :: dt_done  !< the step just done [s]
-    real(dp) :: vmax, spacing
-    integer :: b, n, k
+    real(dp) :: vmax
+    integer :: b
     dt_next = min(m%time%dt, 2.0_dp * dt_done)
     if (m%time%max_move <= 0.0_dp) return
     do b = 1, size(c%s%bodies)
-       associate (body => c%s%bodies(b), ct => c%s%bodies(b)%mesh%contour)
-         n = size(ct)
-         spacing = sum([(norm2(body%mesh%x0(:, ct(modulo(k, n) + 1)) + body%u(:, ct(modulo(k, n) &
-              + 1)) - body%mesh%x0(:, ct(k)) - body%u(:, ct(k))), k = 1, n)]) / n
-         vmax = maxval(norm2(body%v, dim=1))
-         if (vmax > 0.0_dp) dt_next = min(dt_next, m%time%max_move * spacing / vmax)
-       end associate
+       vmax = maxval(norm2(c%s%bodies(b)%v, dim=1))
+       if (vmax > 0.0_dp) dt_next = min(dt_next, m%time%max_move * &
+            mean_contour_spacing(c%s%bodies(b)) / vmax)
     end do
     dt_next = max(dt_next, m%time%dt_min)
   end function next_step_size

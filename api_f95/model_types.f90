@@ -183,15 +183,23 @@ module model_types
      integer :: line = 0                    !< deck line of the card
   end type contact_spec
 
+  !> How *PASSAGE judges a solid at rest (ARREST_MEASURE).
+  integer, parameter, public :: arrest_by_nodes = 1     !< every node slower than the bound
+  integer, parameter, public :: arrest_by_centroid = 2  !< the centroid stays within bound x time
+
   !> Passage or arrest of a solid (*PASSAGE): passed when its rearmost point has crossed x = pass_x
-  !> in the flow direction; arrested when every node has moved slower than arrest_fraction times
-  !> the largest centroid speed seen so far, for arrest_time.
+  !> in the flow direction; arrested when, for arrest_time, every node has moved slower than
+  !> arrest_fraction times the largest centroid speed seen so far (arrest_by_nodes), or the
+  !> centroid has stayed within arrest_fraction x that speed x arrest_time of where it was
+  !> (arrest_by_centroid: its mean speed over the window below the bound, blind to step-to-step
+  !> velocity noise).
   type, public :: passage_spec
      integer :: solid = 0                   !< index into model%solids
      real(dp) :: pass_x = 0.0_dp            !< [m]
      integer :: direction = 1               !< +1 flow towards +x, -1 towards -x
      real(dp) :: arrest_fraction = 0.01_dp  !< [-]
      real(dp) :: arrest_time = 0.0_dp       !< [s]
+     integer :: measure = arrest_by_nodes   !< arrest_by_nodes or arrest_by_centroid
      integer :: line = 0                    !< deck line of the card
   end type passage_spec
 

@@ -1,10 +1,11 @@
 !> Purpose: the outcome of a cell's run (*PASSAGE): passed when its rearmost point has crossed
-!> x = X in the flow direction, arrested when all its nodes have moved slower than a fraction of
-!> the largest centroid speed it had, for a stated time; plus the shape measures reported per
+!> x = X in the flow direction, arrested when for a stated time all its nodes have moved slower
+!> than a fraction of the largest centroid speed it had (or its centroid has stayed within that
+!> speed x the time of where it was, ARREST_MEASURE=CENTROID); plus the shape measures reported per
 !> step (deformation index, extents) and the contact measures (smallest gap, contact force).
 module passage_watch
   use pakfsi_kinds, only: dp
-  use model_types, only: model, passage_spec, geom_axisymmetric
+  use model_types, only: model, passage_spec, geom_axisymmetric, arrest_by_nodes
   use solid_problem, only: solid_body, solid_state
   use contact_scene, only: contact_body_of, contact_on_axis
   implicit none
@@ -12,7 +13,7 @@ module passage_watch
   public :: watch_step, watch_all_decided, deformation_index, contact_measures
   public :: watch_pack, watch_unpack
 
-  integer, parameter, public :: watch_nvalues = 8  !< reals per watch in a checkpoint
+  integer, parameter, public :: watch_nvalues = 10 !< reals per watch in a checkpoint
 
   !> What is known of one *PASSAGE solid so far.
   type, public :: watch_state
@@ -24,6 +25,7 @@ module passage_watch
      real(dp) :: slow_since = -1.0_dp     !< start of the current slow period [s], < 0: none
      real(dp) :: max_deformation = 0.0_dp !< largest deformation index so far [-]
      real(dp) :: arrest_x = 0.0_dp        !< centroid x when arrested [m]
+     real(dp) :: anchor(2) = 0.0_dp       !< centroid when the slow period began [m]
   end type watch_state
 
 contains
@@ -38,6 +40,7 @@ contains
     real(dp), intent(in)             :: t       !< time [s]
     type(watch_state), intent(inout) :: w       !< the watch
     real(dp) :: rear, vmax
+    logical :: slow
     w%max_deformation = max(w%max_deformation, defo)
     if (w%passed .or. w%arrested) return
     w%peak_speed = max(w%peak_speed, norm2(vc))
@@ -51,16 +54,24 @@ contains
        w%time_passed = t
        return
     end if
-    vmax = maxval(norm2(body%v, dim=1))
-    if (w%peak_speed > 0.0_dp .and. vmax < spec%arrest_fraction * w%peak_speed) then
-       if (w%slow_since < 0.0_dp) w%slow_since = t
-       if (t - w%slow_since >= spec%arrest_time * (1.0_dp - 1.0e-9_dp)) then
-          w%arrested = .true.
-          w%time_arrested = t
-          w%arrest_x = xc(1)
-       end if
+    if (spec%measure == arrest_by_nodes) then
+       vmax = maxval(norm2(body%v, dim=1))
+       slow = w%peak_speed > 0.0_dp .and. vmax < spec%arrest_fraction * w%peak_speed
+       if (.not. slow) w%slow_since = -1.0_dp
+       if (slow .and. w%slow_since < 0.0_dp) w%slow_since = t
     else
-       w%slow_since = -1.0_dp
+       ! the centroid must stay in a ball of radius bound x time around the anchor
+       slow = w%slow_since >= 0.0_dp .and. norm2(xc - w%anchor) <= &
+            spec%arrest_fraction * w%peak_speed * spec%arrest_time
+       if (.not. slow) then
+          w%slow_since = t
+          w%anchor = xc
+       end if
+    end if
+    if (slow .and. t - w%slow_since >= spec%arrest_time * (1.0_dp - 1.0e-9_dp)) then
+       w%arrested = .true.
+       w%time_arrested = t
+       w%arrest_x = xc(1)
     end if
   end subroutine watch_step
 
@@ -123,7 +134,7 @@ contains
     do k = 1, size(w)
        a(:, k) = [merge(1.0_dp, 0.0_dp, w(k)%passed), merge(1.0_dp, 0.0_dp, w(k)%arrested), &
             w(k)%time_passed, w(k)%time_arrested, w(k)%peak_speed, w(k)%slow_since, &
-            w(k)%max_deformation, w(k)%arrest_x]
+            w(k)%max_deformation, w(k)%arrest_x, w(k)%anchor]
     end do
   end function watch_pack
 
@@ -141,6 +152,7 @@ contains
        w(k)%slow_since = a(6, k)
        w(k)%max_deformation = a(7, k)
        w(k)%arrest_x = a(8, k)
+       w(k)%anchor = a(9:10, k)
     end do
   end subroutine watch_unpack
 end module passage_watch
