@@ -37,7 +37,7 @@ def write_case(folder, g, s, soft, stiff):
         solids[name] = {"passed": passed, "arrested": not passed,
                         ("passage_time" if passed else "arrest_time"): t}
     summary = {"complete": True, "parameters": {"G": g, "S": s, "E1": 200}, "time": 0.15,
-               "steps": 300, "solids": solids, "timing": {"total": 900.0}}
+               "steps": 300, "solids": solids, "timing": {"total_s": 900.0}}
     with open(os.path.join(folder, "summary.json"), "w", encoding="utf-8") as handle:
         json.dump(summary, handle)
 
