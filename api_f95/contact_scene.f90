@@ -21,7 +21,6 @@ module contact_scene
   integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
   real(dp), parameter :: body_pair_share = 0.5_dp !< each body of a pair carries half the law
                                                   !< (both directions A->B and B->A are supported)
-  real(dp), parameter :: axis_fraction = 0.5_dp   !< interaction distance of the axis / d
 
   !> Contour of one body: its node ids in counter-clockwise order (the body on the left).
   type, public :: body_contour
@@ -45,6 +44,7 @@ module contact_scene
      real(dp) :: distance = 0.0_dp            !< d [m]
      real(dp) :: stiffness = 0.0_dp           !< P_c / d [Pa/m]
      real(dp) :: search = 2.0_dp              !< search radius / d
+     real(dp) :: axis_fraction = 0.5_dp       !< distance of the axis supports / d (0: none)
      real(dp) :: onset = 0.0_dp               !< onset width of the linear law [m]
      integer :: law = contact_linear
      logical :: axisymmetric = .false.
@@ -69,6 +69,7 @@ contains
     cs%distance = m%contact%distance
     cs%stiffness = m%contact%pressure / m%contact%distance
     cs%search = m%contact%search
+    cs%axis_fraction = m%contact%axis
     cs%onset = m%contact%onset * m%contact%distance
     cs%law = m%contact%law
     cs%axisymmetric = m%fluid%geometry == geom_axisymmetric
@@ -116,7 +117,7 @@ contains
   end subroutine add_wall_chains
 
   !> Axisymmetric models: the SYMMETRY pieces on the axis become chains too (material below, as
-  !> for walls), with supports of axis_fraction times the distance, so that no contour node of a
+  !> for walls), with supports of axis_fraction times the distance (*CONTACT AXIS; none if 0), so that no contour node of a
   !> body crosses the axis (a folded tip would give the fluid mesh r < 0).
   subroutine add_axis_chains(m, cs, chains, xw)
     type(model), intent(in)                     :: m          !< the model (geometry normalised)
@@ -126,7 +127,7 @@ contains
     real(dp), allocatable :: pts(:,:)
     integer :: i, n0, i1
     allocate (cs%axis_parts(0))
-    if (.not. cs%axisymmetric) return
+    if (.not. cs%axisymmetric .or. cs%axis_fraction <= 0.0_dp) return
     do i = 1, size(m%pieces)
        if (m%parts(m%pieces(i)%part)%bc /= bc_symmetry .or. m%pieces(i)%kind == piece_arc) cycle
        if (any(m%pieces(i)%points(2, :) /= 0.0_dp)) cycle
@@ -211,9 +212,9 @@ contains
          if (cs%law == contact_linear) r%prm(3) = cs%onset
          if (contact_on_axis(cs, i)) then
             ! Same contact pressure at closure over a tenth of the distance.
-            r%prm(1) = axis_fraction * r%prm(1)
-            r%prm(2) = r%prm(2) / axis_fraction
-            r%prm(3) = axis_fraction * r%prm(3)
+            r%prm(1) = cs%axis_fraction * r%prm(1)
+            r%prm(2) = r%prm(2) / cs%axis_fraction
+            r%prm(3) = cs%axis_fraction * r%prm(3)
          end if
        end associate
     end do

@@ -52,6 +52,7 @@ module deck_model
   real(dp), parameter :: default_contact_stiffness = 100.0_dp   !< *CONTACT PRESSURE / largest E [-]
   real(dp), parameter :: default_contact_search = 2.0_dp        !< *CONTACT SEARCH [-]
   real(dp), parameter :: default_contact_onset = 0.1_dp         !< *CONTACT ONSET (LINEAR) [-]
+  real(dp), parameter :: default_contact_axis = 0.5_dp          !< *CONTACT AXIS [-]
   real(dp), parameter :: default_arrest_fraction = 0.01_dp      !< *PASSAGE ARREST_FRACTION [-]
   integer, parameter :: default_arrest_steps = 10               !< *PASSAGE ARREST_TIME / DT [-]
   real(dp), parameter :: default_move_fraction = 0.3_dp   !< *REMESH MOVE_FRACTION [-]
@@ -798,7 +799,7 @@ contains
     integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
     integer :: choice
     call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
-         'WALLS', 'BODIES', 'ONSET'])
+         'WALLS', 'BODIES', 'ONSET', 'AXIS'])
     call require_no_data(d, ic)
     call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
     m%contact%active = .true.
@@ -819,6 +820,9 @@ contains
          'ONSET is a parameter of LAW=LINEAR only')
     call get_real(d, ic, 'SEARCH', m%contact%search, default_contact_search)
     call card_check(d, ic, m%contact%search >= 1.0_dp, 'SEARCH must be >= 1 (a multiple of DISTANCE)')
+    call get_real(d, ic, 'AXIS', m%contact%axis, default_contact_axis)
+    call card_check(d, ic, m%contact%axis >= 0.0_dp .and. m%contact%axis <= 1.0_dp, &
+         'AXIS must be in [0, 1] (a fraction of DISTANCE; 0: no supports against the axis)')
     call get_yes_no(d, ic, 'WALLS', m%contact%walls, .true.)
     call get_yes_no(d, ic, 'BODIES', m%contact%bodies, .true.)
     call card_check(d, ic, m%contact%walls .or. m%contact%bodies, 'WALLS=NO and BODIES=NO '// &

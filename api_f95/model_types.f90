@@ -178,6 +178,7 @@ module model_types
      real(dp) :: pressure = 0.0_dp          !< P_c: contact pressure at g = 0 (linear), at g = d/2 (barrier) [Pa]
      real(dp) :: search = 2.0_dp            !< candidates searched within search * d at the step start [-]
      real(dp) :: onset = 0.1_dp             !< LINEAR: onset width / d of the C1 start of the law [-]
+     real(dp) :: axis = 0.5_dp              !< axisymmetric: distance of the axis supports / d, 0: none [-]
      logical :: walls = .true.              !< supports against the NOSLIP parts
      logical :: bodies = .true.             !< supports between bodies
      integer :: line = 0                    !< deck line of the card
