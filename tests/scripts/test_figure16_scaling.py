@@ -7,10 +7,12 @@ Reference: the rule itself (exact arithmetic, relative 1e-15). Records: E = 100 
 D = 8 and 10 um, E = 1000 Pa computed at D = 8 um, E = 100 at D = 12 failed.
 Checks: E = 10 gets D = 8 and 10 (P and bracket x 0.1), E = 1000 only D = 10 (x 10; its D = 8
 stays the computed one), nothing for the failed D = 12; scaled records are marked and have no
-runs; the report (CSV) of the merged records lists 6 rows with the status 'scaled from E = 100 Pa'.
+runs; the report (CSV) of the merged records lists 6 rows with the status 'scaled from E = 100 Pa';
+the failed search gets the bounds of its finished runs (2 arrested, 4 passed; one crashed).
 Run time: about 2 s.
 """
 import csv
+import json
 import importlib.machinery
 import importlib.util
 import os
@@ -66,7 +68,18 @@ def main():
     checks.check("scaled records are marked and have no runs",
                  all(r.get("scaled") and r["n_runs"] == 0 for r in scaled), str(scaled))
     os.makedirs("out", exist_ok=True)
+    for k, (value, passed, complete) in enumerate(((2.0, False, True), (4.0, True, True),
+                                                  (3.0, None, False))):
+        run_dir = os.path.join("out", "E100_D12", f"run_{k + 1}_{value:g}")
+        os.makedirs(run_dir)
+        if complete:
+            with open(os.path.join(run_dir, "summary.json"), "w", encoding="utf-8") as handle:
+                json.dump({"complete": True, "passed": passed,
+                           "parameters": {"P_CMH2O": value}}, handle)
     f16.write_outputs(computed + scaled, "out", os.path.join("out", "f16.png"))
+    failed = [r for r in computed if r["D"] == 12.0][0]
+    checks.check("failed search: bounds (2, 4] from its finished runs (the crashed one ignored)",
+                 failed.get("run_bounds") == (2.0, 4.0), str(failed.get("run_bounds")))
     with open(os.path.join("out", "figure16.csv"), encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
     n_scaled = sum(1 for r in rows if r["status"] == "scaled from E = 100 Pa")
