@@ -117,8 +117,8 @@ contains
   end subroutine add_wall_chains
 
   !> Axisymmetric models: the SYMMETRY pieces on the axis become chains too (material below, as
-  !> for walls), with supports of axis_fraction times the distance (*CONTACT AXIS; none if 0), so that no contour node of a
-  !> body crosses the axis (a folded tip would give the fluid mesh r < 0).
+  !> for walls), with supports of axis_fraction times the distance (*CONTACT AXIS; none if 0),
+  !> so that no contour node of a body crosses the axis (a folded tip would give r < 0).
   subroutine add_axis_chains(m, cs, chains, xw)
     type(model), intent(in)                     :: m          !< the model (geometry normalised)
     type(contact_set), intent(inout)            :: cs         !< axis_parts set
@@ -211,7 +211,7 @@ contains
          if (.not. r%fixed_segment) r%prm(2) = r%prm(2) * body_pair_share
          if (cs%law == contact_linear) r%prm(3) = cs%onset
          if (contact_on_axis(cs, i)) then
-            ! Same contact pressure at closure over a tenth of the distance.
+            ! Same contact pressure at closure over axis_fraction of the distance.
             r%prm(1) = cs%axis_fraction * r%prm(1)
             r%prm(2) = r%prm(2) / cs%axis_fraction
             r%prm(3) = cs%axis_fraction * r%prm(3)

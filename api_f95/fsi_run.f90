@@ -323,17 +323,17 @@ contains
     type(fsi_state), intent(in) :: c        !< the coupled system after Newton
     character(len=200) :: failure
     real(dp), parameter :: move_excess = 4.0_dp
-    real(dp) :: jump
+    real(dp) :: jump   ! the largest nodal motion of the step / mean contour spacing [-]
     integer :: b, node
     failure = ''
     if (m%time%max_move <= 0.0_dp) return
     do b = 1, size(c%s%bodies)
        associate (body => c%s%bodies(b))
          node = maxloc(norm2(body%u - body%u_t, dim=1), dim=1)
-         jump = norm2(body%u(:, node) - body%u_t(:, node))
-         if (jump > move_excess * m%time%max_move * mean_contour_spacing(body)) then
+         jump = norm2(body%u(:, node) - body%u_t(:, node)) / mean_contour_spacing(body)
+         if (jump > move_excess * m%time%max_move) then
             write (failure, '(a,i0,3a,f0.2,a,f0.2,a)') 'node ', node, ' of solid ', &
-                 trim(m%solids(body%spec)%name), ' moved ', jump / mean_contour_spacing(body), &
+                 trim(m%solids(body%spec)%name), ' moved ', jump, &
                  ' contour spacings in the step (MAX_MOVE ', m%time%max_move, ')'
             return
          end if
