@@ -431,10 +431,12 @@ contains
     case ('FORCE')
        call read_force(d, ic, m)
     case ('COUPLING')
-       call check_params(d, ic, [character(len=kw) :: 'TYPE'])
+       call check_params(d, ic, [character(len=kw) :: 'TYPE', 'PRESSURE'])
        call require_no_data(d, ic)
        call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MONOLITHIC', 'PARTITIONED'], choice, 1)
        m%time%coupling = merge(coupling_monolithic, coupling_partitioned, choice == 1)
+       call get_choice(d, ic, 'PRESSURE', [character(len=kw) :: 'FOLLOWER', 'FROZEN'], choice, 1)
+       m%time%follower_pressure = choice == 1
     case ('REMESH')
        call read_remesh(d, ic, m)
     case ('INITIAL_VELOCITY')

@@ -7,6 +7,7 @@ module fsi_problem
   use solid_problem, only: solid_state
   use linear_solver, only: sparse_solver, solver_factorize
   use newton_solver, only: nonlinear_system
+  use interface_pressure, only: interface_edges, interface_edge_pattern, add_interface_pressure
   implicit none
   private
   public :: fsi_combine_pattern
@@ -16,8 +17,9 @@ module fsi_problem
      type(fluid_state) :: f
      type(solid_state) :: s
      integer(ik) :: neq = 0
-     integer(ik), allocatable :: irow(:), jcol(:)   !< fluid entries, then solid entries
+     integer(ik), allocatable :: irow(:), jcol(:)   !< fluid, solid, then interface-edge entries
      real(dp), allocatable :: vals(:)
+     type(interface_edges) :: edges                 !< pressure follower correction (interface_pressure)
    contains
      procedure :: equation_count => fsi_equation_count
      procedure :: assemble => fsi_assemble
@@ -30,13 +32,17 @@ module fsi_problem
 
 contains
 
-  !> Concatenate the fluid and solid COO patterns (after both are numbered).
+  !> Concatenate the fluid, solid and interface-edge COO patterns (after both domains are
+  !> numbered and c%edges is bound).
   subroutine fsi_combine_pattern(c)
     type(fsi_state), intent(inout) :: c  !< the coupled system
+    integer(ik), allocatable :: irow_e(:), jcol_e(:)
     c%neq = c%s%neq
     if (allocated(c%irow)) deallocate (c%irow, c%jcol, c%vals)
-    c%irow = [c%f%sys%irow, c%s%irow]
-    c%jcol = [c%f%sys%jcol, c%s%jcol]
+    call interface_edge_pattern(c%edges, size(c%f%sys%irow, kind=ik) + size(c%s%irow, kind=ik), &
+         irow_e, jcol_e)
+    c%irow = [c%f%sys%irow, c%s%irow, irow_e]
+    c%jcol = [c%f%sys%jcol, c%s%jcol, jcol_e]
     allocate (c%vals(size(c%irow)))
   end subroutine fsi_combine_pattern
 
@@ -63,7 +69,8 @@ contains
     if (len_trim(bad) > 0) return
     r = r + rs
     self%vals(1:size(self%f%sys%vals)) = self%f%sys%vals
-    self%vals(size(self%f%sys%vals) + 1:) = self%s%vals
+    self%vals(size(self%f%sys%vals) + 1:size(self%f%sys%vals) + size(self%s%vals)) = self%s%vals
+    call add_interface_pressure(self%edges, self%s, self%f%u(3, :), r, self%vals)
   end subroutine fsi_assemble
 
   !> Factorise the combined tangent.

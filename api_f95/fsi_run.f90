@@ -7,7 +7,7 @@
 module fsi_run
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, scheme_trapezoidal, coupling_partitioned, bc_noslip
-  use model_types, only: remesh_on_demand
+  use model_types, only: remesh_on_demand, geom_axisymmetric
   use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, worst_quality, &
        interface_motion_ratio, mesh_velocity
   use mesh_types, only: pslg, quad_mesh
@@ -15,6 +15,7 @@ module fsi_run
   use shell_commands, only: make_directory
   use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_state, fsi_combine_pattern
+  use interface_pressure, only: bind_interface_edges, interface_pressure_force
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
@@ -145,6 +146,8 @@ contains
                remeshed, dt_try, times)
           call start_fluid_step(m, c, q, t + dt_try, dt_try)
           call share_interface(c, map)
+          call bind_interface_edges(c%s, c%f%d, map, q, m%time%follower_pressure, &
+               m%fluid%geometry == geom_axisymmetric, c%edges)
           call fsi_combine_pattern(c)
           times%numbering = times%numbering + wall_time() - t0
           call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
@@ -623,7 +626,8 @@ contains
           if (map%fluid_node(k, b) == 0) cycle
           rep(b)%force = rep(b)%force - c%f%sys%resid(1:2, map%fluid_node(k, b))
        end do
-       rep(b)%force = rep(b)%force * circumference_factor(m)
+       rep(b)%force = (rep(b)%force + interface_pressure_force(c%edges, c%s, c%f%u(3, :), b)) * &
+            circumference_factor(m)
        rep(b)%volume_ratio = body_volume(m, c%s%bodies(b)) / vol0(b)
        rep(b)%deformation = deformation_index(m, c%s%bodies(b))
        call contact_measures(c%s, b, rep(b)%gap, rep(b)%contact_force)

@@ -146,6 +146,8 @@ module model_types
      integer :: load_steps = 1              !< steady/static: load increments (factor k/N)
      integer :: scheme = scheme_euler       !< solid time integration
      integer :: coupling = coupling_monolithic  !< FSI coupling (*COUPLING)
+     logical :: follower_pressure = .true.  !< monolithic FSI: interface pressure on the current
+                                            !< solid contour (*COUPLING PRESSURE=FOLLOWER|FROZEN)
      real(dp) :: dt = 0.0_dp                !< time step [s]
      real(dp) :: dt_min = 0.0_dp            !< smallest step when retrying a failed one [s] (0: dt/1024)
      real(dp) :: max_move = 0.0_dp          !< FSI: a step moves no solid node more than this fraction
