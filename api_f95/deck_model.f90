@@ -878,7 +878,7 @@ contains
     integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
     integer :: choice, default_form
     call check_params(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
-         'ETA', 'FORMULATION', 'GX', 'GY'])
+         'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE'])
     call require_no_data(d, ic)
     call get_name(d, ic, 'NAME', s%name, name_len)
     call check_unique_name(d, ic, s%name)
@@ -909,6 +909,10 @@ contains
     end if
     call get_real(d, ic, 'GX', s%gravity(1), 0.0_dp)
     call get_real(d, ic, 'GY', s%gravity(2), 0.0_dp)
+    call get_real(d, ic, 'REZONE', s%rezone, 0.0_dp)
+    call card_check(d, ic, s%rezone == 0.0_dp .or. s%rezone > 1.0_dp, 'REZONE must be 0 '// &
+         '(never) or a ratio > 1 of the longest to the mean contour segment, found '// &
+         real_text(s%rezone))
     allocate (s%clamped(0), s%loads(0), s%support_x(0), s%support_y(0), s%anchors(2, 0))
   end subroutine read_solid
 

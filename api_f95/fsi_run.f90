@@ -16,11 +16,12 @@ module fsi_run
   use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_state, fsi_combine_pattern
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
+  use solid_rezone, only: contour_stretch, rezone_body
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
-       solid_share_equations, body_ids, mode_euler, mode_trapezoidal, solid_body
+       solid_share_equations, body_ids, mode_euler, mode_trapezoidal, solid_body, solid_state
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields, &
        add_track_keys, put_solid_state, get_solid_state
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
@@ -101,6 +102,9 @@ contains
     call track_nodes(m, c%s, tracks)
     allocate (vol0(size(c%s%bodies)), rep_b(size(c%s%bodies)), x_prev(size(c%s%bodies)), &
          fforce(2, size(m%forces)), flux(size(m%parts)), watch(size(m%passages)))
+    if (m%time%scheme == scheme_trapezoidal .and. any(m%solids%rezone > 0.0_dp)) call &
+         fatal_error('run_fsi_model', trim(m%deck_file)//': *SOLID REZONE needs the backward-'// &
+         'Euler solid (the trapezoidal rule keeps forces of the step''s start)', exit_bad_input)
     if (m%contact%active .and. m%time%coupling == coupling_partitioned) call fatal_error( &
          'run_fsi_model', trim(m%deck_file)//': *CONTACT needs *COUPLING, TYPE=MONOLITHIC', &
          exit_bad_input)
@@ -159,6 +163,7 @@ contains
        end do
        t = t + dt_try
        call solid_finish_step(c%s)
+       call rezone_solids(m, c%s, trim(line))
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
        call report_bodies(m, c, map, vol0, rep_b)
@@ -609,6 +614,35 @@ contains
     end do
     call solid_share_equations(c%s, c%f%d%neq, shared)
   end subroutine share_interface
+
+  !> Rezone every solid whose contour has stretched beyond its *SOLID REZONE ratio (solid_rezone).
+  subroutine rezone_solids(m, s, context)
+    type(model), intent(in)          :: m        !< the model
+    type(solid_state), intent(inout) :: s        !< the solids at the end of a converged step
+    character(len=*), intent(in)     :: context  !< the step, for messages
+    real(dp) :: ratio
+    integer :: b
+    logical :: ok
+    character(len=96) :: why
+    character(len=240) :: text
+    do b = 1, size(s%bodies)
+       associate (spec => m%solids(s%bodies(b)%spec))
+         if (spec%rezone <= 0.0_dp) cycle
+         ratio = contour_stretch(s%bodies(b))
+         if (ratio <= spec%rezone) cycle
+         call rezone_body(s%bodies(b), ok, why)
+         if (ok) then
+            write (text, '(a,f0.2,a,f0.2,a)') context//': solid '//trim(spec%name)// &
+                 ' rezoned (longest contour segment ', ratio, ' times the mean, now ', &
+                 contour_stretch(s%bodies(b)), ')'
+            call info_message(trim(text))
+         else
+            call warning_message('rezone_solids', context//': solid '//trim(spec%name)// &
+                 ' not rezoned: '//trim(why))
+         end if
+       end associate
+    end do
+  end subroutine rezone_solids
 
   !> Centroid, mean velocity, fluid force (minus the fluid residual at the interface nodes)
   !> and volume ratio of every solid.

@@ -38,6 +38,8 @@ module mesh_types
   type, public :: solid_mesh
      integer :: nnode = 0
      real(dp), allocatable :: x0(:,:)          !< (2, nnode) reference coordinates [m]
+     real(dp), allocatable :: x_built(:,:)     !< (2, nnode) the nodes as built (the output mesh;
+                                               !< x0 moves off them when the solid is rezoned) [m]
      integer :: nelem = 0
      integer, allocatable :: conn(:,:)         !< (4, nelem) counter-clockwise node ids
      integer :: nedge = 0

@@ -102,6 +102,7 @@ contains
     do b = 1, size(s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_put_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_put_real(ck, trim(tag)//'x0', s%bodies(b)%mesh%x0)
        call ckpt_put_real(ck, trim(tag)//'v', s%bodies(b)%v)
        call ckpt_put_real(ck, trim(tag)//'p', reshape(s%bodies(b)%p, [1, size(s%bodies(b)%p)]))
        call ckpt_put_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
@@ -118,6 +119,7 @@ contains
     do b = 1, size(s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
+       call ckpt_get_real(ck, trim(tag)//'x0', s%bodies(b)%mesh%x0)
        call ckpt_get_real(ck, trim(tag)//'v', s%bodies(b)%v)
        call ckpt_get_real(ck, trim(tag)//'p', ra)
        s%bodies(b)%p = ra(1, :)
@@ -189,7 +191,7 @@ contains
     character(len=:), allocatable :: name
     do b = 1, size(s%bodies)
        if (results_has_mesh(rf%results, 'solid_'//trim(m%solids(b)%name))) cycle
-       call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x0, &
+       call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x_built, &
             s%bodies(b)%mesh%conn, stat, msg)
        call check()
     end do
@@ -205,7 +207,9 @@ contains
                  'element of '//name, exit_numerical)
             sig(:, e) = sg
          end do
-         call results_node_field(rf%results, name, name, 'displacement', body%u, stat, msg)
+         ! Displacement from the output mesh (= u unless the solid was rezoned).
+         call results_node_field(rf%results, name, name, 'displacement', &
+              mesh%x0 + body%u - mesh%x_built, stat, msg)
          call check()
          call results_node_field(rf%results, name, name, 'velocity', body%v, stat, msg)
          call check()

@@ -96,6 +96,7 @@ contains
     do b = 1, size(m%solids)
        s%bodies(b)%spec = b
        call build_solid_mesh(m%solids(b), m%fluid%geometry == geom_axisymmetric, s%bodies(b)%mesh)
+       s%bodies(b)%mesh%x_built = s%bodies(b)%mesh%x0
        n = s%bodies(b)%mesh%nnode
        ne = s%bodies(b)%mesh%nelem
        allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &

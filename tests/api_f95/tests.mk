@@ -1,6 +1,6 @@
 # tests/api_f95: compiled tests of the API modules (linked with the whole solver).
 API_TESTS := $(TESTBIN)/test_mms $(TESTBIN)/test_transfer $(TESTBIN)/test_passage_watch \
-  $(TESTBIN)/test_interface_pressure
+  $(TESTBIN)/test_interface_pressure $(TESTBIN)/test_solid_rezone
 TEST_PROGRAMS += $(API_TESTS)
 
 $(TESTBIN)/test_%: api_f95/test_%.f90 $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB)

@@ -1,0 +1,173 @@
+!> Purpose: rezoning of a solid mesh (solid_rezone) on a half disk (the CTC's O-grid, 64
+!> contour nodes, 3 layers, radius 5 um, centre on the axis) stretched by the affine map
+!> phi(X) = (c + 4 (X - c), Y / 2) with an affine velocity field: the contour is then four
+!> times longer than wide and its longest segment (at the poles) 1.53 times the mean.
+!> References (exact for an affine motion, since bilinear and linear interpolation reproduce
+!> affine fields): after rezone_body
+!>  1. the material coordinates map onto the new nodes: |phi(x0_new) - x_new| <= 1e-12 R;
+!>  2. the velocities are the field's at the new nodes: |v_new - V(x0_new)| <= 1e-12 |V|;
+!>  3. the contour's end nodes (the poles) stay, axis nodes keep y = 0 and x0_y = 0;
+!>  4. every contour node lies on the old contour polyline (distance <= 1e-12 R);
+!>  5. the longest contour segment over the mean falls (from 1.53 here) below 1.5;
+!>  6. u = x_new - x0_new, u_t = u, v_t = v (the step's start is the rezoned state);
+!>  7. no element is inverted (positive corner areas).
+!> The enclosed area (the meridian) changes by the corner cutting of the resampled polygon
+!> only (second order in the contour spacing): printed, required below 5e-3 relative
+!> (measured -2.0e-3 with these 32 segments; a CTC cell of 176 contour nodes lost 4.6e-4 of its
+!> volume per rezone).
+program test_solid_rezone
+  use pakfsi_kinds, only: dp
+  use model_types, only: solid_spec, shape_disk
+  use solid_meshes, only: build_solid_mesh
+  use solid_problem, only: solid_body
+  use solid_rezone, only: rezone_body, contour_stretch
+  implicit none
+  real(dp), parameter :: radius = 5.0e-6_dp, cx = 2.0e-5_dp
+  real(dp), parameter :: stretch_x = 4.0_dp, stretch_y = 0.5_dp
+  type(solid_spec) :: spec
+  type(solid_body) :: body
+  real(dp), allocatable :: x_old(:,:), xc_old(:,:)
+  real(dp) :: ratio0, ratio1, area0, area1, err, vscale
+  integer :: nfail, i, k
+  logical :: ok
+  character(len=96) :: why
+
+  nfail = 0
+  spec%name = 'cell'
+  spec%shape = shape_disk
+  spec%center = [cx, 0.0_dp]
+  spec%radius = radius
+  spec%n_contour = 64
+  spec%n_layers = 3
+  call build_solid_mesh(spec, .true., body%mesh)
+  body%mesh%x_built = body%mesh%x0
+  allocate (body%u(2, body%mesh%nnode), body%v(2, body%mesh%nnode))
+  do i = 1, body%mesh%nnode
+     body%u(:, i) = phi(body%mesh%x0(:, i)) - body%mesh%x0(:, i)
+     body%v(:, i) = velocity(body%mesh%x0(:, i))
+  end do
+  body%u_t = body%u
+  body%v_t = body%v
+  x_old = body%mesh%x0 + body%u
+  xc_old = x_old(:, body%mesh%contour)
+  ratio0 = contour_stretch(body)
+  area0 = polygon_area(xc_old)
+
+  call rezone_body(body, ok, why)
+  call report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp)
+  if (.not. ok) print '(a)', '      why: '//trim(why)
+
+  err = 0.0_dp
+  vscale = 0.0_dp
+  do i = 1, body%mesh%nnode
+     err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
+     vscale = max(vscale, norm2(velocity(body%mesh%x0(:, i))))
+  end do
+  call report('1. phi(x0_new) = x_new', err / radius, 1.0e-12_dp)
+  err = 0.0_dp
+  do i = 1, body%mesh%nnode
+     err = max(err, norm2(body%v(:, i) - velocity(body%mesh%x0(:, i))))
+  end do
+  call report('2. v_new = V(x0_new)', err / vscale, 1.0e-12_dp)
+  associate (ct => body%mesh%contour, x => body%mesh%x0 + body%u)
+    err = max(norm2(x(:, ct(1)) - xc_old(:, 1)), norm2(x(:, ct(size(ct))) - xc_old(:, size(ct))))
+    do i = 1, body%mesh%nnode
+       if (x_old(2, i) == 0.0_dp) err = max(err, abs(x(2, i)) + abs(body%mesh%x0(2, i)))
+    end do
+    call report('3. poles kept, axis nodes on the axis', err / radius, 0.0_dp)
+    err = 0.0_dp
+    do k = 1, size(ct)
+       err = max(err, distance_to_polyline(x(:, ct(k)), xc_old))
+    end do
+    call report('4. contour nodes on the old contour', err / radius, 1.0e-12_dp)
+    ratio1 = contour_stretch(body)
+    print '(a,f6.3,a,f6.3)', '      longest / mean contour segment: before ', ratio0, ', after ', &
+         ratio1
+    call report('5. contour evened out (ratio below 1.5)', max(0.0_dp, ratio1 - 1.5_dp), 0.0_dp)
+    area1 = polygon_area(x(:, ct))
+  end associate
+  call report('6. u = x - x0, u_t = u, v_t = v', max(maxval(abs(body%u_t - body%u)), &
+       maxval(abs(body%v_t - body%v)) / vscale * radius) / radius, 0.0_dp)
+  call report('7. no inverted element', merge(0.0_dp, 1.0_dp, &
+       all_positive(body%mesh%conn, body%mesh%x0 + body%u)), 0.0_dp)
+  print '(a,es10.3)', '      meridian area change by the resampling: ', (area1 - area0) / area0
+  call report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp)
+
+  if (nfail == 0) then
+     print '(a)', 'test_solid_rezone: all checks passed'
+  else
+     print '(a,i0,a)', 'test_solid_rezone: ', nfail, ' check(s) FAILED'
+     error stop 1
+  end if
+
+contains
+
+  !> The affine stretch.
+  pure function phi(x) result(y)
+    real(dp), intent(in) :: x(2)
+    real(dp) :: y(2)
+    y = [cx + stretch_x * (x(1) - cx), stretch_y * x(2)]
+  end function phi
+
+  !> An affine velocity field of the material point x [m/s] (radial part 0 on the axis).
+  pure function velocity(x) result(v)
+    real(dp), intent(in) :: x(2)
+    real(dp) :: v(2)
+    v = [1.0e-4_dp + 3.0_dp * (x(1) - cx) - 2.0_dp * x(2), -1.5_dp * x(2)]
+  end function velocity
+
+  !> Report one check: pass when err <= tol.
+  subroutine report(name, err, tol)
+    character(len=*), intent(in) :: name
+    real(dp), intent(in)         :: err, tol
+    if (err <= tol) then
+       print '(a,a,es10.3)', 'ok    ', name, err
+    else
+       print '(a,a,es10.3,a,es10.3)', 'FAIL  ', name, err, ' > ', tol
+       nfail = nfail + 1
+    end if
+  end subroutine report
+
+  !> Area between an open polyline from axis to axis and the axis (shoelace, closed by the axis).
+  pure real(dp) function polygon_area(xc)
+    real(dp), intent(in) :: xc(:,:)
+    integer :: k, n
+    n = size(xc, 2)
+    polygon_area = 0.0_dp
+    do k = 1, n
+       polygon_area = polygon_area + xc(1, k) * xc(2, modulo(k, n) + 1) - &
+            xc(1, modulo(k, n) + 1) * xc(2, k)
+    end do
+    polygon_area = 0.5_dp * abs(polygon_area)
+  end function polygon_area
+
+  !> Distance of point p to the polyline xc.
+  pure real(dp) function distance_to_polyline(p, xc)
+    real(dp), intent(in) :: p(2), xc(:,:)
+    real(dp) :: t, d(2)
+    integer :: k
+    distance_to_polyline = huge(1.0_dp)
+    do k = 1, size(xc, 2) - 1
+       d = xc(:, k + 1) - xc(:, k)
+       t = max(0.0_dp, min(1.0_dp, dot_product(p - xc(:, k), d) / dot_product(d, d)))
+       distance_to_polyline = min(distance_to_polyline, norm2(p - xc(:, k) - t * d))
+    end do
+  end function distance_to_polyline
+
+  !> True when every quad has positive corner areas.
+  pure logical function all_positive(conn, x)
+    integer, intent(in)  :: conn(:,:)
+    real(dp), intent(in) :: x(:,:)
+    real(dp) :: a(2), b(2)
+    integer :: e, k
+    all_positive = .false.
+    do e = 1, size(conn, 2)
+       do k = 1, 4
+          a = x(:, conn(modulo(k, 4) + 1, e)) - x(:, conn(k, e))
+          b = x(:, conn(modulo(k + 2, 4) + 1, e)) - x(:, conn(k, e))
+          if (a(1) * b(2) - a(2) * b(1) <= 0.0_dp) return
+       end do
+    end do
+    all_positive = .true.
+  end function all_positive
+end program test_solid_rezone
