@@ -40,8 +40,8 @@ contains
   end function contour_stretch
 
   !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t). ok = .false.
-  !> (body unchanged) when the smoothed mesh would have an inverted element or a new node lies
-  !> in no old element; why says which.
+  !> (body unchanged) when every try folds an element corner worse than the old mesh did, or a
+  !> new node lies in no old element; why says which.
   subroutine rezone_body(body, ok, why)
     type(solid_body), intent(inout) :: body  !< x0, u, u_t, v, v_t replaced
     logical, intent(out)            :: ok    !< rezoned
