@@ -48,7 +48,7 @@ contains
     character(len=*), intent(out)   :: why   !< reason when not rezoned
     real(dp), allocatable :: x_old(:,:), x_new(:,:), x_contour(:,:), mat_new(:,:), v_new(:,:)
     logical, allocatable :: on_contour(:)
-    real(dp) :: quality, quality_old
+    real(dp) :: quality_old(2)  ! worst corner of the old mesh: current, material
     integer :: nn, k, ib
     nn = body%mesh%nnode
     x_old = body%mesh%x0 + body%u
@@ -56,36 +56,42 @@ contains
     allocate (on_contour(nn), mat_new(2, nn), v_new(2, nn))
     on_contour = .false.
     on_contour(body%mesh%contour) = .true.
-    quality_old = worst_corner(body%mesh%conn, x_old)
-    ! A smaller move of the contour nodes, or fewer sweeps, where the full ones fold an element.
+    quality_old = [worst_corner(body%mesh%conn, x_old), worst_corner(body%mesh%conn, body%mesh%x0)]
+    ! A smaller move of the contour nodes, or fewer sweeps, where the full ones fold an element
+    ! corner of the current mesh or of its image in the material (reference) coordinates.
     ok = .false.
+    why = 'the smoothed mesh would fold an element corner'
     tries: do ib = 1, size(contour_blends)
        x_contour = x_old
        call redistribute_contour(body, x_old, contour_blends(ib), x_contour, mat_new, v_new)
        do k = 1, size(smoothing_sweeps)
           x_new = x_contour
           call smooth_interior(body%mesh%conn, on_contour, smoothing_sweeps(k), x_new)
-          ! No folded corner, or none worse than the old mesh had (a fold it may straighten).
-          quality = worst_corner(body%mesh%conn, x_new)
-          ok = quality > 0.0_dp .or. quality >= quality_old
+          if (.not. acceptable(worst_corner(body%mesh%conn, x_new), 1)) cycle
+          call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
+          if (.not. ok) then
+             why = 'a smoothed node lies in no element of the old mesh'
+             cycle
+          end if
+          ok = acceptable(worst_corner(body%mesh%conn, mat_new), 2)
           if (ok) exit tries
+          why = 'the material coordinates of the smoothed mesh would fold an element corner'
        end do
     end do tries
-    if (.not. ok) then
-       why = 'the smoothed mesh would fold an element corner'
-       return
-    end if
-    call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
-    if (.not. ok) then
-       why = 'a smoothed node lies in no element of the old mesh'
-       return
-    end if
+    if (.not. ok) return
     why = ' '
     body%mesh%x0 = mat_new
     body%u = x_new - mat_new
     body%u_t = body%u
     body%v = v_new
     body%v_t = v_new
+  contains
+    !> No folded corner, or none worse than the old mesh had (a fold it may straighten).
+    pure logical function acceptable(quality, which)
+      real(dp), intent(in) :: quality  !< worst corner sine of a candidate mesh [-]
+      integer, intent(in)  :: which    !< 1 current positions, 2 material coordinates
+      acceptable = quality > 0.0_dp .or. quality >= quality_old(which)
+    end function acceptable
   end subroutine rezone_body
 
   ! ---------------------------------------------------------------- contour
