@@ -11,7 +11,7 @@ module solid_output
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   use json_writer, only: json_doc, json_add
-  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_get_real
+  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_get_real, ckpt_has
   implicit none
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
@@ -119,7 +119,9 @@ contains
     do b = 1, size(s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
-       call ckpt_get_real(ck, trim(tag)//'x0', s%bodies(b)%mesh%x0)
+       ! Checkpoints written before rezoning existed have no x0: the mesh as built.
+       if (ckpt_has(ck, trim(tag)//'x0')) call ckpt_get_real(ck, trim(tag)//'x0', &
+            s%bodies(b)%mesh%x0)
        call ckpt_get_real(ck, trim(tag)//'v', s%bodies(b)%v)
        call ckpt_get_real(ck, trim(tag)//'p', ra)
        s%bodies(b)%p = ra(1, :)
