@@ -16,7 +16,7 @@ module fsi_run
   use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_state, fsi_combine_pattern
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
-  use solid_rezone, only: contour_stretch, rezone_body
+  use solid_rezone, only: contour_stretch, worst_corner_now, rezone_body
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
@@ -59,6 +59,10 @@ module fsi_run
      real(dp) :: gap = 0.0_dp                    !< smallest support gap [m] (*CONTACT)
      real(dp) :: contact_force(2) = 0.0_dp       !< force of the supports on the body [N/m or N]
   end type body_report
+
+  !> *SOLID REZONE: a mesh is also rezoned when an element corner's sine falls below this
+  !> (a surface layer sheared flat along the capillary wall) [-].
+  real(dp), parameter :: rezone_min_corner = 0.15_dp
 
 contains
 
@@ -615,7 +619,8 @@ contains
     call solid_share_equations(c%s, c%f%d%neq, shared)
   end subroutine share_interface
 
-  !> Rezone every solid whose contour has stretched beyond its *SOLID REZONE ratio (solid_rezone).
+  !> Rezone every solid whose contour has stretched beyond its *SOLID REZONE ratio, or whose
+  !> mesh has a corner sharper than asin(rezone_min_corner) (solid_rezone).
   subroutine rezone_solids(m, s, context)
     type(model), intent(in)          :: m        !< the model
     type(solid_state), intent(inout) :: s        !< the solids at the end of a converged step
@@ -629,12 +634,13 @@ contains
        associate (spec => m%solids(s%bodies(b)%spec))
          if (spec%rezone <= 0.0_dp) cycle
          ratio = contour_stretch(s%bodies(b))
-         if (ratio <= spec%rezone) cycle
-         call rezone_body(s%bodies(b), ok, why)
+         if (ratio <= spec%rezone .and. worst_corner_now(s%bodies(b)) >= rezone_min_corner) cycle
+         call rezone_body(s%bodies(b), ratio > spec%rezone, ok, why)
          if (ok) then
-            write (text, '(a,f0.2,a,f0.2,a)') context//': solid '//trim(spec%name)// &
+            write (text, '(a,f0.2,a,f0.2,a,f0.3,a)') context//': solid '//trim(spec%name)// &
                  ' rezoned (longest contour segment ', ratio, ' times the mean, now ', &
-                 contour_stretch(s%bodies(b)), ')'
+                 contour_stretch(s%bodies(b)), '; worst corner sine now ', &
+                 worst_corner_now(s%bodies(b)), ')'
             call info_message(trim(text))
          else
             call warning_message('rezone_solids', context//': solid '//trim(spec%name)// &

@@ -19,7 +19,7 @@ module solid_rezone
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
-  public :: contour_stretch, rezone_body
+  public :: contour_stretch, worst_corner_now, rezone_body
 
   !> Jacobi sweeps of the interior smoothing, tried in turn until no element folds.
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]
@@ -39,11 +39,20 @@ contains
     ratio = maxval(seg) / (sum(seg) / size(seg))
   end function contour_stretch
 
+  !> Smallest sine of a corner angle of the body's current mesh [-] (negative: a folded corner).
+  function worst_corner_now(body) result(q)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp) :: q
+    q = worst_corner(body%mesh%conn, body%mesh%x0 + body%u)
+  end function worst_corner_now
+
   !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t). ok = .false.
   !> (body unchanged) when every try folds an element corner worse than the old mesh did, or a
   !> new node lies in no old element; why says which.
-  subroutine rezone_body(body, ok, why)
+  subroutine rezone_body(body, move_contour, ok, why)
     type(solid_body), intent(inout) :: body  !< x0, u, u_t, v, v_t replaced
+    logical, intent(in)             :: move_contour  !< redistribute the contour nodes too (else
+                                                     !< only the interior: the volume is kept)
     logical, intent(out)            :: ok    !< rezoned
     character(len=*), intent(out)   :: why   !< reason when not rezoned
     real(dp), allocatable :: x_old(:,:), x_new(:,:), x_contour(:,:), mat_new(:,:), v_new(:,:)
@@ -63,7 +72,13 @@ contains
     why = 'the smoothed mesh would fold an element corner'
     tries: do ib = 1, size(contour_blends)
        x_contour = x_old
-       call redistribute_contour(body, x_old, contour_blends(ib), x_contour, mat_new, v_new)
+       mat_new = body%mesh%x0
+       v_new = body%v
+       if (move_contour) then
+          call redistribute_contour(body, x_old, contour_blends(ib), x_contour, mat_new, v_new)
+       else if (ib > 1) then
+          exit tries
+       end if
        do k = 1, size(smoothing_sweeps)
           x_new = x_contour
           call smooth_interior(body%mesh%conn, on_contour, smoothing_sweeps(k), x_new)

@@ -11,6 +11,8 @@
 !>  5. the longest contour segment over the mean falls (from 1.53 here) below 1.5;
 !>  6. u = x_new - x0_new, u_t = u, v_t = v (the step's start is the rezoned state);
 !>  7. no element is inverted (positive corner areas).
+!>  8. with move_contour = .false. (a rezone for a sheared interior) the contour nodes, their
+!>     material coordinates and hence the volume are unchanged (exactly), and 1. still holds.
 !> The enclosed area (the meridian) changes by the corner cutting of the resampled polygon
 !> only (second order in the contour spacing): printed, required below 5e-3 relative
 !> (measured -2.0e-3 with these 32 segments; a CTC cell of 176 contour nodes lost 4.6e-4 of its
@@ -25,7 +27,7 @@ program test_solid_rezone
   real(dp), parameter :: radius = 5.0e-6_dp, cx = 2.0e-5_dp
   real(dp), parameter :: stretch_x = 4.0_dp, stretch_y = 0.5_dp
   type(solid_spec) :: spec
-  type(solid_body) :: body
+  type(solid_body) :: body, body_start
   real(dp), allocatable :: x_old(:,:), xc_old(:,:)
   real(dp) :: ratio0, ratio1, area0, area1, err, vscale
   integer :: nfail, i, k
@@ -50,10 +52,11 @@ program test_solid_rezone
   body%v_t = body%v
   x_old = body%mesh%x0 + body%u
   xc_old = x_old(:, body%mesh%contour)
+  body_start = body
   ratio0 = contour_stretch(body)
   area0 = polygon_area(xc_old)
 
-  call rezone_body(body, ok, why)
+  call rezone_body(body, .true., ok, why)
   call report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp)
   if (.not. ok) print '(a)', '      why: '//trim(why)
 
@@ -92,6 +95,19 @@ program test_solid_rezone
        all_positive(body%mesh%conn, body%mesh%x0 + body%u)), 0.0_dp)
   print '(a,es10.3)', '      meridian area change by the resampling: ', (area1 - area0) / area0
   call report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp)
+
+  body = body_start
+  call rezone_body(body, .false., ok, why)
+  err = 0.0_dp
+  do i = 1, body%mesh%nnode
+     err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
+  end do
+  associate (ct => body%mesh%contour)
+    call report('8. interior only: contour and its material points kept', &
+         merge(0.0_dp, 1.0_dp, ok .and. all(body%mesh%x0(:, ct) == body_start%mesh%x0(:, ct)) &
+         .and. all(body%mesh%x0(:, ct) + body%u(:, ct) == xc_old)), 0.0_dp)
+  end associate
+  call report('8. interior only: phi(x0_new) = x_new', err / radius, 1.0e-12_dp)
 
   if (nfail == 0) then
      print '(a)', 'test_solid_rezone: all checks passed'
