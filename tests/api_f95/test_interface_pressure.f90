@@ -14,6 +14,7 @@
 !>     and axisymmetric, for a skewed edge with unequal pressures; 1e-6 relative.
 program test_interface_pressure
   use pakfsi_kinds, only: dp
+  use api_test_kit, only: check_report, finish_checks
   use interface_pressure, only: edge_pressure_load
   implicit none
   real(dp), parameter :: pi = 3.14159265358979323846_dp
@@ -24,26 +25,9 @@ program test_interface_pressure
   call check_closed_meridian()
   call check_derivatives(.false.)
   call check_derivatives(.true.)
-  if (nfail == 0) then
-     print '(a)', 'test_interface_pressure: all checks passed'
-  else
-     print '(a,i0,a)', 'test_interface_pressure: ', nfail, ' check(s) FAILED'
-     error stop 1
-  end if
+  call finish_checks('test_interface_pressure', nfail)
 
 contains
-
-  !> Report one check: pass when err <= tol.
-  subroutine report(name, err, tol)
-    character(len=*), intent(in) :: name      !< what was checked
-    real(dp), intent(in)         :: err, tol  !< relative error and tolerance [-]
-    if (err <= tol) then
-       print '(a,a,es10.3)', 'ok    ', name, err
-    else
-       print '(a,a,es10.3,a,es10.3)', 'FAIL  ', name, err, ' > ', tol
-       nfail = nfail + 1
-    end if
-  end subroutine report
 
   !> Check 1: uniform p on a planar edge.
   subroutine check_uniform_planar()
@@ -53,8 +37,8 @@ contains
     len = norm2(x(:, 2) - x(:, 1))
     n = [x(2, 2) - x(2, 1), x(1, 1) - x(1, 2)] / len
     call edge_pressure_load(x, [p, p], .false., f, dfdx, dfdp)
-    call report('uniform p, planar edge: f_a = f_b = -p L n / 2', &
-         maxval(abs(f - spread(-0.5_dp * p * len * n, 2, 2))) / (p * len), 1.0e-14_dp)
+    call check_report('uniform p, planar edge: f_a = f_b = -p L n / 2', &
+         maxval(abs(f - spread(-0.5_dp * p * len * n, 2, 2))) / (p * len), 1.0e-14_dp, nfail)
   end subroutine check_uniform_planar
 
   !> Check 2: linear p on a planar edge.
@@ -67,8 +51,8 @@ contains
     call edge_pressure_load(x, p, .false., f, dfdx, dfdp)
     want(:, 1) = -len * n * (2.0_dp * p(1) + p(2)) / 6.0_dp
     want(:, 2) = -len * n * (p(1) + 2.0_dp * p(2)) / 6.0_dp
-    call report('linear p, planar edge: consistent nodal loads', &
-         maxval(abs(f - want)) / (maxval(abs(p)) * len), 1.0e-14_dp)
+    call check_report('linear p, planar edge: consistent nodal loads', &
+         maxval(abs(f - want)) / (maxval(abs(p)) * len), 1.0e-14_dp, nfail)
   end subroutine check_linear_planar
 
   !> Check 3: uniform p on a half-circle meridian (axis to axis, counter-clockwise from angle 0).
@@ -89,10 +73,10 @@ contains
        ! int n_y r ds over the edge = int r dx_tangent... = (x_a - x_b) (y_a + y_b) / 2
        area = area + 0.5_dp * (x(1, k - 1) - x(1, k)) * (x(2, k - 1) + x(2, k))
     end do
-    call report('uniform p, closed meridian: no axial resultant', abs(total(1)) / (p * radius**2), &
-         1.0e-12_dp)
-    call report('uniform p, closed meridian: radial sum -p A', abs(total(2) + p * area) / &
-         (p * radius**2), 1.0e-12_dp)
+    call check_report('uniform p, closed meridian: no axial resultant', abs(total(1)) / (p * radius**2), &
+         1.0e-12_dp, nfail)
+    call check_report('uniform p, closed meridian: radial sum -p A', abs(total(2) + p * area) / &
+         (p * radius**2), 1.0e-12_dp, nfail)
   end subroutine check_closed_meridian
 
   !> Check 4: dfdx and dfdp against central differences.
@@ -115,9 +99,9 @@ contains
           call edge_pressure_load(xs, p, axisymmetric, fm, d4, d3)
           err_x = maxval(abs((fp - fm) / (2.0_dp * h) - dfdx(:, :, c, k)))
           scale = maxval(abs(dfdx))
-          call report(merge('axisym', 'planar', axisymmetric)//' dfdx column (comp, node) = ('// &
+          call check_report(merge('axisym', 'planar', axisymmetric)//' dfdx column (comp, node) = ('// &
                achar(48 + c)//', '//achar(48 + k)//') vs central differences', err_x / scale, &
-               1.0e-6_dp)
+               1.0e-6_dp, nfail)
        end do
     end do
     do j = 1, 2
@@ -128,8 +112,8 @@ contains
        ps(j) = p(j) - h
        call edge_pressure_load(x, ps, axisymmetric, fm, d4, d3)
        err_p = maxval(abs((fp - fm) / (2.0_dp * h) - dfdp(:, :, j)))
-       call report(merge('axisym', 'planar', axisymmetric)//' dfdp column '//achar(48 + j)// &
-            ' vs central differences', err_p / maxval(abs(dfdp)), 1.0e-6_dp)
+       call check_report(merge('axisym', 'planar', axisymmetric)//' dfdp column '//achar(48 + j)// &
+            ' vs central differences', err_p / maxval(abs(dfdp)), 1.0e-6_dp, nfail)
     end do
   end subroutine check_derivatives
 end program test_interface_pressure

@@ -19,6 +19,7 @@
 !> volume per rezone).
 program test_solid_rezone
   use pakfsi_kinds, only: dp
+  use api_test_kit, only: check_report, finish_checks
   use model_types, only: solid_spec, shape_disk
   use solid_meshes, only: build_solid_mesh
   use solid_problem, only: solid_body
@@ -57,7 +58,7 @@ program test_solid_rezone
   area0 = polygon_area(xc_old)
 
   call rezone_body(body, .true., ok, why)
-  call report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp)
+  call check_report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   if (.not. ok) print '(a)', '      why: '//trim(why)
 
   err = 0.0_dp
@@ -66,35 +67,35 @@ program test_solid_rezone
      err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
      vscale = max(vscale, norm2(velocity(body%mesh%x0(:, i))))
   end do
-  call report('1. phi(x0_new) = x_new', err / radius, 1.0e-12_dp)
+  call check_report('1. phi(x0_new) = x_new', err / radius, 1.0e-12_dp, nfail)
   err = 0.0_dp
   do i = 1, body%mesh%nnode
      err = max(err, norm2(body%v(:, i) - velocity(body%mesh%x0(:, i))))
   end do
-  call report('2. v_new = V(x0_new)', err / vscale, 1.0e-12_dp)
+  call check_report('2. v_new = V(x0_new)', err / vscale, 1.0e-12_dp, nfail)
   associate (ct => body%mesh%contour, x => body%mesh%x0 + body%u)
     err = max(norm2(x(:, ct(1)) - xc_old(:, 1)), norm2(x(:, ct(size(ct))) - xc_old(:, size(ct))))
     do i = 1, body%mesh%nnode
        if (x_old(2, i) == 0.0_dp) err = max(err, abs(x(2, i)) + abs(body%mesh%x0(2, i)))
     end do
-    call report('3. poles kept, axis nodes on the axis', err / radius, 0.0_dp)
+    call check_report('3. poles kept, axis nodes on the axis', err / radius, 0.0_dp, nfail)
     err = 0.0_dp
     do k = 1, size(ct)
        err = max(err, distance_to_polyline(x(:, ct(k)), xc_old))
     end do
-    call report('4. contour nodes on the old contour', err / radius, 1.0e-12_dp)
+    call check_report('4. contour nodes on the old contour', err / radius, 1.0e-12_dp, nfail)
     ratio1 = contour_stretch(body)
     print '(a,f6.3,a,f6.3)', '      longest / mean contour segment: before ', ratio0, ', after ', &
          ratio1
-    call report('5. contour evened out (ratio below 1.5)', max(0.0_dp, ratio1 - 1.5_dp), 0.0_dp)
+    call check_report('5. contour evened out (ratio below 1.5)', max(0.0_dp, ratio1 - 1.5_dp), 0.0_dp, nfail)
     area1 = polygon_area(x(:, ct))
   end associate
-  call report('6. u = x - x0, u_t = u, v_t = v', max(maxval(abs(body%u_t - body%u)), &
-       maxval(abs(body%v_t - body%v)) / vscale * radius) / radius, 0.0_dp)
-  call report('7. no inverted element', merge(0.0_dp, 1.0_dp, &
-       all_positive(body%mesh%conn, body%mesh%x0 + body%u)), 0.0_dp)
+  call check_report('6. u = x - x0, u_t = u, v_t = v', max(maxval(abs(body%u_t - body%u)), &
+       maxval(abs(body%v_t - body%v)) / vscale * radius) / radius, 0.0_dp, nfail)
+  call check_report('7. no inverted element', merge(0.0_dp, 1.0_dp, &
+       all_positive(body%mesh%conn, body%mesh%x0 + body%u)), 0.0_dp, nfail)
   print '(a,es10.3)', '      meridian area change by the resampling: ', (area1 - area0) / area0
-  call report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp)
+  call check_report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp, nfail)
 
   body = body_start
   call rezone_body(body, .false., ok, why)
@@ -103,18 +104,13 @@ program test_solid_rezone
      err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
   end do
   associate (ct => body%mesh%contour)
-    call report('8. interior only: contour and its material points kept', &
+    call check_report('8. interior only: contour and its material points kept', &
          merge(0.0_dp, 1.0_dp, ok .and. all(body%mesh%x0(:, ct) == body_start%mesh%x0(:, ct)) &
-         .and. all(body%mesh%x0(:, ct) + body%u(:, ct) == xc_old)), 0.0_dp)
+         .and. all(body%mesh%x0(:, ct) + body%u(:, ct) == xc_old)), 0.0_dp, nfail)
   end associate
-  call report('8. interior only: phi(x0_new) = x_new', err / radius, 1.0e-12_dp)
+  call check_report('8. interior only: phi(x0_new) = x_new', err / radius, 1.0e-12_dp, nfail)
 
-  if (nfail == 0) then
-     print '(a)', 'test_solid_rezone: all checks passed'
-  else
-     print '(a,i0,a)', 'test_solid_rezone: ', nfail, ' check(s) FAILED'
-     error stop 1
-  end if
+  call finish_checks('test_solid_rezone', nfail)
 
 contains
 
@@ -131,18 +127,6 @@ contains
     real(dp) :: v(2)
     v = [1.0e-4_dp + 3.0_dp * (x(1) - cx) - 2.0_dp * x(2), -1.5_dp * x(2)]
   end function velocity
-
-  !> Report one check: pass when err <= tol.
-  subroutine report(name, err, tol)
-    character(len=*), intent(in) :: name
-    real(dp), intent(in)         :: err, tol
-    if (err <= tol) then
-       print '(a,a,es10.3)', 'ok    ', name, err
-    else
-       print '(a,a,es10.3,a,es10.3)', 'FAIL  ', name, err, ' > ', tol
-       nfail = nfail + 1
-    end if
-  end subroutine report
 
   !> Area between an open polyline from axis to axis and the axis (shoelace, closed by the axis).
   pure real(dp) function polygon_area(xc)
