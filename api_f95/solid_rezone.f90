@@ -47,8 +47,8 @@ contains
   end function worst_corner_now
 
   !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t). ok = .false.
-  !> (body unchanged) when every try folds an element corner (of the current mesh: unless less
-  !> than the old mesh did; of its material image: at all); why says which.
+  !> (body unchanged) when every try folds an element corner worse than the old mesh did, or a
+  !> new node lies in no old element; why says which.
   subroutine rezone_body(body, move_contour, ok, why)
     type(solid_body), intent(inout) :: body  !< x0, u, u_t, v, v_t replaced
     logical, intent(in)             :: move_contour  !< redistribute the contour nodes too (else
@@ -82,10 +82,13 @@ contains
        do k = 1, size(smoothing_sweeps)
           x_new = x_contour
           call smooth_interior(body%mesh%conn, on_contour, smoothing_sweeps(k), x_new)
-          ! Nodes the smoothing pulled out of the old mesh (a concave stretch) stay where they were.
-          call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new)
           if (.not. acceptable(worst_corner(body%mesh%conn, x_new), 1)) cycle
-          ok = worst_corner(body%mesh%conn, mat_new) > 0.0_dp
+          call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
+          if (.not. ok) then
+             why = 'a smoothed node lies in no element of the old mesh'
+             cycle
+          end if
+          ok = acceptable(worst_corner(body%mesh%conn, mat_new), 2)
           if (ok) exit tries
           why = 'the material coordinates of the smoothed mesh would fold an element corner'
        end do
@@ -98,11 +101,11 @@ contains
     body%v = v_new
     body%v_t = v_new
   contains
-    !> No folded corner, or (where the old mesh had one) a less folded one.
+    !> No folded corner, or none worse than the old mesh had (a fold it may straighten).
     pure logical function acceptable(quality, which)
       real(dp), intent(in) :: quality  !< worst corner sine of a candidate mesh [-]
       integer, intent(in)  :: which    !< 1 current positions, 2 material coordinates
-      acceptable = quality > 0.0_dp .or. quality > quality_old(which)
+      acceptable = quality > 0.0_dp .or. quality >= quality_old(which)
     end function acceptable
   end subroutine rezone_body
 
@@ -274,15 +277,15 @@ contains
   end function worst_corner
 
   !> Material coordinates and velocities of the interior nodes at their new positions, by
-  !> bilinear interpolation in the old current mesh; a node that lies outside it goes back to
-  !> its old position (and keeps its material coordinates and velocity).
-  subroutine interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new)
+  !> bilinear interpolation in the old current mesh; ok = .false. if a node lies outside it.
+  subroutine interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
     type(solid_body), intent(in) :: body           !< the body (old state)
     real(dp), intent(in)         :: x_old(:,:)     !< (2, nnode) old current positions [m]
-    real(dp), intent(inout)      :: x_new(:,:)     !< (2, nnode) new positions [m] (unlocated reset)
+    real(dp), intent(in)         :: x_new(:,:)     !< (2, nnode) new positions [m]
     logical, intent(in)          :: on_contour(:)  !< contour nodes (already set)
     real(dp), intent(inout)      :: mat_new(:,:)   !< interior nodes set [m]
     real(dp), intent(inout)      :: v_new(:,:)     !< interior nodes set [m/s]
+    logical, intent(out)         :: ok             !< every node located
     type(quad_mesh) :: q
     type(bucket_grid) :: g
     real(dp) :: xi(2)
@@ -292,14 +295,13 @@ contains
     q%nelem = body%mesh%nelem
     q%conn = body%mesh%conn
     call build_bucket_grid(q, g)
+    ok = .true.
     do i = 1, q%nnode
        if (on_contour(i)) cycle
        call locate_point(q, g, x_new(:, i), e, xi)
        if (e == 0) then
-          x_new(:, i) = x_old(:, i)
-          mat_new(:, i) = body%mesh%x0(:, i)
-          v_new(:, i) = body%v(:, i)
-          cycle
+          ok = .false.
+          return
        end if
        mat_new(:, i) = interpolate_nodal(q, e, xi, body%mesh%x0)
        v_new(:, i) = interpolate_nodal(q, e, xi, body%v)
