@@ -34,8 +34,10 @@ contains
   function contour_stretch(body) result(ratio)
     type(solid_body), intent(in) :: body  !< the body
     real(dp) :: ratio
-    real(dp), allocatable :: seg(:)
-    seg = segment_lengths(contour_positions(body))
+    real(dp), allocatable :: xc(:,:), seg(:)
+    xc = contour_positions(body)
+    allocate (seg(size(xc, 2) - 1))
+    seg = segment_lengths(xc)
     ratio = maxval(seg) / (sum(seg) / size(seg))
   end function contour_stretch
 
