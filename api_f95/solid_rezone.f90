@@ -35,8 +35,8 @@ contains
     type(solid_body), intent(in) :: body  !< the body
     real(dp) :: ratio
     real(dp), allocatable :: xc(:,:), seg(:)
+    allocate (xc(2, size(body%mesh%contour)), seg(size(body%mesh%contour) - 1))
     xc = contour_positions(body)
-    allocate (seg(size(xc, 2) - 1))
     seg = segment_lengths(xc)
     ratio = maxval(seg) / (sum(seg) / size(seg))
   end function contour_stretch
@@ -62,9 +62,10 @@ contains
     real(dp) :: quality_old(2)  ! worst corner of the old mesh: current, material
     integer :: nn, k, ib
     nn = body%mesh%nnode
+    allocate (x_old(2, nn), x_new(2, nn), x_contour(2, nn), on_contour(nn), mat_new(2, nn), &
+         v_new(2, nn))
     x_old = body%mesh%x0 + body%u
     x_new = x_old
-    allocate (on_contour(nn), mat_new(2, nn), v_new(2, nn))
     on_contour = .false.
     on_contour(body%mesh%contour) = .true.
     quality_old = [worst_corner(body%mesh%conn, x_old), worst_corner(body%mesh%conn, body%mesh%x0)]
@@ -146,11 +147,12 @@ contains
     real(dp), allocatable :: s(:), m(:), cum(:), seg(:), s_new(:)
     real(dp) :: target, t
     integer :: n, k, j
-    path = body%mesh%contour
-    if (closed_contour(body)) path = [path, path(1)]
-    n = size(path)
+    n = size(body%mesh%contour)
+    if (closed_contour(body)) n = n + 1
+    allocate (path(n), seg(n - 1), s(n), m(n), cum(n), s_new(n))
+    path(1:size(body%mesh%contour)) = body%mesh%contour
+    path(n) = path(modulo(n - 1, size(body%mesh%contour)) + 1)
     seg = segment_lengths(x_old(:, path))
-    allocate (s(n), m(n), cum(n), s_new(n))
     s(1) = 0.0_dp
     do k = 2, n
        s(k) = s(k - 1) + seg(k - 1)
