@@ -18,6 +18,7 @@ module interface_pressure
   use pakfsi_kinds, only: dp, ik
   use mesh_types, only: quad_mesh
   use solid_problem, only: solid_state
+  use solid_meshes, only: contour_closed
   use fluid_dofs, only: dof_map
   use fsi_interface, only: interface_map
   implicit none
@@ -121,8 +122,7 @@ contains
        do b = 1, size(s%bodies)
           associate (ct => s%bodies(b)%mesh%contour)
             n = size(ct)
-            ! A half disk's contour runs from axis to axis (not closed); a full contour is closed.
-            closed = minval(s%bodies(b)%mesh%x0(2, ct([1, n]))) > 0.0_dp .or. .not. axisymmetric
+            closed = contour_closed(s%bodies(b)%mesh)
             do k = 1, n
                kn = k + 1
                if (kn > n) then

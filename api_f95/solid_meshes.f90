@@ -18,7 +18,7 @@ module solid_meshes
   use error_handling, only: fatal_error, exit_internal
   implicit none
   private
-  public :: build_solid_mesh, edge_set_index
+  public :: build_solid_mesh, edge_set_index, contour_closed
 
   character(len=*), parameter :: module_name = 'solid_meshes'
   real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
@@ -84,6 +84,13 @@ contains
     end do
     k = 0
   end function edge_set_index
+
+  !> True when the mesh's contour is a closed loop; false for a half disk on the axis, whose
+  !> contour runs from axis to axis (the mesh has an 'axis' edge set).
+  pure logical function contour_closed(mesh)
+    type(solid_mesh), intent(in) :: mesh  !< the mesh
+    contour_closed = edge_set_index(mesh, 'axis') == 0
+  end function contour_closed
 
   !> Half-width of the square core of a disk of radius `radius` [m].
   pure real(dp) function disk_core_half_width(radius) result(a)

@@ -12,7 +12,7 @@ module solid_problem
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, solid_spec, geom_axisymmetric, form_incompressible, name_len
   use mesh_types, only: solid_mesh
-  use solid_meshes, only: build_solid_mesh
+  use solid_meshes, only: build_solid_mesh, contour_closed
   use pak_kernels, only: sol4q, flu2tr, edg2pr
   use fluid_dofs, only: ramp_factor
   use linear_solver, only: sparse_solver, solver_factorize
@@ -130,7 +130,7 @@ contains
     allocate (contours(size(s%bodies)))
     do b = 1, size(s%bodies)
        contours(b)%node = s%bodies(b)%mesh%contour
-       contours(b)%closed = .not. any(s%bodies(b)%mesh%set_names == 'axis')
+       contours(b)%closed = contour_closed(s%bodies(b)%mesh)
        contours(b)%nnode = s%bodies(b)%mesh%nnode
     end do
     call contact_build(s%m, contours, s%contact)

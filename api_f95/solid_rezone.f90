@@ -16,6 +16,7 @@ module solid_rezone
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
   use solid_problem, only: solid_body
+  use solid_meshes, only: contour_closed
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
@@ -148,7 +149,7 @@ contains
     real(dp) :: target, t
     integer :: n, k, j
     n = size(body%mesh%contour)
-    if (closed_contour(body)) n = n + 1
+    if (contour_closed(body%mesh)) n = n + 1
     allocate (path(n), seg(n - 1), s(n), m(n), cum(n), s_new(n))
     path(1:size(body%mesh%contour)) = body%mesh%contour
     path(n) = path(modulo(n - 1, size(body%mesh%contour)) + 1)
@@ -189,15 +190,6 @@ contains
        v_new(:, path(k)) = body%v(:, path(k))
     end do
   end subroutine redistribute_contour
-
-  !> True when the body's contour is a closed loop (not a half disk from axis to axis).
-  pure logical function closed_contour(body)
-    type(solid_body), intent(in) :: body  !< the body
-    associate (ct => body%mesh%contour)
-      closed_contour = .not. (body%mesh%x0(2, ct(1)) == 0.0_dp .and. &
-           body%mesh%x0(2, ct(size(ct))) == 0.0_dp .and. size(ct) > 2)
-    end associate
-  end function closed_contour
 
   !> Monitor 1 + w kappa h_mean at the polyline's points (kappa: turning angle over the mean of
   !> the two adjacent segments; 0 at the ends), averaged with its neighbours.
