@@ -85,6 +85,14 @@ def parse_setting(spec):
     return name, value
 
 
+def solver_program(path):
+    """--pakfsi PATH -> its absolute path; SweepError unless it is an executable program."""
+    program = os.path.abspath(path)
+    if not os.access(program, os.X_OK):
+        raise SweepError(f"--pakfsi {path}: not an executable program")
+    return program
+
+
 def build_cases(params, zipped=False):
     """The cases of a sweep, in order: a list of dicts {NAME: value text}.
 
