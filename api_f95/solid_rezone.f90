@@ -148,11 +148,14 @@ contains
     real(dp), allocatable :: s(:), m(:), cum(:), seg(:), s_new(:)
     real(dp) :: target, t
     integer :: n, k, j
-    n = size(body%mesh%contour)
-    if (contour_closed(body%mesh)) n = n + 1
-    allocate (path(n), seg(n - 1), s(n), m(n), cum(n), s_new(n))
-    path(1:size(body%mesh%contour)) = body%mesh%contour
-    path(n) = path(modulo(n - 1, size(body%mesh%contour)) + 1)
+    ! A closed contour is walked once round, back to its first node.
+    if (contour_closed(body%mesh)) then
+       path = [body%mesh%contour, body%mesh%contour(1)]
+    else
+       path = body%mesh%contour
+    end if
+    n = size(path)
+    allocate (seg(n - 1), s(n), m(n), cum(n), s_new(n))
     seg = segment_lengths(x_old(:, path))
     s(1) = 0.0_dp
     do k = 2, n

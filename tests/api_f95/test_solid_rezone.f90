@@ -61,13 +61,11 @@ program test_solid_rezone
   call check_report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   if (.not. ok) print '(a)', '      why: '//trim(why)
 
-  err = 0.0_dp
   vscale = 0.0_dp
   do i = 1, body%mesh%nnode
-     err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
      vscale = max(vscale, norm2(velocity(body%mesh%x0(:, i))))
   end do
-  call check_report('1. phi(x0_new) = x_new', err / radius, 1.0e-12_dp, nfail)
+  call check_report('1. phi(x0_new) = x_new', map_error(body) / radius, 1.0e-12_dp, nfail)
   err = 0.0_dp
   do i = 1, body%mesh%nnode
      err = max(err, norm2(body%v(:, i) - velocity(body%mesh%x0(:, i))))
@@ -99,16 +97,13 @@ program test_solid_rezone
 
   body = body_start
   call rezone_body(body, .false., ok, why)
-  err = 0.0_dp
-  do i = 1, body%mesh%nnode
-     err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
-  end do
   associate (ct => body%mesh%contour)
     call check_report('8. interior only: contour and its material points kept', &
          merge(0.0_dp, 1.0_dp, ok .and. all(body%mesh%x0(:, ct) == body_start%mesh%x0(:, ct)) &
          .and. all(body%mesh%x0(:, ct) + body%u(:, ct) == xc_old)), 0.0_dp, nfail)
   end associate
-  call check_report('8. interior only: phi(x0_new) = x_new', err / radius, 1.0e-12_dp, nfail)
+  call check_report('8. interior only: phi(x0_new) = x_new', map_error(body) / radius, 1.0e-12_dp, &
+       nfail)
 
   call finish_checks('test_solid_rezone', nfail)
 
@@ -127,6 +122,17 @@ contains
     real(dp) :: v(2)
     v = [1.0e-4_dp + 3.0_dp * (x(1) - cx) - 2.0_dp * x(2), -1.5_dp * x(2)]
   end function velocity
+
+  !> Largest distance between a node's position x0 + u and the affine map of its material
+  !> coordinates phi(x0) [m].
+  real(dp) function map_error(body) result(err)
+    type(solid_body), intent(in) :: body  !< the rezoned body
+    integer :: i
+    err = 0.0_dp
+    do i = 1, body%mesh%nnode
+       err = max(err, norm2(phi(body%mesh%x0(:, i)) - (body%mesh%x0(:, i) + body%u(:, i))))
+    end do
+  end function map_error
 
   !> Area between an open polyline from axis to axis and the axis (shoelace, closed by the axis).
   pure real(dp) function polygon_area(xc)
