@@ -629,18 +629,19 @@ contains
     integer :: b
     logical :: ok
     character(len=96) :: why
+    character(len=16) :: method
     character(len=240) :: text
     do b = 1, size(s%bodies)
        associate (spec => m%solids(s%bodies(b)%spec))
          if (spec%rezone <= 0.0_dp) cycle
          ratio = contour_stretch(s%bodies(b))
          if (ratio <= spec%rezone .and. worst_corner_now(s%bodies(b)) >= rezone_min_corner) cycle
-         call rezone_body(s%bodies(b), ratio > spec%rezone, ok, why)
+         call rezone_body(s%bodies(b), ratio > spec%rezone, ok, why, method)
          if (ok) then
             write (text, '(a,f0.2,a,f0.2,a,f0.3,a)') context//': solid '//trim(spec%name)// &
-                 ' rezoned (longest contour segment ', ratio, ' times the mean, now ', &
-                 contour_stretch(s%bodies(b)), '; worst corner sine now ', &
-                 worst_corner_now(s%bodies(b)), ')'
+                 ' rezoned by '//trim(method)//' smoothing (longest contour segment ', ratio, &
+                 ' times the mean, now ', contour_stretch(s%bodies(b)), &
+                 '; worst corner sine now ', worst_corner_now(s%bodies(b)), ')'
             call info_message(trim(text))
          else
             call warning_message('rezone_solids', context//': solid '//trim(spec%name)// &

@@ -4,7 +4,9 @@
 !> The mesh keeps its nodes and elements; only where the nodes sit changes: the contour nodes
 !> are redistributed along the current contour polyline (spacing from a monitor that grows with
 !> the contour's curvature, so the caps stay finer than the straight flanks), the interior nodes
-!> are smoothed (Laplace, Jacobi sweeps; nodes on the axis slide along it), and at every new node
+!> are smoothed (Laplace, Jacobi sweeps; where that folds an element, as at the concave corner
+!> of a cell flowing into a capillary: a target-shape optimisation that cannot fold; nodes on the
+!> axis slide along it), and at every new node
 !> the material (reference) coordinates X and the velocity are interpolated from the old mesh:
 !> bilinearly in the old element that holds the node, linearly along the old contour segment for
 !> contour nodes. The body then carries x0 := X(new nodes) and u := x_new - x0, so the element
@@ -20,14 +22,30 @@ module solid_rezone
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
-  public :: contour_stretch, worst_corner_now, rezone_body
+  public :: contour_stretch, worst_corner_now, rezone_body, target_smooth, rectangle_targets, &
+       worst_corner
 
-  !> Jacobi sweeps of the interior smoothing, tried in turn until no element folds.
+  !> Jacobi sweeps of the Laplace smoothing, tried in turn until no element folds.
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]
   !> Fractions of the contour nodes' move to their equidistributed places, tried in turn.
   real(dp), parameter :: contour_blends(3) = [1.0_dp, 0.5_dp, 0.25_dp]
+  !> Target-shape smoothing: the contour move made in this many equal parts; Gauss-Seidel
+  !> sweeps at most, stopped when no node moves more than target_tolerance times the mean edge
+  !> length; det J regularised as h = (d + sqrt(d^2 + 4 delta^2)) / 2 (Escobar et al.), so that
+  !> a start with a folded corner can still untangle.
+  integer, parameter :: contour_substeps = 4
+  integer, parameter :: target_max_sweeps = 300
+  real(dp), parameter :: target_tolerance = 1.0e-4_dp
+  real(dp), parameter :: target_delta = 1.0e-4_dp
+  integer, parameter :: line_search_halvings = 20
   real(dp), parameter :: curvature_weight = 3.0_dp !< monitor 1 + w kappa h_mean
   integer, parameter :: monitor_passes = 2         !< neighbour averages of the monitor
+
+  !> The element corners round each node: elem(first(i) : first(i+1) - 1) and the node's place
+  !> (1-4) in each, local(...).
+  type :: corner_lists
+     integer, allocatable :: first(:), elem(:), local(:)
+  end type corner_lists
 
 contains
 
@@ -49,54 +67,45 @@ contains
     q = worst_corner(body%mesh%conn, body%mesh%x0 + body%u)
   end function worst_corner_now
 
-  !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t). ok = .false.
-  !> (body unchanged) when every try folds an element corner worse than the old mesh did, or a
-  !> new node lies in no old element; why says which.
-  subroutine rezone_body(body, move_contour, ok, why)
+  !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t): of the Laplace
+  !> smoothing and the target-shape smoothing, the result with the larger worst corner that
+  !> passes check_candidate. ok = .false. (body unchanged) when neither does; why says why.
+  subroutine rezone_body(body, move_contour, ok, why, method)
     type(solid_body), intent(inout) :: body  !< x0, u, u_t, v, v_t replaced
     logical, intent(in)             :: move_contour  !< redistribute the contour nodes too (else
                                                      !< only the interior: the volume is kept)
     logical, intent(out)            :: ok    !< rezoned
     character(len=*), intent(out)   :: why   !< reason when not rezoned
-    real(dp), allocatable :: x_old(:,:), x_new(:,:), x_contour(:,:), mat_new(:,:), v_new(:,:)
+    character(len=*), intent(out)   :: method  !< 'Laplace' or 'target-shape': the smoothing used
+    real(dp), allocatable :: x_old(:,:), x_new(:,:), mat_new(:,:), v_new(:,:)
+    real(dp), allocatable :: x_t(:,:), mat_t(:,:), v_t(:,:)
     logical, allocatable :: on_contour(:)
     real(dp) :: quality_old(2)  ! worst corner of the old mesh: current, material
-    integer :: nn, k, ib
+    logical :: ok_t, take_target
+    character(len=len(why)) :: why_t
+    integer :: nn
     nn = body%mesh%nnode
-    allocate (x_old(2, nn), x_new(2, nn), x_contour(2, nn), on_contour(nn), mat_new(2, nn), &
-         v_new(2, nn))
+    allocate (x_old(2, nn), on_contour(nn))
     x_old = body%mesh%x0 + body%u
-    x_new = x_old
     on_contour = .false.
     on_contour(body%mesh%contour) = .true.
     quality_old = [worst_corner(body%mesh%conn, x_old), worst_corner(body%mesh%conn, body%mesh%x0)]
-    ! A smaller move of the contour nodes, or fewer sweeps, where the full ones fold an element
-    ! corner of the current mesh or of its image in the material (reference) coordinates.
-    ok = .false.
-    why = 'the smoothed mesh would fold an element corner'
-    tries: do ib = 1, size(contour_blends)
-       x_contour = x_old
-       mat_new = body%mesh%x0
-       v_new = body%v
-       if (move_contour) then
-          call redistribute_contour(body, x_old, contour_blends(ib), x_contour, mat_new, v_new)
-       else if (ib > 1) then
-          exit tries
+    call laplace_candidate(body, x_old, on_contour, move_contour, quality_old, x_new, mat_new, &
+         v_new, ok, why)
+    call target_candidate(body, x_old, on_contour, move_contour, quality_old, x_t, mat_t, v_t, &
+         ok_t, why_t)
+    method = 'Laplace'
+    if (ok_t) then
+       take_target = .not. ok
+       if (ok) take_target = worst_corner(body%mesh%conn, x_t) > worst_corner(body%mesh%conn, x_new)
+       if (take_target) then
+          call move_alloc(x_t, x_new)
+          call move_alloc(mat_t, mat_new)
+          call move_alloc(v_t, v_new)
+          method = 'target-shape'
+          ok = .true.
        end if
-       do k = 1, size(smoothing_sweeps)
-          x_new = x_contour
-          call smooth_interior(body%mesh%conn, on_contour, smoothing_sweeps(k), x_new)
-          if (.not. acceptable(worst_corner(body%mesh%conn, x_new), 1)) cycle
-          call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
-          if (.not. ok) then
-             why = 'a smoothed node lies in no element of the old mesh'
-             cycle
-          end if
-          ok = acceptable(worst_corner(body%mesh%conn, mat_new), 2)
-          if (ok) exit tries
-          why = 'the material coordinates of the smoothed mesh would fold an element corner'
-       end do
-    end do tries
+    end if
     if (.not. ok) return
     why = ' '
     body%mesh%x0 = mat_new
@@ -104,14 +113,98 @@ contains
     body%u_t = body%u
     body%v = v_new
     body%v_t = v_new
-  contains
-    !> No folded corner, or none worse than the old mesh had (a fold it may straighten).
-    pure logical function acceptable(quality, which)
-      real(dp), intent(in) :: quality  !< worst corner sine of a candidate mesh [-]
-      integer, intent(in)  :: which    !< 1 current positions, 2 material coordinates
-      acceptable = quality > 0.0_dp .or. quality >= quality_old(which)
-    end function acceptable
   end subroutine rezone_body
+
+  !> Laplace smoothing after the contour's move; a smaller move of the contour nodes, or fewer
+  !> sweeps, where the full ones fail check_candidate.
+  subroutine laplace_candidate(body, x_old, on_contour, move_contour, quality_old, x_new, &
+       mat_new, v_new, ok, why)
+    type(solid_body), intent(in)         :: body            !< the body (old state)
+    real(dp), intent(in)                 :: x_old(:,:)      !< (2, nnode) current positions [m]
+    logical, intent(in)                  :: on_contour(:)   !< (nnode) contour nodes
+    logical, intent(in)                  :: move_contour    !< redistribute the contour too
+    real(dp), intent(in)                 :: quality_old(2)  !< worst corner sine: current, material
+    real(dp), allocatable, intent(out)   :: x_new(:,:), mat_new(:,:), v_new(:,:)  !< the result
+    logical, intent(out)                 :: ok              !< a result passed
+    character(len=*), intent(out)        :: why             !< reason when none did
+    real(dp), allocatable :: x_contour(:,:)
+    integer :: ib, k
+    ok = .false.
+    why = 'the smoothed mesh would fold an element corner'
+    do ib = 1, size(contour_blends)
+       if (ib > 1 .and. .not. move_contour) return
+       x_contour = x_old
+       mat_new = body%mesh%x0
+       v_new = body%v
+       if (move_contour) call redistribute_contour(body, x_old, contour_blends(ib), x_contour, &
+            mat_new, v_new)
+       do k = 1, size(smoothing_sweeps)
+          x_new = x_contour
+          call smooth_interior(body%mesh%conn, on_contour, smoothing_sweeps(k), x_new)
+          call check_candidate(body, x_old, x_new, on_contour, quality_old, mat_new, v_new, ok, why)
+          if (ok) return
+       end do
+    end do
+  end subroutine laplace_candidate
+
+  !> Target-shape smoothing (target_smooth, rectangle targets of the old mesh), the contour
+  !> moving in contour_substeps equal parts and the interior following each part.
+  subroutine target_candidate(body, x_old, on_contour, move_contour, quality_old, x_new, &
+       mat_new, v_new, ok, why)
+    type(solid_body), intent(in)         :: body            !< the body (old state)
+    real(dp), intent(in)                 :: x_old(:,:)      !< (2, nnode) current positions [m]
+    logical, intent(in)                  :: on_contour(:)   !< (nnode) contour nodes
+    logical, intent(in)                  :: move_contour    !< redistribute the contour too
+    real(dp), intent(in)                 :: quality_old(2)  !< worst corner sine: current, material
+    real(dp), allocatable, intent(out)   :: x_new(:,:), mat_new(:,:), v_new(:,:)  !< the result
+    logical, intent(out)                 :: ok              !< it passed
+    character(len=*), intent(out)        :: why             !< reason when not
+    real(dp), allocatable :: targets(:,:,:)
+    integer :: k
+    allocate (targets(4, 4, body%mesh%nelem))
+    call rectangle_targets(body%mesh%conn, x_old, targets)
+    x_new = x_old
+    mat_new = body%mesh%x0
+    v_new = body%v
+    do k = 1, merge(contour_substeps, 1, move_contour)
+       if (move_contour) call redistribute_contour(body, x_old, real(k, dp) / contour_substeps, &
+            x_new, mat_new, v_new)
+       call target_smooth(body%mesh%conn, targets, on_contour, x_new)
+    end do
+    call check_candidate(body, x_old, x_new, on_contour, quality_old, mat_new, v_new, ok, why)
+  end subroutine target_candidate
+
+  !> Accept a smoothed mesh x_new (ok) if it folds no element corner (or none worse than the old
+  !> mesh did: a fold it may straighten), nor does its image in the material coordinates; the
+  !> interior nodes' material coordinates and velocities interpolated on the way.
+  subroutine check_candidate(body, x_old, x_new, on_contour, quality_old, mat_new, v_new, ok, why)
+    type(solid_body), intent(in)  :: body            !< the body (old state)
+    real(dp), intent(in)          :: x_old(:,:)      !< (2, nnode) old current positions [m]
+    real(dp), intent(in)          :: x_new(:,:)      !< (2, nnode) smoothed positions [m]
+    logical, intent(in)           :: on_contour(:)   !< (nnode) contour nodes (already set)
+    real(dp), intent(in)          :: quality_old(2)  !< worst corner sine, old: current, material
+    real(dp), intent(inout)       :: mat_new(:,:)    !< interior nodes set [m]
+    real(dp), intent(inout)       :: v_new(:,:)      !< interior nodes set [m/s]
+    logical, intent(out)          :: ok              !< accepted
+    character(len=*), intent(out) :: why             !< reason when not
+    ok = .false.
+    if (.not. acceptable(worst_corner(body%mesh%conn, x_new), quality_old(1))) then
+       why = 'the smoothed mesh would fold an element corner'
+       return
+    end if
+    call interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
+    if (.not. ok) then
+       why = 'a smoothed node lies in no element of the old mesh'
+       return
+    end if
+    ok = acceptable(worst_corner(body%mesh%conn, mat_new), quality_old(2))
+    if (.not. ok) why = 'the material coordinates of the smoothed mesh would fold an element corner'
+  contains
+    pure logical function acceptable(quality, old)
+      real(dp), intent(in) :: quality, old  !< worst corner sine: candidate, old mesh [-]
+      acceptable = quality > 0.0_dp .or. quality >= old
+    end function acceptable
+  end subroutine check_candidate
 
   ! ---------------------------------------------------------------- contour
 
@@ -257,6 +350,210 @@ contains
        end do
     end do
   end subroutine smooth_interior
+
+  !> Target-shape smoothing of the nodes not fixed: Gauss-Seidel sweeps in which each node
+  !> takes a damped Newton step that lowers
+  !>   E = sum over element corners of A_T |J|^2 / h(det J),  J = X T^-1,
+  !> X the corner's two edge vectors, T its target (A_T = det T / 2, h: det J regularised).
+  !> |J|^2 / det J >= 2 is the corner's shape distortion (2 when X is T rotated and scaled), a
+  !> barrier that keeps a fold-free start fold-free whatever the shape of the domain (the mean-
+  !> ratio / Winslow functional of Knupp's target-matrix optimisation). Nodes on the axis (y = 0)
+  !> slide along it.
+  subroutine target_smooth(conn, targets, fixed, x)
+    integer, intent(in)     :: conn(:,:)       !< (4, nelem) connectivity
+    real(dp), intent(in)    :: targets(:,:,:)  !< (4, 4, nelem) rectangle_targets
+    logical, intent(in)     :: fixed(:)        !< (nnode) nodes that keep their place
+    real(dp), intent(inout) :: x(:,:)          !< (2, nnode) current positions [m]
+    type(corner_lists) :: lists
+    real(dp) :: h_mean, largest_move, step(2)
+    integer :: sweep, i
+    call list_node_corners(conn, size(x, 2), lists)
+    h_mean = mean_edge_length(conn, x)
+    do sweep = 1, target_max_sweeps
+       largest_move = 0.0_dp
+       do i = 1, size(x, 2)
+          if (fixed(i)) cycle
+          step = target_node_step(i, x(2, i) == 0.0_dp, h_mean, conn, targets, lists, x)
+          x(:, i) = x(:, i) + step
+          largest_move = max(largest_move, norm2(step))
+       end do
+       if (largest_move <= target_tolerance * h_mean) exit
+    end do
+  end subroutine target_smooth
+
+  !> Targets of every element corner k (node conn(k), edges a to the next node and b to the
+  !> previous one): the rectangle |a| x |b| of the mesh x, so that the smoothing straightens
+  !> skewed corners but keeps the elements' sizes and aspect ratios. Stored as G = T^-T T^-1
+  !> (G11, G12, G22) and det T in targets(1:4, k, e).
+  pure subroutine rectangle_targets(conn, x, targets)
+    integer, intent(in)   :: conn(:,:)       !< (4, nelem)
+    real(dp), intent(in)  :: x(:,:)          !< (2, nnode) [m]
+    real(dp), intent(out) :: targets(:,:,:)  !< (4, 4, nelem) [1/m^2, 1/m^2, 1/m^2, m^2]
+    real(dp) :: la, lb
+    integer :: e, k
+    do e = 1, size(conn, 2)
+       do k = 1, 4
+          la = norm2(x(:, conn(modulo(k, 4) + 1, e)) - x(:, conn(k, e)))
+          lb = norm2(x(:, conn(modulo(k + 2, 4) + 1, e)) - x(:, conn(k, e)))
+          targets(:, k, e) = [1.0_dp / la**2, 0.0_dp, 1.0_dp / lb**2, la * lb]
+       end do
+    end do
+  end subroutine rectangle_targets
+
+  !> The elements round every node (CSR: lists%elem(lists%first(i) : lists%first(i+1) - 1)) and
+  !> the node's place (1-4) in each.
+  subroutine list_node_corners(conn, nnode, lists)
+    integer, intent(in)             :: conn(:,:)  !< (4, nelem)
+    integer, intent(in)             :: nnode      !< nodes
+    type(corner_lists), intent(out) :: lists      !< the lists
+    integer, allocatable :: next(:)
+    integer :: e, k, i
+    allocate (lists%first(nnode + 1), lists%elem(4 * size(conn, 2)), lists%local(4 * size(conn, 2)))
+    lists%first = 0
+    do e = 1, size(conn, 2)
+       do k = 1, 4
+          lists%first(conn(k, e) + 1) = lists%first(conn(k, e) + 1) + 1
+       end do
+    end do
+    lists%first(1) = 1
+    do i = 1, nnode
+       lists%first(i + 1) = lists%first(i + 1) + lists%first(i)
+    end do
+    next = lists%first(1:nnode)
+    do e = 1, size(conn, 2)
+       do k = 1, 4
+          i = conn(k, e)
+          lists%elem(next(i)) = e
+          lists%local(next(i)) = k
+          next(i) = next(i) + 1
+       end do
+    end do
+  end subroutine list_node_corners
+
+  !> Mean edge length of a quad mesh [m].
+  pure real(dp) function mean_edge_length(conn, x) result(h)
+    integer, intent(in)  :: conn(:,:)  !< (4, nelem)
+    real(dp), intent(in) :: x(:,:)     !< (2, nnode) [m]
+    integer :: e, k
+    h = 0.0_dp
+    do e = 1, size(conn, 2)
+       do k = 1, 4
+          h = h + norm2(x(:, conn(modulo(k, 4) + 1, e)) - x(:, conn(k, e)))
+       end do
+    end do
+    h = h / (4 * size(conn, 2))
+  end function mean_edge_length
+
+  !> Move of node i that lowers its part of the target-shape energy: a Newton step (along the axis
+  !> only if on_axis; a steepest-descent step of 0.1 h_mean where the Hessian is not positive),
+  !> halved until the energy falls; zero if it never does.
+  function target_node_step(i, on_axis, h_mean, conn, targets, lists, x) result(step)
+    integer, intent(in)            :: i             !< the node
+    logical, intent(in)            :: on_axis       !< it keeps y
+    real(dp), intent(in)           :: h_mean        !< mean edge length [m]
+    integer, intent(in)            :: conn(:,:)     !< (4, nelem)
+    real(dp), intent(in)           :: targets(:,:,:) !< rectangle_targets
+    type(corner_lists), intent(in) :: lists         !< list_node_corners
+    real(dp), intent(in)           :: x(:,:)        !< (2, nnode) positions [m]
+    real(dp) :: step(2)
+    real(dp) :: f0, f, g(2), h(2, 2), d(2), det
+    integer :: halving
+    call node_energy(i, x(:, i), conn, targets, lists, x, f0, g, h)
+    if (on_axis) then
+       g(2) = 0.0_dp
+       h(1, 2) = 0.0_dp
+       h(2, 1) = 0.0_dp
+       h(2, 2) = 1.0_dp
+    end if
+    det = h(1, 1) * h(2, 2) - h(1, 2) * h(2, 1)
+    if (h(1, 1) > 0.0_dp .and. det > 0.0_dp) then
+       d = -[h(2, 2) * g(1) - h(1, 2) * g(2), h(1, 1) * g(2) - h(2, 1) * g(1)] / det
+    else
+       d = -0.1_dp * h_mean * g / max(norm2(g), tiny(1.0_dp))
+    end if
+    do halving = 0, line_search_halvings
+       step = d * 0.5_dp**halving
+       call node_energy(i, x(:, i) + step, conn, targets, lists, x, f, g, h)
+       if (f < f0) return
+    end do
+    step = 0.0_dp
+  end function target_node_step
+
+  !> The target-shape energy of the corners that move with node i when it sits at p, its gradient
+  !> and Hessian with respect to p.
+  subroutine node_energy(i, p, conn, targets, lists, x, f, g, h)
+    integer, intent(in)            :: i             !< the node
+    real(dp), intent(in)           :: p(2)          !< its trial position [m]
+    integer, intent(in)            :: conn(:,:)     !< (4, nelem)
+    real(dp), intent(in)           :: targets(:,:,:) !< rectangle_targets
+    type(corner_lists), intent(in) :: lists         !< list_node_corners
+    real(dp), intent(in)           :: x(:,:)        !< (2, nnode) the other nodes' positions [m]
+    real(dp), intent(out)          :: f, g(2), h(2, 2)  !< energy [m^2], gradient, Hessian
+    integer, parameter :: corner_shift(0:2) = [0, 3, 1]  ! corner l, l - 1, l + 1
+    real(dp) :: fc, gc(2), hc(2, 2), xc(2, 4)
+    integer :: j, e, l, role, k
+    f = 0.0_dp
+    g = 0.0_dp
+    h = 0.0_dp
+    do j = lists%first(i), lists%first(i + 1) - 1
+       e = lists%elem(j)
+       l = lists%local(j)
+       xc = x(:, conn(:, e))
+       xc(:, l) = p
+       ! Node i is corner l's vertex (role 0), the next node of corner l - 1 (role 1) and the
+       ! previous node of corner l + 1 (role 2).
+       do role = 0, 2
+          k = modulo(l - 1 + corner_shift(role), 4) + 1
+          call corner_energy(xc(:, modulo(k, 4) + 1) - xc(:, k), &
+               xc(:, modulo(k + 2, 4) + 1) - xc(:, k), targets(:, k, e), role, fc, gc, hc)
+          f = f + fc
+          g = g + gc
+          h = h + hc
+       end do
+    end do
+  end subroutine node_energy
+
+  !> One corner's energy A_T |J|^2 / h(det J) (J = [a b] T^-1) and its gradient and
+  !> Hessian with respect to the corner's vertex (role 0: a and b move by -dp), the end of a
+  !> (role 1) or the end of b (role 2); h(d) = (d + sqrt(d^2 + 4 delta^2)) / 2.
+  pure subroutine corner_energy(a, b, tg, role, f, g, h)
+    real(dp), intent(in)  :: a(2), b(2)   !< edges to the next and the previous node [m]
+    real(dp), intent(in)  :: tg(4)        !< the corner's target: G11, G12, G22 [1/m^2], det T [m^2]
+    integer, intent(in)   :: role         !< 0, 1, 2 (above)
+    real(dp), intent(out) :: f, g(2), h(2, 2)  !< energy [m^2], gradient [m], Hessian [-]
+    real(dp) :: w, en, dj, dn(2), dd(2), npp, r, hh, h1, h2
+    integer :: m
+    w = 0.5_dp * tg(4)
+    en = tg(1) * dot_product(a, a) + 2.0_dp * tg(2) * dot_product(a, b) + &
+         tg(3) * dot_product(b, b)
+    dj = (a(1) * b(2) - a(2) * b(1)) / tg(4)
+    select case (role)
+    case (0)
+       dn = -2.0_dp * ((tg(1) + tg(2)) * a + (tg(2) + tg(3)) * b)
+       dd = [a(2) - b(2), b(1) - a(1)] / tg(4)
+       npp = 2.0_dp * (tg(1) + 2.0_dp * tg(2) + tg(3))
+    case (1)
+       dn = 2.0_dp * (tg(1) * a + tg(2) * b)
+       dd = [b(2), -b(1)] / tg(4)
+       npp = 2.0_dp * tg(1)
+    case default
+       dn = 2.0_dp * (tg(2) * a + tg(3) * b)
+       dd = [-a(2), a(1)] / tg(4)
+       npp = 2.0_dp * tg(3)
+    end select
+    r = sqrt(dj * dj + 4.0_dp * target_delta**2)
+    hh = 0.5_dp * (dj + r)
+    h1 = 0.5_dp * (1.0_dp + dj / r)
+    h2 = 2.0_dp * target_delta**2 / r**3
+    f = w * en / hh
+    g = w * (dn / hh - en * h1 * dd / hh**2)
+    do m = 1, 2
+       h(:, m) = w * (-h1 * (dn * dd(m) + dd * dn(m)) / hh**2 + &
+            (2.0_dp * en * h1**2 / hh**3 - en * h2 / hh**2) * dd * dd(m))
+       h(m, m) = h(m, m) + w * npp / hh
+    end do
+  end subroutine corner_energy
+
 
   !> Smallest sine of a corner angle over all quads (negative: a corner folded) [-].
   pure real(dp) function worst_corner(conn, x)

@@ -34,6 +34,7 @@ program test_solid_rezone
   integer :: nfail, i, k
   logical :: ok
   character(len=96) :: why
+  character(len=16) :: method
 
   nfail = 0
   spec%name = 'cell'
@@ -57,7 +58,7 @@ program test_solid_rezone
   ratio0 = contour_stretch(body)
   area0 = polygon_area(xc_old)
 
-  call rezone_body(body, .true., ok, why)
+  call rezone_body(body, .true., ok, why, method)
   call check_report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   if (.not. ok) print '(a)', '      why: '//trim(why)
 
@@ -96,7 +97,7 @@ program test_solid_rezone
   call check_report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp, nfail)
 
   body = body_start
-  call rezone_body(body, .false., ok, why)
+  call rezone_body(body, .false., ok, why, method)
   associate (ct => body%mesh%contour)
     call check_report('8. interior only: contour and its material points kept', &
          merge(0.0_dp, 1.0_dp, ok .and. all(body%mesh%x0(:, ct) == body_start%mesh%x0(:, ct)) &

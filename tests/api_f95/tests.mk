@@ -1,6 +1,6 @@
 # tests/api_f95: compiled tests of the API modules (linked with the whole solver).
 API_TESTS := $(TESTBIN)/test_mms $(TESTBIN)/test_transfer $(TESTBIN)/test_passage_watch \
-  $(TESTBIN)/test_interface_pressure $(TESTBIN)/test_solid_rezone
+  $(TESTBIN)/test_interface_pressure $(TESTBIN)/test_solid_rezone $(TESTBIN)/test_target_smooth
 TEST_PROGRAMS += $(API_TESTS)
 
 # api_test_kit.f90 (check reporting) is compiled into every test.
