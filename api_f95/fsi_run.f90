@@ -628,7 +628,7 @@ contains
     real(dp) :: ratio
     integer :: b
     logical :: ok
-    character(len=96) :: why
+    character(len=200) :: why
     character(len=16) :: method
     character(len=240) :: text
     do b = 1, size(s%bodies)

@@ -4,10 +4,11 @@
 !> The mesh keeps its nodes and elements; only where the nodes sit changes: the contour nodes
 !> are redistributed along the current contour polyline (spacing from a monitor that grows with
 !> the contour's curvature, so the caps stay finer than the straight flanks), the interior nodes
-!> are smoothed (Laplace, Jacobi sweeps; where that folds an element, as at the concave corner
-!> of a cell flowing into a capillary: a target-shape optimisation that cannot fold; nodes on the
-!> axis slide along it), and at every new node
-!> the material (reference) coordinates X and the velocity are interpolated from the old mesh:
+!> are smoothed (by Laplace sweeps and by a target-shape optimisation that cannot fold, which
+!> helps where Laplace folds, as at the concave corner of a cell flowing into a capillary; the
+!> result with the better worst corner is kept; nodes on the axis slide along it), and at every
+!> new node the material (reference) coordinates X and the velocity are interpolated from the
+!> old mesh:
 !> bilinearly in the old element that holds the node, linearly along the old contour segment for
 !> contour nodes. The body then carries x0 := X(new nodes) and u := x_new - x0, so the element
 !> kinematics (F = dx/dX) and the incompressibility constraint continue from the same material
@@ -106,7 +107,10 @@ contains
           ok = .true.
        end if
     end if
-    if (.not. ok) return
+    if (.not. ok) then
+       why = 'Laplace: '//trim(why)//'; target-shape: '//trim(why_t)
+       return
+    end if
     why = ' '
     body%mesh%x0 = mat_new
     body%u = x_new - mat_new

@@ -33,7 +33,7 @@ program test_solid_rezone
   real(dp) :: ratio0, ratio1, area0, area1, err, vscale
   integer :: nfail, i, k
   logical :: ok
-  character(len=96) :: why
+  character(len=200) :: why
   character(len=16) :: method
 
   nfail = 0
@@ -60,6 +60,7 @@ program test_solid_rezone
 
   call rezone_body(body, .true., ok, why, method)
   call check_report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
+  print '(a,a)', '      smoothing kept: ', trim(method)
   if (.not. ok) print '(a)', '      why: '//trim(why)
 
   vscale = 0.0_dp
