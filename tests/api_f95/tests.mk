@@ -2,11 +2,16 @@
 API_TESTS := $(TESTBIN)/test_mms $(TESTBIN)/test_transfer $(TESTBIN)/test_passage_watch \
   $(TESTBIN)/test_interface_pressure $(TESTBIN)/test_solid_rezone $(TESTBIN)/test_target_smooth
 TEST_PROGRAMS += $(API_TESTS)
+API_TEST_OBJ := $(BUILD)/tests/api_f95
 
-# api_test_kit.f90 (check reporting) is compiled into every test.
-$(TESTBIN)/test_%: api_f95/test_%.f90 api_f95/api_test_kit.f90 $(PAKAPI_LIB) $(PAKF77_LIB) \
-    $(PKSOLVER_LIB)
-	@mkdir -p $(TESTBIN) $(BUILD)/tests/api_f95
-	$(FC) $(F95FLAGS) $(HDF5_CFLAGS) -I$(MODDIR) -J$(BUILD)/tests/api_f95 \
-	  api_f95/api_test_kit.f90 $< -o $@ \
-	  $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
+# api_test_kit.f90 (check reporting) is compiled once (its module in API_TEST_OBJ), then linked
+# into every test: compiling it per test raced on its .mod file under make -j.
+$(API_TEST_OBJ)/api_test_kit.o: api_f95/api_test_kit.f90 $(PAKAPI_LIB)
+	@mkdir -p $(API_TEST_OBJ)
+	$(FC) $(F95FLAGS) -I$(MODDIR) -J$(API_TEST_OBJ) -c $< -o $@
+
+$(API_TESTS): $(TESTBIN)/test_%: api_f95/test_%.f90 $(API_TEST_OBJ)/api_test_kit.o \
+    $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) $(HDF5_CFLAGS) -I$(MODDIR) -I$(API_TEST_OBJ) $< $(API_TEST_OBJ)/api_test_kit.o \
+	  -o $@ $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
