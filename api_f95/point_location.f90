@@ -8,7 +8,7 @@ module point_location
   use pak_kernels, only: shp4q
   implicit none
   private
-  public :: bucket_grid, build_bucket_grid, locate_point, locate_near, interpolate_nodal
+  public :: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
 
   !> Elements listed per cell of a uniform grid over the mesh's bounding box.
   type, public :: bucket_grid
@@ -147,24 +147,10 @@ contains
     real(dp), intent(in)  :: x(2)      !< the point [m]
     real(dp), intent(out) :: xi(2)     !< reference coordinates
     logical, intent(out)  :: ok        !< converged and inside
-    call bilinear_preimage(xe, x, xi, ok)
-    if (.not. ok) return
-    ok = all(abs(xi) <= 1.0_dp + 1.0e-8_dp)
-    xi = max(-1.0_dp, min(1.0_dp, xi))
-  end subroutine invert_bilinear
-
-  !> Newton's method for xi with x(xi) = x on the bilinear map of a quad, not bounded to the
-  !> reference square (so x may lie outside the quad); converged = .false. if the map's
-  !> Jacobian vanishes on the way.
-  subroutine bilinear_preimage(xe, x, xi, converged)
-    real(dp), intent(in)  :: xe(2, 4)   !< node coordinates [m]
-    real(dp), intent(in)  :: x(2)       !< the point [m]
-    real(dp), intent(out) :: xi(2)      !< reference coordinates
-    logical, intent(out)  :: converged  !< Newton converged
     real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), r(2), jm(2, 2), det, dxi(2), scale
     integer :: it
     xi = 0.0_dp
-    converged = .false.
+    ok = .false.
     scale = maxval(abs(xe(:, 3) - xe(:, 1))) + maxval(abs(xe(:, 4) - xe(:, 2)))
     do it = 1, newton_max_iter
        call shp4q(xi(1), xi(2), sn, dnxi, d2nxi)
@@ -176,33 +162,9 @@ contains
        xi = xi - dxi
        if (norm2(r) <= 1.0e-13_dp * scale) exit
     end do
-    converged = .true.
-  end subroutine bilinear_preimage
-
-  !> For a point x just outside mesh q: of the candidate elements, the one whose bilinear map
-  !> reaches x with the smallest max |xi| (elem = 0 if none converges or that exceeds
-  !> 1 + reach), and its unbounded reference coordinates (for extrapolation).
-  subroutine locate_near(q, candidates, x, reach, elem, xi)
-    type(quad_mesh), intent(in) :: q              !< the mesh
-    integer, intent(in)         :: candidates(:)  !< elements to try
-    real(dp), intent(in)        :: x(2)           !< the point [m]
-    real(dp), intent(in)        :: reach          !< largest max |xi| - 1 accepted [-]
-    integer, intent(out)        :: elem           !< the element, 0 if none
-    real(dp), intent(out)       :: xi(2)          !< its reference coordinates
-    real(dp) :: xi_try(2), best
-    logical :: converged
-    integer :: k
-    elem = 0
-    xi = 0.0_dp
-    best = 1.0_dp + reach
-    do k = 1, size(candidates)
-       call bilinear_preimage(q%x(:, q%conn(:, candidates(k))), x, xi_try, converged)
-       if (.not. converged .or. maxval(abs(xi_try)) > best) cycle
-       best = maxval(abs(xi_try))
-       elem = candidates(k)
-       xi = xi_try
-    end do
-  end subroutine locate_near
+    ok = all(abs(xi) <= 1.0_dp + 1.0e-8_dp)
+    xi = max(-1.0_dp, min(1.0_dp, xi))
+  end subroutine invert_bilinear
 
   !> Bilinear interpolation of nodal values f(ncomp, nnode) at reference point xi of element e.
   function interpolate_nodal(q, e, xi, f) result(v)

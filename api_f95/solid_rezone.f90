@@ -20,8 +20,7 @@ module solid_rezone
   use mesh_types, only: quad_mesh
   use solid_problem, only: solid_body
   use solid_meshes, only: contour_closed
-  use point_location, only: bucket_grid, build_bucket_grid, locate_point, locate_near, &
-       interpolate_nodal
+  use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
   public :: contour_stretch, worst_corner_now, rezone_body, target_smooth, rectangle_targets, &
@@ -40,9 +39,6 @@ module solid_rezone
   real(dp), parameter :: target_tolerance = 1.0e-4_dp
   real(dp), parameter :: target_delta = 1.0e-4_dp
   integer, parameter :: line_search_halvings = 20
-  !> How far outside an old element (in reference coordinates, beyond |xi| = 1) a smoothed
-  !> interior node may lie and still take extrapolated material coordinates from it.
-  real(dp), parameter :: extrapolation_reach = 0.5_dp
   real(dp), parameter :: curvature_weight = 3.0_dp !< monitor 1 + w kappa h_mean
   integer, parameter :: monitor_passes = 2         !< neighbour averages of the monitor
 
@@ -581,10 +577,7 @@ contains
   end function worst_corner
 
   !> Material coordinates and velocities of the interior nodes at their new positions, by
-  !> bilinear interpolation in the old current mesh; a node just outside it (the new contour's
-  !> chords cut across the old domain's concave parts) by extrapolation from the one of its own
-  !> elements it lies nearest to (at most extrapolation_reach outside in reference coordinates);
-  !> ok = .false. if a node is farther out.
+  !> bilinear interpolation in the old current mesh; ok = .false. if a node lies outside it.
   subroutine interpolate_interior(body, x_old, x_new, on_contour, mat_new, v_new, ok)
     type(solid_body), intent(in) :: body           !< the body (old state)
     real(dp), intent(in)         :: x_old(:,:)     !< (2, nnode) old current positions [m]
@@ -595,7 +588,6 @@ contains
     logical, intent(out)         :: ok             !< every node located
     type(quad_mesh) :: q
     type(bucket_grid) :: g
-    type(corner_lists) :: lists
     real(dp) :: xi(2)
     integer :: i, e
     q%nnode = body%mesh%nnode
@@ -603,13 +595,10 @@ contains
     q%nelem = body%mesh%nelem
     q%conn = body%mesh%conn
     call build_bucket_grid(q, g)
-    call list_node_corners(q%conn, q%nnode, lists)
     ok = .true.
     do i = 1, q%nnode
        if (on_contour(i)) cycle
        call locate_point(q, g, x_new(:, i), e, xi)
-       if (e == 0) call locate_near(q, lists%elem(lists%first(i):lists%first(i + 1) - 1), &
-            x_new(:, i), extrapolation_reach, e, xi)
        if (e == 0) then
           ok = .false.
           return

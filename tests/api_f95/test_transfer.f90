@@ -4,10 +4,7 @@
 !>  2. a smooth field f = sin(pi x) cos(pi y) converges O(h^2) in the max nodal error when the
 !>     old mesh is refined (observed order between the two finest levels >= 1.8);
 !>  3. with a hole that moved between the meshes, the nodes in the zone the hole left are
-!>     reported unresolved (count > 0) and fill_from_nearest leaves none without a value;
-!>  4. locate_near (extrapolation for points just outside a mesh, solid_rezone): on a skewed
-!>     quad the image of xi = (1.3, -0.2) is found with that xi (1e-12), and interpolate_nodal
-!>     there gives the point back (the bilinear map extrapolated); with reach 0.2 it is refused.
+!>     reported unresolved (count > 0) and fill_from_nearest leaves none without a value.
 !> The cost per node is printed (not asserted: timings belong in make bench).
 program test_transfer
   use pakfsi_kinds, only: dp
@@ -16,7 +13,6 @@ program test_transfer
   use deck_model, only: read_model
   use fluid_mesh_builder, only: make_fluid_mesh
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
-  use point_location, only: locate_near, interpolate_nodal
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize
   implicit none
@@ -72,7 +68,6 @@ program test_transfer
   write (*, '(a,f6.3,a)') '  smooth field: observed order ', order, ' (reference 2, pass >= 1.8)'
   if (order < 1.8_dp) nfail = nfail + 1
   call moved_hole_check(m, nfail)
-  call extrapolation_check(nfail)
   call pk_parallel_finalize()
   if (nfail > 0) then
      write (*, '(a,i0,a)') 'FAIL: ', nfail, ' check(s)'
@@ -133,31 +128,4 @@ contains
        nfail = nfail + 1
     end if
   end subroutine moved_hole_check
-
-  !> Check 4 on the quad (0,0), (2,0.3), (2.4,1.9), (0.2,1.5) [m].
-  subroutine extrapolation_check(nfail)
-    integer, intent(inout) :: nfail  !< failed checks
-    type(quad_mesh) :: q
-    real(dp), parameter :: xi_out(2) = [1.3_dp, -0.2_dp]
-    real(dp) :: x(2), xi(2), back(2), err
-    integer :: e
-    q%nnode = 4
-    q%x = reshape([0.0_dp, 0.0_dp, 2.0_dp, 0.3_dp, 2.4_dp, 1.9_dp, 0.2_dp, 1.5_dp], [2, 4])
-    q%nelem = 1
-    q%conn = reshape([1, 2, 3, 4], [4, 1])
-    x = interpolate_nodal(q, 1, xi_out, q%x)
-    call locate_near(q, [1], x, 0.5_dp, e, xi)
-    back = interpolate_nodal(q, 1, xi, q%x)
-    err = max(maxval(abs(xi - xi_out)), maxval(abs(back - x)))
-    write (*, '(a,i0,a,es10.3)') '  extrapolation: element ', e, ', error ', err
-    if (e /= 1 .or. err > 1.0e-12_dp) then
-       write (*, '(a)') '  FAIL locate_near did not find the point outside the quad'
-       nfail = nfail + 1
-    end if
-    call locate_near(q, [1], x, 0.2_dp, e, xi)
-    if (e /= 0) then
-       write (*, '(a)') '  FAIL locate_near accepted a point beyond its reach'
-       nfail = nfail + 1
-    end if
-  end subroutine extrapolation_check
 end program test_transfer
