@@ -636,7 +636,7 @@ contains
          if (spec%rezone <= 0.0_dp) cycle
          ratio = contour_stretch(s%bodies(b))
          if (ratio <= spec%rezone .and. worst_corner_now(s%bodies(b)) >= rezone_min_corner) cycle
-         call rezone_body(s%bodies(b), ratio > spec%rezone, ok, why, method)
+         call rezone_body(s%bodies(b), ratio > spec%rezone, spec%rezone_best, ok, why, method)
          if (ok) then
             write (text, '(a,f0.2,a,f0.2,a,f0.3,a)') context//': solid '//trim(spec%name)// &
                  ' rezoned by '//trim(method)//' smoothing (longest contour segment ', ratio, &

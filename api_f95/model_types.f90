@@ -269,6 +269,8 @@ module model_types
      real(dp) :: gravity(2) = 0.0_dp        !< body force per unit mass [m/s^2]
      real(dp) :: rezone = 0.0_dp            !< FSI: rezone the mesh when the longest contour segment
                                             !< exceeds this many mean ones (0: never) [-]
+     logical :: rezone_best = .false.       !< rezone by the better of the Laplace and the
+                                            !< target-shape smoothing (else Laplace alone)
      integer :: shape = 0                   !< shape_disk or shape_rectangle (0: no shape card yet)
      integer :: shape_line = 0              !< deck line of the shape card
      real(dp) :: center(2) = 0.0_dp         !< disk centre [m]

@@ -4,10 +4,10 @@
 !> The mesh keeps its nodes and elements; only where the nodes sit changes: the contour nodes
 !> are redistributed along the current contour polyline (spacing from a monitor that grows with
 !> the contour's curvature, so the caps stay finer than the straight flanks), the interior nodes
-!> are smoothed (by Laplace sweeps and by a target-shape optimisation that cannot fold, which
-!> helps where Laplace folds, as at the concave corner of a cell flowing into a capillary; the
-!> result with the better worst corner is kept; nodes on the axis slide along it), and at every
-!> new node the material (reference) coordinates X and the velocity are interpolated from the
+!> are smoothed (by Laplace sweeps, or with *SOLID REZONE_SMOOTHING=BEST also by a target-shape
+!> optimisation that cannot fold, which helps where Laplace folds, as at the concave corner of a
+!> cell flowing into a capillary, the result with the better worst corner kept; nodes on the axis
+!> slide along it), and at every new node the material (reference) coordinates X and the velocity are interpolated from the
 !> old mesh:
 !> bilinearly in the old element that holds the node, linearly along the old contour segment for
 !> contour nodes. The body then carries x0 := X(new nodes) and u := x_new - x0, so the element
@@ -68,13 +68,15 @@ contains
     q = worst_corner(body%mesh%conn, body%mesh%x0 + body%u)
   end function worst_corner_now
 
-  !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t): of the Laplace
-  !> smoothing and the target-shape smoothing, the result with the larger worst corner that
-  !> passes check_candidate. ok = .false. (body unchanged) when neither does; why says why.
-  subroutine rezone_body(body, move_contour, ok, why, method)
+  !> Rezone body (its state at the end of a converged step: u = u_t, v = v_t) by the Laplace
+  !> smoothing or (best) by the better of it and the target-shape smoothing: the result with the
+  !> larger worst corner that passes check_candidate. ok = .false. (body unchanged) when none
+  !> does; why says why.
+  subroutine rezone_body(body, move_contour, best, ok, why, method)
     type(solid_body), intent(inout) :: body  !< x0, u, u_t, v, v_t replaced
     logical, intent(in)             :: move_contour  !< redistribute the contour nodes too (else
                                                      !< only the interior: the volume is kept)
+    logical, intent(in)             :: best  !< try the target-shape smoothing too
     logical, intent(out)            :: ok    !< rezoned
     character(len=*), intent(out)   :: why   !< reason when not rezoned
     character(len=*), intent(out)   :: method  !< 'Laplace' or 'target-shape': the smoothing used
@@ -93,9 +95,11 @@ contains
     quality_old = [worst_corner(body%mesh%conn, x_old), worst_corner(body%mesh%conn, body%mesh%x0)]
     call laplace_candidate(body, x_old, on_contour, move_contour, quality_old, x_new, mat_new, &
          v_new, ok, why)
-    call target_candidate(body, x_old, on_contour, move_contour, quality_old, x_t, mat_t, v_t, &
-         ok_t, why_t)
     method = 'Laplace'
+    ok_t = .false.
+    why_t = 'not tried'
+    if (best) call target_candidate(body, x_old, on_contour, move_contour, quality_old, x_t, &
+         mat_t, v_t, ok_t, why_t)
     if (ok_t) then
        take_target = .not. ok
        if (ok) take_target = worst_corner(body%mesh%conn, x_t) > worst_corner(body%mesh%conn, x_new)
@@ -108,7 +112,7 @@ contains
        end if
     end if
     if (.not. ok) then
-       why = 'Laplace: '//trim(why)//'; target-shape: '//trim(why_t)
+       if (best) why = 'Laplace: '//trim(why)//'; target-shape: '//trim(why_t)
        return
     end if
     why = ' '

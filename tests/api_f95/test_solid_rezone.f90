@@ -12,7 +12,10 @@
 !>  6. u = x_new - x0_new, u_t = u, v_t = v (the step's start is the rezoned state);
 !>  7. no element is inverted (positive corner areas).
 !>  8. with move_contour = .false. (a rezone for a sheared interior) the contour nodes, their
-!>     material coordinates and hence the volume are unchanged (exactly), and 1. still holds.
+!>     material coordinates and hence the volume are unchanged (exactly), and 1. still holds;
+!>  9. with best = .false. (REZONE_SMOOTHING=LAPLACE, the default) the Laplace smoothing is
+!>     used, and 1. holds.
+!> Checks 1-8 use best = .true. (the better of Laplace and the target-shape smoothing).
 !> The enclosed area (the meridian) changes by the corner cutting of the resampled polygon
 !> only (second order in the contour spacing): printed, required below 5e-3 relative
 !> (measured -2.0e-3 with these 32 segments; a CTC cell of 176 contour nodes lost 4.6e-4 of its
@@ -58,7 +61,7 @@ program test_solid_rezone
   ratio0 = contour_stretch(body)
   area0 = polygon_area(xc_old)
 
-  call rezone_body(body, .true., ok, why, method)
+  call rezone_body(body, .true., .true., ok, why, method)
   call check_report('rezone_body succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   print '(a,a)', '      smoothing kept: ', trim(method)
   if (.not. ok) print '(a)', '      why: '//trim(why)
@@ -98,7 +101,7 @@ program test_solid_rezone
   call check_report('   meridian area change below 5e-3', abs(area1 - area0) / area0, 5.0e-3_dp, nfail)
 
   body = body_start
-  call rezone_body(body, .false., ok, why, method)
+  call rezone_body(body, .false., .true., ok, why, method)
   associate (ct => body%mesh%contour)
     call check_report('8. interior only: contour and its material points kept', &
          merge(0.0_dp, 1.0_dp, ok .and. all(body%mesh%x0(:, ct) == body_start%mesh%x0(:, ct)) &
@@ -106,6 +109,13 @@ program test_solid_rezone
   end associate
   call check_report('8. interior only: phi(x0_new) = x_new', map_error(body) / radius, 1.0e-12_dp, &
        nfail)
+
+  body = body_start
+  call rezone_body(body, .true., .false., ok, why, method)
+  call check_report('9. Laplace alone: rezoned by it', merge(0.0_dp, 1.0_dp, ok .and. &
+       method == 'Laplace'), 0.0_dp, nfail)
+  call check_report('9. Laplace alone: phi(x0_new) = x_new', map_error(body) / radius, &
+       1.0e-12_dp, nfail)
 
   call finish_checks('test_solid_rezone', nfail)
 
