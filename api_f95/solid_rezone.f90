@@ -7,12 +7,11 @@
 !> are smoothed (by Laplace sweeps, or with *SOLID REZONE_SMOOTHING=BEST also by a target-shape
 !> optimisation that cannot fold, which helps where Laplace folds, as at the concave corner of a
 !> cell flowing into a capillary, the result with the better worst corner kept; nodes on the axis
-!> slide along it), and at every new node the material (reference) coordinates X and the velocity are interpolated from the
-!> old mesh:
-!> bilinearly in the old element that holds the node, linearly along the old contour segment for
-!> contour nodes. The body then carries x0 := X(new nodes) and u := x_new - x0, so the element
-!> kinematics (F = dx/dX) and the incompressibility constraint continue from the same material
-!> state. Valid for the backward-Euler solid (no stored force of the step's start) and for
+!> slide along it), and at every new node the material (reference) coordinates X and the
+!> velocity are interpolated from the old mesh: bilinearly in the old element that holds the
+!> node, linearly along the old contour segment for contour nodes. The body then carries
+!> x0 := X(new nodes) and u := x_new - x0, so the element kinematics (F = dx/dX) and the
+!> incompressibility constraint continue from the same material state. Valid for the backward-Euler solid (no stored force of the step's start) and for
 !> materials without history variables (neo-Hookean, Kelvin-Voigt); the element pressures are
 !> kept per element.
 module solid_rezone
@@ -30,10 +29,12 @@ module solid_rezone
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]
   !> Fractions of the contour nodes' move to their equidistributed places, tried in turn.
   real(dp), parameter :: contour_blends(3) = [1.0_dp, 0.5_dp, 0.25_dp]
-  !> Target-shape smoothing: the contour move made in this many equal parts; Gauss-Seidel
-  !> sweeps at most, stopped when no node moves more than target_tolerance times the mean edge
-  !> length; det J regularised as h = (d + sqrt(d^2 + 4 delta^2)) / 2 (Escobar et al.), so that
-  !> a start with a folded corner can still untangle.
+  !> Target-shape smoothing: the contour move made in contour_substeps equal parts; at most
+  !> target_max_sweeps Gauss-Seidel sweeps, stopped when no node moves more than
+  !> target_tolerance times the mean edge length; det J regularised as
+  !> h = (d + sqrt(d^2 + 4 delta^2)) / 2 (Escobar et al., delta = target_delta), so that a start
+  !> with a folded corner can still untangle; a node's Newton step halved at most
+  !> line_search_halvings times.
   integer, parameter :: contour_substeps = 4
   integer, parameter :: target_max_sweeps = 300
   real(dp), parameter :: target_tolerance = 1.0e-4_dp
@@ -561,7 +562,6 @@ contains
        h(m, m) = h(m, m) + w * npp / hh
     end do
   end subroutine corner_energy
-
 
   !> Smallest sine of a corner angle over all quads (negative: a corner folded) [-].
   pure real(dp) function worst_corner(conn, x)
