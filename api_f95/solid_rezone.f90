@@ -11,9 +11,9 @@
 !> velocity are interpolated from the old mesh: bilinearly in the old element that holds the
 !> node, linearly along the old contour segment for contour nodes. The body then carries
 !> x0 := X(new nodes) and u := x_new - x0, so the element kinematics (F = dx/dX) and the
-!> incompressibility constraint continue from the same material state. Valid for the backward-Euler solid (no stored force of the step's start) and for
-!> materials without history variables (neo-Hookean, Kelvin-Voigt); the element pressures are
-!> kept per element.
+!> incompressibility constraint continue from the same material state. Valid for the
+!> backward-Euler solid (no stored force of the step's start) and for materials without history
+!> variables (neo-Hookean, Kelvin-Voigt); the element pressures are kept per element.
 module solid_rezone
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
