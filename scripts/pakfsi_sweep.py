@@ -15,6 +15,7 @@ Only the standard library is used.
 
 import csv
 import fcntl
+import hashlib
 import itertools
 import json
 import math
@@ -145,14 +146,15 @@ def pakfsi_command(pakfsi, deck, out_dir, settings, np_ranks=1):
     return cmd
 
 
-def run_command(cmd, stderr_path, timeout=None, env=None):
-    """Run cmd in its own process group with stderr into stderr_path.
+def run_command(cmd, stderr_path, timeout=None, env=None, append=False):
+    """Run cmd in its own process group with stderr into stderr_path (appended to with
+    append, else replaced).
 
     Returns (status, exit code or None, wall time [s]); status is 'ok', 'failed:<code>' or
     'timeout'. On a timeout the whole process group (the run and, under --np, its mpirun and
     ranks) gets SIGTERM, then SIGKILL after KILL_GRACE_S."""
     start = time.monotonic()
-    with open(stderr_path, "wb") as err:
+    with open(stderr_path, "ab" if append else "wb") as err:
         try:
             proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err,
                                     start_new_session=True, env=env)
@@ -202,6 +204,13 @@ def read_summary(run_dir):
     except (OSError, ValueError):
         return None
     return data if isinstance(data, dict) else None
+
+
+def write_json(path, data):
+    """Write data as indented JSON to path atomically (a temporary file, then a rename)."""
+    with open(path + ".tmp", "w", encoding="utf-8") as handle:
+        json.dump(data, handle, indent=1)
+    os.replace(path + ".tmp", path)
 
 
 def remove_if_present(path):
@@ -308,8 +317,7 @@ class Sweep:
             keep_stderr_tail(stderr_path)
         record = {"case": index, "status": status, "exit_code": code, "wall_s": wall,
                   "settings": settings}
-        with open(os.path.join(folder, CASE_RECORD), "w", encoding="utf-8") as handle:
-            json.dump(record, handle, indent=1)
+        write_json(os.path.join(folder, CASE_RECORD), record)
         return record
 
     def case_record(self, index):
@@ -510,12 +518,40 @@ def value_text(value):
     return text[:-2] if text.endswith(".0") else text
 
 
+RUN_RECORD = "run.json"         # per search run folder: value, fingerprint, status, wall time
+RUN_STARTED = "started"         # run.json status while pakfsi runs (left so if stopped)
+
+
+def file_sha256(path):
+    """SHA-256 (hex) of a file's bytes."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def was_interrupted(status):
+    """True for a run stopped from outside (a timeout or a signal: exit code < 0) rather than
+    one that ended by itself: such a run can continue from its checkpoint."""
+    return status in (RUN_STARTED, "timeout") or status.startswith("failed:-")
+
+
 class PakfsiRunner:
     """run_case for find_critical: one pakfsi run per value in OUT/run_<k>_<value>.
 
     Calling it with a value runs 'pakfsi DECK --out OUT/run_<k>_<value> --quiet --set
-    PARAM=value --set ...' and returns {"passed", "folder", "wall_s"}; a non-zero exit or a
-    summary.json without a boolean `outcome_key` raises UndecidedRun naming the folder."""
+    PARAM=value --set ...' and returns {"passed", "folder", "wall_s", "reused"}; a non-zero exit
+    or a summary.json without a boolean `outcome_key` raises UndecidedRun naming the folder.
+
+    Each run folder keeps a run.json: the value, the settings, the SHA-256 of the deck and of
+    the solver program (the fingerprint) and the run's status. A value that an earlier runner
+    in OUT ran with the same fingerprint is not run again (a search repeated after it failed or
+    was stopped): a finished run gives its outcome again (a crash included: the same program
+    on the same input crashes the same way), a run stopped from outside (timeout, signal, the
+    search killed while it ran) continues from its checkpoint (pakfsi --restart). Another deck,
+    program or setting never matches. Do not repeat a search while an earlier call of it still
+    runs: its running folders would be continued twice."""
 
     def __init__(self, deck, out_dir, param, settings=None, pakfsi=DEFAULT_PAKFSI, np_ranks=1,
                  outcome_key="passed", timeout=None, blas_threads=None):
@@ -533,26 +569,84 @@ class PakfsiRunner:
         self.blas_threads = blas_threads or max(1, (os.cpu_count() or 1) // max(1, np_ranks))
         self.count = 0
 
+    def fingerprint(self, settings):
+        """What must agree for an earlier run to stand for a new one."""
+        return {"settings": settings, "deck_sha256": file_sha256(self.deck),
+                "pakfsi_sha256": file_sha256(self.pakfsi)}
+
+    def earlier_run(self, fingerprint):
+        """(folder, record) of the run in OUT with this fingerprint, or (None, None)."""
+        try:
+            names = sorted(os.listdir(self.out_dir))
+        except OSError:
+            return None, None
+        for name in names:
+            folder = os.path.join(self.out_dir, name)
+            try:
+                with open(os.path.join(folder, RUN_RECORD), "r", encoding="utf-8") as handle:
+                    record = json.load(handle)
+            except (OSError, ValueError):
+                continue
+            if isinstance(record, dict) and all(record.get(k) == v for k, v in fingerprint.items()):
+                return folder, record
+        return None, None
+
+    def new_folder(self, text):
+        """OUT/run_<k>_<value> with k one more than any run number in OUT (and than the calls
+        so far), so that no earlier folder is overwritten."""
+        numbers = [self.count]
+        if os.path.isdir(self.out_dir):
+            for name in os.listdir(self.out_dir):
+                match = re.match(r"run_(\d+)_", name)
+                if match:
+                    numbers.append(int(match.group(1)) + 1)
+        return os.path.join(self.out_dir,
+                            f"run_{max(numbers)}_{UNSAFE_FOLDER_CHARS.sub('_', text)}")
+
     def __call__(self, value):
         self.count += 1
         text = value_text(value)
-        folder = os.path.join(self.out_dir, f"run_{self.count}_{UNSAFE_FOLDER_CHARS.sub('_', text)}")
-        os.makedirs(folder, exist_ok=True)
-        remove_if_present(os.path.join(folder, "summary.json"))
         settings = dict(self.settings)
         settings[self.param] = text
+        fingerprint = self.fingerprint(settings)
+        folder, record = self.earlier_run(fingerprint)
+        if record is not None and not was_interrupted(record.get("status", RUN_STARTED)):
+            return self.result(folder, record, reused=True)
+        restart = record is not None and os.path.exists(os.path.join(folder, "checkpoint.bin"))
+        if not restart:
+            folder = folder or self.new_folder(text)
+            record = dict(fingerprint, value=text, wall_s=0.0)
+        record["status"] = RUN_STARTED
+        os.makedirs(folder, exist_ok=True)
+        write_json(os.path.join(folder, RUN_RECORD), record)
+        if not restart:
+            remove_if_present(os.path.join(folder, "summary.json"))
         cmd = pakfsi_command(self.pakfsi, self.deck, folder, settings, self.np_ranks)
         stderr_path = os.path.join(folder, "stderr.txt")
-        status, _, wall = run_command(cmd, stderr_path, self.timeout,
-                                      child_environment(self.blas_threads))
-        if status != "ok":
-            tail = keep_stderr_tail(stderr_path).strip().splitlines()
-            last = tail[-1] if tail else "(no stderr)"
-            raise UndecidedRun(f"run {folder} ({self.param}={text}): {status}; its last stderr "
-                               f"line: {last}")
+        status, code, wall = run_command(cmd + (["--restart"] if restart else []), stderr_path,
+                                         self.timeout, child_environment(self.blas_threads),
+                                         append=restart)
+        tail = [] if status == "ok" else keep_stderr_tail(stderr_path).strip().splitlines()
+        record.update(status=status, exit_code=code, wall_s=record.get("wall_s", 0.0) + wall,
+                      restarted=record.get("restarted", 0) + int(restart),
+                      last_stderr=tail[-1] if tail else "")
+        write_json(os.path.join(folder, RUN_RECORD), record)
+        return self.result(folder, record, reused=False)
+
+    def result(self, folder, record, reused):
+        """The run_case result of a finished run (its run.json record); UndecidedRun unless it
+        exited 0 with a boolean outcome."""
+        text = record["value"]
+        if record["status"] != "ok":
+            last = record.get("last_stderr") or "(no stderr)"
+            note = " (an earlier run, reused)" if reused else ""
+            if was_interrupted(record["status"]):
+                note = " (stopped from outside: the same search again continues it)"
+            raise UndecidedRun(f"run {folder} ({self.param}={text}): {record['status']}{note}; "
+                               f"its last stderr line: {last}")
         summary = read_summary(folder)
         outcome = lookup_key(summary, self.outcome_key) if summary else None
         if not isinstance(outcome, bool):
             raise UndecidedRun(f"run {folder} ({self.param}={text}): summary.json has no boolean "
                                f"'{self.outcome_key}' (undecided run): not guessing")
-        return {"passed": outcome, "folder": folder, "wall_s": wall}
+        return {"passed": outcome, "folder": folder, "wall_s": record["wall_s"], "reused": reused}

@@ -18,8 +18,15 @@ reference critical value), complete: true. Checks:
 6. find_critical from Python on f(x) = x >= 3.7 (no subprocess): number of runs = 2 +
    ceil(log2((hi - lo) / tol)), result within tol; 4 searches with thresholds 1.5, 2.5, 3.5,
    4.5 in parallel (a process pool, each through the fake solver in its own folder) each find
-   their own threshold within rtol.
-Run time: about 3 s.
+   their own threshold within rtol;
+7. a repeated search reuses its runs (run.json: settings and the SHA-256 of deck and solver):
+   a search whose run at P = 5.5 is stopped from outside (the fake kills itself after writing
+   a checkpoint) fails; the same command again reuses the finished runs (their calls.txt keeps
+   one line), continues the stopped one with --restart in its folder, runs the rest and finds
+   3.7 within rtol; a third call runs nothing and gives the same result; a crashed run is
+   reused as crashed (no second call, the same error); another setting reuses nothing and
+   overwrites no earlier folder.
+Run time: about 4 s.
 """
 
 import concurrent.futures
@@ -168,12 +175,75 @@ def test_python_api():
               f"parallel search for {threshold}")
 
 
+def calls_in(folder):
+    """Lines of the fake's call log in a run folder ([] if none)."""
+    try:
+        with open(os.path.join(folder, "calls.txt"), encoding="utf-8") as handle:
+            return handle.read().splitlines()
+    except OSError:
+        return []
+
+
+def run_folders(out):
+    """The run_<k>_<value> folders of a search folder, with their call logs."""
+    base = os.path.join(TMP, out)
+    return {name: calls_in(os.path.join(base, name)) for name in os.listdir(base)
+            if name.startswith("run_")}
+
+
+def test_resume():
+    """7. a repeated search reuses finished runs and continues a stopped one."""
+    print("check 7: a search stopped at P = 5.5, repeated: finished runs reused, the stopped "
+          "one continued from its checkpoint")
+    args = ("--lo", "1", "--hi", "10", "--set", "INTERRUPT=5.5")
+    rc, out, err, rec = search("resume", *args)
+    print(f"  measured: first call exit {rc}; {err.strip()}")
+    check(rc == EXIT_SEARCH_FAILED and "failed:-15" in err, "the stopped run fails the search")
+    first = run_folders("resume")
+    rc, out, err, rec = search("resume", *args)
+    second = run_folders("resume")
+    print(f"  measured: second call exit {rc}; {out.strip()}; folders {sorted(second)}")
+    check(rc == 0 and rec is not None and
+          0 <= rec["critical"] - CRITICAL <= DEFAULT_RTOL * rec["critical"],
+          "the repeated search finishes within rtol")
+    if rec is None:
+        return
+    stopped = [n for n in first if n.endswith("_5.5")]
+    check(len(stopped) == 1 and second[stopped[0]] == ["P=5.5 restart=0", "P=5.5 restart=1"],
+          "the stopped run continued with --restart in its own folder",
+          str(second.get(stopped[0] if stopped else "", [])))
+    check(all(second[n] == first[n] for n in first if not n.endswith("_5.5")),
+          "the finished runs were not run again")
+    reused = {r["value"]: r["reused"] for r in rec["runs"]}
+    check(reused.get(1.0) is True and reused.get(10.0) is True and reused.get(5.5) is False,
+          "critical.json marks the reused runs", str(reused))
+    rc, out, err, rec3 = search("resume", *args)
+    check(rc == 0 and rec3 and rec3["critical"] == rec["critical"] and
+          run_folders("resume") == second and all(r["reused"] for r in rec3["runs"]),
+          "a third call runs nothing and gives the same result")
+    rc, out, err, rec4 = search("resume", "--lo", "1", "--hi", "10", "--set", "INTERRUPT=0")
+    fourth = run_folders("resume")
+    check(rc == 0 and all(fourth[n] == second[n] for n in second) and
+          len(fourth) == len(second) + rec4["n_runs"],
+          "another setting reuses nothing and overwrites no folder",
+          f"{len(second)} + {rec4['n_runs'] if rec4 else None} -> {len(fourth)} folders")
+    errors = []
+    for _ in range(2):
+        rc, out, err, _ = search("resume_crash", "--lo", "1", "--hi", "10", "--set", "CRASH=1")
+        errors.append(err.strip())
+    print(f"  measured: crashed twice: {errors[1]}")
+    check(run_folders("resume_crash") == {"run_1_1": ["P=1 restart=0"]} and
+          "earlier run, reused" in errors[1] and "crash on purpose" in errors[1],
+          "a crashed run is reused as crashed")
+
+
 def main():
     """Run every check; exit 0 if all pass."""
     test_default_search()
     test_absolute_and_widening()
     test_undecided_and_crash()
     test_python_api()
+    test_resume()
     print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
     print("FAIL" if failures else "PASS")
     return 1 if failures else 0
