@@ -72,8 +72,6 @@ def parse_param_spec(spec):
     items = [v.strip() for v in values.split(",")]
     if not items or any(not v or " " in v or "{" in v or "}" in v for v in items):
         raise SweepError(f"--param {spec!r}: empty value, blank or brace in a value")
-    if len(set(items)) != len(items):
-        raise SweepError(f"--param {spec!r}: a value is repeated")
     return name, items
 
 
@@ -106,6 +104,9 @@ def build_cases(params, zipped=False):
     if len({n.upper() for n in names}) != len(names):
         raise SweepError(f"a parameter is swept twice: {', '.join(names)}")
     lists = [values for _, values in params]
+    for name, values in params:
+        if not zipped and len(set(values)) != len(values):
+            raise SweepError(f"--param {name}: a value is repeated")
     if zipped:
         if len({len(v) for v in lists}) != 1:
             raise SweepError("--zip needs the same number of values for every --param, got "

@@ -19,7 +19,8 @@ Checks, with their references:
    and runs nothing (no case folder created);
 6. --timeout: a fake solver sleeping 30 s under --timeout 1 gets status 'timeout' in < 10 s;
 7. bad command lines exit 2 with one '*ERROR in sweep' line (undefined --param syntax, --zip
-   with unequal lists).
+   with unequal lists, a repeated value without --zip, two zipped cases alike);
+8. --zip pairs may repeat a value of one list (G=6,6 with S=1,2): two cases, two folders.
 Run time: about 5 s.
 """
 
@@ -157,11 +158,28 @@ def test_timeout_and_errors():
     for args, expected in ((["--param", "L"], "expected NAME=v1,v2"),
                            (["--param", "L=1,2", "--param", "XP=1", "--zip"],
                             "--zip needs the same number of values"),
-                           (["--param", "L=1", "--case", "5"], "--case 5")):
+                           (["--param", "L=1", "--case", "5"], "--case 5"),
+                           (["--param", "L=1,1"], "a value is repeated"),
+                           (["--param", "L=1,1", "--param", "XP=2,2", "--zip"],
+                            "share the folder")):
         rc, err = sweep(TEMPLATE, *args, "--out", os.path.join(TMP, "bad"))
         lines = [line for line in err.splitlines() if line.startswith("*ERROR in sweep: ")]
         print(f"  measured: {' '.join(args)} -> exit {rc}: {err.strip()}")
         check(rc == 2 and len(lines) == 1 and expected in lines[0], " ".join(args))
+
+
+def test_zip_repeats():
+    """8: zipped lists may repeat a value."""
+    print("check 8: --param P=2,2 --param THRESHOLD=1,3 --zip: two cases")
+    deck = os.path.join(TMP, "fake.dat")
+    out = os.path.join(TMP, "zip_sweep")
+    rc, err = sweep(deck, "--param", "P=2,2", "--param", "THRESHOLD=1,3", "--zip", "--out", out,
+                    "--pakfsi", FAKE)
+    rows = read_rows(out)
+    print(f"  measured: exit {rc}, cases {[(r['folder'], r['passed']) for r in rows]}")
+    check(rc == 0 and [(r["folder"], r["passed"]) for r in rows] ==
+          [("P=2__THRESHOLD=1", "true"), ("P=2__THRESHOLD=3", "false")],
+          "both zipped cases ran, each with its own outcome")
 
 
 def main():
@@ -169,6 +187,7 @@ def main():
     test_grid(os.path.join(TMP, "grid"))
     test_single_case_and_slurm()
     test_timeout_and_errors()
+    test_zip_repeats()
     print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
     print("FAIL" if failures else "PASS")
     return 1 if failures else 0
