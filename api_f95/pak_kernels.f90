@@ -3,7 +3,8 @@
 module pak_kernels
   implicit none
   private
-  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4vl, edg2pr, sup2sg
+  public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4qr, sol4sr, sol4vl, edg2pr, &
+            sup2sg
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE; we = nodal
@@ -52,6 +53,20 @@ module pak_kernels
        double precision, intent(out) :: sig(4), detf
        integer, intent(out)          :: ierr
      end subroutine sol4st
+     !> SOL4Q on a pre-stretched reference: vre(:,:,g) = reference stretch V0 at Gauss point g.
+     subroutine sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+       double precision, intent(in)  :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
+       integer, intent(out)          :: ierr
+     end subroutine sol4qr
+     !> SOL4ST on a pre-stretched reference (vre as sol4qr).
+     subroutine sol4sr(xe0, ue, ve, pe, prm, iopt, vre, sig, detf, ierr)
+       double precision, intent(in)  :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: sig(4), detf
+       integer, intent(out)          :: ierr
+     end subroutine sol4sr
      !> Reference and current volume of a solid element (area, or int r dA per radian).
      subroutine sol4vl(xe0, ue, iaxi, vol0, vol, ierr)
        double precision, intent(in)  :: xe0(2,4), ue(2,4)

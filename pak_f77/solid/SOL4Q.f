@@ -10,6 +10,9 @@ C     volume-constraint row. Dof order node-major (u1x, u1y, u2x, ...).
 C     The caller forms R = SM (V - V_t)/dt + FINT - FB - F_ext with the
 C     tangent SM/dt + SKU dt + SKV (velocity unknowns, u = u_t + dt v),
 C     or R = FINT - FB - F_ext with SKU (static). Pure: no I/O.
+C     The reference XE0 is the stress-free state: this is SOL4QR with
+C     the identity reference stretch at every Gauss point (one code
+C     path; the results are those of SOL4QR bit for bit).
 C     Theory: docs/theory.md, section "Solid element".
 C
 C     XE0(2,4)  (I) reference node coordinates, counter-clockwise;
@@ -59,80 +62,10 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION FINT(8), SKU(8,8), SKV(8,8), SM(8,8), FB(8)
       DOUBLE PRECISION GVOL(8), CVOL
       INTEGER IOPT(8), IERR
-      DOUBLE PRECISION ZERO, ONE
-      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-      INTEGER NGK, IFMEAN, IFINC
-      PARAMETER (NGK = 2, IFMEAN = 1, IFINC = 2)
-      DOUBLE PRECISION AMU, ABULK, ETA, THBAR, VOL0, U1, U2
-      DOUBLE PRECISION XG(3), WG(3), SN(4), BMAT(5,8), DV0, W
-      DOUBLE PRECISION F(3,3), FDOT(3,3), P(3,3), A(3,3,3,3)
-      DOUBLE PRECISION AVV(3,3,3,3), THF(3,3), DETF, GV(8), FSCR(8)
-      DOUBLE PRECISION ZP(3,3)
-      INTEGER IMAT, IAXI, IFORM, IG, JG, M, N, I, J
+      DOUBLE PRECISION VRE(3,3,4)
 C
-      CALL SOL4ZR(FINT, SKU, SKV, SM, FB, GVOL, CVOL)
-      CALL SOL4CK(PRM, IOPT, IERR)
-      IF (IERR .NE. 0) RETURN
-      IMAT = IOPT(1)
-      IAXI = IOPT(2)
-      IFORM = IOPT(3)
-      ETA = PRM(4)
-      CALL SOLMOD(PRM, IOPT, AMU, ABULK)
-      THBAR = ZERO
-      VOL0 = ZERO
-      IF (IFORM .EQ. IFMEAN) THEN
-         CALL SOLTHB(XE0, UE, IMAT, IFORM, IAXI, THBAR, VOL0, IERR)
-         IF (IERR .NE. 0) GOTO 900
-      END IF
-      DO M = 1, 8
-         GV(M) = ZERO
-         FSCR(M) = ZERO
-      END DO
-      DO J = 1, 3
-         DO I = 1, 3
-            ZP(I,J) = ZERO
-         END DO
-      END DO
-      CALL GAUSS1(NGK, XG, WG, IERR)
-      DO IG = 1, NGK
-         DO JG = 1, NGK
-            CALL SOLKIN(XE0, XG(IG), XG(JG), IAXI, SN, BMAT, DV0, IERR)
-            IF (IERR .NE. 0) GOTO 900
-            CALL SOLGRD(BMAT, UE, 1, F)
-            CALL SOLGRD(BMAT, VE, 0, FDOT)
-            CALL SOLGPS(IMAT, IFORM, AMU, ABULK, ETA, F, FDOT, THBAR,
-     &                  PE, P, A, AVV, THF, DETF, IERR)
-            IF (IERR .NE. 0) GOTO 900
-            W = WG(IG)*WG(JG)*DV0
-            CALL SOLACC(W, BMAT, P, A, FINT, SKU)
-            CALL SOLACC(W, BMAT, ZP, AVV, FSCR, SKV)
-            CALL SOLBTV(W, BMAT, THF, GV)
-            CVOL = CVOL + W*(DETF - ONE)
-         END DO
-      END DO
-      IF (IFORM .EQ. IFMEAN) THEN
-C        Volumetric energy V0 U(theta_bar): its Hessian adds
-C        U''(theta_bar)/V0 g g^T, g = d(int theta dV0)/dUE.
-         CALL SOLUVO(IMAT, ABULK, THBAR, U1, U2)
-         DO N = 1, 8
-            DO M = 1, 8
-               SKU(M,N) = SKU(M,N) + U2/VOL0*GV(M)*GV(N)
-            END DO
-         END DO
-      END IF
-      IF (IFORM .EQ. IFINC) THEN
-         DO M = 1, 8
-            GVOL(M) = GV(M)
-         END DO
-      ELSE
-         CVOL = ZERO
-      END IF
-      CALL SOL4MS(XE0, PRM, IAXI, SM, FB, IERR)
-      IF (IERR .NE. 0) GOTO 900
-      RETURN
-C
-C     Error exit: no partial results.
-  900 CONTINUE
-      CALL SOL4ZR(FINT, SKU, SKV, SM, FB, GVOL, CVOL)
+      CALL SOL4VI(VRE)
+      CALL SOL4QR(XE0, UE, VE, PE, PRM, IOPT, VRE, FINT, SKU, SKV, SM,
+     &            FB, GVOL, CVOL, IERR)
       RETURN
       END

@@ -1,5 +1,6 @@
 # tests/pak_f77: unit tests of the Fortran 77 element kernels (shape functions, Gauss rules, fluid
-# quad FLU4Q, edge load FLU2TR, Gauss-point export FLU4GP, solid quad SOL4Q, SOL4ST, SOL4VL).
+# quad FLU4Q, edge load FLU2TR, Gauss-point export FLU4GP, solid quad SOL4Q, SOL4ST, SOL4VL, and
+# its pre-stretched-reference form SOL4QR, SOL4SR).
 # Included by tests/Makefile after config.mk; programs go to $(TESTBIN), objects and the test module to $(BUILD)/tests/pak_f77.
 # tests/Makefile declares "all" after including the fragments: keep it the default goal.
 .DEFAULT_GOAL := all
@@ -8,7 +9,8 @@ PAKF77_TEST_OBJ := $(BUILD)/tests/pak_f77
 PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_flu4q_symmetry \
                    test_flu4q_strong test_flu4q_poiseuille test_flu2tr test_flu4q_errors \
                    test_sol4q_tangent test_sol4q_patch test_sol4q_rigid test_sol4q_mass \
-                   test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking
+                   test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking \
+                   test_sol4qr_prestretch
 TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS))
 
 $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
