@@ -5,7 +5,7 @@ module mesh_tools
   use shell_commands, only: shell_quoted
   implicit none
   private
-  public :: tool_path, run_tool
+  public :: tool_path, run_tool, try_tool
 
   integer, parameter :: cmd_len = 4096
 
@@ -44,21 +44,42 @@ contains
     character(len=*), intent(in) :: args     !< its arguments, each quoted (shell_quoted)
     character(len=*), intent(in) :: log      !< file that receives its stdout and stderr
     character(len=*), intent(in) :: context  !< where in the run, for messages
-    integer :: estat, cstat
+    logical :: ok
+    integer :: estat
+    character(len=512) :: why
+    call try_tool(tool, args, log, context, ok, why, estat)
+    if (ok) return
+    if (estat < 0) call fatal_error('run_tool', trim(why), exit_internal)
+    call fatal_error('run_tool', trim(why)//': '//last_error_line(log), &
+         merge(exit_bad_input, exit_internal, estat == exit_bad_input))
+  end subroutine run_tool
+
+  !> Run `tool args`, its output appended to `log`, and report instead of stopping: ok = .false.
+  !> with the reason in why when it cannot be started (estat = -1) or exits non-zero (estat =
+  !> its exit code).
+  subroutine try_tool(tool, args, log, context, ok, why, estat)
+    character(len=*), intent(in)  :: tool     !< tool name ('meshgen', 'tri2quad')
+    character(len=*), intent(in)  :: args     !< its arguments, each quoted (shell_quoted)
+    character(len=*), intent(in)  :: log      !< file that receives its stdout and stderr
+    character(len=*), intent(in)  :: context  !< where in the run, for messages
+    logical, intent(out)          :: ok       !< started and exited 0
+    character(len=*), intent(out) :: why      !< reason when not
+    integer, intent(out)          :: estat    !< exit code; -1 when it could not be started
+    integer :: cstat
     character(len=256) :: cmsg
-    character(len=16) :: code
     cmsg = ' '
+    estat = 0
+    why = ' '
     call execute_command_line(shell_quoted(tool_path(tool))//' '//args//' >> '//shell_quoted(log)//' 2>&1', &
          exitstat=estat, cmdstat=cstat, cmdmsg=cmsg)
-    if (cstat /= 0) call fatal_error('run_tool', trim(context)//': cannot run '//tool//': ' &
-         //trim(cmsg), exit_internal)
-    if (estat /= 0) then
-       write (code, '(i0)') estat
-       call fatal_error('run_tool', trim(context)//': '//tool//' failed (exit '//trim(code) &
-            //'), see '//log//': '//last_error_line(log), &
-            merge(exit_bad_input, exit_internal, estat == exit_bad_input))
+    if (cstat /= 0) then
+       estat = -1
+       why = trim(context)//': cannot run '//tool//': '//trim(cmsg)
+    else if (estat /= 0) then
+       write (why, '(a,i0,a)') trim(context)//': '//tool//' failed (exit ', estat, '), see '//log
     end if
-  end subroutine run_tool
+    ok = cstat == 0 .and. estat == 0
+  end subroutine try_tool
 
   !> The last line of `log` that starts with "*ERROR" (or its last line), for messages.
   function last_error_line(log) result(line)

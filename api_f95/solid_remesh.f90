@@ -1,0 +1,721 @@
+!> Purpose: a new mesh for a solid body in its current configuration, and the transfer of its
+!> material state onto it (docs/theory.md 3.8 "the next step", 2.9 SOL4QR). Not yet called by
+!> the solver.
+!>
+!> remesh_solid_interior meshes the body's current shape afresh (meshgen + tri2quad, as the
+!> fluid every step): the PSLG goes through every other current contour node (for a half disk
+!> on the axis closed along the axis between the two poles), a size field per contour segment
+!> gives interior quads about the local contour spacing near the contour that grow inwards, and
+!> the tri2quad midpoints of the contour segments are put exactly on the contour nodes in
+!> between. So the new mesh has the same contour nodes at the same places in the same order
+!> (the FSI interface and contact, keyed on the contour index, are unchanged), a fresh
+!> interior, and its boundary is the old boundary polygon exactly. It becomes the new
+!> reference: x0 = x_built = the current positions.
+!>
+!> transfer_solid_state carries the state onto the new mesh: nodal velocities interpolated
+!> (contour nodes copied), element pressures averaged, and at every new Gauss point the total
+!> left Cauchy-Green tensor b = F_r V0 V0^T F_r^T of the old element there, stored as the left
+!> stretch V0_new = sqrt(b) of the new reference (SOL4QR's VRE): isotropic materials need no
+!> rotation, and with zero displacement on the new mesh SOL4QR sees the old total stretch.
+!> For an incompressible body V0_new is scaled to det V0_new = 1 (the isochoric part of b kept).
+!>
+!> Work files (remesh_solid_interior): <workdir>/solid_remesh.pslg, .tri, .quad and the tools'
+!> log solid_remesh.log; each call overwrites them (the log is removed first), so bodies are
+!> remeshed one after the other in one folder. They are removed when the remesh succeeds and
+!> kept, named in the message, when it fails. A failing tool, a mesh that does not match the
+!> PSLG or an inverted quad give ok = .false. (the caller may go on with the old mesh); only a
+!> malformed tri2quad file is fatal (read_quad_mesh, exit 1).
+module solid_remesh
+  use pakfsi_kinds, only: dp
+  use mesh_types, only: pslg, quad_mesh, solid_mesh
+  use mesh_io, only: write_pslg, read_quad_mesh
+  use mesh_tools, only: try_tool
+  use shell_commands, only: shell_quoted
+  use solid_meshes, only: contour_closed, edge_set_index
+  use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
+  use pak_kernels, only: shp4q
+  implicit none
+  private
+  public :: remesh_solid_interior, transfer_solid_state
+
+  !> What transfer_solid_state had to approximate.
+  type, public :: transfer_stats
+     integer :: n_points = 0                  !< new nodes and Gauss points located in the old mesh
+     integer :: n_outside = 0                 !< of them outside it (clamped to the nearest element)
+     real(dp) :: max_outside = 0.0_dp         !< largest distance of those over the nearest old
+                                              !< element's diameter [-]
+     real(dp) :: max_det_correction = 0.0_dp  !< incompressible: largest |c - 1| of the factors c
+                                              !< that set det V0_new = 1 [-]
+  end type transfer_stats
+
+  character(len=*), parameter :: work_stem = 'solid_remesh'
+  !> Growth of the triangle size away from the contour [m/m] (the fluid's SOLID_GROWTH default).
+  real(dp), parameter :: interior_growth = 0.2_dp
+  !> Largest triangle edge over the mean PSLG contour segment [-]: the interior is at most this
+  !> much coarser than the contour, so it is refined with the contour.
+  real(dp), parameter :: global_size_ratio = 2.0_dp
+  !> Samples of the size field along the axis for the placement of the axis nodes.
+  integer, parameter :: axis_samples = 400
+  !> A contour node read back from the tools may differ from the one written by this fraction of
+  !> the body's extent (written and read with 17 digits: it comes back bit for bit) [-].
+  real(dp), parameter :: roundtrip_tol = 1.0e-12_dp
+  !> A new node or Gauss point outside the old mesh by more than this fraction of the nearest old
+  !> element's diameter is a failure; closer ones are clamped onto that element [-].
+  real(dp), parameter :: outside_tol = 0.1_dp
+  real(dp), parameter :: sqrt3 = 1.73205080756887729352744634150587237_dp
+  !> Gauss abscissae of SOL4QR (2x2 rule, point I = 2 (IG - 1) + JG at (xg(IG), xg(JG))).
+  real(dp), parameter :: xg(2) = [-1.0_dp / sqrt3, 1.0_dp / sqrt3]
+
+contains
+
+  ! ================================================================ remesh
+
+  !> A new mesh of a body in its current shape: same contour nodes (positions, order), fresh
+  !> interior (meshgen + tri2quad in workdir), the same edge-set names, reference = current.
+  !> ok = .false. (new undefined) with the reason in why when the contour cannot be meshed so.
+  subroutine remesh_solid_interior(mesh, x, workdir, context, new, ok, why)
+    type(solid_mesh), intent(in)  :: mesh     !< the body's mesh (contour, edge sets, conn)
+    real(dp), intent(in)          :: x(:,:)   !< (2, mesh%nnode) current node positions [m]
+    character(len=*), intent(in)  :: workdir  !< existing folder for the work files
+    character(len=*), intent(in)  :: context  !< e.g. 'step 12, solid cell', for messages
+    type(solid_mesh), intent(out) :: new      !< the new mesh (x0 = x_built = current) [m]
+    logical, intent(out)          :: ok       !< a valid mesh was made
+    character(len=*), intent(out) :: why      !< reason when not
+    type(pslg) :: g
+    type(quad_mesh) :: q
+    real(dp), allocatable :: xc(:,:)
+    character(len=:), allocatable :: base, log
+    integer :: nseg_contour, estat
+    why = ' '
+    xc = x(:, mesh%contour)
+    call check_contour(mesh, xc, context, ok, why)
+    if (.not. ok) return
+    call build_contour_pslg(xc, contour_closed(mesh), g, nseg_contour)
+    base = trim(workdir)//'/'//work_stem
+    log = base//'.log'
+    call delete_file(log)
+    call write_pslg(base//'.pslg', g)
+    call try_tool('meshgen', shell_quoted(base//'.pslg')//' '//shell_quoted(base//'.tri'), &
+         log, context, ok, why, estat)
+    if (.not. ok) return
+    call try_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad'), &
+         log, context, ok, why, estat)
+    if (.not. ok) return
+    call read_quad_mesh(base//'.quad', q)
+    call place_contour_nodes(q, g, xc, nseg_contour, context, ok, why)
+    if (ok) call check_orientation(q, context, ok, why)
+    if (.not. ok) then
+       why = trim(why)//' (work files '//base//'.*)'
+       return
+    end if
+    call assemble_new_mesh(mesh, q, g, nseg_contour, new, ok, why)
+    if (.not. ok) then
+       why = context//': '//trim(why)
+       return
+    end if
+    call delete_file(base//'.pslg')
+    call delete_file(base//'.tri')
+    call delete_file(base//'.quad')
+    call delete_file(log)
+  end subroutine remesh_solid_interior
+
+  !> The contour must have an even number of segments (the PSLG takes every other node); the
+  !> poles of a half disk must lie on the axis (y = 0 exactly, as the solver prescribes).
+  subroutine check_contour(mesh, xc, context, ok, why)
+    type(solid_mesh), intent(in)  :: mesh      !< the mesh
+    real(dp), intent(in)          :: xc(:,:)   !< (2, ncontour) current contour points [m]
+    character(len=*), intent(in)  :: context   !< for messages
+    logical, intent(out)          :: ok        !< acceptable
+    character(len=*), intent(out) :: why       !< reason when not
+    integer :: nc, nseg
+    nc = size(xc, 2)
+    nseg = nc - 1
+    if (contour_closed(mesh)) nseg = nc
+    ok = modulo(nseg, 2) == 0 .and. nseg >= 4
+    if (.not. ok) then
+       write (why, '(a,i0,a)') context//': the contour has ', nseg, ' segments; a remesh needs '// &
+            'an even number, at least 4'
+       return
+    end if
+    if (.not. contour_closed(mesh)) then
+       ok = xc(2, 1) == 0.0_dp .and. xc(2, nc) == 0.0_dp
+       if (.not. ok) why = context//': the poles of the half disk are not on the axis (y /= 0)'
+    end if
+  end subroutine check_contour
+
+  !> The PSLG of the body: contour nodes 1, 3, 5, ... as nodes 1, 2, 3, ...; contour segment j
+  !> (from node j) has marker j and a refine entry of its own length (so the quads next to it,
+  !> half the triangles' size, have about the local contour spacing), growing inwards; an open
+  !> contour is closed along the axis, from the last pole to the first, by nodes spaced by the
+  !> same size field (marker nseg_contour + 1, no refine entry).
+  subroutine build_contour_pslg(xc, closed, g, nseg_contour)
+    real(dp), intent(in)     :: xc(:,:)       !< (2, ncontour) current contour points [m]
+    logical, intent(in)      :: closed        !< a closed loop (else a half disk on the axis)
+    type(pslg), intent(out)  :: g             !< the graph
+    integer, intent(out)     :: nseg_contour  !< its contour segments (the first ones)
+    real(dp), allocatable :: xp(:,:), h(:), axis(:,:)
+    integer :: nc, m, j, naxis
+    nc = size(xc, 2)
+    if (closed) then
+       m = nc / 2
+       xp = xc(:, 1:nc - 1:2)
+       nseg_contour = m
+    else
+       m = (nc + 1) / 2
+       xp = xc(:, 1:nc:2)
+       nseg_contour = m - 1
+    end if
+    allocate (h(nseg_contour))
+    do j = 1, nseg_contour
+       h(j) = norm2(xp(:, modulo(j, m) + 1) - xp(:, j))
+    end do
+    g%size = global_size_ratio * sum(h) / size(h)
+    naxis = 0
+    if (.not. closed) then
+       call axis_points(xp(:, m), xp(:, 1), xp, h, g%size, axis)
+       naxis = size(axis, 2)
+    end if
+    g%nnode = m + naxis
+    allocate (g%x(2, g%nnode))
+    g%x(:, 1:m) = xp
+    if (naxis > 0) g%x(:, m + 1:) = axis
+    g%nseg = nseg_contour
+    if (.not. closed) g%nseg = nseg_contour + naxis + 1
+    allocate (g%seg(2, g%nseg), g%seg_marker(g%nseg))
+    do j = 1, nseg_contour
+       g%seg(:, j) = [j, modulo(j, m) + 1]
+       g%seg_marker(j) = j
+    end do
+    if (.not. closed) then
+       ! Axis: pole m -> axis nodes m+1, ..., m+naxis -> pole 1.
+       do j = 1, naxis + 1
+          g%seg(:, nseg_contour + j) = [merge(m, m + j - 1, j == 1), &
+               merge(1, m + j, j == naxis + 1)]
+       end do
+       g%seg_marker(nseg_contour + 1:) = nseg_contour + 1
+    end if
+    g%nhole = 0
+    allocate (g%hole(2, 0))
+    g%nrefine = nseg_contour
+    g%refine_marker = [(j, j = 1, nseg_contour)]
+    allocate (g%refine(3, nseg_contour))
+    g%refine(1, :) = h
+    g%refine(2, :) = 0.0_dp
+    g%refine(3, :) = interior_growth
+  end subroutine build_contour_pslg
+
+  !> Nodes strictly between the poles pa and pb on the axis, spaced by the size field of the
+  !> contour segments (equidistributing int ds / h), so the axis edges match the local size.
+  subroutine axis_points(pa, pb, xp, h, h_global, axis)
+    real(dp), intent(in)               :: pa(2), pb(2)  !< first and last pole [m]
+    real(dp), intent(in)               :: xp(:,:)       !< (2, m) PSLG contour nodes [m]
+    real(dp), intent(in)               :: h(:)          !< (m - 1) their segments' sizes [m]
+    real(dp), intent(in)               :: h_global      !< the size cap [m]
+    real(dp), allocatable, intent(out) :: axis(:,:)     !< (2, naxis) the nodes, pa to pb [m]
+    real(dp) :: cum(0:axis_samples), t(0:axis_samples), f0, f1, target, s
+    integer :: i, k, n
+    do i = 0, axis_samples
+       t(i) = real(i, dp) / axis_samples
+    end do
+    f0 = 1.0_dp / size_field(pa, xp, h, h_global)
+    cum(0) = 0.0_dp
+    do i = 1, axis_samples
+       f1 = 1.0_dp / size_field(pa + t(i) * (pb - pa), xp, h, h_global)
+       cum(i) = cum(i - 1) + 0.5_dp * (f0 + f1) * (t(i) - t(i - 1)) * norm2(pb - pa)
+       f0 = f1
+    end do
+    n = max(1, nint(cum(axis_samples)))
+    allocate (axis(2, n - 1))
+    k = 1
+    do i = 1, n - 1
+       target = cum(axis_samples) * real(i, dp) / n
+       do while (cum(k) < target)
+          k = k + 1
+       end do
+       s = t(k - 1) + (t(k) - t(k - 1)) * (target - cum(k - 1)) / (cum(k) - cum(k - 1))
+       axis(:, i) = pa + s * (pb - pa)
+    end do
+  end subroutine axis_points
+
+  !> meshgen's size field of the PSLG at p: min(h_global, min_j h_j + g dist(p, segment j))
+  !> (docs/mesh_formats.md; r_j = 0, g = interior_growth) [m].
+  pure real(dp) function size_field(p, xp, h, h_global) result(hp)
+    real(dp), intent(in) :: p(2)      !< the point [m]
+    real(dp), intent(in) :: xp(:,:)   !< (2, m) PSLG contour nodes [m]
+    real(dp), intent(in) :: h(:)      !< sizes of the segments xp(j) -> xp(j + 1) [m]
+    real(dp), intent(in) :: h_global  !< the cap [m]
+    integer :: j
+    hp = h_global
+    do j = 1, size(h)
+       hp = min(hp, h(j) + interior_growth * &
+            point_segment_distance(p, xp(:, j), xp(:, modulo(j, size(xp, 2)) + 1)))
+    end do
+  end function size_field
+
+  !> Distance from p to the segment a-b [m].
+  pure real(dp) function point_segment_distance(p, a, b) result(d)
+    real(dp), intent(in) :: p(2), a(2), b(2)  !< the point and the segment's ends [m]
+    real(dp) :: t
+    t = max(0.0_dp, min(1.0_dp, dot_product(p - a, b - a) / max(dot_product(b - a, b - a), &
+         tiny(1.0_dp))))
+    d = norm2(p - a - t * (b - a))
+  end function point_segment_distance
+
+  !> Put the contour nodes of the quad mesh exactly at the contour points: the PSLG nodes (which
+  !> come back unchanged) and the tri2quad midpoint of each contour segment's two quad edges
+  !> (moved from the chord onto the contour node between the segment's ends).
+  subroutine place_contour_nodes(q, g, xc, nseg_contour, context, ok, why)
+    type(quad_mesh), intent(inout) :: q             !< tri2quad's mesh (contour nodes set)
+    type(pslg), intent(in)         :: g             !< the PSLG it was made from
+    real(dp), intent(in)           :: xc(:,:)       !< (2, ncontour) contour points [m]
+    integer, intent(in)            :: nseg_contour  !< contour segments (the first in g)
+    character(len=*), intent(in)   :: context       !< for messages
+    logical, intent(out)           :: ok            !< the mesh matches the PSLG
+    character(len=*), intent(out)  :: why           !< reason when not
+    real(dp) :: scale
+    integer :: j, mid
+    why = ' '
+    scale = maxval(abs(xc))
+    ok = q%nnode >= g%nnode .and. q%nedge == 2 * g%nseg
+    if (ok) ok = maxval(abs(q%x(:, 1:g%nnode) - g%x)) <= roundtrip_tol * scale
+    if (.not. ok) then
+       why = context//': tri2quad''s mesh does not start with the PSLG''s nodes and edges'
+       return
+    end if
+    do j = 1, nseg_contour
+       ok = all(q%edge(:, 2 * j - 1) /= 0) .and. q%edge(1, 2 * j - 1) == g%seg(1, j) .and. &
+            q%edge(2, 2 * j) == g%seg(2, j) .and. q%edge(2, 2 * j - 1) == q%edge(1, 2 * j)
+       if (.not. ok) then
+          write (why, '(a,i0,a)') context//': boundary edges of contour segment ', j, &
+               ' not where the format puts them'
+          return
+       end if
+       mid = q%edge(2, 2 * j - 1)
+       q%x(:, g%seg(1, j)) = xc(:, 2 * j - 1)
+       q%x(:, mid) = xc(:, 2 * j)
+    end do
+  end subroutine place_contour_nodes
+
+  !> Every corner of every quad must turn counter-clockwise (positive cross product of its two
+  !> edges) after the contour nodes were placed.
+  subroutine check_orientation(q, context, ok, why)
+    type(quad_mesh), intent(in)   :: q        !< the mesh
+    character(len=*), intent(in)  :: context  !< for messages
+    logical, intent(out)          :: ok       !< no inverted or degenerate corner
+    character(len=*), intent(out) :: why      !< names the first bad element
+    real(dp) :: a(2), b(2), c(2)
+    integer :: e, k
+    ok = .true.
+    why = ' '
+    do e = 1, q%nelem
+       do k = 1, 4
+          a = q%x(:, q%conn(modulo(k, 4) + 1, e)) - q%x(:, q%conn(k, e))
+          b = q%x(:, q%conn(modulo(k + 2, 4) + 1, e)) - q%x(:, q%conn(k, e))
+          if (a(1) * b(2) - a(2) * b(1) > 0.0_dp) cycle
+          ok = .false.
+          c = sum(q%x(:, q%conn(:, e)), dim=2) / 4.0_dp
+          write (why, '(a,i0,a,i0,a,es12.5,a,es12.5,a)') context//': new solid element ', e, &
+               ' inverted at its corner ', k, ' after placing the contour midpoints, centre (', &
+               c(1), ', ', c(2), ') m'
+          return
+       end do
+    end do
+  end subroutine check_orientation
+
+  !> The solid_mesh of the quads: nodes, elements, contour (PSLG node j is contour node 2j - 1,
+  !> the midpoint of segment j contour node 2j), boundary edges (contour edges in contour order
+  !> with the old edge's set, then the axis edges from the last pole to the first, set 'axis';
+  !> the solid on the left of each), reference = current.
+  subroutine assemble_new_mesh(mesh, q, g, nseg_contour, new, ok, why)
+    type(solid_mesh), intent(in)    :: mesh          !< the old mesh (edge sets)
+    type(quad_mesh), intent(in)     :: q             !< the quads, contour nodes placed
+    type(pslg), intent(in)          :: g             !< the PSLG
+    integer, intent(in)             :: nseg_contour  !< contour segments (the first in g)
+    type(solid_mesh), intent(inout) :: new           !< the mesh
+    logical, intent(out)            :: ok            !< every contour edge has an old set
+    character(len=*), intent(out)   :: why           !< reason when not
+    integer, allocatable :: set_after(:)
+    integer :: j, nc, iaxis, ne
+    why = ' '
+    nc = size(mesh%contour)
+    call contour_edge_sets(mesh, set_after, ok)
+    if (.not. ok) then
+       why = 'a contour edge of the old mesh has no edge set'
+       return
+    end if
+    new%nnode = q%nnode
+    new%x0 = q%x
+    new%x_built = q%x
+    new%nelem = q%nelem
+    new%conn = q%conn
+    new%set_names = mesh%set_names
+    allocate (new%contour(nc))
+    do j = 1, nseg_contour
+       new%contour(2 * j - 1) = g%seg(1, j)
+       new%contour(2 * j) = q%edge(2, 2 * j - 1)
+    end do
+    if (.not. contour_closed(mesh)) new%contour(nc) = g%seg(2, nseg_contour)
+    new%nedge = q%nedge
+    allocate (new%edge(2, new%nedge), new%edge_set(new%nedge))
+    do j = 1, 2 * nseg_contour
+       new%edge(:, j) = q%edge(:, j)
+       new%edge_set(j) = set_after(j)
+    end do
+    ne = 2 * nseg_contour
+    if (ne < q%nedge) then
+       iaxis = edge_set_index(mesh, 'axis')
+       new%edge(:, ne + 1:) = q%edge(:, ne + 1:)
+       new%edge_set(ne + 1:) = iaxis
+    end if
+  end subroutine assemble_new_mesh
+
+  !> The edge set of the old boundary edge from contour node k to contour node k + 1 (to node 1
+  !> for k = ncontour of a closed contour); ok = .false. if one of them is missing.
+  subroutine contour_edge_sets(mesh, set_after, ok)
+    type(solid_mesh), intent(in)      :: mesh          !< the old mesh
+    integer, allocatable, intent(out) :: set_after(:)  !< (number of contour edges) set index
+    logical, intent(out)              :: ok            !< all found
+    integer :: cindex(mesh%nnode), e, ka, kb, nc, nedge_c
+    nc = size(mesh%contour)
+    nedge_c = nc - 1
+    if (contour_closed(mesh)) nedge_c = nc
+    allocate (set_after(nedge_c))
+    set_after = 0
+    cindex = 0
+    cindex(mesh%contour) = [(e, e = 1, nc)]
+    do e = 1, mesh%nedge
+       ka = cindex(mesh%edge(1, e))
+       kb = cindex(mesh%edge(2, e))
+       if (ka == 0 .or. kb == 0) cycle
+       if (kb == ka + 1 .or. (nedge_c == nc .and. ka == nc .and. kb == 1)) &
+            set_after(ka) = mesh%edge_set(e)
+    end do
+    ok = all(set_after > 0)
+  end subroutine contour_edge_sets
+
+  !> Remove file path if it exists.
+  subroutine delete_file(path)
+    character(len=*), intent(in) :: path  !< the file
+    integer :: u, ios
+    open (newunit=u, file=path, status='old', iostat=ios)
+    if (ios == 0) close (u, status='delete')
+  end subroutine delete_file
+
+  ! ================================================================ state transfer
+
+  !> Carry a body's state from its old mesh (current positions x0 + u_old) onto a new mesh of
+  !> the same current shape whose reference is that shape (new displacement zero):
+  !>  - v_new: the old velocities interpolated bilinearly at the new nodes (contour nodes, the
+  !>    same points, copied; radial velocity 0 on the axis of an axisymmetric body);
+  !>  - p_new: per new element the volume-weighted mean of the old element pressures at its
+  !>    four Gauss points (the 2x2 quadrature of the L2 projection of the old piecewise-constant
+  !>    field: the old value where the new element lies in one old element, an average of the
+  !>    Q1-P0 checkerboard otherwise; p is an unknown of the next step, this is Newton's start);
+  !>  - vre_new: at each new Gauss point V0_new = sqrt(F_r V0 V0^T F_r^T) of the old element
+  !>    holding it (F_r from its shape functions, with the hoop stretch r/R; V0 the bilinear
+  !>    inter-/extrapolant of its four Gauss-point stretches), scaled for an incompressible body
+  !>    to det V0_new = 1.
+  !> Points outside the old mesh by at most outside_tol of the nearest old element's diameter
+  !> take that element's nearest boundary point (counted in stats); farther ones give ok =
+  !> .false. with the reason in why (outputs then undefined).
+  subroutine transfer_solid_state(old, u_old, v_old, p_old, vre_old, axisymmetric, &
+       incompressible, new, v_new, p_new, vre_new, stats, ok, why)
+    type(solid_mesh), intent(in)       :: old               !< the old mesh (reference x0)
+    real(dp), intent(in)               :: u_old(:,:)        !< (2, old%nnode) displacement [m]
+    real(dp), intent(in)               :: v_old(:,:)        !< (2, old%nnode) velocity [m/s]
+    real(dp), intent(in)               :: p_old(:)          !< (old%nelem) element pressures [Pa]
+    real(dp), intent(in)               :: vre_old(:,:,:,:)  !< (3, 3, 4, old%nelem) V0 [-]
+    logical, intent(in)                :: axisymmetric      !< x axial, y radial (hoop term)
+    logical, intent(in)                :: incompressible    !< set det V0_new = 1
+    type(solid_mesh), intent(in)       :: new               !< the new mesh (reference = current)
+    real(dp), allocatable, intent(out) :: v_new(:,:)        !< (2, new%nnode) velocity [m/s]
+    real(dp), allocatable, intent(out) :: p_new(:)          !< (new%nelem) pressures [Pa]
+    real(dp), allocatable, intent(out) :: vre_new(:,:,:,:)  !< (3, 3, 4, new%nelem) V0 [-]
+    type(transfer_stats), intent(out)  :: stats             !< what was approximated
+    logical, intent(out)               :: ok                !< every point found
+    character(len=*), intent(out)      :: why               !< reason when not
+    type(quad_mesh) :: q
+    type(bucket_grid) :: grid
+    why = ' '
+    q%nnode = old%nnode
+    q%x = old%x0 + u_old
+    q%nelem = old%nelem
+    q%conn = old%conn
+    call build_bucket_grid(q, grid)
+    call transfer_velocity(old, q, grid, v_old, axisymmetric, new, v_new, stats, ok, why)
+    if (.not. ok) return
+    call transfer_gauss_points(old, q, grid, p_old, vre_old, axisymmetric, incompressible, new, &
+         p_new, vre_new, stats, ok, why)
+  end subroutine transfer_solid_state
+
+  !> Velocities at the new nodes: contour node k copied from old contour node k (the same point),
+  !> the others interpolated in the old current mesh q.
+  subroutine transfer_velocity(old, q, grid, v_old, axisymmetric, new, v_new, stats, ok, why)
+    type(solid_mesh), intent(in)         :: old           !< the old mesh (contour)
+    type(quad_mesh), intent(in)          :: q             !< the old mesh in its current positions
+    type(bucket_grid), intent(in)        :: grid          !< q's bucket grid
+    real(dp), intent(in)                 :: v_old(:,:)    !< (2, old%nnode) [m/s]
+    logical, intent(in)                  :: axisymmetric  !< radial velocity 0 on the axis
+    type(solid_mesh), intent(in)         :: new           !< the new mesh
+    real(dp), allocatable, intent(out)   :: v_new(:,:)    !< (2, new%nnode) [m/s]
+    type(transfer_stats), intent(inout)  :: stats         !< located points counted
+    logical, intent(out)                 :: ok            !< every node found
+    character(len=*), intent(out)        :: why           !< reason when not
+    logical :: done(new%nnode)
+    real(dp) :: xi(2)
+    integer :: i, e
+    allocate (v_new(2, new%nnode))
+    ok = .true.
+    why = ' '
+    done = .false.
+    if (size(new%contour) == size(old%contour)) then
+       v_new(:, new%contour) = v_old(:, old%contour)
+       done(new%contour) = .true.
+    end if
+    do i = 1, new%nnode
+       if (done(i)) cycle
+       call locate_clamped(q, grid, new%x0(:, i), 'node', i, stats, e, xi, ok, why)
+       if (.not. ok) return
+       v_new(:, i) = interpolate_nodal(q, e, xi, v_old)
+       if (axisymmetric .and. new%x0(2, i) == 0.0_dp) v_new(2, i) = 0.0_dp
+    end do
+  end subroutine transfer_velocity
+
+  !> Pressures and stretches at the Gauss points of every new element (docs of
+  !> transfer_solid_state).
+  subroutine transfer_gauss_points(old, q, grid, p_old, vre_old, axisymmetric, incompressible, &
+       new, p_new, vre_new, stats, ok, why)
+    type(solid_mesh), intent(in)         :: old               !< the old mesh (reference x0)
+    type(quad_mesh), intent(in)          :: q                 !< the old mesh, current positions
+    type(bucket_grid), intent(in)        :: grid              !< q's bucket grid
+    real(dp), intent(in)                 :: p_old(:)          !< (old%nelem) [Pa]
+    real(dp), intent(in)                 :: vre_old(:,:,:,:)  !< (3, 3, 4, old%nelem) [-]
+    logical, intent(in)                  :: axisymmetric      !< hoop term, r-weighted volumes
+    logical, intent(in)                  :: incompressible    !< det V0_new = 1
+    type(solid_mesh), intent(in)         :: new               !< the new mesh
+    real(dp), allocatable, intent(out)   :: p_new(:)          !< (new%nelem) [Pa]
+    real(dp), allocatable, intent(out)   :: vre_new(:,:,:,:)  !< (3, 3, 4, new%nelem) [-]
+    type(transfer_stats), intent(inout)  :: stats             !< counts and corrections
+    logical, intent(out)                 :: ok                !< every point found
+    character(len=*), intent(out)        :: why               !< reason when not
+    real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), root_det, c
+    integer :: e, ig, jg, igp, eo
+    allocate (p_new(new%nelem), vre_new(3, 3, 4, new%nelem))
+    ok = .true.
+    why = ' '
+    do e = 1, new%nelem
+       xe = new%x0(:, new%conn(:, e))
+       p_new(e) = 0.0_dp
+       wsum = 0.0_dp
+       do ig = 1, 2
+          do jg = 1, 2
+             igp = 2 * (ig - 1) + jg
+             call gauss_point(xe, xg(ig), xg(jg), axisymmetric, xgp, w)
+             call locate_clamped(q, grid, xgp, 'Gauss point of element', e, stats, eo, xi, ok, why)
+             if (.not. ok) return
+             call old_left_cauchy_green(old%x0(:, old%conn(:, eo)), q%x(:, q%conn(:, eo)), &
+                  vre_old(:, :, :, eo), xi, axisymmetric, b, root_det)
+             ok = root_det > 0.0_dp .and. b(3, 3) > 0.0_dp
+             if (.not. ok) then
+                write (why, '(a,i0,a,i0,a)') 'singular stretch at Gauss point ', igp, &
+                     ' of new element ', e, ' (old element inverted or a singular V0 there)'
+                return
+             end if
+             vre_new(:, :, igp, e) = stretch_of(b, root_det, incompressible, axisymmetric, c)
+             stats%max_det_correction = max(stats%max_det_correction, abs(c - 1.0_dp))
+             p_new(e) = p_new(e) + w * p_old(eo)
+             wsum = wsum + w
+          end do
+       end do
+       p_new(e) = p_new(e) / wsum
+    end do
+  end subroutine transfer_gauss_points
+
+  !> Position of the reference point (xi, eta) of an element and its volume weight det J (times
+  !> the radius in axisymmetry).
+  subroutine gauss_point(xe, xi, eta, axisymmetric, x, w)
+    real(dp), intent(in)  :: xe(2, 4)      !< node coordinates [m]
+    real(dp), intent(in)  :: xi, eta       !< reference coordinates [-]
+    logical, intent(in)   :: axisymmetric  !< weight with the radius y
+    real(dp), intent(out) :: x(2)          !< the point [m]
+    real(dp), intent(out) :: w             !< det J [m^2] (times r [m^3])
+    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), jm(2, 2)
+    call shp4q(xi, eta, sn, dnxi, d2nxi)
+    x = matmul(xe, sn)
+    jm = matmul(xe, transpose(dnxi))
+    w = jm(1, 1) * jm(2, 2) - jm(1, 2) * jm(2, 1)
+    if (axisymmetric) w = w * x(2)
+  end subroutine gauss_point
+
+  !> Old element and reference coordinates of point x of the new mesh (in q's current
+  !> positions): located, or else the nearest boundary point of the nearest element when x lies
+  !> within outside_tol of its diameter (counted in stats); ok = .false. beyond that.
+  subroutine locate_clamped(q, grid, x, what, id, stats, e, xi, ok, why)
+    type(quad_mesh), intent(in)         :: q      !< the old mesh, current positions
+    type(bucket_grid), intent(in)       :: grid   !< its bucket grid
+    real(dp), intent(in)                :: x(2)   !< the point [m]
+    character(len=*), intent(in)        :: what   !< 'node' or 'Gauss point of element'
+    integer, intent(in)                 :: id     !< node or element of the new mesh
+    type(transfer_stats), intent(inout) :: stats  !< n_points, n_outside, max_outside
+    integer, intent(out)                :: e      !< old element
+    real(dp), intent(out)               :: xi(2)  !< reference coordinates in it [-]
+    logical, intent(out)                :: ok     !< found (or close enough)
+    character(len=*), intent(out)       :: why    !< reason when not
+    real(dp) :: dist
+    ok = .true.
+    why = ' '
+    stats%n_points = stats%n_points + 1
+    call locate_point(q, grid, x, e, xi)
+    if (e /= 0) return
+    call nearest_element(q, x, e, xi, dist)
+    dist = dist / element_diameter(q, e)
+    stats%n_outside = stats%n_outside + 1
+    stats%max_outside = max(stats%max_outside, dist)
+    if (dist <= outside_tol) return
+    ok = .false.
+    write (why, '(a,a,1x,i0,a,es12.5,a,es12.5,a,es10.3,a,es9.2,a)') 'new mesh ', what, id, &
+         ' at (', x(1), ', ', x(2), ') m lies outside the old mesh by ', dist, &
+         ' of the nearest element''s diameter (more than ', outside_tol, ')'
+  end subroutine locate_clamped
+
+  !> The element of q with the boundary point nearest to x, the reference coordinates of that
+  !> point and its distance (every element is tried: only for the few points outside the mesh).
+  subroutine nearest_element(q, x, e, xi, dist)
+    type(quad_mesh), intent(in) :: q      !< the mesh
+    real(dp), intent(in)        :: x(2)   !< the point [m]
+    integer, intent(out)        :: e      !< the element
+    real(dp), intent(out)       :: xi(2)  !< reference coordinates of its nearest point [-]
+    real(dp), intent(out)       :: dist   !< the distance [m]
+    ! Side k runs from local node k to node k + 1: its reference start and direction.
+    real(dp), parameter :: start(2, 4) = reshape([-1.0_dp, -1.0_dp, 1.0_dp, -1.0_dp, 1.0_dp, &
+         1.0_dp, -1.0_dp, 1.0_dp], [2, 4])
+    real(dp), parameter :: along(2, 4) = reshape([2.0_dp, 0.0_dp, 0.0_dp, 2.0_dp, -2.0_dp, &
+         0.0_dp, 0.0_dp, -2.0_dp], [2, 4])
+    real(dp) :: a(2), b(2), t, d
+    integer :: k, el
+    dist = huge(1.0_dp)
+    e = 1
+    xi = 0.0_dp
+    do el = 1, q%nelem
+       do k = 1, 4
+          a = q%x(:, q%conn(k, el))
+          b = q%x(:, q%conn(modulo(k, 4) + 1, el))
+          t = max(0.0_dp, min(1.0_dp, dot_product(x - a, b - a) / &
+               max(dot_product(b - a, b - a), tiny(1.0_dp))))
+          d = norm2(x - a - t * (b - a))
+          if (d < dist) then
+             dist = d
+             e = el
+             xi = start(:, k) + t * along(:, k)
+          end if
+       end do
+    end do
+  end subroutine nearest_element
+
+  !> Longer diagonal of element e of q [m].
+  pure real(dp) function element_diameter(q, e) result(d)
+    type(quad_mesh), intent(in) :: q  !< the mesh
+    integer, intent(in)         :: e  !< the element
+    d = max(norm2(q%x(:, q%conn(3, e)) - q%x(:, q%conn(1, e))), &
+         norm2(q%x(:, q%conn(4, e)) - q%x(:, q%conn(2, e))))
+  end function element_diameter
+
+  !> Total left Cauchy-Green tensor b = F_r V0 V0^T F_r^T at reference point xi of an old
+  !> element (F_r = dx/dX_r, hoop r/R in axisymmetry; V0 interpolated from its Gauss points);
+  !> the couplings of the third component are zero. Also sqrt(det) of its in-plane block, from
+  !> the factors |det F_r det V0| (no cancellation for a strongly stretched b).
+  subroutine old_left_cauchy_green(xe0, xe, vre, xi, axisymmetric, b, root_det)
+    real(dp), intent(in)  :: xe0(2, 4)     !< reference node coordinates [m]
+    real(dp), intent(in)  :: xe(2, 4)      !< current node coordinates [m]
+    real(dp), intent(in)  :: vre(3, 3, 4)  !< stretches at its Gauss points [-]
+    real(dp), intent(in)  :: xi(2)         !< the point [-]
+    logical, intent(in)   :: axisymmetric  !< hoop term
+    real(dp), intent(out) :: b(3, 3)       !< b [-]
+    real(dp), intent(out) :: root_det      !< sqrt(b11 b22 - b12 b21) [-]
+    real(dp) :: fr(3, 3), v0(3, 3), a(3, 3)
+    fr = deformation_gradient(xe0, xe, xi, axisymmetric)
+    v0 = interpolated_stretch(vre, xi)
+    a = matmul(fr, v0)
+    b = matmul(a, transpose(a))
+    root_det = abs((fr(1, 1) * fr(2, 2) - fr(1, 2) * fr(2, 1)) * &
+         (v0(1, 1) * v0(2, 2) - v0(1, 2) * v0(2, 1)))
+  end subroutine old_left_cauchy_green
+
+  !> F_r = dx/dX_r at reference point xi of a quad (3x3; F(3,3) = r/R in axisymmetry, the
+  !> radial derivative on the axis itself; 1 in plane strain).
+  function deformation_gradient(xe0, xe, xi, axisymmetric) result(f)
+    real(dp), intent(in) :: xe0(2, 4)     !< reference node coordinates [m]
+    real(dp), intent(in) :: xe(2, 4)      !< current node coordinates [m]
+    real(dp), intent(in) :: xi(2)         !< the point [-]
+    logical, intent(in)  :: axisymmetric  !< hoop term
+    real(dp) :: f(3, 3)                   !< F_r [-]
+    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), j0(2, 2), j1(2, 2), j0inv(2, 2), det0, r0
+    call shp4q(xi(1), xi(2), sn, dnxi, d2nxi)
+    j0 = matmul(xe0, transpose(dnxi))
+    j1 = matmul(xe, transpose(dnxi))
+    det0 = j0(1, 1) * j0(2, 2) - j0(1, 2) * j0(2, 1)
+    j0inv = reshape([j0(2, 2), -j0(2, 1), -j0(1, 2), j0(1, 1)], [2, 2]) / det0
+    f = 0.0_dp
+    f(1:2, 1:2) = matmul(j1, j0inv)
+    f(3, 3) = 1.0_dp
+    if (axisymmetric) then
+       r0 = dot_product(sn, xe0(2, :))
+       if (r0 > 0.0_dp) then
+          f(3, 3) = dot_product(sn, xe(2, :)) / r0
+       else
+          f(3, 3) = f(2, 2)
+       end if
+    end if
+  end function deformation_gradient
+
+  !> Bilinear inter-/extrapolation of the four Gauss-point stretches to reference point xi
+  !> (SOL4QR's order: point 2 (IG - 1) + JG at (xg(IG), xg(JG))).
+  pure function interpolated_stretch(vre, xi) result(v)
+    real(dp), intent(in) :: vre(3, 3, 4)  !< stretches at the Gauss points [-]
+    real(dp), intent(in) :: xi(2)         !< the point [-]
+    real(dp) :: v(3, 3)                   !< the stretch there [-]
+    real(dp) :: s(2)
+    integer :: ig, jg
+    s = sqrt3 * xi
+    v = 0.0_dp
+    do ig = 1, 2
+       do jg = 1, 2
+          v = v + 0.25_dp * (1.0_dp + sign(1.0_dp, xg(ig)) * s(1)) * &
+               (1.0_dp + sign(1.0_dp, xg(jg)) * s(2)) * vre(:, :, 2 * (ig - 1) + jg)
+       end do
+    end do
+  end function interpolated_stretch
+
+  !> V = sqrt(b) (in-plane block: the closed-form root (b + d I) / sqrt(tr b + 2 d), d =
+  !> sqrt(det b), made exactly symmetric; the third component: sqrt(b33)). Incompressible: V
+  !> scaled by c to det V = 1 (axisymmetric: all of V, c = det^(-1/3), which keeps the isochoric
+  !> part of b; plane strain: the in-plane block, c = det^(-1/2), the out-of-plane stretch stays
+  !> 1). c = 1 otherwise.
+  function stretch_of(b, root_det, incompressible, axisymmetric, c) result(v)
+    real(dp), intent(in)  :: b(3, 3)         !< left Cauchy-Green tensor [-]
+    real(dp), intent(in)  :: root_det        !< sqrt of the det of its in-plane block [-]
+    logical, intent(in)   :: incompressible  !< set det V = 1
+    logical, intent(in)   :: axisymmetric    !< scale the hoop stretch too
+    real(dp), intent(out) :: c               !< the factor applied [-]
+    real(dp) :: v(3, 3)                      !< V [-]
+    real(dp) :: s, off, det2
+    s = sqrt(b(1, 1) + b(2, 2) + 2.0_dp * root_det)
+    off = 0.5_dp * (b(1, 2) + b(2, 1)) / s
+    v = 0.0_dp
+    v(1, 1) = (b(1, 1) + root_det) / s
+    v(2, 2) = (b(2, 2) + root_det) / s
+    v(1, 2) = off
+    v(2, 1) = off
+    v(3, 3) = sqrt(b(3, 3))
+    c = 1.0_dp
+    if (.not. incompressible) return
+    det2 = v(1, 1) * v(2, 2) - v(1, 2) * v(2, 1)
+    if (axisymmetric) then
+       c = (det2 * v(3, 3))**(-1.0_dp / 3.0_dp)
+       v = c * v
+    else
+       c = 1.0_dp / sqrt(det2)
+       v(1:2, 1:2) = c * v(1:2, 1:2)
+    end if
+  end function stretch_of
+end module solid_remesh
