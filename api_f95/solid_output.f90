@@ -6,7 +6,7 @@ module solid_output
   use model_types, only: model, geom_axisymmetric
   use mesh_types, only: solid_mesh
   use solid_problem, only: solid_state, solid_body, solid_kernel_options
-  use pak_kernels, only: sol4vl, sol4st
+  use pak_kernels, only: sol4vl, sol4sr
   use results_hdf5, only: results_add_mesh, results_has_mesh, results_node_field, results_cell_field
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
@@ -203,8 +203,9 @@ contains
          call solid_kernel_options(m, m%solids(b), prm, iopt)
          allocate (sig(4, mesh%nelem), detf(1, mesh%nelem))
          do e = 1, mesh%nelem
-            call sol4st(mesh%x0(:, mesh%conn(:, e)), body%u(:, mesh%conn(:, e)), &
-                 body%v(:, mesh%conn(:, e)), body%p(e), prm, iopt, sg, detf(1, e), ierr)
+            call sol4sr(mesh%x0(:, mesh%conn(:, e)), body%u(:, mesh%conn(:, e)), &
+                 body%v(:, mesh%conn(:, e)), body%p(e), prm, iopt, body%vre(:, :, :, e), sg, &
+                 detf(1, e), ierr)
             if (ierr /= 0) call fatal_error('write_solid_fields', 'stress recovery failed in '// &
                  'element of '//name, exit_numerical)
             sig(:, e) = sg

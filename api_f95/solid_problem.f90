@@ -13,7 +13,7 @@ module solid_problem
   use model_types, only: model, solid_spec, geom_axisymmetric, form_incompressible, name_len
   use mesh_types, only: solid_mesh
   use solid_meshes, only: build_solid_mesh, contour_closed
-  use pak_kernels, only: sol4q, flu2tr, edg2pr
+  use pak_kernels, only: sol4qr, flu2tr, edg2pr
   use fluid_dofs, only: ramp_factor
   use linear_solver, only: sparse_solver, solver_factorize
   use newton_solver, only: nonlinear_system
@@ -25,7 +25,7 @@ module solid_problem
   private
   public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
   public :: solid_refresh_contacts, contact_positions
-  public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations
+  public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations, set_identity_stretches
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
   integer, parameter :: nen = 4, ndim = 2
@@ -40,6 +40,9 @@ module solid_problem
      real(dp), allocatable :: u_t(:,:), v_t(:,:)  !< (2, nnode) at the start of the step
      real(dp), allocatable :: p(:)                !< (nelem) element mean stress PE = -p [Pa] (incompressible)
      real(dp), allocatable :: p_t(:)              !< (nelem) at the start of the step
+     real(dp), allocatable :: vre(:,:,:,:)        !< (3, 3, 4, nelem) reference stretch V0 at each
+                                                  !< Gauss point (SOL4QR): the identity for a
+                                                  !< mesh as built; set by a remesh (solid_remesh)
      real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
      real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
      real(dp), allocatable :: resid_abs(:,:)      !< (2, nnode) sums of |element contributions|
@@ -102,7 +105,7 @@ contains
        allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
             s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
             s%bodies(b)%resid_abs(ndim, n), s%bodies(b)%f_ext(ndim, n), &
-            s%bodies(b)%p(ne), s%bodies(b)%p_t(ne))
+            s%bodies(b)%p(ne), s%bodies(b)%p_t(ne), s%bodies(b)%vre(3, 3, 4, ne))
        s%bodies(b)%u = 0.0_dp
        s%bodies(b)%v = 0.0_dp
        s%bodies(b)%u_t = 0.0_dp
@@ -110,6 +113,7 @@ contains
        s%bodies(b)%f_t = 0.0_dp
        s%bodies(b)%p = 0.0_dp
        s%bodies(b)%p_t = 0.0_dp
+       call set_identity_stretches(s%bodies(b)%vre)
        s%bodies(b)%f_ext = 0.0_dp
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
@@ -571,7 +575,8 @@ contains
           ve(:, a) = body%v(:, body%mesh%conn(a, e))
           dve(2 * a - 1:2 * a) = body%v(:, body%mesh%conn(a, e)) - body%v_t(:, body%mesh%conn(a, e))
        end do
-       call sol4q(xe0, ue, ve, body%p(e), prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+       call sol4qr(xe0, ue, ve, body%p(e), prm, iopt, body%vre(:, :, :, e), fint, sku, skv, sm, fb, &
+            gvol, cvol, ierr)
        if (ierr /= 0) then
           write (bad, '(a,i0,a,a,a,a)') 'solid element ', e, ' of ', &
                trim(s%m%solids(body%spec)%name), ': ', trim(sol4q_error_text(ierr))
@@ -616,13 +621,23 @@ contains
     case (2)
        text = 'bad element options (IOPT)'
     case (3)
-       text = 'bad material parameters (E, nu, rho0 or eta)'
+       text = 'bad material parameters (E, nu, rho0 or eta) or reference stretch'
     case (4)
        text = 'axisymmetric element with R <= 0 at a Gauss point'
     case default
-       text = 'SOL4Q failed'
+       text = 'SOL4QR failed'
     end select
   end function sol4q_error_text
+
+  !> The reference stretches of a mesh as built (stress-free): V0 = I at every Gauss point.
+  pure subroutine set_identity_stretches(vre)
+    real(dp), intent(out) :: vre(:,:,:,:)  !< (3, 3, 4, nelem) reference stretches [-]
+    integer :: i
+    vre = 0.0_dp
+    do i = 1, 3
+       vre(i, i, :, :) = 1.0_dp
+    end do
+  end subroutine set_identity_stretches
 
   !> Dead tractions (reference edges) and follower pressures (current edges) on edge sets.
   subroutine add_edge_loads(s, body, forces_only)

@@ -88,6 +88,13 @@ contains
     logical :: ok_t, take_target
     character(len=len(why)) :: why_t
     integer :: nn
+    method = 'Laplace'
+    if (has_reference_stretch(body)) then
+       ok = .false.
+       why = 'its mesh carries reference stretches (remeshed): rezoning needs a stress-free '// &
+            'reference'
+       return
+    end if
     nn = body%mesh%nnode
     allocate (x_old(2, nn), on_contour(nn))
     x_old = body%mesh%x0 + body%u
@@ -123,6 +130,20 @@ contains
     body%v = v_new
     body%v_t = v_new
   end subroutine rezone_body
+
+  !> True if the body's elements carry a reference stretch other than the identity (after a
+  !> remesh, solid_remesh): the rezone moves material coordinates and assumes none.
+  pure logical function has_reference_stretch(body) result(yes)
+    type(solid_body), intent(in) :: body  !< the body
+    integer :: i, j
+    yes = .false.
+    if (.not. allocated(body%vre)) return
+    do j = 1, 3
+       do i = 1, 3
+          yes = yes .or. any(body%vre(i, j, :, :) /= merge(1.0_dp, 0.0_dp, i == j))
+       end do
+    end do
+  end function has_reference_stretch
 
   !> Laplace smoothing after the contour's move; a smaller move of the contour nodes, or fewer
   !> sweeps, where the full ones fail check_candidate.
