@@ -5,9 +5,10 @@ module pakf77_test_kit
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl
-  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh
+  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation
 
   integer, parameter :: dp = kind(1.0d0)
+  real(dp), parameter :: pi = 3.14159265358979324_dp
   integer, parameter :: nopt = 8   !< length of IOPT
   integer, parameter :: nprm = 8   !< length of PRM
   !> Nodal mesh velocity WE of FLU4Q on a fixed (Eulerian) mesh [m/s].
@@ -88,6 +89,33 @@ contains
     real(dp), intent(out) :: xe(2,4)   !< node coordinates [m]
     xe = reshape([0.0_dp, 0.3_dp,  1.2_dp, 0.5_dp,  0.9_dp, 1.4_dp,  0.1_dp, 1.0_dp], [2,4])
   end subroutine distorted_quad
+
+  !> A strongly deformed element state: u = (F0 - I) X + a quadratic part + a translation,
+  !> F0 = R(40 deg) [2 0.5; 0.1 1.2]; v a non-uniform velocity field (solid tangent tests).
+  subroutine strong_state(xe0, ue, ve)
+    real(dp), intent(in) :: xe0(2,4)     !< reference coordinates [m]
+    real(dp), intent(out) :: ue(2,4)     !< nodal displacements [m]
+    real(dp), intent(out) :: ve(2,4)     !< nodal velocities [m/s]
+    real(dp) :: f0(2,2), rot(2,2)
+    integer :: a
+    rot = rotation(40.0_dp)
+    f0 = matmul(rot, reshape([2.0_dp, 0.1_dp, 0.5_dp, 1.2_dp], [2,2]))
+    do a = 1, 4
+      ue(:,a) = matmul(f0, xe0(:,a)) - xe0(:,a)
+      ue(1,a) = ue(1,a) + 0.15_dp*xe0(2,a)**2 - 0.2_dp
+      ue(2,a) = ue(2,a) - 0.1_dp*xe0(1,a)*xe0(2,a) + 0.8_dp
+      ve(1,a) = 0.4_dp + 0.3_dp*xe0(1,a) - 0.5_dp*xe0(2,a)**2
+      ve(2,a) = -0.2_dp + 0.6_dp*xe0(1,a)*xe0(2,a) + 0.1_dp*a
+    end do
+  end subroutine strong_state
+
+  !> 2x2 rotation by deg degrees.
+  pure function rotation(deg) result(rot)
+    real(dp), intent(in) :: deg          !< angle [deg]
+    real(dp) :: rot(2,2)
+    rot = reshape([cos(deg*pi/180.0_dp), sin(deg*pi/180.0_dp), &
+                   -sin(deg*pi/180.0_dp), cos(deg*pi/180.0_dp)], [2,2])
+  end function rotation
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

@@ -10,14 +10,13 @@ program test_sol4q_tangent
   real(dp), parameter :: vel_step = 1.0e-2_dp     ! FD step in VE (FINT is linear in VE)
   real(dp), parameter :: tol_rel = 1.0e-6_dp      ! tolerance relative to max|K|
   real(dp), parameter :: young = 1.0e3_dp, eta = 50.0_dp, rho0 = 1.0e3_dp, pe = 300.0_dp
-  real(dp), parameter :: pi = 3.14159265358979324_dp
   real(dp), parameter :: nus(2) = [0.3_dp, 0.49_dp]
   real(dp) :: xe0(2,4), ue(2,4), ve(2,4), prm(nprm), worst
   integer :: iopt(nopt), imat, iaxi, iform, inu, nfail, ncomb
   character(len=80) :: label
 
   call distorted_quad(xe0)
-  call element_state(xe0, ue, ve)
+  call strong_state(xe0, ue, ve)
   nfail = 0
   ncomb = 0
   worst = 0.0_dp
@@ -53,27 +52,6 @@ program test_sol4q_tangent
   write(*,'(a)') 'PASS'
 
 contains
-
-  !> Strongly deformed state: u = (F0 - I) X + quadratic part + translation; v a non-uniform
-  !> velocity field.
-  subroutine element_state(xe0, ue, ve)
-    real(dp), intent(in) :: xe0(2,4)     !< reference coordinates [m]
-    real(dp), intent(out) :: ue(2,4)     !< nodal displacements [m]
-    real(dp), intent(out) :: ve(2,4)     !< nodal velocities [m/s]
-    real(dp) :: rot(2,2), f0(2,2), c, s
-    integer :: a
-    c = cos(40.0_dp*pi/180.0_dp)
-    s = sin(40.0_dp*pi/180.0_dp)
-    rot = reshape([c, s, -s, c], [2,2])
-    f0 = matmul(rot, reshape([2.0_dp, 0.1_dp, 0.5_dp, 1.2_dp], [2,2]))
-    do a = 1, 4
-      ue(:,a) = matmul(f0, xe0(:,a)) - xe0(:,a)
-      ue(1,a) = ue(1,a) + 0.15_dp*xe0(2,a)**2 - 0.2_dp
-      ue(2,a) = ue(2,a) - 0.1_dp*xe0(1,a)*xe0(2,a) + 0.8_dp
-      ve(1,a) = 0.4_dp + 0.3_dp*xe0(1,a) - 0.5_dp*xe0(2,a)**2
-      ve(2,a) = -0.2_dp + 0.6_dp*xe0(1,a)*xe0(2,a) + 0.1_dp*a
-    end do
-  end subroutine element_state
 
   !> Check SKU, SKV (and GVOL for the incompressible formulation) of one combination.
   subroutine check_combination(label, xe0, ue, ve, prm, iopt, nfail, worst)

@@ -46,7 +46,6 @@ program test_sol4qr_prestretch
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
   real(dp), parameter :: vel_step = 1.0e-2_dp     ! FD step in VE (FINT is linear in VE)
   real(dp), parameter :: young = 1.0e3_dp, eta = 50.0_dp, rho0 = 1.0e3_dp, pe = 300.0_dp
-  real(dp), parameter :: pi = 3.14159265358979324_dp
   integer :: nfail
 
   nfail = 0
@@ -73,33 +72,6 @@ contains
     iopt = 0
     iopt(1:3) = [imat, iaxi, iform]
   end subroutine combination
-
-  !> Strongly deformed state of test_sol4q_tangent: u = (F0 - I) X + quadratic part +
-  !> translation, F0 = R(40 deg) [2 0.5; 0.1 1.2]; v non-uniform.
-  subroutine strong_state(xe0, ue, ve)
-    real(dp), intent(in) :: xe0(2,4)     !< reference coordinates [m]
-    real(dp), intent(out) :: ue(2,4)     !< nodal displacements [m]
-    real(dp), intent(out) :: ve(2,4)     !< nodal velocities [m/s]
-    real(dp) :: f0(2,2), rot(2,2)
-    integer :: a
-    rot = rotation(40.0_dp)
-    f0 = matmul(rot, reshape([2.0_dp, 0.1_dp, 0.5_dp, 1.2_dp], [2,2]))
-    do a = 1, 4
-      ue(:,a) = matmul(f0, xe0(:,a)) - xe0(:,a)
-      ue(1,a) = ue(1,a) + 0.15_dp*xe0(2,a)**2 - 0.2_dp
-      ue(2,a) = ue(2,a) - 0.1_dp*xe0(1,a)*xe0(2,a) + 0.8_dp
-      ve(1,a) = 0.4_dp + 0.3_dp*xe0(1,a) - 0.5_dp*xe0(2,a)**2
-      ve(2,a) = -0.2_dp + 0.6_dp*xe0(1,a)*xe0(2,a) + 0.1_dp*a
-    end do
-  end subroutine strong_state
-
-  !> 2x2 rotation by deg degrees.
-  function rotation(deg) result(rot)
-    real(dp), intent(in) :: deg          !< angle [deg]
-    real(dp) :: rot(2,2)
-    rot = reshape([cos(deg*pi/180.0_dp), sin(deg*pi/180.0_dp), &
-                   -sin(deg*pi/180.0_dp), cos(deg*pi/180.0_dp)], [2,2])
-  end function rotation
 
   !> Identity stretches at the four Gauss points.
   subroutine identity_stretch(vre)
