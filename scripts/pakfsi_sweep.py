@@ -197,14 +197,19 @@ def keep_stderr_tail(stderr_path, lines=STDERR_TAIL_LINES):
     return "".join(tail)
 
 
-def read_summary(run_dir):
-    """summary.json of a run folder as a dict, or None if missing or unreadable."""
+def read_json(path):
+    """A JSON file holding an object, as a dict; None if missing, unreadable or not an object."""
     try:
-        with open(os.path.join(run_dir, "summary.json"), "r", encoding="utf-8") as handle:
+        with open(path, "r", encoding="utf-8") as handle:
             data = json.load(handle)
     except (OSError, ValueError):
         return None
     return data if isinstance(data, dict) else None
+
+
+def read_summary(run_dir):
+    """summary.json of a run folder as a dict, or None if missing or unreadable."""
+    return read_json(os.path.join(run_dir, "summary.json"))
 
 
 def write_json(path, data):
@@ -323,11 +328,8 @@ class Sweep:
 
     def case_record(self, index):
         """The stored record of a case (case.json), or a 'pending' one if it never ran."""
-        try:
-            with open(os.path.join(self.case_dir(index), CASE_RECORD), "r",
-                      encoding="utf-8") as handle:
-                record = json.load(handle)
-        except (OSError, ValueError):
+        record = read_json(os.path.join(self.case_dir(index), CASE_RECORD))
+        if record is None:
             return {"case": index, "status": "pending", "exit_code": None, "wall_s": None}
         if record.get("status") == "ok" and not self.is_complete(index):
             record["status"] = "incomplete"
@@ -583,12 +585,8 @@ class PakfsiRunner:
             return None, None
         for name in names:
             folder = os.path.join(self.out_dir, name)
-            try:
-                with open(os.path.join(folder, RUN_RECORD), "r", encoding="utf-8") as handle:
-                    record = json.load(handle)
-            except (OSError, ValueError):
-                continue
-            if isinstance(record, dict) and all(record.get(k) == v for k, v in fingerprint.items()):
+            record = read_json(os.path.join(folder, RUN_RECORD))
+            if record is not None and all(record.get(k) == v for k, v in fingerprint.items()):
                 return folder, record
         return None, None
 
