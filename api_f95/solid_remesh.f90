@@ -33,7 +33,8 @@ module solid_remesh
   use shell_commands, only: shell_quoted
   use solid_meshes, only: contour_closed, edge_set_index
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
-  use pak_kernels, only: shp4q
+  use pak_kernels, only: shp4q, jac4q
+  use boundary_geometry, only: segment_distance
   implicit none
   private
   public :: remesh_solid_interior, transfer_solid_state
@@ -248,18 +249,9 @@ contains
     hp = h_global
     do j = 1, size(h)
        hp = min(hp, h(j) + interior_growth * &
-            point_segment_distance(p, xp(:, j), xp(:, modulo(j, size(xp, 2)) + 1)))
+            segment_distance(p, xp(:, j), xp(:, modulo(j, size(xp, 2)) + 1)))
     end do
   end function size_field
-
-  !> Distance from p to the segment a-b [m].
-  pure real(dp) function point_segment_distance(p, a, b) result(d)
-    real(dp), intent(in) :: p(2), a(2), b(2)  !< the point and the segment's ends [m]
-    real(dp) :: t
-    t = max(0.0_dp, min(1.0_dp, dot_product(p - a, b - a) / max(dot_product(b - a, b - a), &
-         tiny(1.0_dp))))
-    d = norm2(p - a - t * (b - a))
-  end function point_segment_distance
 
   !> Put the contour nodes of the quad mesh exactly at the contour points: the PSLG nodes (which
   !> come back unchanged) and the tri2quad midpoint of each contour segment's two quad edges
@@ -539,11 +531,11 @@ contains
     logical, intent(in)   :: axisymmetric  !< weight with the radius y
     real(dp), intent(out) :: x(2)          !< the point [m]
     real(dp), intent(out) :: w             !< det J [m^2] (times r [m^3])
-    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), jm(2, 2)
+    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), dnx(2, 4), d2nx(3, 4)
+    integer :: ierr
     call shp4q(xi, eta, sn, dnxi, d2nxi)
     x = matmul(xe, sn)
-    jm = matmul(xe, transpose(dnxi))
-    w = jm(1, 1) * jm(2, 2) - jm(1, 2) * jm(2, 1)
+    call jac4q(xe, dnxi, d2nxi, dnx, d2nx, w, ierr)
     if (axisymmetric) w = w * x(2)
   end subroutine gauss_point
 
@@ -642,21 +634,21 @@ contains
   end subroutine old_left_cauchy_green
 
   !> F_r = dx/dX_r at reference point xi of a quad (3x3; F(3,3) = r/R in axisymmetry, the
-  !> radial derivative on the axis itself; 1 in plane strain).
+  !> radial derivative on the axis itself; 1 in plane strain); zero if the reference element is
+  !> degenerate there (the caller then reports a singular stretch).
   function deformation_gradient(xe0, xe, xi, axisymmetric) result(f)
     real(dp), intent(in) :: xe0(2, 4)     !< reference node coordinates [m]
     real(dp), intent(in) :: xe(2, 4)      !< current node coordinates [m]
     real(dp), intent(in) :: xi(2)         !< the point [-]
     logical, intent(in)  :: axisymmetric  !< hoop term
     real(dp) :: f(3, 3)                   !< F_r [-]
-    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), j0(2, 2), j1(2, 2), j0inv(2, 2), det0, r0
+    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), dnx(2, 4), d2nx(3, 4), det0, r0
+    integer :: ierr
     call shp4q(xi(1), xi(2), sn, dnxi, d2nxi)
-    j0 = matmul(xe0, transpose(dnxi))
-    j1 = matmul(xe, transpose(dnxi))
-    det0 = j0(1, 1) * j0(2, 2) - j0(1, 2) * j0(2, 1)
-    j0inv = reshape([j0(2, 2), -j0(2, 1), -j0(1, 2), j0(1, 1)], [2, 2]) / det0
+    call jac4q(xe0, dnxi, d2nxi, dnx, d2nx, det0, ierr)
     f = 0.0_dp
-    f(1:2, 1:2) = matmul(j1, j0inv)
+    if (ierr /= 0) return
+    f(1:2, 1:2) = matmul(xe, transpose(dnx))
     f(3, 3) = 1.0_dp
     if (axisymmetric) then
        r0 = dot_product(sn, xe0(2, :))
