@@ -103,7 +103,6 @@ contains
     quality_old = [worst_corner(body%mesh%conn, x_old), worst_corner(body%mesh%conn, body%mesh%x0)]
     call laplace_candidate(body, x_old, on_contour, move_contour, quality_old, x_new, mat_new, &
          v_new, ok, why)
-    method = 'Laplace'
     ok_t = .false.
     why_t = 'not tried'
     if (best) call target_candidate(body, x_old, on_contour, move_contour, quality_old, x_t, &
