@@ -4,8 +4,8 @@ module pakf77_test_kit
   implicit none
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
-  public :: sol4q, sol4st, sol4vl
-  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation
+  public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
+  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -65,6 +65,20 @@ module pakf77_test_kit
       real(dp), intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
       integer, intent(out) :: ierr
     end subroutine sol4q
+    subroutine sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
+      integer, intent(in) :: iopt(8)
+      real(dp), intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
+      integer, intent(out) :: ierr
+    end subroutine sol4qr
+    subroutine sol4sr(xe0, ue, ve, pe, prm, iopt, vre, sig, detf, ierr)
+      import :: dp
+      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
+      integer, intent(in) :: iopt(8)
+      real(dp), intent(out) :: sig(4), detf
+      integer, intent(out) :: ierr
+    end subroutine sol4sr
     subroutine sol4st(xe0, ue, ve, pe, prm, iopt, sig, detf, ierr)
       import :: dp
       real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8)
@@ -116,6 +130,78 @@ contains
     rot = reshape([cos(deg*pi/180.0_dp), sin(deg*pi/180.0_dp), &
                    -sin(deg*pi/180.0_dp), cos(deg*pi/180.0_dp)], [2,2])
   end function rotation
+
+  !> Identity stretches at the four Gauss points (SOL4QR on a stress-free reference = SOL4Q).
+  subroutine identity_stretch(vre)
+    real(dp), intent(out) :: vre(3,3,4)  !< V0 = I [-]
+    integer :: g, i
+    vre = 0.0_dp
+    do g = 1, 4
+      do i = 1, 3
+        vre(i,i,g) = 1.0_dp
+      end do
+    end do
+  end subroutine identity_stretch
+
+  !> Relative errors of the tangents of SOL4QR at one state against central differences:
+  !> e(1) SKU = dFINT/dUE, e(2) SKV = dFINT/dVE (elastic materials: |SKV| + |FD| relative to
+  !> SKU, both must vanish), e(3) GVOL = dCVOL/dUE and e(4) GVOL = dFINT/dPE (incompressible
+  !> formulation only, else 0), each max|K - K_fd| / max|K|; also the mass matrix of the state.
+  subroutine fd_tangent_errors(xe0, ue, ve, pe, prm, iopt, vre, rel_step, vel_step, e, sm, ierr)
+    real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4)  !< reference [m], state [m, m/s]
+    real(dp), intent(in) :: pe, prm(8), vre(3,3,4)      !< pressure [Pa], parameters, V0 [-]
+    integer, intent(in) :: iopt(8)                      !< options
+    real(dp), intent(in) :: rel_step                    !< FD step in UE and PE, relative [-]
+    real(dp), intent(in) :: vel_step                    !< FD step in VE, relative [-]
+    real(dp), intent(out) :: e(4)                       !< relative errors [-]
+    real(dp), intent(out) :: sm(8,8)                    !< SM at the state [kg/m; kg/rad]
+    integer, intent(out) :: ierr                        !< IERR of SOL4QR at the state
+    real(dp) :: fint(8), sku(8,8), skv(8,8), fb(8), gvol(8), cvol, smd(8,8)
+    real(dp) :: fp(8), fm(8), kd(8,8), ks(8,8), kv(8,8), gd(8), gp(8), cp, cm, up(2,4), um(2,4)
+    real(dp) :: dlt
+    integer :: m, a, i, ierr2
+    e = 0.0_dp
+    call sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+    if (ierr /= 0) return
+    do m = 1, 8
+      a = (m + 1)/2
+      i = m - 2*(a - 1)
+      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
+      up = ue
+      um = ue
+      up(i,a) = ue(i,a) + dlt
+      um(i,a) = ue(i,a) - dlt
+      call sol4qr(xe0, up, ve, pe, prm, iopt, vre, fp, ks, kv, smd, fb, gp, cp, ierr2)
+      call sol4qr(xe0, um, ve, pe, prm, iopt, vre, fm, ks, kv, smd, fb, gp, cm, ierr2)
+      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
+      gd(m) = (cp - cm)/(2.0_dp*dlt)
+    end do
+    e(1) = maxval(abs(kd - sku))/maxval(abs(sku))
+    if (iopt(3) == 2) e(3) = maxval(abs(gd - gvol))/maxval(abs(gvol))
+    do m = 1, 8
+      a = (m + 1)/2
+      i = m - 2*(a - 1)
+      dlt = vel_step*max(abs(ve(i,a)), 1.0_dp)
+      up = ve
+      um = ve
+      up(i,a) = ve(i,a) + dlt
+      um(i,a) = ve(i,a) - dlt
+      call sol4qr(xe0, ue, up, pe, prm, iopt, vre, fp, ks, kv, smd, fb, gp, cp, ierr2)
+      call sol4qr(xe0, ue, um, pe, prm, iopt, vre, fm, ks, kv, smd, fb, gp, cm, ierr2)
+      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
+    end do
+    if (iopt(1) == 3) then
+      e(2) = maxval(abs(kd - skv))/maxval(abs(skv))
+    else
+      e(2) = (maxval(abs(kd)) + maxval(abs(skv)))/maxval(abs(sku))
+    end if
+    if (iopt(3) == 2) then
+      dlt = rel_step*abs(pe)
+      call sol4qr(xe0, ue, ve, pe + dlt, prm, iopt, vre, fp, ks, kv, smd, fb, gp, cp, ierr2)
+      call sol4qr(xe0, ue, ve, pe - dlt, prm, iopt, vre, fm, ks, kv, smd, fb, gp, cm, ierr2)
+      e(4) = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
+    end if
+  end subroutine fd_tangent_errors
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

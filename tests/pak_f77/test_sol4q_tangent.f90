@@ -3,6 +3,8 @@
 !> for every material x geometry x formulation (and nu = 0.3, 0.49 for the compressible ones):
 !> SKU = dFINT/dUE, SKV = dFINT/dVE, and for the incompressible formulation GVOL = dCVOL/dUE and
 !> GVOL = dFINT/dPE. Reference: exact derivatives. Pass: max|K - K_fd| <= 1e-6 max|K| per matrix.
+!> The element is called as SOL4QR with identity stretches (pakf77_test_kit.fd_tangent_errors),
+!> which is SOL4Q bit for bit (test_sol4qr_prestretch check 1).
 program test_sol4q_tangent
   use pakf77_test_kit
   implicit none
@@ -60,64 +62,21 @@ contains
     integer, intent(in) :: iopt(8)             !< SOL4Q options
     integer, intent(inout) :: nfail            !< failure counter
     real(dp), intent(inout) :: worst           !< worst relative error so far
-    real(dp) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
-    real(dp) :: fp(8), fm(8), kd(8,8), ks(8,8), kv(8,8), gd(8), gp(8), cp, cm, up(2,4), um(2,4), dlt
-    real(dp) :: e_u, e_v, e_g, e_p
-    integer :: ierr, m, a, i
-    call sol4q(xe0, ue, ve, pe, prm, iopt, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+    real(dp) :: vre(3,3,4), e(4), sm(8,8)
+    integer :: ierr
+    call identity_stretch(vre)
+    call fd_tangent_errors(xe0, ue, ve, pe, prm, iopt, vre, rel_step, vel_step, e, sm, ierr)
     if (ierr /= 0) then
       write(*,'(a,a,i2)') 'FAIL: SOL4Q IERR for ', label, ierr
       nfail = nfail + 1
       return
     end if
-    ! d/dUE and d/dVE column by column
-    e_g = 0.0_dp
-    do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
-      up = ue
-      um = ue
-      up(i,a) = ue(i,a) + dlt
-      um(i,a) = ue(i,a) - dlt
-      call sol4q(xe0, up, ve, pe, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4q(xe0, um, ve, pe, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
-      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
-      gd(m) = (cp - cm)/(2.0_dp*dlt)
-    end do
-    e_u = maxval(abs(kd - sku))/maxval(abs(sku))
-    if (iopt(3) == 2) e_g = maxval(abs(gd - gvol))/maxval(abs(gvol))
-    do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = vel_step*max(abs(ve(i,a)), 1.0_dp)
-      up = ve
-      um = ve
-      up(i,a) = ve(i,a) + dlt
-      um(i,a) = ve(i,a) - dlt
-      call sol4q(xe0, ue, up, pe, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4q(xe0, ue, um, pe, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
-      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
-    end do
-    if (iopt(1) == 3) then
-      e_v = maxval(abs(kd - skv))/maxval(abs(skv))
-    else
-      ! elastic materials: SKV and the FD derivative must both vanish (relative to SKU)
-      e_v = (maxval(abs(kd)) + maxval(abs(skv)))/maxval(abs(sku))
-    end if
-    e_p = 0.0_dp
-    if (iopt(3) == 2) then
-      dlt = rel_step*abs(pe)
-      call sol4q(xe0, ue, ve, pe + dlt, prm, iopt, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4q(xe0, ue, ve, pe - dlt, prm, iopt, fm, ks, kv, sm, fb, gp, cm, ierr)
-      e_p = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
-    end if
-    write(*,'(a,a,4(a,es9.2))') '  ', label, ': SKU ', e_u, '  SKV ', e_v, '  GVOL ', e_g, &
-      '  dF/dPE ', e_p
-    call tally(e_u, nfail, worst)
-    call tally(e_v, nfail, worst)
-    call tally(e_g, nfail, worst)
-    call tally(e_p, nfail, worst)
+    write(*,'(a,a,4(a,es9.2))') '  ', label, ': SKU ', e(1), '  SKV ', e(2), '  GVOL ', e(3), &
+      '  dF/dPE ', e(4)
+    call tally(e(1), nfail, worst)
+    call tally(e(2), nfail, worst)
+    call tally(e(3), nfail, worst)
+    call tally(e(4), nfail, worst)
   end subroutine check_combination
 
   !> Count a failure when a relative error exceeds the tolerance (NaN fails) and track the worst.

@@ -19,22 +19,6 @@
 program test_sol4qr_prestretch
   use pakf77_test_kit
   implicit none
-  interface
-    subroutine sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
-      import :: dp
-      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
-      integer, intent(in) :: iopt(8)
-      real(dp), intent(out) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
-      integer, intent(out) :: ierr
-    end subroutine sol4qr
-    subroutine sol4sr(xe0, ue, ve, pe, prm, iopt, vre, sig, detf, ierr)
-      import :: dp
-      real(dp), intent(in) :: xe0(2,4), ue(2,4), ve(2,4), pe, prm(8), vre(3,3,4)
-      integer, intent(in) :: iopt(8)
-      real(dp), intent(out) :: sig(4), detf
-      integer, intent(out) :: ierr
-    end subroutine sol4sr
-  end interface
   !> All outputs of one SOL4Q(R) call plus the SOL4ST/SR stress, in one record.
   type :: elem_out
     real(dp) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol, sig(4), detf
@@ -72,18 +56,6 @@ contains
     iopt = 0
     iopt(1:3) = [imat, iaxi, iform]
   end subroutine combination
-
-  !> Identity stretches at the four Gauss points.
-  subroutine identity_stretch(vre)
-    real(dp), intent(out) :: vre(3,3,4)  !< V0 = I [-]
-    integer :: g, i
-    vre = 0.0_dp
-    do g = 1, 4
-      do i = 1, 3
-        vre(i,i,g) = 1.0_dp
-      end do
-    end do
-  end subroutine identity_stretch
 
   !> SOL4Q + SOL4ST (vre absent) or SOL4QR + SOL4SR (vre present) into one record.
   subroutine run_elem(xe0, ue, ve, p, prm, iopt, o, vre)
@@ -311,58 +283,15 @@ contains
     integer, intent(in) :: iopt(8)             !< options
     integer, intent(inout) :: nfail            !< failure counter
     real(dp), intent(inout) :: worst           !< worst relative error so far
-    real(dp) :: fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8), gvol(8), cvol
-    real(dp) :: fp(8), fm(8), kd(8,8), ks(8,8), kv(8,8), gd(8), gp(8), cp, cm, up(2,4), um(2,4)
-    real(dp) :: dlt, e(4), mass, mref
-    integer :: ierr, m, a, i
+    real(dp) :: sm(8,8), e(4), mass, mref
+    integer :: ierr
     character(len=100) :: what
-    call sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
+    call fd_tangent_errors(xe0, ue, ve, pe, prm, iopt, vre, rel_step, vel_step, e, sm, ierr)
     if (ierr /= 0) then
       write(*,'(a,i2)') 'FAIL: SOL4QR IERR ', ierr
       nfail = nfail + 1
       return
     end if
-    e = 0.0_dp
-    do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
-      up = ue
-      um = ue
-      up(i,a) = ue(i,a) + dlt
-      um(i,a) = ue(i,a) - dlt
-      call sol4qr(xe0, up, ve, pe, prm, iopt, vre, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4qr(xe0, um, ve, pe, prm, iopt, vre, fm, ks, kv, sm, fb, gp, cm, ierr)
-      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
-      gd(m) = (cp - cm)/(2.0_dp*dlt)
-    end do
-    e(1) = maxval(abs(kd - sku))/maxval(abs(sku))
-    if (iopt(3) == 2) e(3) = maxval(abs(gd - gvol))/maxval(abs(gvol))
-    do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = vel_step*max(abs(ve(i,a)), 1.0_dp)
-      up = ve
-      um = ve
-      up(i,a) = ve(i,a) + dlt
-      um(i,a) = ve(i,a) - dlt
-      call sol4qr(xe0, ue, up, pe, prm, iopt, vre, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4qr(xe0, ue, um, pe, prm, iopt, vre, fm, ks, kv, sm, fb, gp, cm, ierr)
-      kd(:,m) = (fp - fm)/(2.0_dp*dlt)
-    end do
-    if (iopt(1) == 3) then
-      e(2) = maxval(abs(kd - skv))/maxval(abs(skv))
-    else
-      ! elastic materials: SKV and the FD derivative must both vanish (relative to SKU)
-      e(2) = (maxval(abs(kd)) + maxval(abs(skv)))/maxval(abs(sku))
-    end if
-    if (iopt(3) == 2) then
-      dlt = rel_step*abs(pe)
-      call sol4qr(xe0, ue, ve, pe + dlt, prm, iopt, vre, fp, ks, kv, sm, fb, gp, cp, ierr)
-      call sol4qr(xe0, ue, ve, pe - dlt, prm, iopt, vre, fm, ks, kv, sm, fb, gp, cm, ierr)
-      e(4) = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
-    end if
-    call sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
     write(what,'(a,i1,a,i1,a,i1)') 'mat ', iopt(1), ' axi ', iopt(2), ' form ', iopt(3)
     write(*,'(a,a,4(a,es9.2))') '  ', trim(what), ': SKU ', e(1), '  SKV ', e(2), '  GVOL ', &
       e(3), '  dF/dPE ', e(4)
