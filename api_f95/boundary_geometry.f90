@@ -7,7 +7,7 @@ module boundary_geometry
   implicit none
   private
   public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
-  public :: segment_distance
+  public :: segment_distance, polygon_volume
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -213,4 +213,27 @@ contains
        end associate
     end do
   end function straight_distance
+
+  !> Volume of the region inside a counter-clockwise polygon (closed from its last point to its
+  !> first): its area [m^2] (planar, per unit depth), or with axisymmetric (y the radius) the
+  !> solid of revolution 2 pi int y dA [m^3]; for a contour from the axis to the axis the closing
+  !> segment on the axis adds nothing. Pappus: int y dA = sum (x_i y_j - x_j y_i)(y_i + y_j) / 6.
+  pure real(dp) function polygon_volume(x, axisymmetric) result(vol)
+    real(dp), intent(in) :: x(:,:)        !< (2, n) the points [m]
+    logical, intent(in)  :: axisymmetric  !< revolve about the x axis
+    real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
+    real(dp) :: cross
+    integer :: i, j
+    vol = 0.0_dp
+    do i = 1, size(x, 2)
+       j = modulo(i, size(x, 2)) + 1
+       cross = x(1, i) * x(2, j) - x(1, j) * x(2, i)
+       if (axisymmetric) then
+          vol = vol + cross * (x(2, i) + x(2, j)) / 6.0_dp
+       else
+          vol = vol + 0.5_dp * cross
+       end if
+    end do
+    if (axisymmetric) vol = two_pi * vol
+  end function polygon_volume
 end module boundary_geometry

@@ -878,7 +878,8 @@ contains
     integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
     integer :: choice, default_form
     call check_params(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
-         'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE', 'REZONE_SMOOTHING'])
+         'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE', 'REZONE_SMOOTHING', &
+         'REZONE_MODE'])
     call require_no_data(d, ic)
     call get_name(d, ic, 'NAME', s%name, name_len)
     call check_unique_name(d, ic, s%name)
@@ -916,6 +917,8 @@ contains
     call get_choice(d, ic, 'REZONE_SMOOTHING', [character(len=kw) :: 'LAPLACE', 'BEST'], &
          choice, 1)
     s%rezone_best = choice == 2
+    call get_choice(d, ic, 'REZONE_MODE', [character(len=kw) :: 'SMOOTH', 'REMESH'], choice, 1)
+    s%rezone_remesh = choice == 2
     allocate (s%clamped(0), s%loads(0), s%support_x(0), s%support_y(0), s%anchors(2, 0))
   end subroutine read_solid
 

@@ -17,13 +17,15 @@ module fsi_run
   use fsi_problem, only: fsi_state, fsi_combine_pattern
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
   use solid_rezone, only: contour_stretch, worst_corner_now, rezone_body
+  use solid_remesh, only: transfer_stats
+  use solid_remesh_step, only: remesh_body
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
        solid_share_equations, body_ids, mode_euler, mode_trapezoidal, solid_body, solid_state
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields, &
-       add_track_keys, put_solid_state, get_solid_state
+       add_track_keys, put_solid_state, get_solid_state, tracked_displacement
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -109,6 +111,10 @@ contains
     if (m%time%scheme == scheme_trapezoidal .and. any(m%solids%rezone > 0.0_dp)) call &
          fatal_error('run_fsi_model', trim(m%deck_file)//': *SOLID REZONE needs the backward-'// &
          'Euler solid (the trapezoidal rule keeps forces of the step''s start)', exit_bad_input)
+    if (any(m%solids%rezone > 0.0_dp .and. m%solids%rezone_remesh) .and. &
+         m%time%coupling == coupling_partitioned) call fatal_error('run_fsi_model', &
+         trim(m%deck_file)//': *SOLID REZONE_MODE=REMESH needs *COUPLING, TYPE=MONOLITHIC', &
+         exit_bad_input)
     if (m%contact%active .and. m%time%coupling == coupling_partitioned) call fatal_error( &
          'run_fsi_model', trim(m%deck_file)//': *CONTACT needs *COUPLING, TYPE=MONOLITHIC', &
          exit_bad_input)
@@ -121,6 +127,7 @@ contains
     dt_try = m%time%dt
     if (opts%restart) call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, &
          x_prev, motion, map, step0, t, dt_try, watch)
+    if (opts%restart) call track_nodes(m, c%s, tracks)
     call start_run_outputs(rf, dir, cols, opts%restart, step0)
     call solver_open(solver, m%solver%kind)
     if (m%time%coupling == coupling_partitioned) then
@@ -167,7 +174,7 @@ contains
        end do
        t = t + dt_try
        call solid_finish_step(c%s)
-       call rezone_solids(m, c%s, trim(line))
+       call rezone_solids(m, c%s, trim(dir)//'/mesh', trim(line), tracks)
        total_iter = total_iter + rep%iterations
        t0 = wall_time()
        call report_bodies(m, c, map, vol0, rep_b)
@@ -620,22 +627,48 @@ contains
   end subroutine share_interface
 
   !> Rezone every solid whose contour has stretched beyond its *SOLID REZONE ratio, or whose
-  !> mesh has a corner sharper than asin(rezone_min_corner) (solid_rezone).
-  subroutine rezone_solids(m, s, context)
-    type(model), intent(in)          :: m        !< the model
-    type(solid_state), intent(inout) :: s        !< the solids at the end of a converged step
-    character(len=*), intent(in)     :: context  !< the step, for messages
-    real(dp) :: ratio
+  !> mesh has a corner sharper than asin(rezone_min_corner): by smoothing (solid_rezone) or, with
+  !> REZONE_MODE=REMESH, by a new mesh (solid_remesh_step; the tracked nodes are found anew).
+  subroutine rezone_solids(m, s, workdir, context, tracks)
+    type(model), intent(in)          :: m          !< the model
+    type(solid_state), intent(inout) :: s          !< the solids at the end of a converged step
+    character(len=*), intent(in)     :: workdir    !< folder for the mesher's work files
+    character(len=*), intent(in)     :: context    !< the step, for messages
+    integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
+    real(dp) :: ratio, corner
     integer :: b
     logical :: ok
-    character(len=200) :: why
+    character(len=400) :: why
     character(len=16) :: method
-    character(len=240) :: text
+    character(len=320) :: text
+    type(transfer_stats) :: stats
     do b = 1, size(s%bodies)
        associate (spec => m%solids(s%bodies(b)%spec))
          if (spec%rezone <= 0.0_dp) cycle
          ratio = contour_stretch(s%bodies(b))
-         if (ratio <= spec%rezone .and. worst_corner_now(s%bodies(b)) >= rezone_min_corner) cycle
+         corner = worst_corner_now(s%bodies(b))
+         if (ratio <= spec%rezone .and. corner >= rezone_min_corner) cycle
+         if (spec%rezone_remesh) then
+            call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, &
+                 stats, ok, why)
+            if (ok) then
+               call track_nodes(m, s, tracks)
+               write (text, '(a,i0,a,f0.2,a,f0.3,a,i0,a,i0,a,f0.2,a,f0.3,a,i0,a,es9.2,a)') &
+                    context//': solid '//trim(spec%name)//' remeshed (mesh ', &
+                    s%bodies(b)%generation, '; longest contour segment ', ratio, &
+                    ' times the mean, worst corner sine ', corner, '; now ', &
+                    s%bodies(b)%mesh%nelem, ' elements, ', s%bodies(b)%mesh%nnode, &
+                    ' nodes, longest segment ', contour_stretch(s%bodies(b)), &
+                    ', worst corner sine ', worst_corner_now(s%bodies(b)), '; ', &
+                    stats%n_outside, ' points clamped, largest det V0 correction ', &
+                    stats%max_det_correction, ')'
+               call info_message(trim(text))
+            else
+               call warning_message('rezone_solids', context//': solid '//trim(spec%name)// &
+                    ' not remeshed: '//trim(why))
+            end if
+            cycle
+         end if
          call rezone_body(s%bodies(b), ratio > spec%rezone, spec%rezone_best, ok, why, method)
          if (ok) then
             write (text, '(a,f0.2,a,f0.2,a,f0.3,a)') context//': solid '//trim(spec%name)// &
@@ -752,7 +785,7 @@ contains
        if (m%contact%active) row = [row, rep_b(k)%gap, rep_b(k)%contact_force]
     end do
     do k = 1, size(m%tracks)
-       row = [row, c%s%bodies(m%tracks(k)%solid)%u(:, tracks(k))]
+       row = [row, tracked_displacement(c%s%bodies(m%tracks(k)%solid), tracks(k))]
     end do
     do k = 1, size(m%forces)
        row = [row, fforce(:, k)]

@@ -271,6 +271,9 @@ module model_types
                                             !< exceeds this many mean ones (0: never) [-]
      logical :: rezone_best = .false.       !< rezone by the better of the Laplace and the
                                             !< target-shape smoothing (else Laplace alone)
+     logical :: rezone_remesh = .false.     !< rezone by a new mesh of the current shape, the
+                                            !< state carried over as reference stretches
+                                            !< (REZONE_MODE=REMESH; solid_remesh_step)
      integer :: shape = 0                   !< shape_disk or shape_rectangle (0: no shape card yet)
      integer :: shape_line = 0              !< deck line of the shape card
      real(dp) :: center(2) = 0.0_dp         !< disk centre [m]

@@ -1,39 +1,57 @@
 !> Purpose: what a solid run reports: tracked-point displacements, body volumes, clamp
 !> reactions (history.csv, summary.json) and displacement, velocity, Cauchy stress and det F
-!> per output step (results.h5, one mesh per body named solid_<name>).
+!> per output step (results.h5, one mesh per body named solid_<name>, and solid_<name>_mKKK for
+!> its KKK-th new mesh after a remesh, *SOLID REZONE_MODE=REMESH).
 module solid_output
   use pakfsi_kinds, only: dp
   use model_types, only: model, geom_axisymmetric
   use mesh_types, only: solid_mesh
-  use solid_problem, only: solid_state, solid_body, solid_kernel_options
+  use solid_problem, only: solid_state, solid_body, solid_kernel_options, solid_replace_body
   use pak_kernels, only: sol4vl, sol4sr
   use results_hdf5, only: results_add_mesh, results_has_mesh, results_node_field, results_cell_field
   use run_output, only: run_files, col_len
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   use json_writer, only: json_doc, json_add
-  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_get_real, ckpt_has
+  use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_get_real, ckpt_put_int, ckpt_get_int, &
+       ckpt_has
   implicit none
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
-  public :: body_centroid, add_track_keys, put_solid_state, get_solid_state
+  public :: body_centroid, add_track_keys, put_solid_state, get_solid_state, tracked_displacement
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
 contains
 
-  !> Node of each tracked point's body nearest to its reference position.
+  !> Node of each tracked point's body whose material point sat nearest to it in the mesh as
+  !> built (x_mat: after a remesh, the new node nearest to the tracked material point).
   subroutine track_nodes(m, s, nodes)
     type(model), intent(in)       :: m         !< the model
     type(solid_state), intent(in) :: s         !< the solids
-    integer, allocatable, intent(out) :: nodes(:)  !< (ntracks) node ids
+    integer, allocatable, intent(inout) :: nodes(:)  !< (ntracks) node ids
     integer :: k
+    if (allocated(nodes)) deallocate (nodes)
     allocate (nodes(size(m%tracks)))
     do k = 1, size(m%tracks)
-       associate (mesh => s%bodies(m%tracks(k)%solid)%mesh)
-         nodes(k) = minloc(sum((mesh%x0 - spread(m%tracks(k)%x, 2, mesh%nnode))**2, dim=1), dim=1)
+       associate (body => s%bodies(m%tracks(k)%solid))
+         nodes(k) = minloc(sum((body%x_mat - spread(m%tracks(k)%x, 2, body%mesh%nnode))**2, &
+              dim=1), dim=1)
        end associate
     end do
   end subroutine track_nodes
+
+  !> Displacement of a tracked node [m]: u, or after a remesh (reference = the shape at the
+  !> remesh) its current position minus where its material point sat in the mesh as built.
+  function tracked_displacement(body, node) result(d)
+    type(solid_body), intent(in) :: body  !< the body
+    integer, intent(in)          :: node  !< the tracked node
+    real(dp) :: d(2)
+    if (body%generation == 0) then
+       d = body%u(:, node)
+    else
+       d = body%mesh%x0(:, node) + body%u(:, node) - body%x_mat(:, node)
+    end if
+  end function tracked_displacement
 
   !> Current volume of a body: area (planar, per unit depth) or 2 pi int r dA (axisymmetric).
   real(dp) function body_volume(m, body) result(vol)
@@ -101,6 +119,7 @@ contains
     character(len=16) :: tag
     do b = 1, size(s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
+       if (s%bodies(b)%generation > 0) call put_replaced_mesh(ck, trim(tag), s%bodies(b))
        call ckpt_put_real(ck, trim(tag)//'u', s%bodies(b)%u)
        call ckpt_put_real(ck, trim(tag)//'x0', s%bodies(b)%mesh%x0)
        call ckpt_put_real(ck, trim(tag)//'v', s%bodies(b)%v)
@@ -108,6 +127,21 @@ contains
        call ckpt_put_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
     end do
   end subroutine put_solid_state
+
+  !> A remeshed body's mesh, reference stretches, built positions and mesh count.
+  subroutine put_replaced_mesh(ck, tag, body)
+    type(checkpoint), intent(inout) :: ck    !< the checkpoint being built
+    character(len=*), intent(in)    :: tag   !< 'solid<b>_'
+    type(solid_body), intent(in)    :: body  !< the body (generation > 0)
+    call ckpt_put_int(ck, tag//'generation', reshape([body%generation], [1, 1]))
+    call ckpt_put_real(ck, tag//'x_built', body%mesh%x_built)
+    call ckpt_put_int(ck, tag//'conn', body%mesh%conn)
+    call ckpt_put_int(ck, tag//'edge', body%mesh%edge)
+    call ckpt_put_int(ck, tag//'edge_set', reshape(body%mesh%edge_set, [1, body%mesh%nedge]))
+    call ckpt_put_int(ck, tag//'contour', reshape(body%mesh%contour, [1, size(body%mesh%contour)]))
+    call ckpt_put_real(ck, tag//'vre', reshape(body%vre, [36, body%mesh%nelem]))
+    call ckpt_put_real(ck, tag//'x_mat', body%x_mat)
+  end subroutine put_replaced_mesh
 
   !> Restore what put_solid_state stored (the bodies set up from the deck).
   subroutine get_solid_state(ck, s)
@@ -118,6 +152,7 @@ contains
     character(len=16) :: tag
     do b = 1, size(s%bodies)
        write (tag, '(a,i0,a)') 'solid', b, '_'
+       if (ckpt_has(ck, trim(tag)//'generation')) call get_replaced_mesh(ck, trim(tag), s, b)
        call ckpt_get_real(ck, trim(tag)//'u', s%bodies(b)%u)
        ! Checkpoints written before rezoning existed have no x0: the mesh as built.
        if (ckpt_has(ck, trim(tag)//'x0')) call ckpt_get_real(ck, trim(tag)//'x0', &
@@ -128,6 +163,37 @@ contains
        call ckpt_get_real(ck, trim(tag)//'f_t', s%bodies(b)%f_t)
     end do
   end subroutine get_solid_state
+
+  !> Put back a remeshed body's mesh (solid_replace_body; its state is read after this).
+  subroutine get_replaced_mesh(ck, tag, s, b)
+    type(checkpoint), intent(in)     :: ck   !< the checkpoint read
+    character(len=*), intent(in)     :: tag  !< 'solid<b>_'
+    type(solid_state), intent(inout) :: s    !< the solids
+    integer, intent(in)              :: b    !< the body
+    type(solid_mesh) :: mesh
+    integer, allocatable :: ia(:,:)
+    real(dp), allocatable :: ra(:,:), x_mat(:,:), v_zero(:,:), p_zero(:)
+    mesh%set_names = s%bodies(b)%mesh%set_names
+    call ckpt_get_real(ck, tag//'x_built', mesh%x_built)
+    mesh%x0 = mesh%x_built
+    mesh%nnode = size(mesh%x0, 2)
+    call ckpt_get_int(ck, tag//'conn', mesh%conn)
+    mesh%nelem = size(mesh%conn, 2)
+    call ckpt_get_int(ck, tag//'edge', mesh%edge)
+    mesh%nedge = size(mesh%edge, 2)
+    call ckpt_get_int(ck, tag//'edge_set', ia)
+    mesh%edge_set = ia(1, :)
+    call ckpt_get_int(ck, tag//'contour', ia)
+    mesh%contour = ia(1, :)
+    call ckpt_get_real(ck, tag//'vre', ra)
+    call ckpt_get_real(ck, tag//'x_mat', x_mat)
+    allocate (v_zero(2, mesh%nnode), p_zero(mesh%nelem))
+    v_zero = 0.0_dp
+    p_zero = 0.0_dp
+    call solid_replace_body(s, b, mesh, v_zero, p_zero, reshape(ra, [3, 3, 4, mesh%nelem]), x_mat)
+    call ckpt_get_int(ck, tag//'generation', ia)
+    s%bodies(b)%generation = ia(1, 1)
+  end subroutine get_replaced_mesh
 
   !> History columns of a solid run.
   subroutine solid_history_columns(m, cols)
@@ -158,7 +224,7 @@ contains
     row = [real(step, dp), t, s%load_factor, real(iters, dp), resid]
     do k = 1, size(m%tracks)
        associate (body => s%bodies(m%tracks(k)%solid))
-         row = [row, body%u(:, tracks(k)), body%v(:, tracks(k))]
+         row = [row, tracked_displacement(body, tracks(k)), body%v(:, tracks(k))]
        end associate
     end do
     do k = 1, size(s%bodies)
@@ -190,16 +256,18 @@ contains
     real(dp) :: prm(8), sg(4)
     integer :: iopt(8), b, e, stat, ierr
     character(len=256) :: msg
-    character(len=:), allocatable :: name
+    character(len=:), allocatable :: name, mesh_name
     do b = 1, size(s%bodies)
-       if (results_has_mesh(rf%results, 'solid_'//trim(m%solids(b)%name))) cycle
-       call results_add_mesh(rf%results, 'solid_'//trim(m%solids(b)%name), s%bodies(b)%mesh%x_built, &
+       mesh_name = solid_mesh_name(m, s%bodies(b))
+       if (results_has_mesh(rf%results, mesh_name)) cycle
+       call results_add_mesh(rf%results, mesh_name, s%bodies(b)%mesh%x_built, &
             s%bodies(b)%mesh%conn, stat, msg)
        call check()
     end do
     do b = 1, size(s%bodies)
        associate (body => s%bodies(b), mesh => s%bodies(b)%mesh)
          name = 'solid_'//trim(m%solids(b)%name)
+         mesh_name = solid_mesh_name(m, body)
          call solid_kernel_options(m, m%solids(b), prm, iopt)
          allocate (sig(4, mesh%nelem), detf(1, mesh%nelem))
          do e = 1, mesh%nelem
@@ -211,16 +279,16 @@ contains
             sig(:, e) = sg
          end do
          ! Displacement from the output mesh (= u unless the solid was rezoned).
-         call results_node_field(rf%results, name, name, 'displacement', &
+         call results_node_field(rf%results, name, mesh_name, 'displacement', &
               mesh%x0 + body%u - mesh%x_built, stat, msg)
          call check()
-         call results_node_field(rf%results, name, name, 'velocity', body%v, stat, msg)
+         call results_node_field(rf%results, name, mesh_name, 'velocity', body%v, stat, msg)
          call check()
-         call results_cell_field(rf%results, name, name, 'stress', sig(1:3, :), stat, msg)
+         call results_cell_field(rf%results, name, mesh_name, 'stress', sig(1:3, :), stat, msg)
          call check()
-         call results_cell_field(rf%results, name, name, 'stress_zz', sig(4:4, :), stat, msg)
+         call results_cell_field(rf%results, name, mesh_name, 'stress_zz', sig(4:4, :), stat, msg)
          call check()
-         call results_cell_field(rf%results, name, name, 'J', detf, stat, msg)
+         call results_cell_field(rf%results, name, mesh_name, 'J', detf, stat, msg)
          call check()
          deallocate (sig, detf)
        end associate
@@ -231,4 +299,17 @@ contains
       if (stat /= 0) call fatal_error('write_solid_fields', trim(msg), exit_internal)
     end subroutine check
   end subroutine write_solid_fields
+
+  !> Name of a body's current mesh in results.h5: solid_<name>, after its k-th remesh
+  !> solid_<name>_m<kkk>.
+  function solid_mesh_name(m, body) result(name)
+    type(model), intent(in)       :: m     !< the model
+    type(solid_body), intent(in)  :: body  !< the body
+    character(len=:), allocatable :: name
+    character(len=8) :: suffix
+    name = 'solid_'//trim(m%solids(body%spec)%name)
+    if (body%generation == 0) return
+    write (suffix, '(a,i3.3)') '_m', body%generation
+    name = name//trim(suffix)
+  end function solid_mesh_name
 end module solid_output

@@ -26,6 +26,7 @@ module solid_problem
   public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
   public :: solid_refresh_contacts, contact_positions
   public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations, set_identity_stretches
+  public :: solid_replace_body
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
   integer, parameter :: nen = 4, ndim = 2
@@ -36,6 +37,7 @@ module solid_problem
      integer :: spec = 0                    !< index into model%solids
      type(solid_mesh) :: mesh
      integer :: nee = 8                     !< dofs per element (8, or 9 with a pressure)
+     integer :: generation = 0              !< meshes replaced so far (solid_replace_body)
      real(dp), allocatable :: u(:,:), v(:,:)      !< (2, nnode) displacement [m], velocity [m/s]
      real(dp), allocatable :: u_t(:,:), v_t(:,:)  !< (2, nnode) at the start of the step
      real(dp), allocatable :: p(:)                !< (nelem) element mean stress PE = -p [Pa] (incompressible)
@@ -43,6 +45,9 @@ module solid_problem
      real(dp), allocatable :: vre(:,:,:,:)        !< (3, 3, 4, nelem) reference stretch V0 at each
                                                   !< Gauss point (SOL4QR): the identity for a
                                                   !< mesh as built; set by a remesh (solid_remesh)
+     real(dp), allocatable :: x_mat(:,:)          !< (2, nnode) where the material point at each
+                                                  !< node sat in the mesh as built [m] (= x0 until
+                                                  !< the mesh is replaced; then carried over)
      real(dp), allocatable :: f_t(:,:)            !< (2, nnode) F = F_int - F_body - F_ext at t
      real(dp), allocatable :: resid(:,:)          !< (2, nnode) nodal residual (reactions where fixed)
      real(dp), allocatable :: resid_abs(:,:)      !< (2, nnode) sums of |element contributions|
@@ -92,7 +97,7 @@ contains
     type(solid_state), intent(out) :: s     !< the solid system
     type(model), intent(in)        :: m     !< the model
     integer, intent(in)            :: mode  !< mode_static, mode_euler or mode_trapezoidal
-    integer :: b, n, ne
+    integer :: b
     s%m = m
     s%mode = mode
     allocate (s%bodies(size(m%solids)))
@@ -100,21 +105,9 @@ contains
        s%bodies(b)%spec = b
        call build_solid_mesh(m%solids(b), m%fluid%geometry == geom_axisymmetric, s%bodies(b)%mesh)
        s%bodies(b)%mesh%x_built = s%bodies(b)%mesh%x0
-       n = s%bodies(b)%mesh%nnode
-       ne = s%bodies(b)%mesh%nelem
-       allocate (s%bodies(b)%u(ndim, n), s%bodies(b)%v(ndim, n), s%bodies(b)%u_t(ndim, n), &
-            s%bodies(b)%v_t(ndim, n), s%bodies(b)%f_t(ndim, n), s%bodies(b)%resid(ndim, n), &
-            s%bodies(b)%resid_abs(ndim, n), s%bodies(b)%f_ext(ndim, n), &
-            s%bodies(b)%p(ne), s%bodies(b)%p_t(ne), s%bodies(b)%vre(3, 3, 4, ne))
-       s%bodies(b)%u = 0.0_dp
-       s%bodies(b)%v = 0.0_dp
-       s%bodies(b)%u_t = 0.0_dp
-       s%bodies(b)%v_t = 0.0_dp
-       s%bodies(b)%f_t = 0.0_dp
-       s%bodies(b)%p = 0.0_dp
-       s%bodies(b)%p_t = 0.0_dp
+       call allocate_body_state(s%bodies(b))
        call set_identity_stretches(s%bodies(b)%vre)
-       s%bodies(b)%f_ext = 0.0_dp
+       s%bodies(b)%x_mat = s%bodies(b)%mesh%x0
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
     call setup_contacts(s)
@@ -125,6 +118,75 @@ contains
     end do
     allocate (s%rfree(s%neq))
   end subroutine solid_setup
+
+  !> (Re)allocate a body's per-node and per-element state for its mesh, all zero (vre and
+  !> x_mat left for the caller to set).
+  subroutine allocate_body_state(body)
+    type(solid_body), intent(inout) :: body  !< the body (mesh set)
+    integer :: n, ne
+    n = body%mesh%nnode
+    ne = body%mesh%nelem
+    if (allocated(body%u)) deallocate (body%u, body%v, body%u_t, body%v_t, body%f_t, body%resid, &
+         body%resid_abs, body%f_ext, body%p, body%p_t, body%vre, body%x_mat)
+    allocate (body%u(ndim, n), body%v(ndim, n), body%u_t(ndim, n), body%v_t(ndim, n), &
+         body%f_t(ndim, n), body%resid(ndim, n), body%resid_abs(ndim, n), body%f_ext(ndim, n), &
+         body%p(ne), body%p_t(ne), body%vre(3, 3, 4, ne), body%x_mat(ndim, n))
+    body%u = 0.0_dp
+    body%u_t = 0.0_dp
+    body%v = 0.0_dp
+    body%v_t = 0.0_dp
+    body%p = 0.0_dp
+    body%p_t = 0.0_dp
+    body%f_t = 0.0_dp
+    body%resid = 0.0_dp
+    body%resid_abs = 0.0_dp
+    body%f_ext = 0.0_dp
+  end subroutine allocate_body_state
+
+  !> Give body b a new mesh (reference = its current shape, from a remesh) with the state
+  !> carried over onto it (solid_remesh.transfer_solid_state): zero displacement, velocity v,
+  !> element pressures p, reference stretches vre and built positions x_mat; edge owners,
+  !> contact scene (*CONTACT: rebuilt for the new contour node ids), numbering and COO pattern
+  !> made afresh (an FSI step renumbers them again when it shares the interface). Only for the
+  !> backward-Euler or static solid (no stored force of the step's start is carried over).
+  subroutine solid_replace_body(s, b, mesh, v, p, vre, x_mat)
+    type(solid_state), intent(inout) :: s            !< the solid system
+    integer, intent(in)              :: b            !< the body
+    type(solid_mesh), intent(in)     :: mesh         !< its new mesh (x0 = x_built = current) [m]
+    real(dp), intent(in)             :: v(:,:)       !< (2, nnode) velocity [m/s]
+    real(dp), intent(in)             :: p(:)         !< (nelem) element pressures [Pa]
+    real(dp), intent(in)             :: vre(:,:,:,:) !< (3, 3, 4, nelem) reference stretches [-]
+    real(dp), intent(in)             :: x_mat(:,:)   !< (2, nnode) built positions [m]
+    associate (body => s%bodies(b))
+      body%mesh = mesh
+      call allocate_body_state(body)
+      body%v = v
+      body%v_t = v
+      body%p = p
+      body%p_t = p
+      body%vre = vre
+      body%x_mat = x_mat
+      body%generation = body%generation + 1
+      deallocate (body%edge_elem, body%edge_local)
+      call find_edge_owners(body)
+    end associate
+    call setup_contacts(s)
+    call number_solid_equations(s)
+    call release_pattern(s)
+    call build_solid_pattern(s)
+    if (allocated(s%rfree)) deallocate (s%rfree)
+    allocate (s%rfree(s%neq))
+  end subroutine solid_replace_body
+
+  !> Free the COO pattern and the bodies' slots (before it is built anew).
+  subroutine release_pattern(s)
+    type(solid_state), intent(inout) :: s  !< the solid system
+    integer :: b
+    if (allocated(s%irow)) deallocate (s%irow, s%jcol, s%vals)
+    do b = 1, size(s%bodies)
+       if (allocated(s%bodies(b)%slot)) deallocate (s%bodies(b)%slot)
+    end do
+  end subroutine release_pattern
 
   !> The contact scene of the bodies (if *CONTACT) and its supports at the initial positions.
   subroutine setup_contacts(s)
@@ -161,14 +223,10 @@ contains
   !> at the start of every step); true if the pattern changed, so the solver needs it anew.
   logical function solid_refresh_contacts(s) result(changed)
     type(solid_state), intent(inout) :: s  !< the solid system
-    integer :: b
     changed = s%contact%active
     if (.not. changed) return
     call contact_search(s%contact, contact_positions(s))
-    deallocate (s%irow, s%jcol, s%vals)
-    do b = 1, size(s%bodies)
-       deallocate (s%bodies(b)%slot)
-    end do
+    call release_pattern(s)
     call build_solid_pattern(s)
   end function solid_refresh_contacts
 
@@ -247,13 +305,10 @@ contains
     type(solid_state), intent(inout) :: s          !< the solid system
     integer(ik), intent(in)          :: nfluid     !< fluid equations (numbered first)
     type(body_ids), intent(in)       :: shared(:)  !< per body, the fluid ids of contour nodes
-    integer :: b
     call number_solid_equations(s, nfluid, shared)
     call contact_search(s%contact, contact_positions(s))
-    deallocate (s%irow, s%jcol, s%vals, s%rfree)
-    do b = 1, size(s%bodies)
-       deallocate (s%bodies(b)%slot)
-    end do
+    call release_pattern(s)
+    deallocate (s%rfree)
     call build_solid_pattern(s)
     allocate (s%rfree(s%neq))
   end subroutine solid_share_equations

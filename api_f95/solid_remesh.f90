@@ -1,6 +1,6 @@
 !> Purpose: a new mesh for a solid body in its current configuration, and the transfer of its
-!> material state onto it (docs/theory.md 3.8 "the next step", 2.9 SOL4QR). Not yet called by
-!> the solver.
+!> material state onto it (docs/theory.md 3.8, 2.9 SOL4QR); called between steps by
+!> solid_remesh_step (*SOLID REZONE_MODE=REMESH).
 !>
 !> remesh_solid_interior meshes the body's current shape afresh (meshgen + tri2quad, as the
 !> fluid every step): the PSLG goes through every other current contour node (for a half disk
@@ -12,8 +12,9 @@
 !> interior, and its boundary is the old boundary polygon exactly. It becomes the new
 !> reference: x0 = x_built = the current positions.
 !>
-!> transfer_solid_state carries the state onto the new mesh: nodal velocities interpolated
-!> (contour nodes copied), element pressures averaged, and at every new Gauss point the total
+!> transfer_solid_state carries the state onto the new mesh: nodal fields (velocity, and what
+!> else the caller carries) interpolated (contour nodes at their old places copied), element
+!> pressures averaged, and at every new Gauss point the total
 !> left Cauchy-Green tensor b = F_r V0 V0^T F_r^T of the old element there, stored as the left
 !> stretch V0_new = sqrt(b) of the new reference (SOL4QR's VRE): isotropic materials need no
 !> rotation, and with zero displacement on the new mesh SOL4QR sees the old total stretch.
@@ -397,8 +398,9 @@ contains
 
   !> Carry a body's state from its old mesh (current positions x0 + u_old) onto a new mesh of
   !> the same current shape whose reference is that shape (new displacement zero):
-  !>  - v_new: the old velocities interpolated bilinearly at the new nodes (contour nodes, the
-  !>    same points, copied; radial velocity 0 on the axis of an axisymmetric body);
+  !>  - nodal_new: the old nodal fields (rows 1-2 a velocity) interpolated bilinearly at the new
+  !>    nodes (a contour node at the place of the old contour node of its index copied; radial
+  !>    velocity 0 on the axis of an axisymmetric body);
   !>  - p_new: per new element the volume-weighted mean of the old element pressures at its
   !>    four Gauss points (the 2x2 quadrature of the L2 projection of the old piecewise-constant
   !>    field: the old value where the new element lies in one old element, an average of the
@@ -410,17 +412,18 @@ contains
   !> Points outside the old mesh by at most outside_tol of the nearest old element's diameter
   !> take that element's nearest boundary point (counted in stats); farther ones give ok =
   !> .false. with the reason in why (outputs then undefined).
-  subroutine transfer_solid_state(old, u_old, v_old, p_old, vre_old, axisymmetric, &
-       incompressible, new, v_new, p_new, vre_new, stats, ok, why)
+  subroutine transfer_solid_state(old, u_old, nodal_old, p_old, vre_old, axisymmetric, &
+       incompressible, new, nodal_new, p_new, vre_new, stats, ok, why)
     type(solid_mesh), intent(in)       :: old               !< the old mesh (reference x0)
     real(dp), intent(in)               :: u_old(:,:)        !< (2, old%nnode) displacement [m]
-    real(dp), intent(in)               :: v_old(:,:)        !< (2, old%nnode) velocity [m/s]
+    real(dp), intent(in)               :: nodal_old(:,:)    !< (ncomp >= 2, old%nnode) nodal
+                                                            !< fields, rows 1-2 the velocity [m/s]
     real(dp), intent(in)               :: p_old(:)          !< (old%nelem) element pressures [Pa]
     real(dp), intent(in)               :: vre_old(:,:,:,:)  !< (3, 3, 4, old%nelem) V0 [-]
     logical, intent(in)                :: axisymmetric      !< x axial, y radial (hoop term)
     logical, intent(in)                :: incompressible    !< set det V0_new = 1
     type(solid_mesh), intent(in)       :: new               !< the new mesh (reference = current)
-    real(dp), allocatable, intent(out) :: v_new(:,:)        !< (2, new%nnode) velocity [m/s]
+    real(dp), allocatable, intent(out) :: nodal_new(:,:)    !< (ncomp, new%nnode) the same
     real(dp), allocatable, intent(out) :: p_new(:)          !< (new%nelem) pressures [Pa]
     real(dp), allocatable, intent(out) :: vre_new(:,:,:,:)  !< (3, 3, 4, new%nelem) V0 [-]
     type(transfer_stats), intent(out)  :: stats             !< what was approximated
@@ -434,44 +437,48 @@ contains
     q%nelem = old%nelem
     q%conn = old%conn
     call build_bucket_grid(q, grid)
-    call transfer_velocity(old, q, grid, v_old, axisymmetric, new, v_new, stats, ok, why)
+    call transfer_nodal(old, q, grid, nodal_old, axisymmetric, new, nodal_new, stats, ok, why)
     if (.not. ok) return
     call transfer_gauss_points(old, q, grid, p_old, vre_old, axisymmetric, incompressible, new, &
          p_new, vre_new, stats, ok, why)
   end subroutine transfer_solid_state
 
-  !> Velocities at the new nodes: contour node k copied from old contour node k (the same point),
-  !> the others interpolated in the old current mesh q.
-  subroutine transfer_velocity(old, q, grid, v_old, axisymmetric, new, v_new, stats, ok, why)
+  !> Nodal fields at the new nodes: contour node k copied from old contour node k where it sits
+  !> at that node's place, the others interpolated in the old current mesh q.
+  subroutine transfer_nodal(old, q, grid, f_old, axisymmetric, new, f_new, stats, ok, why)
     type(solid_mesh), intent(in)         :: old           !< the old mesh (contour)
     type(quad_mesh), intent(in)          :: q             !< the old mesh in its current positions
     type(bucket_grid), intent(in)        :: grid          !< q's bucket grid
-    real(dp), intent(in)                 :: v_old(:,:)    !< (2, old%nnode) [m/s]
+    real(dp), intent(in)                 :: f_old(:,:)    !< (ncomp, old%nnode), rows 1-2 a
+                                                          !< velocity [m/s]
     logical, intent(in)                  :: axisymmetric  !< radial velocity 0 on the axis
     type(solid_mesh), intent(in)         :: new           !< the new mesh
-    real(dp), allocatable, intent(out)   :: v_new(:,:)    !< (2, new%nnode) [m/s]
+    real(dp), allocatable, intent(out)   :: f_new(:,:)    !< (ncomp, new%nnode)
     type(transfer_stats), intent(inout)  :: stats         !< located points counted
     logical, intent(out)                 :: ok            !< every node found
     character(len=*), intent(out)        :: why           !< reason when not
     logical :: done(new%nnode)
     real(dp) :: xi(2)
-    integer :: i, e
-    allocate (v_new(2, new%nnode))
+    integer :: i, e, k
+    allocate (f_new(size(f_old, 1), new%nnode))
     ok = .true.
     why = ' '
     done = .false.
     if (size(new%contour) == size(old%contour)) then
-       v_new(:, new%contour) = v_old(:, old%contour)
-       done(new%contour) = .true.
+       do k = 1, size(new%contour)
+          if (any(new%x0(:, new%contour(k)) /= q%x(:, old%contour(k)))) cycle
+          f_new(:, new%contour(k)) = f_old(:, old%contour(k))
+          done(new%contour(k)) = .true.
+       end do
     end if
     do i = 1, new%nnode
        if (done(i)) cycle
        call locate_clamped(q, grid, new%x0(:, i), 'node', i, stats, e, xi, ok, why)
        if (.not. ok) return
-       v_new(:, i) = interpolate_nodal(q, e, xi, v_old)
-       if (axisymmetric .and. new%x0(2, i) == 0.0_dp) v_new(2, i) = 0.0_dp
+       f_new(:, i) = interpolate_nodal(q, e, xi, f_old)
+       if (axisymmetric .and. new%x0(2, i) == 0.0_dp) f_new(2, i) = 0.0_dp
     end do
-  end subroutine transfer_velocity
+  end subroutine transfer_nodal
 
   !> Pressures and stretches at the Gauss points of every new element (docs of
   !> transfer_solid_state).

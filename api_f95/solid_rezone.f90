@@ -22,8 +22,8 @@ module solid_rezone
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
-  public :: contour_stretch, worst_corner_now, rezone_body, target_smooth, rectangle_targets, &
-       worst_corner
+  public :: contour_stretch, worst_corner_now, rezone_body, redistribute_contour, target_smooth, &
+       rectangle_targets, worst_corner
 
   !> Jacobi sweeps of the Laplace smoothing, tried in turn until no element folds.
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]

@@ -1,0 +1,128 @@
+!> Purpose: replace a running solid body's mesh by a new one of its current shape (*SOLID
+!> REZONE_MODE=REMESH; docs/theory.md 3.9), between two converged steps.
+!>
+!> The contour nodes are first redistributed along the current contour polyline (the monitor of
+!> solid_rezone, curvature-refined, poles and the first node of a closed contour kept), then
+!> the body is meshed afresh through them (solid_remesh.remesh_solid_interior) and its state
+!> carried onto the new mesh (solid_remesh.transfer_solid_state): velocities and the built
+!> positions of the material points (x_mat, for the tracked points) interpolated, element
+!> pressures averaged, the total stretch stored as the new reference stretch V0 at every Gauss
+!> point; the new reference is the current shape (zero displacement). The contour keeps its node
+!> count and order, so the FSI interface map (keyed on the contour index) stays valid; the
+!> fluid is remeshed from the new contour at the next step as at every step.
+module solid_remesh_step
+  use pakfsi_kinds, only: dp
+  use mesh_types, only: solid_mesh
+  use model_types, only: form_incompressible
+  use solid_problem, only: solid_state, solid_replace_body
+  use solid_rezone, only: redistribute_contour
+  use solid_meshes, only: contour_closed
+  use boundary_geometry, only: polygon_volume
+  use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
+  implicit none
+  private
+  public :: remesh_body
+
+contains
+
+  !> Remesh body b of s in its current shape (the state at the end of a converged step) and
+  !> carry its state over. ok = .false. (body unchanged) with the reason in why when the mesher
+  !> fails or a new point cannot be placed in the old mesh.
+  subroutine remesh_body(s, b, axisymmetric, workdir, context, stats, ok, why)
+    type(solid_state), intent(inout)  :: s             !< the solids; body b replaced
+    integer, intent(in)               :: b             !< the body
+    logical, intent(in)               :: axisymmetric  !< x axial, y radial
+    character(len=*), intent(in)      :: workdir       !< folder for the mesher's work files
+    character(len=*), intent(in)      :: context       !< e.g. 'step 12 (t = ...)', for messages
+    type(transfer_stats), intent(out) :: stats         !< what the transfer approximated
+    logical, intent(out)              :: ok            !< remeshed
+    character(len=*), intent(out)     :: why           !< reason when not
+    type(solid_mesh) :: new
+    real(dp), allocatable :: x_old(:,:), x_contour(:,:), mat_scratch(:,:), v_scratch(:,:)
+    real(dp), allocatable :: xc(:,:), nodal_old(:,:), nodal_new(:,:), p_new(:), vre_new(:,:,:,:)
+    associate (body => s%bodies(b))
+      allocate (x_old(2, body%mesh%nnode), x_contour(2, body%mesh%nnode), &
+           mat_scratch(2, body%mesh%nnode), v_scratch(2, body%mesh%nnode))
+      x_old = body%mesh%x0 + body%u
+      x_contour = x_old
+      mat_scratch = body%mesh%x0
+      v_scratch = body%v
+      call redistribute_contour(body, x_old, 1.0_dp, x_contour, mat_scratch, v_scratch)
+      xc = x_contour(:, body%mesh%contour)
+      call restore_volume(x_old(:, body%mesh%contour), contour_closed(body%mesh), axisymmetric, xc)
+      x_contour(:, body%mesh%contour) = xc
+      call remesh_solid_interior(body%mesh, x_contour, workdir, context, new, ok, why)
+      if (.not. ok) return
+      allocate (nodal_old(4, body%mesh%nnode))
+      nodal_old(1:2, :) = body%v
+      nodal_old(3:4, :) = body%x_mat
+      call transfer_solid_state(body%mesh, body%u, nodal_old, body%p, body%vre, axisymmetric, &
+           s%m%solids(body%spec)%formulation == form_incompressible, new, nodal_new, p_new, &
+           vre_new, stats, ok, why)
+    end associate
+    if (.not. ok) then
+       why = context//': state transfer: '//trim(why)
+       return
+    end if
+    call solid_replace_body(s, b, new, nodal_new(1:2, :), p_new, vre_new, nodal_new(3:4, :))
+  end subroutine remesh_body
+
+  !> Offset the redistributed contour points along their outward normals by one common distance
+  !> so that the polygon encloses the volume of the old one (moving points along a polyline cuts
+  !> its corners; for an incompressible body each remesh would otherwise lose that volume for
+  !> good). The distance is found by secant steps on polygon_volume; poles on the axis move
+  !> along it only.
+  subroutine restore_volume(xc_old, closed, axisymmetric, xc)
+    real(dp), intent(in)    :: xc_old(:,:)   !< (2, ncontour) contour before redistribution [m]
+    logical, intent(in)     :: closed        !< closed loop (else axis to axis)
+    logical, intent(in)     :: axisymmetric  !< volumes of revolution
+    real(dp), intent(inout) :: xc(:,:)       !< (2, ncontour) redistributed contour, offset [m]
+    integer, parameter :: secant_steps = 4
+    real(dp) :: normal(2, size(xc, 2)), target, d0, d1, v0, v1, d2, h
+    integer :: it
+    target = polygon_volume(xc_old, axisymmetric)
+    normal = outward_normals(xc, closed)
+    h = sum(norm2(xc(:, 2:) - xc(:, :size(xc, 2) - 1), dim=1)) / (size(xc, 2) - 1)
+    d0 = 0.0_dp
+    v0 = polygon_volume(xc, axisymmetric) - target
+    d1 = 1.0e-3_dp * h
+    do it = 1, secant_steps
+       v1 = polygon_volume(xc + d1 * normal, axisymmetric) - target
+       if (v1 == v0) exit
+       d2 = d1 - v1 * (d1 - d0) / (v1 - v0)
+       d0 = d1
+       v0 = v1
+       d1 = d2
+    end do
+    xc = xc + d1 * normal
+  end subroutine restore_volume
+
+  !> Unit outward normals at the points of a counter-clockwise contour (the body on its left),
+  !> from the chord of each point's two neighbours (one neighbour at the ends of an open
+  !> contour, whose normal is then along the axis: radial part 0).
+  pure function outward_normals(xc, closed) result(normal)
+    real(dp), intent(in) :: xc(:,:)   !< (2, n) points [m]
+    logical, intent(in)  :: closed    !< closed loop
+    real(dp) :: normal(2, size(xc, 2))
+    real(dp) :: chord(2)
+    integer :: k, n, kp, km
+    n = size(xc, 2)
+    do k = 1, n
+       kp = k + 1
+       km = k - 1
+       if (closed) then
+          kp = modulo(k, n) + 1
+          km = modulo(k - 2, n) + 1
+       else
+          kp = min(kp, n)
+          km = max(km, 1)
+       end if
+       chord = xc(:, kp) - xc(:, km)
+       normal(:, k) = [chord(2), -chord(1)] / norm2(chord)
+    end do
+    if (.not. closed) then
+       normal(:, 1) = [sign(1.0_dp, normal(1, 1)), 0.0_dp]
+       normal(:, n) = [sign(1.0_dp, normal(1, n)), 0.0_dp]
+    end if
+  end function outward_normals
+end module solid_remesh_step
