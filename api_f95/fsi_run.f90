@@ -25,7 +25,8 @@ module fsi_run
   use solid_problem, only: solid_setup, solid_prepare_step, solid_finish_step, solid_restore_step, &
        solid_share_equations, body_ids, mode_euler, mode_trapezoidal, solid_body, solid_state
   use solid_output, only: track_nodes, body_volume, body_centroid, write_solid_fields, &
-       add_track_keys, put_solid_state, get_solid_state, tracked_displacement
+       add_track_keys, put_solid_state, get_solid_state, tracked_displacement, &
+       built_displacement
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -185,6 +186,8 @@ contains
        call append_history(rf, fsi_history_row(m, c, tracks, rep_b, fforce, flux, step, t, rep, &
             remeshed))
        call keep_for_transfer(c, q, q_old, u_old, x_prev)
+       ! The next step's size before the checkpoint, so that a restart continues with it.
+       dt_try = next_step_size(m, c, dt_try)
        last = t >= m%time%end_time - 1.0e-9_dp * dt .or. decided
        if (modulo(step, m%time%output_every) == 0 .or. last .or. step == step0 + opts%max_steps) then
           write (mesh_name, '(a,i6.6)') 'fluid_', step
@@ -198,7 +201,6 @@ contains
        times%output = times%output + wall_time() - t0
        if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
             wall_time() - t_start)
-       dt_try = next_step_size(m, c, dt_try)
        if (step == step0 + opts%max_steps .or. decided) exit
     end do
     decided = watch_all_decided(watch)
@@ -855,7 +857,9 @@ contains
        call json_add(doc, 'velocity', rep_b(k)%vc, stat, msg); call check()
        call json_add(doc, 'fluid_force', rep_b(k)%force, stat, msg); call check()
        call json_add(doc, 'volume_ratio', rep_b(k)%volume_ratio, stat, msg); call check()
-       call json_add(doc, 'max_displacement', maxval(norm2(c%s%bodies(k)%u, dim=1)), stat, msg); call check()
+       call json_add(doc, 'max_displacement', maxval(norm2(built_displacement(c%s%bodies(k)), &
+            dim=1)), stat, msg); call check()
+       call json_add(doc, 'remeshes', c%s%bodies(k)%generation, stat, msg); call check()
        call json_add(doc, 'deformation', rep_b(k)%deformation, stat, msg); call check()
        if (m%contact%active) then
           call json_add(doc, 'gap_min', rep_b(k)%gap, stat, msg); call check()

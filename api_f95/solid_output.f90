@@ -17,7 +17,8 @@ module solid_output
   implicit none
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
-  public :: body_centroid, add_track_keys, put_solid_state, get_solid_state, tracked_displacement
+  public :: body_centroid, add_track_keys, put_solid_state, get_solid_state, tracked_displacement, &
+       built_displacement
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -40,8 +41,19 @@ contains
     end do
   end subroutine track_nodes
 
-  !> Displacement of a tracked node [m]: u, or after a remesh (reference = the shape at the
-  !> remesh) its current position minus where its material point sat in the mesh as built.
+  !> Displacement of a body's nodes from where their material points sat in the mesh as built
+  !> [m]: u, or after a remesh (reference = the shape at the remesh) x0 + u - x_mat.
+  function built_displacement(body) result(d)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp), allocatable :: d(:,:)       !< (2, nnode)
+    if (body%generation == 0) then
+       d = body%u
+    else
+       d = body%mesh%x0 + body%u - body%x_mat
+    end if
+  end function built_displacement
+
+  !> built_displacement of one node [m].
   function tracked_displacement(body, node) result(d)
     type(solid_body), intent(in) :: body  !< the body
     integer, intent(in)          :: node  !< the tracked node

@@ -168,9 +168,14 @@ class Results:
         grp = self.file["steps"][self.step_info(step).name]
         return sorted(n[len(SOLID_PREFIX):] for n in grp if n.startswith(SOLID_PREFIX))
 
-    def solid_reference(self, name):
-        """Reference (undeformed) mesh of solid `name`: coordinates x0 (n, 2) [m]."""
-        return self._mesh(SOLID_PREFIX + name)
+    def solid_reference(self, name, step=None):
+        """Reference mesh of solid `name`: coordinates x0 (n, 2) [m]. Without `step` the mesh as
+        built; with it the mesh the step's fields live on (after a remesh, *SOLID
+        REZONE_MODE=REMESH, a newer one: /meshes/solid_<name>_m<kkk>, named by the step group's
+        mesh attribute)."""
+        if step is None:
+            return self._mesh(SOLID_PREFIX + name)
+        return self._mesh(_text(self._group(step, SOLID_PREFIX + name).attrs["mesh"]))
 
     def solid_displacement(self, name, step):
         """Nodal displacement u (n, 2) [m] of solid `name` at output step `step`."""
@@ -178,7 +183,7 @@ class Results:
 
     def solid_deformed(self, name, step):
         """Deformed mesh of solid `name` at output step `step`: coordinates x0 + u [m]."""
-        ref = self.solid_reference(name)
+        ref = self.solid_reference(name, step)
         u = self.solid_displacement(name, step)
         if u.shape != ref.xy.shape:
             raise ResultsError(f"{self.path}: solid '{name}' step {step}: displacement shape "
@@ -271,7 +276,7 @@ def model_extent(results, step):
     if results.has_fluid(step):
         xy = results.fluid_mesh(step).xy
     else:
-        xy = np.concatenate([results.solid_reference(n).xy for n in results.solid_names(step)])
+        xy = np.concatenate([results.solid_reference(n, step).xy for n in results.solid_names(step)])
     return float(np.max(xy.max(axis=0) - xy.min(axis=0)))
 
 

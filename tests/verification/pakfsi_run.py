@@ -126,7 +126,7 @@ def read_fields(out, step=None):
         return dict(xy=mesh["coordinates"][:], conn=mesh["connectivity"][:],
                     marker=mesh["node_marker"][:] if "node_marker" in mesh else None,
                     velocity=fluid["velocity"][:], pressure=fluid["pressure"][:],
-                    step=int(grp.attrs["step"]), time=float(grp.attrs["time"]))
+                    step=int(grp.attrs["step"]), time=float(grp.attrs["time"]), mesh=mesh_name)
 
 
 def read_solid_fields(out, solid, step=None):
@@ -136,15 +136,17 @@ def read_solid_fields(out, solid, step=None):
     Returns a dict: xy (n, 2) reference coordinates [m], conn (ne, 4) 0-based, displacement
     (n, 2) [m], velocity (n, 2) [m/s], stress (ne, 3) Cauchy xx, yy, xy at the element centres
     [Pa], stress_zz (ne,) [Pa] (out-of-plane, or hoop in axisymmetry), J (ne,) det F [-],
-    step (int), time [s]."""
-    mesh_name = "solid_" + solid
+    step (int), time [s], mesh (str: the mesh's name, solid_<name>_m<kkk> after a remesh)."""
+    group_name = "solid_" + solid
     with h5py.File(os.path.join(out, "results.h5"), "r") as f:
         name = sorted(f["steps"])[-1] if step is None else "%06d" % step
         grp = f["steps"][name]
-        if mesh_name not in grp:
+        if group_name not in grp:
             raise TestFailure(f"read_solid_fields: {out}/results.h5 step {name} has no group "
-                              f"{mesh_name} (has {sorted(grp)})")
-        fields = grp[mesh_name]
+                              f"{group_name} (has {sorted(grp)})")
+        fields = grp[group_name]
+        mesh_name = fields.attrs["mesh"]
+        mesh_name = mesh_name.decode() if isinstance(mesh_name, bytes) else str(mesh_name)
         mesh = f["meshes"][mesh_name]
         return dict(xy=mesh["coordinates"][:], conn=mesh["connectivity"][:],
                     displacement=fields["displacement"][:, :2],
