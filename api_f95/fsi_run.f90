@@ -18,7 +18,7 @@ module fsi_run
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
   use solid_rezone, only: contour_stretch, worst_corner_now, rezone_body
   use solid_remesh, only: transfer_stats
-  use solid_remesh_step, only: remesh_body
+  use solid_remesh_step, only: remesh_body, spacing_ratio
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
@@ -66,6 +66,9 @@ module fsi_run
   !> *SOLID REZONE: a mesh is also rezoned when an element corner's sine falls below this
   !> (a surface layer sheared flat along the capillary wall) [-].
   real(dp), parameter :: rezone_min_corner = 0.15_dp
+  !> REZONE_MODE=REMESH: a cell is also remeshed when its mean contour segment has grown beyond
+  !> this many times the spacing of its mesh as built (the remesh restores that spacing) [-].
+  real(dp), parameter :: remesh_spacing_limit = 1.25_dp
 
 contains
 
@@ -416,7 +419,7 @@ contains
     real(dp) :: t0, ratio, qual
     integer :: worst_elem
     character(len=200) :: why
-    if (have_old .and. m%remesh%strategy == remesh_on_demand) then
+    if (have_old .and. m%remesh%strategy == remesh_on_demand .and. same_contour_counts(c, map)) then
        t0 = wall_time()
        call interface_targets(c, map, nodes, x_target)
        q = q_old
@@ -439,6 +442,18 @@ contains
     remeshed = .true.
     call start_motion_reference(q, .true., motion)
   end subroutine remesh_fluid
+
+  !> True when every solid still has the contour node count of the interface map (a remeshed
+  !> solid may have another; the fluid must then be remeshed).
+  logical function same_contour_counts(c, map) result(same)
+    type(fsi_state), intent(in)     :: c    !< the coupled system
+    type(interface_map), intent(in) :: map  !< the interface of the previous mesh
+    integer :: b
+    same = .true.
+    do b = 1, size(c%s%bodies)
+       same = same .and. size(c%s%bodies(b)%mesh%contour) == map%ncontour(b)
+    end do
+  end function same_contour_counts
 
   !> The step's fluid mesh moved with the solids to the end of the step, for the output: the
   !> interface nodes onto the contour at t_n, the interior nodes by the motion of *REMESH
@@ -630,7 +645,8 @@ contains
 
   !> Rezone every solid whose contour has stretched beyond its *SOLID REZONE ratio, or whose
   !> mesh has a corner sharper than asin(rezone_min_corner): by smoothing (solid_rezone) or, with
-  !> REZONE_MODE=REMESH, by a new mesh (solid_remesh_step; the tracked nodes are found anew).
+  !> REZONE_MODE=REMESH, by a new mesh (remesh_solid; also when the mean contour segment has
+  !> grown beyond remesh_spacing_limit times the built spacing).
   subroutine rezone_solids(m, s, workdir, context, tracks)
     type(model), intent(in)          :: m          !< the model
     type(solid_state), intent(inout) :: s          !< the solids at the end of a converged step
@@ -643,34 +659,18 @@ contains
     character(len=400) :: why
     character(len=16) :: method
     character(len=320) :: text
-    type(transfer_stats) :: stats
     do b = 1, size(s%bodies)
        associate (spec => m%solids(s%bodies(b)%spec))
          if (spec%rezone <= 0.0_dp) cycle
          ratio = contour_stretch(s%bodies(b))
          corner = worst_corner_now(s%bodies(b))
-         if (ratio <= spec%rezone .and. corner >= rezone_min_corner) cycle
          if (spec%rezone_remesh) then
-            call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, &
-                 stats, ok, why)
-            if (ok) then
-               call track_nodes(m, s, tracks)
-               write (text, '(a,i0,a,f0.2,a,f0.3,a,i0,a,i0,a,f0.2,a,f0.3,a,i0,a,es9.2,a)') &
-                    context//': solid '//trim(spec%name)//' remeshed (mesh ', &
-                    s%bodies(b)%generation, '; longest contour segment ', ratio, &
-                    ' times the mean, worst corner sine ', corner, '; now ', &
-                    s%bodies(b)%mesh%nelem, ' elements, ', s%bodies(b)%mesh%nnode, &
-                    ' nodes, longest segment ', contour_stretch(s%bodies(b)), &
-                    ', worst corner sine ', worst_corner_now(s%bodies(b)), '; ', &
-                    stats%n_outside, ' points clamped, largest det V0 correction ', &
-                    stats%max_det_correction, ')'
-               call info_message(trim(text))
-            else
-               call warning_message('rezone_solids', context//': solid '//trim(spec%name)// &
-                    ' not remeshed: '//trim(why))
-            end if
+            if (ratio > spec%rezone .or. corner < rezone_min_corner .or. &
+                 spacing_ratio(s%bodies(b)) > remesh_spacing_limit) &
+                 call remesh_solid(m, s, b, workdir, context, ratio, corner, tracks)
             cycle
          end if
+         if (ratio <= spec%rezone .and. corner >= rezone_min_corner) cycle
          call rezone_body(s%bodies(b), ratio > spec%rezone, spec%rezone_best, ok, why, method)
          if (ok) then
             write (text, '(a,f0.2,a,f0.2,a,f0.3,a)') context//': solid '//trim(spec%name)// &
@@ -685,6 +685,45 @@ contains
        end associate
     end do
   end subroutine rezone_solids
+
+  !> Remesh solid b (REZONE_MODE=REMESH, solid_remesh_step), find the tracked nodes anew and
+  !> report it; a failed remesh is a warning (the body goes on with its mesh).
+  subroutine remesh_solid(m, s, b, workdir, context, ratio, corner, tracks)
+    type(model), intent(in)          :: m          !< the model
+    type(solid_state), intent(inout) :: s          !< the solids at the end of a converged step
+    integer, intent(in)              :: b          !< the body
+    character(len=*), intent(in)     :: workdir    !< folder for the mesher's work files
+    character(len=*), intent(in)     :: context    !< the step, for messages
+    real(dp), intent(in)             :: ratio      !< longest over mean contour segment before [-]
+    real(dp), intent(in)             :: corner     !< worst corner sine before [-]
+    integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
+    type(transfer_stats) :: stats
+    real(dp) :: spacing
+    logical :: ok
+    character(len=400) :: why
+    character(len=400) :: text
+    character(len=:), allocatable :: name
+    name = trim(m%solids(s%bodies(b)%spec)%name)
+    spacing = spacing_ratio(s%bodies(b))
+    call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, stats, ok, why)
+    if (.not. ok) then
+       call warning_message('rezone_solids', context//': solid '//name//' not remeshed: '// &
+            trim(why))
+       return
+    end if
+    call track_nodes(m, s, tracks)
+    associate (body => s%bodies(b))
+      write (text, '(a,i0,3(a,f0.3),3(a,i0),3(a,f0.3),a,i0,a,es9.2,a)') context//': solid '// &
+           name//' remeshed (mesh ', body%generation, '; longest contour segment ', ratio, &
+           ' x the mean, mean ', spacing, ' x the built spacing, worst corner sine ', corner, &
+           '; now ', body%mesh%nelem, ' elements, ', body%mesh%nnode, ' nodes, ', &
+           size(body%mesh%contour), ' on the contour; longest segment ', contour_stretch(body), &
+           ' x the mean, mean ', spacing_ratio(body), ' x built, worst corner sine ', &
+           worst_corner_now(body), '; ', stats%n_outside, &
+           ' points clamped, largest det V0 correction ', stats%max_det_correction, ')'
+    end associate
+    call info_message(trim(text))
+  end subroutine remesh_solid
 
   !> Centroid, mean velocity, fluid force (minus the fluid residual at the interface nodes)
   !> and volume ratio of every solid.

@@ -38,6 +38,8 @@ module solid_problem
      type(solid_mesh) :: mesh
      integer :: nee = 8                     !< dofs per element (8, or 9 with a pressure)
      integer :: generation = 0              !< meshes replaced so far (solid_replace_body)
+     real(dp) :: contour_spacing = 0.0_dp   !< mean contour segment of the mesh as built [m]
+                                            !< (the spacing a remesh keeps)
      real(dp), allocatable :: u(:,:), v(:,:)      !< (2, nnode) displacement [m], velocity [m/s]
      real(dp), allocatable :: u_t(:,:), v_t(:,:)  !< (2, nnode) at the start of the step
      real(dp), allocatable :: p(:)                !< (nelem) element mean stress PE = -p [Pa] (incompressible)
@@ -108,6 +110,7 @@ contains
        call allocate_body_state(s%bodies(b))
        call set_identity_stretches(s%bodies(b)%vre)
        s%bodies(b)%x_mat = s%bodies(b)%mesh%x0
+       s%bodies(b)%contour_spacing = mean_contour_segment(s%bodies(b)%mesh)
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
     call setup_contacts(s)
@@ -118,6 +121,21 @@ contains
     end do
     allocate (s%rfree(s%neq))
   end subroutine solid_setup
+
+  !> Mean length of a mesh's contour segments in its reference positions (a closed contour's
+  !> closing segment included) [m].
+  pure real(dp) function mean_contour_segment(mesh) result(h)
+    type(solid_mesh), intent(in) :: mesh  !< the mesh
+    integer :: k, n, nseg
+    n = size(mesh%contour)
+    nseg = n - 1
+    if (contour_closed(mesh)) nseg = n
+    h = 0.0_dp
+    do k = 1, nseg
+       h = h + norm2(mesh%x0(:, mesh%contour(modulo(k, n) + 1)) - mesh%x0(:, mesh%contour(k)))
+    end do
+    h = h / nseg
+  end function mean_contour_segment
 
   !> (Re)allocate a body's per-node and per-element state for its mesh, all zero (vre and
   !> x_mat left for the caller to set).

@@ -72,12 +72,16 @@ contains
 
   ! ================================================================ remesh
 
-  !> A new mesh of a body in its current shape: same contour nodes (positions, order), fresh
-  !> interior (meshgen + tri2quad in workdir), the same edge-set names, reference = current.
-  !> ok = .false. (new undefined) with the reason in why when the contour cannot be meshed so.
-  subroutine remesh_solid_interior(mesh, x, workdir, context, new, ok, why)
-    type(solid_mesh), intent(in)  :: mesh     !< the body's mesh (contour, edge sets, conn)
-    real(dp), intent(in)          :: x(:,:)   !< (2, mesh%nnode) current node positions [m]
+  !> A new mesh of a body in its current shape, given by its contour points xc (the current
+  !> contour nodes, or a resampling of them, from the first pole or node 1 on): these become the
+  !> new contour nodes (positions, order), with a fresh interior (meshgen + tri2quad in workdir),
+  !> the same edge-set names, reference = current. ok = .false. (new undefined) with the reason
+  !> in why when the contour cannot be meshed so.
+  subroutine remesh_solid_interior(mesh, xc, workdir, context, new, ok, why)
+    type(solid_mesh), intent(in)  :: mesh     !< the body's mesh (closed or on the axis, edge sets)
+    real(dp), intent(in)          :: xc(:,:)  !< (2, ncontour) the new contour points [m]; with a
+                                              !< count other than the old one, the old contour
+                                              !< edges must all be in one edge set
     character(len=*), intent(in)  :: workdir  !< existing folder for the work files
     character(len=*), intent(in)  :: context  !< e.g. 'step 12, solid cell', for messages
     type(solid_mesh), intent(out) :: new      !< the new mesh (x0 = x_built = current) [m]
@@ -85,11 +89,9 @@ contains
     character(len=*), intent(out) :: why      !< reason when not
     type(pslg) :: g
     type(quad_mesh) :: q
-    real(dp), allocatable :: xc(:,:)
     character(len=:), allocatable :: base, log
     integer :: nseg_contour, estat
     why = ' '
-    xc = x(:, mesh%contour)
     call check_contour(mesh, xc, context, ok, why)
     if (.not. ok) return
     call build_contour_pslg(xc, contour_closed(mesh), g, nseg_contour)
@@ -110,7 +112,7 @@ contains
        why = trim(why)//' (work files '//base//'.*)'
        return
     end if
-    call assemble_new_mesh(mesh, q, g, nseg_contour, new, ok, why)
+    call assemble_new_mesh(mesh, q, g, nseg_contour, size(xc, 2), new, ok, why)
     if (.not. ok) then
        why = context//': '//trim(why)
        return
@@ -319,22 +321,30 @@ contains
   !> the midpoint of segment j contour node 2j), boundary edges (contour edges in contour order
   !> with the old edge's set, then the axis edges from the last pole to the first, set 'axis';
   !> the solid on the left of each), reference = current.
-  subroutine assemble_new_mesh(mesh, q, g, nseg_contour, new, ok, why)
+  subroutine assemble_new_mesh(mesh, q, g, nseg_contour, nc, new, ok, why)
     type(solid_mesh), intent(in)    :: mesh          !< the old mesh (edge sets)
     type(quad_mesh), intent(in)     :: q             !< the quads, contour nodes placed
     type(pslg), intent(in)          :: g             !< the PSLG
     integer, intent(in)             :: nseg_contour  !< contour segments (the first in g)
+    integer, intent(in)             :: nc            !< new contour nodes
     type(solid_mesh), intent(inout) :: new           !< the mesh
     logical, intent(out)            :: ok            !< every contour edge has an old set
     character(len=*), intent(out)   :: why           !< reason when not
     integer, allocatable :: set_after(:)
-    integer :: j, nc, iaxis, ne
+    integer :: j, iaxis, ne
     why = ' '
-    nc = size(mesh%contour)
     call contour_edge_sets(mesh, set_after, ok)
     if (.not. ok) then
        why = 'a contour edge of the old mesh has no edge set'
        return
+    end if
+    if (nc /= size(mesh%contour)) then
+       ok = all(set_after == set_after(1))
+       if (.not. ok) then
+          why = 'the contour node count changes but its edges lie in more than one edge set'
+          return
+       end if
+       set_after = spread(set_after(1), 1, 2 * nseg_contour)
     end if
     new%nnode = q%nnode
     new%x0 = q%x

@@ -1,27 +1,33 @@
 !> Purpose: replace a running solid body's mesh by a new one of its current shape (*SOLID
 !> REZONE_MODE=REMESH; docs/theory.md 3.9), between two converged steps.
 !>
-!> The contour nodes are first redistributed along the current contour polyline (the monitor of
-!> solid_rezone, curvature-refined, poles and the first node of a closed contour kept), then
+!> The contour is first resampled along its current polyline (the curvature monitor of
+!> solid_rezone; poles and the first node of a closed contour kept) with as many nodes as keep
+!> the spacing of the mesh as built (a cell stretched along a capillary gets more contour nodes;
+!> the count changes only when it is more than count_tolerance off), its volume restored, then
 !> the body is meshed afresh through them (solid_remesh.remesh_solid_interior) and its state
 !> carried onto the new mesh (solid_remesh.transfer_solid_state): velocities and the built
 !> positions of the material points (x_mat, for the tracked points) interpolated, element
 !> pressures averaged, the total stretch stored as the new reference stretch V0 at every Gauss
-!> point; the new reference is the current shape (zero displacement). The contour keeps its node
-!> count and order, so the FSI interface map (keyed on the contour index) stays valid; the
-!> fluid is remeshed from the new contour at the next step as at every step.
+!> point; the new reference is the current shape (zero displacement). The fluid is remeshed
+!> from the new contour at the next step (the interface map is rebuilt with it; with *REMESH
+!> ON_DEMAND a changed contour count forces that remesh).
 module solid_remesh_step
   use pakfsi_kinds, only: dp
   use mesh_types, only: solid_mesh
   use model_types, only: form_incompressible
-  use solid_problem, only: solid_state, solid_replace_body
-  use solid_rezone, only: redistribute_contour
+  use solid_problem, only: solid_state, solid_body, solid_replace_body
+  use solid_rezone, only: resampled_contour
   use solid_meshes, only: contour_closed
   use boundary_geometry, only: polygon_volume
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
   implicit none
   private
-  public :: remesh_body
+  public :: remesh_body, spacing_ratio
+
+  !> The contour count is kept while the count that restores the built spacing is within this
+  !> fraction of it [-].
+  real(dp), parameter :: count_tolerance = 0.1_dp
 
 contains
 
@@ -38,20 +44,14 @@ contains
     logical, intent(out)              :: ok            !< remeshed
     character(len=*), intent(out)     :: why           !< reason when not
     type(solid_mesh) :: new
-    real(dp), allocatable :: x_old(:,:), x_contour(:,:), mat_scratch(:,:), v_scratch(:,:)
-    real(dp), allocatable :: xc(:,:), nodal_old(:,:), nodal_new(:,:), p_new(:), vre_new(:,:,:,:)
+    real(dp), allocatable :: xc_old(:,:), xc(:,:)
+    real(dp), allocatable :: nodal_old(:,:), nodal_new(:,:), p_new(:), vre_new(:,:,:,:)
     associate (body => s%bodies(b))
-      allocate (x_old(2, body%mesh%nnode), x_contour(2, body%mesh%nnode), &
-           mat_scratch(2, body%mesh%nnode), v_scratch(2, body%mesh%nnode))
-      x_old = body%mesh%x0 + body%u
-      x_contour = x_old
-      mat_scratch = body%mesh%x0
-      v_scratch = body%v
-      call redistribute_contour(body, x_old, 1.0_dp, x_contour, mat_scratch, v_scratch)
-      xc = x_contour(:, body%mesh%contour)
-      call restore_volume(x_old(:, body%mesh%contour), contour_closed(body%mesh), axisymmetric, xc)
-      x_contour(:, body%mesh%contour) = xc
-      call remesh_solid_interior(body%mesh, x_contour, workdir, context, new, ok, why)
+      allocate (xc_old(2, size(body%mesh%contour)))
+      xc_old = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
+      xc = resampled_contour(body%mesh, xc_old, contour_count(body, xc_old))
+      call restore_volume(xc_old, contour_closed(body%mesh), axisymmetric, xc)
+      call remesh_solid_interior(body%mesh, xc, workdir, context, new, ok, why)
       if (.not. ok) return
       allocate (nodal_old(4, body%mesh%nnode))
       nodal_old(1:2, :) = body%v
@@ -66,6 +66,44 @@ contains
     end if
     call solid_replace_body(s, b, new, nodal_new(1:2, :), p_new, vre_new, nodal_new(3:4, :))
   end subroutine remesh_body
+
+  !> Contour nodes of the new mesh: the current count, unless the count whose mean segment is
+  !> the built spacing differs from it by more than count_tolerance (then that one; an even
+  !> number of segments, at least 4).
+  integer function contour_count(body, xc) result(n)
+    type(solid_body), intent(in) :: body     !< the body
+    real(dp), intent(in)         :: xc(:,:)  !< (2, ncontour) current contour points [m]
+    integer :: nseg_now, nseg_wanted
+    logical :: closed
+    closed = contour_closed(body%mesh)
+    nseg_now = size(xc, 2) - merge(0, 1, closed)
+    nseg_wanted = max(4, 2 * nint(0.5_dp * contour_length(xc, closed) / body%contour_spacing))
+    if (abs(nseg_wanted - nseg_now) <= count_tolerance * nseg_now) nseg_wanted = nseg_now
+    n = nseg_wanted + merge(0, 1, closed)
+  end function contour_count
+
+  !> Mean current contour segment over the spacing of the mesh as built [-] (REZONE_MODE=REMESH
+  !> remeshes a cell whose contour has grown so much coarser).
+  real(dp) function spacing_ratio(body) result(ratio)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp) :: xc(2, size(body%mesh%contour))
+    integer :: nseg
+    logical :: closed
+    closed = contour_closed(body%mesh)
+    xc = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
+    nseg = size(xc, 2) - merge(0, 1, closed)
+    ratio = contour_length(xc, closed) / nseg / body%contour_spacing
+  end function spacing_ratio
+
+  !> Length of a contour polyline (closed: with its closing segment) [m].
+  pure real(dp) function contour_length(xc, closed) result(length)
+    real(dp), intent(in) :: xc(:,:)  !< (2, n) points [m]
+    logical, intent(in)  :: closed   !< closed loop
+    integer :: n
+    n = size(xc, 2)
+    length = sum(norm2(xc(:, 2:) - xc(:, :n - 1), dim=1))
+    if (closed) length = length + norm2(xc(:, 1) - xc(:, n))
+  end function contour_length
 
   !> Offset the redistributed contour points along their outward normals by one common distance
   !> so that the polygon encloses the volume of the old one (moving points along a polyline cuts

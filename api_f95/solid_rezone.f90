@@ -16,14 +16,14 @@
 !> variables (neo-Hookean, Kelvin-Voigt); the element pressures are kept per element.
 module solid_rezone
   use pakfsi_kinds, only: dp
-  use mesh_types, only: quad_mesh
+  use mesh_types, only: quad_mesh, solid_mesh
   use solid_problem, only: solid_body
   use solid_meshes, only: contour_closed
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   implicit none
   private
   public :: contour_stretch, worst_corner_now, rezone_body, redistribute_contour, target_smooth, &
-       rectangle_targets, worst_corner
+       rectangle_targets, worst_corner, resampled_contour
 
   !> Jacobi sweeps of the Laplace smoothing, tried in turn until no element folds.
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]
@@ -267,47 +267,22 @@ contains
     real(dp), intent(inout)      :: mat_new(:,:)   !< contour nodes set [m]
     real(dp), intent(inout)      :: v_new(:,:)     !< contour nodes set [m/s]
     integer, allocatable :: path(:)
-    real(dp), allocatable :: s(:), m(:), cum(:), seg(:), s_new(:)
-    real(dp) :: target, t
-    integer :: n, k, j
-    ! A closed contour is walked once round, back to its first node.
-    if (contour_closed(body%mesh)) then
-       path = [body%mesh%contour, body%mesh%contour(1)]
-    else
-       path = body%mesh%contour
-    end if
-    n = size(path)
-    allocate (seg(n - 1), s(n), m(n), cum(n), s_new(n))
-    seg = segment_lengths(x_old(:, path))
-    s(1) = 0.0_dp
-    do k = 2, n
-       s(k) = s(k - 1) + seg(k - 1)
-    end do
-    m = curvature_monitor(x_old(:, path), seg)
-    ! cum: integral of the monitor (trapezoidal) along the old polyline.
-    cum(1) = 0.0_dp
-    do k = 2, n
-       cum(k) = cum(k - 1) + 0.5_dp * (m(k - 1) + m(k)) * seg(k - 1)
-    end do
-    s_new = s
-    j = 1
+    real(dp), allocatable :: s(:), s_new(:), f_path(:,:), f_new(:,:)
+    integer :: n, k
+    n = size(body%mesh%contour) + merge(1, 0, contour_closed(body%mesh))
+    allocate (path(n), s(n), s_new(n), f_path(6, n), f_new(6, n))
+    path = contour_path(body%mesh)
+    s = arc_lengths(x_old(:, path))
+    s_new = equidistributed_arc_lengths(x_old(:, path), n)
+    s_new(2:n - 1) = (1.0_dp - blend) * s(2:n - 1) + blend * s_new(2:n - 1)
+    f_path(1:2, :) = x_old(:, path)
+    f_path(3:4, :) = body%mesh%x0(:, path)
+    f_path(5:6, :) = body%v(:, path)
+    f_new = values_at_arc_lengths(x_old(:, path), f_path, s_new)
     do k = 2, n - 1
-       target = cum(n) * real(k - 1, dp) / real(n - 1, dp)
-       do while (cum(j + 1) < target .and. j < n - 1)
-          j = j + 1
-       end do
-       t = max(0.0_dp, min(1.0_dp, (target - cum(j)) / max(cum(j + 1) - cum(j), tiny(1.0_dp))))
-       s_new(k) = (1.0_dp - blend) * s(k) + blend * (s(j) + t * seg(j))
-    end do
-    j = 1
-    do k = 2, n - 1
-       do while (s(j + 1) < s_new(k) .and. j < n - 1)
-          j = j + 1
-       end do
-       t = max(0.0_dp, min(1.0_dp, (s_new(k) - s(j)) / max(seg(j), tiny(1.0_dp))))
-       x_new(:, path(k)) = (1.0_dp - t) * x_old(:, path(j)) + t * x_old(:, path(j + 1))
-       mat_new(:, path(k)) = (1.0_dp - t) * body%mesh%x0(:, path(j)) + t * body%mesh%x0(:, path(j + 1))
-       v_new(:, path(k)) = (1.0_dp - t) * body%v(:, path(j)) + t * body%v(:, path(j + 1))
+       x_new(:, path(k)) = f_new(1:2, k)
+       mat_new(:, path(k)) = f_new(3:4, k)
+       v_new(:, path(k)) = f_new(5:6, k)
     end do
     do k = 1, n, max(1, n - 1)
        x_new(:, path(k)) = x_old(:, path(k))
@@ -315,6 +290,106 @@ contains
        v_new(:, path(k)) = body%v(:, path(k))
     end do
   end subroutine redistribute_contour
+
+  !> The contour as an open polyline of node ids: a half disk from axis to axis, a closed
+  !> contour once round, back to its first node.
+  function contour_path(mesh) result(path)
+    type(solid_mesh), intent(in) :: mesh   !< the mesh
+    integer, allocatable :: path(:)
+    if (contour_closed(mesh)) then
+       path = [mesh%contour, mesh%contour(1)]
+    else
+       path = mesh%contour
+    end if
+  end function contour_path
+
+  !> Arc length at the points of a polyline, from 0 at its first point [m].
+  pure function arc_lengths(xp) result(s)
+    real(dp), intent(in) :: xp(:,:)  !< (2, n) points [m]
+    real(dp) :: s(size(xp, 2))
+    real(dp) :: seg(size(xp, 2) - 1)
+    integer :: k
+    seg = segment_lengths(xp)
+    s(1) = 0.0_dp
+    do k = 2, size(xp, 2)
+       s(k) = s(k - 1) + seg(k - 1)
+    end do
+  end function arc_lengths
+
+  !> Arc lengths of n_new points on a polyline that equidistribute its curvature monitor (the
+  !> first and last at its ends) [m].
+  pure function equidistributed_arc_lengths(xp, n_new) result(s_new)
+    real(dp), intent(in) :: xp(:,:)  !< (2, n) polyline [m]
+    integer, intent(in)  :: n_new    !< points wanted, >= 2
+    real(dp) :: s_new(n_new)
+    real(dp) :: seg(size(xp, 2) - 1), s(size(xp, 2)), m(size(xp, 2)), cum(size(xp, 2))
+    real(dp) :: target, t
+    integer :: n, k, j
+    n = size(xp, 2)
+    seg = segment_lengths(xp)
+    s = arc_lengths(xp)
+    m = curvature_monitor(xp, seg)
+    ! cum: integral of the monitor (trapezoidal) along the polyline.
+    cum(1) = 0.0_dp
+    do k = 2, n
+       cum(k) = cum(k - 1) + 0.5_dp * (m(k - 1) + m(k)) * seg(k - 1)
+    end do
+    s_new(1) = 0.0_dp
+    s_new(n_new) = s(n)
+    j = 1
+    do k = 2, n_new - 1
+       target = cum(n) * real(k - 1, dp) / real(n_new - 1, dp)
+       do while (cum(j + 1) < target .and. j < n - 1)
+          j = j + 1
+       end do
+       t = max(0.0_dp, min(1.0_dp, (target - cum(j)) / max(cum(j + 1) - cum(j), tiny(1.0_dp))))
+       s_new(k) = s(j) + t * seg(j)
+    end do
+  end function equidistributed_arc_lengths
+
+  !> Nodal values f along a polyline interpolated linearly at the arc lengths s_new.
+  pure function values_at_arc_lengths(xp, f, s_new) result(f_new)
+    real(dp), intent(in) :: xp(:,:)     !< (2, n) polyline [m]
+    real(dp), intent(in) :: f(:,:)      !< (ncomp, n) values at its points
+    real(dp), intent(in) :: s_new(:)    !< arc lengths, increasing [m]
+    real(dp) :: f_new(size(f, 1), size(s_new))
+    real(dp) :: seg(size(xp, 2) - 1), s(size(xp, 2)), t
+    integer :: n, k, j
+    n = size(xp, 2)
+    seg = segment_lengths(xp)
+    s = arc_lengths(xp)
+    j = 1
+    do k = 1, size(s_new)
+       do while (s(j + 1) < s_new(k) .and. j < n - 1)
+          j = j + 1
+       end do
+       t = max(0.0_dp, min(1.0_dp, (s_new(k) - s(j)) / max(seg(j), tiny(1.0_dp))))
+       f_new(:, k) = (1.0_dp - t) * f(:, j) + t * f(:, j + 1)
+    end do
+  end function values_at_arc_lengths
+
+  !> n_new points on the closed-or-open contour polyline xc of a mesh (contour order, as
+  !> remesh_solid_interior takes them) equidistributing its curvature monitor; the first point
+  !> (and the last pole of a half disk) kept [m].
+  function resampled_contour(mesh, xc, n_new) result(xc_new)
+    type(solid_mesh), intent(in) :: mesh      !< the mesh (closed or on the axis)
+    real(dp), intent(in)         :: xc(:,:)   !< (2, ncontour) current contour points [m]
+    integer, intent(in)          :: n_new     !< contour points wanted
+    real(dp), allocatable :: xc_new(:,:)
+    real(dp), allocatable :: xp(:,:), f(:,:)
+    integer :: np
+    if (contour_closed(mesh)) then
+       xp = reshape([reshape(xc, [size(xc)]), xc(:, 1)], [2, size(xc, 2) + 1])
+       np = n_new + 1
+    else
+       xp = xc
+       np = n_new
+    end if
+    f = values_at_arc_lengths(xp, xp, equidistributed_arc_lengths(xp, np))
+    xc_new = f(:, 1:n_new)
+    xc_new(:, 1) = xp(:, 1)
+    if (.not. contour_closed(mesh)) xc_new(:, n_new) = xp(:, size(xp, 2))
+  end function resampled_contour
 
   !> Monitor 1 + w kappa h_mean at the polyline's points (kappa: turning angle over the mean of
   !> the two adjacent segments; 0 at the ends), averaged with its neighbours.

@@ -63,7 +63,7 @@ program test_solid_remesh
   ! ---------------------------------------------------------------- 1. remesh
   f = reshape([1.0_dp / s**2, 0.0_dp, 0.0_dp, s], [2, 2])
   x = affine(built%x0, f)
-  call remesh_solid_interior(built, x, '.', 'test 1', new, ok, why)
+  call remesh_solid_interior(built, x(:, built%contour), '.', 'test 1', new, ok, why)
   call check('1. remesh succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   if (.not. ok) then
      print '(a)', '      why: '//trim(why)
@@ -75,7 +75,7 @@ program test_solid_remesh
   call check_homogeneous('diag', f, built, new, nfail)
   f(1, 2) = shear
   x = affine(built%x0, f)
-  call remesh_solid_interior(built, x, '.', 'test 2 (sheared)', new, ok, why)
+  call remesh_solid_interior(built, x(:, built%contour), '.', 'test 2 (sheared)', new, ok, why)
   call check('2. sheared: remesh succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
   if (ok) call check_homogeneous('sheared', f, built, new, nfail)
 
@@ -408,7 +408,7 @@ contains
     do i = 1, m0%nnode
        x(:, i) = phi1(m0%x0(:, i))
     end do
-    call remesh_solid_interior(m0, x, '.', trim(tag)//' remesh 1', m1, ok1, why)
+    call remesh_solid_interior(m0, x(:, m0%contour), '.', trim(tag)//' remesh 1', m1, ok1, why)
     if (.not. ok1) print '(a)', '      why: '//trim(why)
     u = x - m0%x0
     allocate (v(2, m0%nnode), p(m0%nelem), vre0(3, 3, 4, m0%nelem))
@@ -430,7 +430,7 @@ contains
        do i = 1, m1%nnode
           x(:, i) = phi2(m1%x0(:, i))
        end do
-       call remesh_solid_interior(m1, x, '.', trim(tag)//' remesh 2', m2, ok3, why)
+       call remesh_solid_interior(m1, x(:, m1%contour), '.', trim(tag)//' remesh 2', m2, ok3, why)
        if (.not. ok3) print '(a)', '      why: '//trim(why)
     end if
     if (ok3) then
@@ -485,7 +485,7 @@ contains
     logical :: ok, exists
     character(len=400) :: why
     integer :: i, inner
-    call remesh_solid_interior(old, old%x0, '.', 'test 5', new, ok, why)
+    call remesh_solid_interior(old, old%x0(:, old%contour), '.', 'test 5', new, ok, why)
     allocate (u(2, old%nnode), v(2, old%nnode), p(old%nelem), vre(3, 3, 4, old%nelem))
     u = 0.0_dp
     v = 0.0_dp
@@ -519,7 +519,7 @@ contains
          ok .and. stats%n_outside == 1 .and. stats%max_outside > 0.0_dp), 0.0_dp, nfail)
     x = old%x0
     x(2, old%contour(3)) = -0.5_dp * radius
-    call remesh_solid_interior(old, x, '.', 'test 5b', new, ok, why)
+    call remesh_solid_interior(old, x(:, old%contour), '.', 'test 5b', new, ok, why)
     print '(a)', '      5. message: '//trim(why)
     inquire (file='solid_remesh.log', exist=exists)
     call check('5. contour across the axis: ok = .false., log kept', merge(0.0_dp, 1.0_dp, &
@@ -548,7 +548,7 @@ contains
     call build_solid_mesh(spec, .false., old)
     old%x_built = old%x0
     x = affine(old%x0, fm)
-    call remesh_solid_interior(old, x, '.', 'test 6', new, ok, why)
+    call remesh_solid_interior(old, x(:, old%contour), '.', 'test 6', new, ok, why)
     call check('6. full disk: remesh succeeds', merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
     if (.not. ok) then
        print '(a)', '      why: '//trim(why)

@@ -5,14 +5,16 @@
 Deck: inputs/ctc_capillary.dat, the default scene (D = 10 um, E = 100 Pa, incompressible
 Kelvin-Voigt cell, 64 contour nodes, 10 cmH2O), run (a) as built (REZONE = 0) and (b) with
 REZONE = 1.5 REZONE_MODE=REMESH: the cell gets a new mesh whenever its longest contour segment
-exceeds 1.5 times the mean (about every 5 steps once it enters the taper).
+exceeds 1.5 times the mean or the mean 1.25 times the built spacing (about every 6 steps once it
+enters the taper; its contour grows from 33 to about 53 nodes).
 References:
  - exact incompressibility: the volume ratio is 1 up to Newton's tolerance in (a); a remesh
    keeps it (the redistributed contour is offset to the old polygon's volume and the reference
    stretches have det 1), so |volume_ratio - 1| <= 1e-6 at every step of (b);
  - the fixed-mesh run (a), where that mesh is still good (this scene needs no rezoning): the
-   passage time within 1 % (measured 0.19 %) and the deformation index (L - W)/(L + W) at every
-   step within 0.01 absolute (measured 0.003) of (a);
+   passage time within 1 % (measured 0.17 %) and the deformation index (L - W)/(L + W) within
+   0.01 absolute of (a) at (a)'s step times ((b) interpolated: its steps are smaller, MAX_MOVE
+   follows its finer contour);
  - restart: (b) stopped with --steps after its first remesh and continued with --restart ends
    with the history of the uninterrupted run (rtol 1e-9: the checkpoint holds the new mesh, its
    reference stretches and x_mat);
@@ -123,12 +125,17 @@ def main():
     checks.check("both pass; passage time within %g %% of the fixed-mesh run" % (100 * PASSAGE_RTOL),
                  ok and abs(tp_remesh / tp_fixed - 1.0) <= PASSAGE_RTOL,
                  "fixed %s s, remeshed %s s" % (tp_fixed, tp_remesh))
-    nrow = min(len(rb), len(rr))
-    dev = np.abs(pr.history_column(hr, rr, "deformation_cell")[:nrow]
-                 - pr.history_column(hb, rb, "deformation_cell")[:nrow])
-    checks.check("deformation index within %g of the fixed-mesh run at every step"
+    # The step sizes differ (MAX_MOVE follows the contour spacing): compare at the fixed run's
+    # times, the remeshed run interpolated linearly between its steps.
+    t_fixed = pr.history_column(hb, rb, "time")
+    t_remesh = pr.history_column(hr, rr, "time")
+    inside = t_fixed <= t_remesh[-1]
+    dev = np.abs(np.interp(t_fixed[inside], t_remesh, pr.history_column(hr, rr, "deformation_cell"))
+                 - pr.history_column(hb, rb, "deformation_cell")[inside])
+    checks.check("deformation index within %g of the fixed-mesh run at its step times"
                  % DEFORMATION_ATOL, float(np.max(dev)) <= DEFORMATION_ATOL,
-                 "worst difference %.4f over %d steps" % (np.max(dev), nrow))
+                 "worst difference %.4f over %d times (%d and %d steps)"
+                 % (np.max(dev), np.count_nonzero(inside), len(rb), len(rr)))
     check_results_meshes(checks, "remesh", n)
     if steps:
         check_restart(checks, hr, rr, steps[0])
