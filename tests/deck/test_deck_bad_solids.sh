@@ -44,5 +44,6 @@ expect_deck_error steady_load_steps.dat "steady_load_steps.dat:4: *STEADY: LOAD_
 expect_deck_error transient_scheme.dat "transient_scheme.dat:4: *TRANSIENT: SCHEME=RK4 is not one of EULER, TRAPEZOIDAL"
 expect_deck_error contact_axis.dat "contact_axis.dat:4: *CONTACT: AXIS must be in [0, 1] (a fraction of DISTANCE; 0: no supports against the axis)"
 expect_deck_error solid_rezone.dat "solid_rezone.dat:2: *SOLID: REZONE must be 0 (never) or a ratio > 1 of the longest to the mean contour segment, found 0.5"
+expect_deck_error solid_rezone_mode.dat "solid_rezone_mode.dat:2: *SOLID: REZONE_MODE=REBUILD is not one of SMOOTH, REMESH"
 expect_deck_error passage_measure.dat "passage_measure.dat:5: *PASSAGE: ARREST_MEASURE=SHAPE is not one of NODES, CENTROID"
 finish_deck_checks
