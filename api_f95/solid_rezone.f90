@@ -42,6 +42,11 @@ module solid_rezone
   integer, parameter :: line_search_halvings = 20
   real(dp), parameter :: curvature_weight = 3.0_dp !< monitor 1 + w kappa h_mean
   integer, parameter :: monitor_passes = 2         !< neighbour averages of the monitor
+  !> Cap of the monitor when a contour is resampled for a remesh (resampled_contour): spacing at
+  !> least about 1/3 of the flanks'. Uncapped, a kink draws ever more nodes into itself from one
+  !> remesh to the next (at 24 um, 70 cmH2O, the nose of the tongue where the axis supports
+  !> end: spacing down to 0.01 um, then a fluid element there inverted at step 454) [-].
+  real(dp), parameter :: resample_monitor_cap = 3.0_dp
 
   !> The element corners round each node: elem(first(i) : first(i+1) - 1) and the node's place
   !> (1-4) in each, local(...).
@@ -318,9 +323,10 @@ contains
 
   !> Arc lengths of n_new points on a polyline that equidistribute its curvature monitor (the
   !> first and last at its ends) [m].
-  pure function equidistributed_arc_lengths(xp, n_new) result(s_new)
+  pure function equidistributed_arc_lengths(xp, n_new, monitor_cap) result(s_new)
     real(dp), intent(in) :: xp(:,:)  !< (2, n) polyline [m]
     integer, intent(in)  :: n_new    !< points wanted, >= 2
+    real(dp), intent(in), optional :: monitor_cap  !< largest monitor value used [-]
     real(dp) :: s_new(n_new)
     real(dp) :: seg(size(xp, 2) - 1), s(size(xp, 2)), m(size(xp, 2)), cum(size(xp, 2))
     real(dp) :: target, t
@@ -329,6 +335,7 @@ contains
     seg = segment_lengths(xp)
     s = arc_lengths(xp)
     m = curvature_monitor(xp, seg)
+    if (present(monitor_cap)) m = min(m, monitor_cap)
     ! cum: integral of the monitor (trapezoidal) along the polyline.
     cum(1) = 0.0_dp
     do k = 2, n
@@ -369,8 +376,8 @@ contains
   end function values_at_arc_lengths
 
   !> n_new points on the closed-or-open contour polyline xc of a mesh (contour order, as
-  !> remesh_solid_interior takes them) equidistributing its curvature monitor; the first point
-  !> (and the last pole of a half disk) kept [m].
+  !> remesh_solid_interior takes them) equidistributing its curvature monitor, capped at
+  !> resample_monitor_cap; the first point (and the last pole of a half disk) kept [m].
   function resampled_contour(mesh, xc, n_new) result(xc_new)
     type(solid_mesh), intent(in) :: mesh      !< the mesh (closed or on the axis)
     real(dp), intent(in)         :: xc(:,:)   !< (2, ncontour) current contour points [m]
@@ -385,7 +392,7 @@ contains
        xp = xc
        np = n_new
     end if
-    f = values_at_arc_lengths(xp, xp, equidistributed_arc_lengths(xp, np))
+    f = values_at_arc_lengths(xp, xp, equidistributed_arc_lengths(xp, np, resample_monitor_cap))
     xc_new = f(:, 1:n_new)
     xc_new(:, 1) = xp(:, 1)
     if (.not. contour_closed(mesh)) xc_new(:, n_new) = xp(:, size(xp, 2))
