@@ -13,7 +13,7 @@ share of total_s, the Newton iterations, peak memory and the load average before
 run; it compares the per-step time with the anchor (FreeFEM remesh + unsteady Stokes P2/P1 loop,
 reference BLAS: 0.26 s/step at ~9 k unknowns, 1.67 s at ~33 k; power-law interpolation
 t = 0.26 (n/9000)^alpha, alpha = ln(1.67/0.26)/ln(33/9)).
-Further studies (--studies, default all of phases,remesh,transfer,scaling):
+Further studies (--studies, default all of phases,remesh,transfer,scaling,cellremesh):
 remesh    remesh every step against on demand (*REMESH, STRATEGY=ON_DEMAND, MOVE_FRACTION in
           REMESH_FRACTIONS) on the base deck, 12 steps of DT: time per step and per phase,
           remeshes, and the accuracy: max |x_c - x_ref| / R and max |vx - vx_ref| / U_c of the
@@ -26,6 +26,11 @@ transfer  transfer error per remesh and its accumulation (build/<profile>/tests/
           every-step run carried to the next step's mesh and back (transfer_bench roundtrip);
           fsi_transfer.csv.
 scaling   transfer time against nodes (~30 k to ~1.9 M), fitted exponent; fsi_scaling.csv.
+cellremesh  speed against accuracy of the cell's *SOLID REZONE_MODE=REMESH on the capillary scene
+          inputs/ctc_capillary.dat (D = 10 um, 10 cmH2O): fixed cell meshes N_CONTOUR = 64, 128,
+          256 against REMESH at N_CONTOUR = 64 (REZONE 1.5, 2) and 128 (REZONE 2); remeshes,
+          wall/CPU time and phases, passage time, max deformation and volume error against the
+          fixed 256 run (bench/fsi_cell_remesh_study.py); fsi_cell_remesh.csv.
 Writes DIR/fsi.csv (+ the study CSVs, chart) and DIR/fsi.md from every CSV present (DIR default:
 bench/). Exit 0 when the benchmark ran (a failed run is recorded in its row with its exit code),
 2 on a bad command line, 1 when pakfsi or the base deck is missing.
@@ -44,6 +49,7 @@ import time
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fsi_ale_study as ale_study  # noqa: E402
+import fsi_cell_remesh_study as cell_study  # noqa: E402
 
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
@@ -62,7 +68,10 @@ PHASES = ("pslg", "meshgen", "tri2quad", "numbering", "transfer", "assembly", "c
           "factorization", "solve", "output")
 ANCHOR = ((9000, 0.26), (33000, 1.67))    # FreeFEM: (unknowns, s per step)
 RUN_TIMEOUT_S = 1800.0
-STUDIES = ("phases", "remesh", "transfer", "scaling")
+STUDIES = ("phases", "remesh", "transfer", "scaling", "cellremesh")
+STUDY_FUNCTIONS = (("remesh", ale_study.remesh_study), ("transfer", ale_study.transfer_study),
+                   ("scaling", ale_study.scaling_study),
+                   ("cellremesh", cell_study.cellremesh_study))
 
 
 def fail(message, code):
@@ -111,11 +120,14 @@ def write_deck(path, size, contour, steps):
         handle.write(text)
 
 
-def run_case(deck, out, ranks):
-    """Run pakfsi; return (exit code, wall time [s], summary dict or None, load before, after)."""
+def run_case(deck, out, ranks, settings=None):
+    """Run pakfsi (settings: dict of deck parameters given as --set NAME=VALUE); return
+    (exit code, wall time [s], summary dict or None, load before, load after)."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     cmd = [PAKFSI, deck, "--out", out, "--quiet"] + (["--np", str(ranks)] if ranks > 1 else [])
+    for name, value in (settings or {}).items():
+        cmd += ["--set", "%s=%s" % (name, value)]
     load_before = os.getloadavg()[0]
     start = time.monotonic()
     try:
@@ -216,6 +228,7 @@ def write_markdown(path, rows, steps, load_start, load_end):
         cells += ["%.1f" % (100 * r[p + "_share"]) for p in PHASES + ("other",)]
         lines.append("| " + " | ".join(cells) + " |")
     lines += ale_study.markdown_sections(os.path.dirname(path))
+    lines += cell_study.markdown_section(os.path.dirname(path))
     with open(path, "w", encoding="utf-8") as handle:
         handle.write("\n".join(lines))
 
@@ -230,14 +243,16 @@ def main(argv):
     os.makedirs(args.outdir, exist_ok=True)
     load_start = os.getloadavg()[0]
     rows = []
-    for study in ("remesh", "transfer", "scaling"):
+    for study, function in STUDY_FUNCTIONS:
         if study in args.studies:
-            getattr(ale_study, study + "_study")(scratch, args.outdir, run_case)
+            function(scratch, args.outdir, run_case)
     if "phases" not in args.studies:
         rows = ale_study.read_csv_rows(os.path.join(args.outdir, "fsi.csv"))
         steps = int(rows[0]["steps"]) if rows else args.steps
-        write_markdown(os.path.join(args.outdir, "fsi.md"), rows, steps, load_start,
-                       os.getloadavg()[0])
+        # the load line belongs to the phase runs of fsi.csv, not to this regeneration
+        loads = (rows[0]["load_before"], rows[-1]["load_after"]) if rows else \
+            (load_start, os.getloadavg()[0])
+        write_markdown(os.path.join(args.outdir, "fsi.md"), rows, steps, *loads)
         print("wrote %s/fsi.md (scratch %s)" % (args.outdir, scratch))
         return 0
     for level in args.levels:
