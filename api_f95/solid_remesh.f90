@@ -15,8 +15,8 @@
 !> transfer_solid_state carries the state onto the new mesh: nodal fields (velocity, and what
 !> else the caller carries) interpolated (contour nodes at their old places copied), element
 !> pressures averaged, and at every new Gauss point the total
-!> left Cauchy-Green tensor b = F_r V0 V0^T F_r^T of the old element there, stored as the left
-!> stretch V0_new = sqrt(b) of the new reference (SOL4QR's VRE): isotropic materials need no
+!> left Cauchy-Green tensor b = F_r V0 V0^T F_r^T of the old element there, averaged over the new
+!> element and stored as the left stretch V0_new = sqrt(b) of the new reference (SOL4QR's VRE): isotropic materials need no
 !> rotation, and with zero displacement on the new mesh SOL4QR sees the old total stretch.
 !> For an incompressible body V0_new is scaled to det V0_new = 1 (the isochoric part of b kept).
 !>
@@ -47,7 +47,7 @@ module solid_remesh
      real(dp) :: max_outside = 0.0_dp         !< largest distance of those over the nearest old
                                               !< element's diameter [-]
      real(dp) :: max_det_correction = 0.0_dp  !< incompressible: largest |c - 1| of the factors c
-                                              !< that set det V0_new = 1 [-]
+                                              !< that scale an old b to det 1 [-]
   end type transfer_stats
 
   character(len=*), parameter :: work_stem = 'solid_remesh'
@@ -415,10 +415,15 @@ contains
   !>    four Gauss points (the 2x2 quadrature of the L2 projection of the old piecewise-constant
   !>    field: the old value where the new element lies in one old element, an average of the
   !>    Q1-P0 checkerboard otherwise; p is an unknown of the next step, this is Newton's start);
-  !>  - vre_new: at each new Gauss point V0_new = sqrt(F_r V0 V0^T F_r^T) of the old element
+  !>  - vre_new: at each new Gauss point the old b = F_r V0 V0^T F_r^T of the old element
   !>    holding it (F_r from its shape functions, with the hoop stretch r/R; V0 the bilinear
-  !>    inter-/extrapolant of its four Gauss-point stretches), scaled for an incompressible body
-  !>    to det V0_new = 1.
+  !>    inter-/extrapolant of its four Gauss-point stretches), for an incompressible body scaled
+  !>    to det 1; their volume-weighted mean over the new element's four Gauss points (the L2
+  !>    projection on constants, like the pressure) gives V0_new = sqrt(b_mean), the same at all
+  !>    four, det V0_new = 1 if incompressible. (Stored point by point, the stretch field's
+  !>    incompatible, Gauss-point-to-Gauss-point part grew from remesh to remesh: at 24 um, 70
+  !>    cmH2O, det F at element centres up to 44 after 33 remeshes and folded elements every
+  !>    step.)
   !> Points outside the old mesh by at most outside_tol of the nearest old element's diameter
   !> take that element's nearest boundary point (counted in stats); farther ones give ok =
   !> .false. with the reason in why (outputs then undefined).
@@ -507,7 +512,7 @@ contains
     type(transfer_stats), intent(inout)  :: stats             !< counts and corrections
     logical, intent(out)                 :: ok                !< every point found
     character(len=*), intent(out)        :: why               !< reason when not
-    real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), root_det, c
+    real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), b_mean(3, 3), root_det, c
     integer :: e, ig, jg, igp, eo
     allocate (p_new(new%nelem), vre_new(3, 3, 4, new%nelem))
     ok = .true.
@@ -516,6 +521,7 @@ contains
        xe = new%x0(:, new%conn(:, e))
        p_new(e) = 0.0_dp
        wsum = 0.0_dp
+       b_mean = 0.0_dp
        do ig = 1, 2
           do jg = 1, 2
              igp = 2 * (ig - 1) + jg
@@ -530,13 +536,27 @@ contains
                      ' of new element ', e, ' (old element inverted or a singular V0 there)'
                 return
              end if
-             vre_new(:, :, igp, e) = stretch_of(b, root_det, incompressible, axisymmetric, c)
-             stats%max_det_correction = max(stats%max_det_correction, abs(c - 1.0_dp))
+             if (incompressible) then
+                c = isochoric_factor(b, root_det, axisymmetric)
+                stats%max_det_correction = max(stats%max_det_correction, abs(c - 1.0_dp))
+                if (axisymmetric) then
+                   b = c * b
+                else
+                   b(1:2, 1:2) = c * b(1:2, 1:2)
+                end if
+             end if
+             b_mean = b_mean + w * b
              p_new(e) = p_new(e) + w * p_old(eo)
              wsum = wsum + w
           end do
        end do
        p_new(e) = p_new(e) / wsum
+       b_mean = b_mean / wsum
+       root_det = sqrt(b_mean(1, 1) * b_mean(2, 2) - b_mean(1, 2) * b_mean(2, 1))
+       vre_new(:, :, 1, e) = stretch_of(b_mean, root_det, incompressible, axisymmetric, c)
+       do igp = 2, 4
+          vre_new(:, :, igp, e) = vre_new(:, :, 1, e)
+       end do
     end do
   end subroutine transfer_gauss_points
 
@@ -694,6 +714,20 @@ contains
        end do
     end do
   end function interpolated_stretch
+
+  !> Factor c that scales b to the det of an isochoric one (axisymmetric: det b = 1 in 3D;
+  !> plane strain: the in-plane block's det 1, the out-of-plane stretch 1), so the element mean
+  !> of transfer_gauss_points averages shapes, not volume changes [-].
+  pure real(dp) function isochoric_factor(b, root_det, axisymmetric) result(c)
+    real(dp), intent(in) :: b(3, 3)       !< left Cauchy-Green tensor [-]
+    real(dp), intent(in) :: root_det      !< sqrt of the det of its in-plane block [-]
+    logical, intent(in)  :: axisymmetric  !< the hoop component counts
+    if (axisymmetric) then
+       c = (root_det**2 * b(3, 3))**(-1.0_dp / 3.0_dp)
+    else
+       c = 1.0_dp / root_det
+    end if
+  end function isochoric_factor
 
   !> V = sqrt(b) (in-plane block: the closed-form root (b + d I) / sqrt(tr b + 2 d), d =
   !> sqrt(det b), made exactly symmetric; the third component: sqrt(b33)). Incompressible: V
