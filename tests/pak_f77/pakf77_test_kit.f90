@@ -5,7 +5,8 @@ module pakf77_test_kit
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
-  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors
+  public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
+       central_pair
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -143,6 +144,26 @@ contains
     end do
   end subroutine identity_stretch
 
+  !> The two states of a central difference in nodal dof k of x (dof order: the size(x,1)
+  !> components of node 1, then of node 2, ...): xp, xm = x with that dof moved by +dlt, -dlt,
+  !> dlt = rel_step * max(|x_k|, 1).
+  subroutine central_pair(x, k, rel_step, xp, xm, dlt)
+    real(dp), intent(in) :: x(:,:)                         !< nodal values
+    integer, intent(in) :: k                               !< the dof, 1 .. size(x)
+    real(dp), intent(in) :: rel_step                       !< relative step [-]
+    real(dp), intent(out) :: xp(size(x,1),size(x,2))       !< x + dlt e_k
+    real(dp), intent(out) :: xm(size(x,1),size(x,2))       !< x - dlt e_k
+    real(dp), intent(out) :: dlt                           !< the step
+    integer :: a, i
+    a = (k - 1)/size(x,1) + 1
+    i = k - size(x,1)*(a - 1)
+    dlt = rel_step*max(abs(x(i,a)), 1.0_dp)
+    xp = x
+    xm = x
+    xp(i,a) = x(i,a) + dlt
+    xm(i,a) = x(i,a) - dlt
+  end subroutine central_pair
+
   !> Relative errors of the tangents of SOL4QR at one state against central differences:
   !> e(1) SKU = dFINT/dUE, e(2) SKV = dFINT/dVE (elastic materials: |SKV| + |FD| relative to
   !> SKU, both must vanish), e(3) GVOL = dCVOL/dUE and e(4) GVOL = dFINT/dPE (incompressible
@@ -159,18 +180,12 @@ contains
     real(dp) :: fint(8), sku(8,8), skv(8,8), fb(8), gvol(8), cvol, smd(8,8)
     real(dp) :: fp(8), fm(8), kd(8,8), ks(8,8), kv(8,8), gd(8), gp(8), cp, cm, up(2,4), um(2,4)
     real(dp) :: dlt
-    integer :: m, a, i, ierr2
+    integer :: m, ierr2
     e = 0.0_dp
     call sol4qr(xe0, ue, ve, pe, prm, iopt, vre, fint, sku, skv, sm, fb, gvol, cvol, ierr)
     if (ierr /= 0) return
     do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
-      up = ue
-      um = ue
-      up(i,a) = ue(i,a) + dlt
-      um(i,a) = ue(i,a) - dlt
+      call central_pair(ue, m, rel_step, up, um, dlt)
       call sol4qr(xe0, up, ve, pe, prm, iopt, vre, fp, ks, kv, smd, fb, gp, cp, ierr2)
       call sol4qr(xe0, um, ve, pe, prm, iopt, vre, fm, ks, kv, smd, fb, gp, cm, ierr2)
       kd(:,m) = (fp - fm)/(2.0_dp*dlt)
@@ -179,13 +194,7 @@ contains
     e(1) = maxval(abs(kd - sku))/maxval(abs(sku))
     if (iopt(3) == 2) e(3) = maxval(abs(gd - gvol))/maxval(abs(gvol))
     do m = 1, 8
-      a = (m + 1)/2
-      i = m - 2*(a - 1)
-      dlt = vel_step*max(abs(ve(i,a)), 1.0_dp)
-      up = ve
-      um = ve
-      up(i,a) = ve(i,a) + dlt
-      um(i,a) = ve(i,a) - dlt
+      call central_pair(ve, m, vel_step, up, um, dlt)
       call sol4qr(xe0, ue, up, pe, prm, iopt, vre, fp, ks, kv, smd, fb, gp, cp, ierr2)
       call sol4qr(xe0, ue, um, pe, prm, iopt, vre, fm, ks, kv, smd, fb, gp, cm, ierr2)
       kd(:,m) = (fp - fm)/(2.0_dp*dlt)

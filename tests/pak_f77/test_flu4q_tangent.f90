@@ -119,20 +119,14 @@ contains
     real(dp), intent(out) :: err    !< max |K - K_fd| [mixed units]
     real(dp), intent(out) :: kmax   !< max |K|
     real(dp) :: ske(12,12), re(12), skd(12,12), rp(12), rm(12), up(3,4), um(3,4), dlt
-    integer :: ierr, k, i, a
+    integer :: ierr, k
     call flu4q(xe, ue, vold, we, bf, prm, iopt, ske, re, ierr)
     if (ierr /= 0) then
       write(*,'(a,i2,a,8i2)') 'FAIL: FLU4Q returned IERR =', ierr, ' for IOPT =', iopt
       call exit(1)
     end if
     do k = 1, 12
-      a = (k - 1)/3 + 1
-      i = k - 3*(a - 1)
-      dlt = rel_step*max(abs(ue(i,a)), 1.0_dp)
-      up = ue
-      um = ue
-      up(i,a) = ue(i,a) + dlt
-      um(i,a) = ue(i,a) - dlt
+      call central_pair(ue, k, rel_step, up, um, dlt)
       call flu4q(xe, up, vold, we, bf, prm, iopt, skd, rp, ierr)
       call flu4q(xe, um, vold, we, bf, prm, iopt, skd, rm, ierr)
       skd(:,k) = 0.0_dp
