@@ -653,7 +653,7 @@ contains
     character(len=*), intent(in)     :: workdir    !< folder for the mesher's work files
     character(len=*), intent(in)     :: context    !< the step, for messages
     integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
-    real(dp) :: ratio, corner
+    real(dp) :: ratio, corner, spacing
     integer :: b
     logical :: ok
     character(len=400) :: why
@@ -665,9 +665,10 @@ contains
          ratio = contour_stretch(s%bodies(b))
          corner = worst_corner_now(s%bodies(b))
          if (spec%rezone_remesh) then
+            spacing = spacing_ratio(s%bodies(b))
             if (ratio > spec%rezone .or. corner < rezone_min_corner .or. &
-                 spacing_ratio(s%bodies(b)) > remesh_spacing_limit) &
-                 call remesh_solid(m, s, b, workdir, context, ratio, corner, tracks)
+                 spacing > remesh_spacing_limit) &
+                 call remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, tracks)
             cycle
          end if
          if (ratio <= spec%rezone .and. corner >= rezone_min_corner) cycle
@@ -688,7 +689,7 @@ contains
 
   !> Remesh solid b (REZONE_MODE=REMESH, solid_remesh_step), find the tracked nodes anew and
   !> report it; a failed remesh is a warning (the body goes on with its mesh).
-  subroutine remesh_solid(m, s, b, workdir, context, ratio, corner, tracks)
+  subroutine remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, tracks)
     type(model), intent(in)          :: m          !< the model
     type(solid_state), intent(inout) :: s          !< the solids at the end of a converged step
     integer, intent(in)              :: b          !< the body
@@ -696,15 +697,15 @@ contains
     character(len=*), intent(in)     :: context    !< the step, for messages
     real(dp), intent(in)             :: ratio      !< longest over mean contour segment before [-]
     real(dp), intent(in)             :: corner     !< worst corner sine before [-]
+    real(dp), intent(in)             :: spacing    !< mean contour segment before over the
+                                                   !< built one [-]
     integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
     type(transfer_stats) :: stats
-    real(dp) :: spacing
     logical :: ok
     character(len=400) :: why
     character(len=400) :: text
     character(len=:), allocatable :: name
     name = trim(m%solids(s%bodies(b)%spec)%name)
-    spacing = spacing_ratio(s%bodies(b))
     call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, stats, ok, why)
     if (.not. ok) then
        call warning_message('rezone_solids', context//': solid '//name//' not remeshed: '// &

@@ -18,7 +18,7 @@ module solid_meshes
   use error_handling, only: fatal_error, exit_internal
   implicit none
   private
-  public :: build_solid_mesh, edge_set_index, contour_closed
+  public :: build_solid_mesh, edge_set_index, contour_closed, mean_contour_segment
 
   character(len=*), parameter :: module_name = 'solid_meshes'
   real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
@@ -91,6 +91,22 @@ contains
     type(solid_mesh), intent(in) :: mesh  !< the mesh
     contour_closed = edge_set_index(mesh, 'axis') == 0
   end function contour_closed
+
+  !> Mean length of a mesh's contour segments with its nodes at x (a closed contour's closing
+  !> segment included) [m].
+  pure real(dp) function mean_contour_segment(mesh, x) result(h)
+    type(solid_mesh), intent(in) :: mesh    !< the mesh
+    real(dp), intent(in)         :: x(:,:)  !< (2, nnode) node positions [m]
+    integer :: k, n, nseg
+    n = size(mesh%contour)
+    nseg = n - 1
+    if (contour_closed(mesh)) nseg = n
+    h = 0.0_dp
+    do k = 1, nseg
+       h = h + norm2(x(:, mesh%contour(modulo(k, n) + 1)) - x(:, mesh%contour(k)))
+    end do
+    h = h / nseg
+  end function mean_contour_segment
 
   !> Half-width of the square core of a disk of radius `radius` [m].
   pure real(dp) function disk_core_half_width(radius) result(a)

@@ -45,12 +45,11 @@ contains
   !> [m]: u, or after a remesh (reference = the shape at the remesh) x0 + u - x_mat.
   function built_displacement(body) result(d)
     type(solid_body), intent(in) :: body  !< the body
-    real(dp), allocatable :: d(:,:)       !< (2, nnode)
-    if (body%generation == 0) then
-       d = body%u
-    else
-       d = body%mesh%x0 + body%u - body%x_mat
-    end if
+    real(dp) :: d(2, body%mesh%nnode)     !< (2, nnode)
+    integer :: node
+    do node = 1, body%mesh%nnode
+       d(:, node) = tracked_displacement(body, node)
+    end do
   end function built_displacement
 
   !> built_displacement of one node [m].

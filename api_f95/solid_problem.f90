@@ -12,7 +12,7 @@ module solid_problem
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, solid_spec, geom_axisymmetric, form_incompressible, name_len
   use mesh_types, only: solid_mesh
-  use solid_meshes, only: build_solid_mesh, contour_closed
+  use solid_meshes, only: build_solid_mesh, contour_closed, mean_contour_segment
   use pak_kernels, only: sol4qr, flu2tr, edg2pr
   use fluid_dofs, only: ramp_factor
   use linear_solver, only: sparse_solver, solver_factorize
@@ -110,7 +110,7 @@ contains
        call allocate_body_state(s%bodies(b))
        call set_identity_stretches(s%bodies(b)%vre)
        s%bodies(b)%x_mat = s%bodies(b)%mesh%x0
-       s%bodies(b)%contour_spacing = mean_contour_segment(s%bodies(b)%mesh)
+       s%bodies(b)%contour_spacing = mean_contour_segment(s%bodies(b)%mesh, s%bodies(b)%mesh%x0)
        s%bodies(b)%nee = merge(9, 8, m%solids(b)%formulation == form_incompressible)
     end do
     call setup_contacts(s)
@@ -121,21 +121,6 @@ contains
     end do
     allocate (s%rfree(s%neq))
   end subroutine solid_setup
-
-  !> Mean length of a mesh's contour segments in its reference positions (a closed contour's
-  !> closing segment included) [m].
-  pure real(dp) function mean_contour_segment(mesh) result(h)
-    type(solid_mesh), intent(in) :: mesh  !< the mesh
-    integer :: k, n, nseg
-    n = size(mesh%contour)
-    nseg = n - 1
-    if (contour_closed(mesh)) nseg = n
-    h = 0.0_dp
-    do k = 1, nseg
-       h = h + norm2(mesh%x0(:, mesh%contour(modulo(k, n) + 1)) - mesh%x0(:, mesh%contour(k)))
-    end do
-    h = h / nseg
-  end function mean_contour_segment
 
   !> (Re)allocate a body's per-node and per-element state for its mesh, all zero (vre and
   !> x_mat left for the caller to set).
@@ -190,11 +175,17 @@ contains
     end associate
     call setup_contacts(s)
     call number_solid_equations(s)
+    call rebuild_pattern(s)
+  end subroutine solid_replace_body
+
+  !> The COO pattern and the free residual built anew for the current numbering.
+  subroutine rebuild_pattern(s)
+    type(solid_state), intent(inout) :: s  !< the solid system (numbered)
     call release_pattern(s)
     call build_solid_pattern(s)
     if (allocated(s%rfree)) deallocate (s%rfree)
     allocate (s%rfree(s%neq))
-  end subroutine solid_replace_body
+  end subroutine rebuild_pattern
 
   !> Free the COO pattern and the bodies' slots (before it is built anew).
   subroutine release_pattern(s)
@@ -325,10 +316,7 @@ contains
     type(body_ids), intent(in)       :: shared(:)  !< per body, the fluid ids of contour nodes
     call number_solid_equations(s, nfluid, shared)
     call contact_search(s%contact, contact_positions(s))
-    call release_pattern(s)
-    deallocate (s%rfree)
-    call build_solid_pattern(s)
-    allocate (s%rfree(s%neq))
+    call rebuild_pattern(s)
   end subroutine solid_share_equations
 
   !> Which dofs of a body are prescribed (zero velocity and displacement).

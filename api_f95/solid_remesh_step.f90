@@ -18,7 +18,7 @@ module solid_remesh_step
   use model_types, only: form_incompressible
   use solid_problem, only: solid_state, solid_body, solid_replace_body
   use solid_rezone, only: resampled_contour
-  use solid_meshes, only: contour_closed
+  use solid_meshes, only: contour_closed, mean_contour_segment
   use boundary_geometry, only: polygon_volume
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
   implicit none
@@ -49,7 +49,7 @@ contains
     associate (body => s%bodies(b))
       allocate (xc_old(2, size(body%mesh%contour)))
       xc_old = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
-      xc = resampled_contour(body%mesh, xc_old, contour_count(body, xc_old))
+      xc = resampled_contour(body%mesh, xc_old, contour_count(body))
       call restore_volume(xc_old, contour_closed(body%mesh), axisymmetric, xc)
       call remesh_solid_interior(body%mesh, xc, workdir, context, new, ok, why)
       if (.not. ok) return
@@ -70,14 +70,13 @@ contains
   !> Contour nodes of the new mesh: the current count, unless the count whose mean segment is
   !> the built spacing differs from it by more than count_tolerance (then that one; an even
   !> number of segments, at least 4).
-  integer function contour_count(body, xc) result(n)
-    type(solid_body), intent(in) :: body     !< the body
-    real(dp), intent(in)         :: xc(:,:)  !< (2, ncontour) current contour points [m]
+  integer function contour_count(body) result(n)
+    type(solid_body), intent(in) :: body  !< the body
     integer :: nseg_now, nseg_wanted
     logical :: closed
     closed = contour_closed(body%mesh)
-    nseg_now = size(xc, 2) - merge(0, 1, closed)
-    nseg_wanted = max(4, 2 * nint(0.5_dp * contour_length(xc, closed) / body%contour_spacing))
+    nseg_now = size(body%mesh%contour) - merge(0, 1, closed)
+    nseg_wanted = max(4, 2 * nint(0.5_dp * nseg_now * spacing_ratio(body)))
     if (abs(nseg_wanted - nseg_now) <= count_tolerance * nseg_now) nseg_wanted = nseg_now
     n = nseg_wanted + merge(0, 1, closed)
   end function contour_count
@@ -86,24 +85,8 @@ contains
   !> remeshes a cell whose contour has grown so much coarser).
   real(dp) function spacing_ratio(body) result(ratio)
     type(solid_body), intent(in) :: body  !< the body
-    real(dp) :: xc(2, size(body%mesh%contour))
-    integer :: nseg
-    logical :: closed
-    closed = contour_closed(body%mesh)
-    xc = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
-    nseg = size(xc, 2) - merge(0, 1, closed)
-    ratio = contour_length(xc, closed) / nseg / body%contour_spacing
+    ratio = mean_contour_segment(body%mesh, body%mesh%x0 + body%u) / body%contour_spacing
   end function spacing_ratio
-
-  !> Length of a contour polyline (closed: with its closing segment) [m].
-  pure real(dp) function contour_length(xc, closed) result(length)
-    real(dp), intent(in) :: xc(:,:)  !< (2, n) points [m]
-    logical, intent(in)  :: closed   !< closed loop
-    integer :: n
-    n = size(xc, 2)
-    length = sum(norm2(xc(:, 2:) - xc(:, :n - 1), dim=1))
-    if (closed) length = length + norm2(xc(:, 1) - xc(:, n))
-  end function contour_length
 
   !> Offset the redistributed contour points along their outward normals by one common distance
   !> so that the polygon encloses the volume of the old one (moving points along a polyline cuts
