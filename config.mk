@@ -27,7 +27,7 @@ ifeq ($(PROFILE),debug)
   OPTFLAGS := -O0 -g -fcheck=all -finit-real=snan -ffpe-trap=invalid,zero -fbacktrace
   COPT     := -O0 -g
 else
-  OPTFLAGS := -O2 -g
+  OPTFLAGS := -O3 -g
   COPT     := -O2 -g
 endif
 
