@@ -18,7 +18,7 @@ module fsi_run
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
   use solid_rezone, only: contour_stretch, worst_corner_now, rezone_body
   use solid_remesh, only: transfer_stats
-  use solid_remesh_step, only: remesh_body, spacing_ratio
+  use solid_remesh_step, only: remesh_body, spacing_ratio, pole_segment_length
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
@@ -659,18 +659,21 @@ contains
     character(len=400) :: why
     character(len=16) :: method
     character(len=320) :: text
+    real(dp) :: pole
+    pole = pole_segment_length(m, m%fluid%geometry == geom_axisymmetric)
     do b = 1, size(s%bodies)
        associate (spec => m%solids(s%bodies(b)%spec))
          if (spec%rezone <= 0.0_dp) cycle
-         ratio = contour_stretch(s%bodies(b))
          corner = worst_corner_now(s%bodies(b))
          if (spec%rezone_remesh) then
+            ratio = contour_stretch(s%bodies(b), pole)
             spacing = spacing_ratio(s%bodies(b))
             if (ratio > spec%rezone .or. corner < rezone_min_corner .or. &
                  spacing > remesh_spacing_limit) &
                  call remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, tracks)
             cycle
          end if
+         ratio = contour_stretch(s%bodies(b))
          if (ratio <= spec%rezone .and. corner >= rezone_min_corner) cycle
          call rezone_body(s%bodies(b), ratio > spec%rezone, spec%rezone_best, ok, why, method)
          if (ok) then
@@ -695,7 +698,8 @@ contains
     integer, intent(in)              :: b          !< the body
     character(len=*), intent(in)     :: workdir    !< folder for the mesher's work files
     character(len=*), intent(in)     :: context    !< the step, for messages
-    real(dp), intent(in)             :: ratio      !< longest over mean contour segment before [-]
+    real(dp), intent(in)             :: ratio      !< longest over mean contour segment before
+                                                   !< (pole segments against their clearance) [-]
     real(dp), intent(in)             :: corner     !< worst corner sine before [-]
     real(dp), intent(in)             :: spacing    !< mean contour segment before over the
                                                    !< built one [-]
@@ -718,7 +722,8 @@ contains
            name//' remeshed (mesh ', body%generation, '; longest contour segment ', ratio, &
            ' x the mean, mean ', spacing, ' x the built spacing, worst corner sine ', corner, &
            '; now ', body%mesh%nelem, ' elements, ', body%mesh%nnode, ' nodes, ', &
-           size(body%mesh%contour), ' on the contour; longest segment ', contour_stretch(body), &
+           size(body%mesh%contour), ' on the contour; longest segment ', contour_stretch(body, &
+           pole_segment_length(m, m%fluid%geometry == geom_axisymmetric)), &
            ' x the mean, mean ', spacing_ratio(body), ' x built, worst corner sine ', &
            worst_corner_now(body), '; ', stats%n_outside, &
            ' points clamped, largest det V0 correction ', stats%max_det_correction, ')'

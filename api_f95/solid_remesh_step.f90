@@ -2,7 +2,8 @@
 !> REZONE_MODE=REMESH; docs/theory.md 3.9), between two converged steps.
 !>
 !> The contour is first resampled along its current polyline (the curvature monitor of
-!> solid_rezone; poles and the first node of a closed contour kept) with as many nodes as keep
+!> solid_rezone; poles and the first node of a closed contour kept, a half disk's segments at
+!> its poles at least pole_clearance times the reach of the axis supports) with as many nodes as keep
 !> the spacing of the mesh as built (a cell stretched along a capillary gets more contour nodes;
 !> the count changes only when it is more than count_tolerance off), its volume restored, then
 !> the body is meshed afresh through them (solid_remesh.remesh_solid_interior) and its state
@@ -15,7 +16,7 @@
 module solid_remesh_step
   use pakfsi_kinds, only: dp
   use mesh_types, only: solid_mesh
-  use model_types, only: form_incompressible
+  use model_types, only: model, form_incompressible
   use solid_problem, only: solid_state, solid_body, solid_replace_body
   use solid_rezone, only: resampled_contour
   use solid_meshes, only: contour_closed, mean_contour_segment
@@ -23,11 +24,14 @@ module solid_remesh_step
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
   implicit none
   private
-  public :: remesh_body, spacing_ratio
+  public :: remesh_body, spacing_ratio, pole_segment_length
 
   !> The contour count is kept while the count that restores the built spacing is within this
   !> fraction of it [-].
   real(dp), parameter :: count_tolerance = 0.1_dp
+  !> First and last segment of a resampled half disk / reach of the axis supports: the point next
+  !> to a pole starts outside them with a margin for the nose's motion [-].
+  real(dp), parameter :: pole_clearance = 2.0_dp
 
 contains
 
@@ -49,7 +53,8 @@ contains
     associate (body => s%bodies(b))
       allocate (xc_old(2, size(body%mesh%contour)))
       xc_old = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
-      xc = resampled_contour(body%mesh, xc_old, contour_count(body))
+      xc = resampled_contour(body%mesh, xc_old, contour_count(body), &
+           pole_segment_length(s%m, axisymmetric))
       call restore_volume(xc_old, contour_closed(body%mesh), axisymmetric, xc)
       call remesh_solid_interior(body%mesh, xc, workdir, context, new, ok, why)
       if (.not. ok) return
@@ -66,6 +71,16 @@ contains
     end if
     call solid_replace_body(s, b, new, nodal_new(1:2, :), p_new, vre_new, nodal_new(3:4, :))
   end subroutine remesh_body
+
+  !> Shortest first and last segment of a resampled half-disk contour: pole_clearance times the
+  !> reach of the axis supports (*CONTACT AXIS x DISTANCE); 0 without them [m].
+  real(dp) function pole_segment_length(m, axisymmetric) result(length)
+    type(model), intent(in) :: m             !< the model
+    logical, intent(in)     :: axisymmetric  !< x axial, y radial
+    length = 0.0_dp
+    if (axisymmetric .and. m%contact%active) length = pole_clearance * m%contact%axis &
+         * m%contact%distance
+  end function pole_segment_length
 
   !> Contour nodes of the new mesh: the current count, unless the count whose mean segment is
   !> the built spacing differs from it by more than count_tolerance (then that one; an even

@@ -56,15 +56,24 @@ module solid_rezone
 
 contains
 
-  !> Longest contour segment over the mean one, in the current configuration [-].
-  function contour_stretch(body) result(ratio)
+  !> Longest contour segment over the mean one, in the current configuration [-]. With
+  !> pole_segment, the two segments at the poles of a half disk are measured against the larger
+  !> of the mean and pole_segment (a remeshed contour starts them that long: resampled_contour).
+  function contour_stretch(body, pole_segment) result(ratio)
     type(solid_body), intent(in) :: body  !< the body
+    real(dp), intent(in), optional :: pole_segment  !< length a pole segment may have [m]
     real(dp) :: ratio
     real(dp), allocatable :: xc(:,:), seg(:)
+    real(dp) :: mean
+    integer :: n
     allocate (xc(2, size(body%mesh%contour)), seg(size(body%mesh%contour) - 1))
     xc = contour_positions(body)
     seg = segment_lengths(xc)
-    ratio = maxval(seg) / (sum(seg) / size(seg))
+    n = size(seg)
+    mean = sum(seg) / n
+    ratio = maxval(seg) / mean
+    if (.not. present(pole_segment) .or. contour_closed(body%mesh) .or. n < 3) return
+    ratio = max(maxval(seg(2:n - 1)) / mean, max(seg(1), seg(n)) / max(mean, pole_segment))
   end function contour_stretch
 
   !> Smallest sine of a corner angle of the body's current mesh [-] (negative: a folded corner).
@@ -378,13 +387,20 @@ contains
   !> n_new points on the closed-or-open contour polyline xc of a mesh (contour order, as
   !> remesh_solid_interior takes them) equidistributing its curvature monitor, capped at
   !> resample_monitor_cap; the first point (and the last pole of a half disk) kept [m].
-  function resampled_contour(mesh, xc, n_new) result(xc_new)
-    type(solid_mesh), intent(in) :: mesh      !< the mesh (closed or on the axis)
-    real(dp), intent(in)         :: xc(:,:)   !< (2, ncontour) current contour points [m]
-    integer, intent(in)          :: n_new     !< contour points wanted
+  !> A half disk's point next to a pole is at least pole_segment along the contour from it (when
+  !> the equidistribution puts it nearer, the points are equidistributed between the arc lengths
+  !> pole_segment from the poles instead): a point next to a pole then starts clear of the axis
+  !> supports instead of inside them, where they pushed it off the axis and dented the cell's
+  !> nose (docs/theory.md 3.9).
+  function resampled_contour(mesh, xc, n_new, pole_segment) result(xc_new)
+    type(solid_mesh), intent(in) :: mesh          !< the mesh (closed or on the axis)
+    real(dp), intent(in)         :: xc(:,:)       !< (2, ncontour) current contour points [m]
+    integer, intent(in)          :: n_new         !< contour points wanted
+    real(dp), intent(in)         :: pole_segment  !< shortest arc from a pole to the next point (0: any) [m]
     real(dp), allocatable :: xc_new(:,:)
-    real(dp), allocatable :: xp(:,:), f(:,:)
-    integer :: np
+    real(dp), allocatable :: xp(:,:), s_new(:), xt(:,:), inner(:,:)
+    real(dp) :: s_lo, s_hi, s_end
+    integer :: np, first
     if (contour_closed(mesh)) then
        xp = reshape([reshape(xc, [size(xc)]), xc(:, 1)], [2, size(xc, 2) + 1])
        np = n_new + 1
@@ -392,11 +408,53 @@ contains
        xp = xc
        np = n_new
     end if
-    f = values_at_arc_lengths(xp, xp, equidistributed_arc_lengths(xp, np, resample_monitor_cap))
-    xc_new = f(:, 1:n_new)
+    s_new = equidistributed_arc_lengths(xp, np, resample_monitor_cap)
+    s_end = s_new(np)
+    s_lo = 0.0_dp
+    s_hi = s_end
+    if (.not. contour_closed(mesh) .and. np > 4) then
+       if (s_new(2) < pole_segment) s_lo = pole_segment
+       if (s_end - s_new(np - 1) < pole_segment) s_hi = s_end - pole_segment
+       if (s_hi - s_lo < 0.5_dp * s_end) then   ! a contour too short for the clearance
+          s_lo = 0.0_dp
+          s_hi = s_end
+       end if
+    end if
+    if (s_lo > 0.0_dp .or. s_hi < s_end) then
+       xt = polyline_between(xp, s_lo, s_hi)
+       np = n_new - merge(1, 0, s_lo > 0.0_dp) - merge(1, 0, s_hi < s_end)
+       inner = values_at_arc_lengths(xt, xt, equidistributed_arc_lengths(xt, np, &
+            resample_monitor_cap))
+       first = merge(2, 1, s_lo > 0.0_dp)   ! inner's place after a kept pole
+       allocate (xc_new(2, n_new))
+       xc_new(:, first:first + np - 1) = inner
+    else
+       xt = values_at_arc_lengths(xp, xp, s_new)
+       xc_new = xt(:, 1:n_new)
+    end if
     xc_new(:, 1) = xp(:, 1)
     if (.not. contour_closed(mesh)) xc_new(:, n_new) = xp(:, size(xp, 2))
   end function resampled_contour
+
+  !> The part of a polyline between the arc lengths s_lo < s_hi: the points there at its ends,
+  !> the polyline's own points strictly between [m].
+  pure function polyline_between(xp, s_lo, s_hi) result(xt)
+    real(dp), intent(in) :: xp(:,:)      !< (2, n) polyline [m]
+    real(dp), intent(in) :: s_lo, s_hi   !< arc lengths of the ends, 0 <= s_lo < s_hi [m]
+    real(dp), allocatable :: xt(:,:)
+    real(dp) :: s(size(xp, 2)), ends(2, 2)
+    logical :: inside(size(xp, 2))
+    integer :: n_in
+    s = arc_lengths(xp)
+    inside = s > s_lo .and. s < s_hi
+    n_in = count(inside)
+    ends = values_at_arc_lengths(xp, xp, [s_lo, s_hi])
+    allocate (xt(2, n_in + 2))
+    xt(:, 1) = ends(:, 1)
+    xt(1, 2:n_in + 1) = pack(xp(1, :), inside)
+    xt(2, 2:n_in + 1) = pack(xp(2, :), inside)
+    xt(:, n_in + 2) = ends(:, 2)
+  end function polyline_between
 
   !> Monitor 1 + w kappa h_mean at the polyline's points (kappa: turning angle over the mean of
   !> the two adjacent segments; 0 at the ends), averaged with its neighbours.

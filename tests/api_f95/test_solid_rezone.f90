@@ -15,6 +15,12 @@
 !>     material coordinates and hence the volume are unchanged (exactly), and 1. still holds;
 !>  9. with best = .false. (REZONE_SMOOTHING=LAPLACE, the default) the Laplace smoothing is
 !>     used, and 1. holds.
+!> 10. resampled_contour (the remesh's contour) of the stretched contour xc_old, 48 points:
+!>     with pole_segment 0 the arcs of the old contour from each pole to the next point are the
+!>     equidistribution's (shorter than L = 1.5 times the first); with pole_segment L both are
+!>     >= L (1 - 1e-12), and in
+!>     both cases the poles are kept exactly, the count is 48, every point lies on xc_old
+!>     (distance <= 1e-12 R) and the arc length increases.
 !> Checks 1-8 use best = .true. (the better of Laplace and the target-shape smoothing).
 !> The enclosed area (the meridian) changes by the corner cutting of the resampled polygon
 !> only (second order in the contour spacing): printed, required below 5e-3 relative
@@ -26,7 +32,7 @@ program test_solid_rezone
   use model_types, only: solid_spec, shape_disk
   use solid_meshes, only: build_solid_mesh
   use solid_problem, only: solid_body
-  use solid_rezone, only: rezone_body, contour_stretch
+  use solid_rezone, only: rezone_body, contour_stretch, resampled_contour
   implicit none
   real(dp), parameter :: radius = 5.0e-6_dp, cx = 2.0e-5_dp
   real(dp), parameter :: stretch_x = 4.0_dp, stretch_y = 0.5_dp
@@ -117,9 +123,81 @@ program test_solid_rezone
   call check_report('9. Laplace alone: phi(x0_new) = x_new', map_error(body) / radius, &
        1.0e-12_dp, nfail)
 
+  call check_pole_segments(body_start, xc_old, nfail)
+
   call finish_checks('test_solid_rezone', nfail)
 
 contains
+
+  !> Check 10: the contour resampled without and with a shortest segment at the poles.
+  subroutine check_pole_segments(body, xc_old, nfail)
+    type(solid_body), intent(in) :: body          !< the stretched body (its mesh's contour)
+    real(dp), intent(in)         :: xc_old(:,:)   !< its contour points [m]
+    integer, intent(inout)       :: nfail         !< failed checks
+    integer, parameter :: n_new = 48
+    real(dp) :: xa(2, n_new), xb(2, n_new), pole, arcs_a(2), arcs_b(2), total
+    xa = resampled_contour(body%mesh, xc_old, n_new, 0.0_dp)
+    total = arc_position(xc_old(:, size(xc_old, 2)), xc_old)
+    arcs_a = [arc_position(xa(:, 2), xc_old), total - arc_position(xa(:, n_new - 1), xc_old)]
+    pole = 1.5_dp * arcs_a(1)
+    xb = resampled_contour(body%mesh, xc_old, n_new, pole)
+    arcs_b = [arc_position(xb(:, 2), xc_old), total - arc_position(xb(:, n_new - 1), xc_old)]
+    print '(a,2es11.3,a,es11.3)', '      pole arcs without:', arcs_a, ', with L =', pole
+    print '(a,2es11.3)', '      pole arcs with:   ', arcs_b
+    call check_report('10. without: pole arcs shorter than L', max(0.0_dp, maxval(arcs_a) - pole) &
+         / pole, 0.0_dp, nfail)
+    call check_report('10. with: pole arcs >= L', max(0.0_dp, 1.0_dp - minval(arcs_b) / pole), &
+         1.0e-12_dp, nfail)
+    call check_resampled('10. without', xc_old, xa, n_new, nfail)
+    call check_resampled('10. with', xc_old, xb, n_new, nfail)
+  end subroutine check_pole_segments
+
+  !> Check 10 for one resampling: count, poles, points on the old contour, increasing arc length.
+  subroutine check_resampled(label, xc_old, xn, n_new, nfail)
+      character(len=*), intent(in) :: label       !< check name
+      real(dp), intent(in)         :: xc_old(:,:) !< the contour resampled [m]
+      real(dp), intent(in)         :: xn(:,:)     !< resampled points [m]
+      integer, intent(in)          :: n_new       !< points asked for
+      integer, intent(inout)       :: nfail       !< failed checks
+      real(dp) :: err, s_old, s_here
+      integer :: k, n
+      n = size(xc_old, 2)
+      call check_report(label//': point count', real(abs(size(xn, 2) - n_new), dp), 0.0_dp, nfail)
+      call check_report(label//': poles kept', max(norm2(xn(:, 1) - xc_old(:, 1)), &
+           norm2(xn(:, n_new) - xc_old(:, n))) / radius, 0.0_dp, nfail)
+      err = 0.0_dp
+      do k = 1, n_new
+         err = max(err, distance_to_polyline(xn(:, k), xc_old))
+      end do
+      call check_report(label//': points on the old contour', err / radius, 1.0e-12_dp, nfail)
+      err = 0.0_dp
+      s_old = -1.0_dp
+      do k = 1, n_new
+         s_here = arc_position(xn(:, k), xc_old)
+         if (s_here <= s_old) err = 1.0_dp
+         s_old = s_here
+      end do
+      call check_report(label//': arc length increases', err, 0.0_dp, nfail)
+  end subroutine check_resampled
+
+  !> Arc length along the polyline xc of its point nearest to p [m].
+  pure real(dp) function arc_position(p, xc)
+    real(dp), intent(in) :: p(2), xc(:,:)
+    real(dp) :: t, d(2), best, s0
+    integer :: k
+    best = huge(1.0_dp)
+    arc_position = 0.0_dp
+    s0 = 0.0_dp
+    do k = 1, size(xc, 2) - 1
+       d = xc(:, k + 1) - xc(:, k)
+       t = max(0.0_dp, min(1.0_dp, dot_product(p - xc(:, k), d) / dot_product(d, d)))
+       if (norm2(p - xc(:, k) - t * d) < best) then
+          best = norm2(p - xc(:, k) - t * d)
+          arc_position = s0 + t * norm2(d)
+       end if
+       s0 = s0 + norm2(d)
+    end do
+  end function arc_position
 
   !> The affine stretch.
   pure function phi(x) result(y)
