@@ -13,6 +13,7 @@ parallel with concurrent.futures (one per core, each with its own folder).
 Only the standard library is used.
 """
 
+import concurrent.futures
 import csv
 import fcntl
 import hashlib
@@ -24,6 +25,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 EXIT_OK, EXIT_INTERNAL, EXIT_USAGE, EXIT_SEARCH_FAILED = 0, 1, 2, 3
@@ -445,8 +447,37 @@ def widened_up(lo, hi):
     return 2.0 * hi if hi > 0 else hi + (hi - lo)
 
 
+def round_points(lo, hi, tol, rtol, parallel):
+    """The values of one round of a search on [lo, hi] with `parallel` runs at a time: m
+    equally spaced interior points (m = parallel, or fewer when fewer already bring the bracket
+    within the tolerance; m = 1 is plain bisection)."""
+    for m in range(1, parallel):
+        if converged(hi - (hi - lo) / (m + 1), hi, tol, rtol):
+            break
+    else:
+        m = parallel
+    return [((m + 1 - j) * lo + j * hi) / (m + 1) for j in range(1, m + 1)]  # m = 1: (lo + hi)/2
+
+
+def run_round(run_case, values):
+    """run_case at every value, concurrently (threads: run_case waits on subprocesses); returns
+    [(value, result or the exception it raised)] in the order of values."""
+    if len(values) == 1:
+        try:
+            return [(values[0], run_case(values[0]))]
+        except Exception as err:  # noqa: BLE001 (handed back to find_critical, which re-raises)
+            return [(values[0], err)]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=len(values)) as pool:
+        futures = [pool.submit(run_case, v) for v in values]
+    done = []
+    for value, future in zip(values, futures):
+        err = future.exception()
+        done.append((value, err if err is not None else future.result()))
+    return done
+
+
 def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=DEFAULT_MAX_WIDEN,
-                  log=None):
+                  log=None, parallel=1):
     """Smallest value at which run_case passes, by bisection.
 
     run_case(value) -> bool, or a dict with a boolean 'passed' (other entries are kept in the run
@@ -456,33 +487,61 @@ def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=
     hi -> 2 hi, at most max_widen times each, told on `log`), then SweepError. Stops when
     hi - lo <= tol (absolute, if given) or <= rtol * |hi|; SweepError if that takes more than
     max_runs runs.
+    parallel = k > 1 runs k values at a time (run_case must then be thread-safe, as
+    PakfsiRunner is): lo and hi together, then rounds of k equally spaced points, the bracket
+    shrinking k + 1 times per round instead of 2 (fewer rounds, more runs: for a 10-fold
+    narrowing 2 rounds of 2 runs instead of 4 runs one after the other). Non-monotone outcomes
+    within a round: hi is the lowest value seen to pass, lo the highest failing one below it.
     Returns a dict: critical (= hi, the smallest value seen to pass), midpoint, bracket [lo, hi],
-    tol, rtol, runs [{value, passed, ...}], widened [text], n_runs."""
+    tol, rtol, runs [{value, passed, ...}], widened [text], n_runs, rounds."""
     if not (lo < hi):
         raise SweepError(f"the bracket needs lo < hi, got lo={lo!r}, hi={hi!r}")
     if tol is not None and not tol > 0:
         raise SweepError(f"the tolerance must be > 0, got {tol!r}")
     if tol is None and not (rtol is not None and rtol > 0):
         raise SweepError(f"the relative tolerance must be > 0, got {rtol!r}")
-    runs, widened = [], []
+    if parallel < 1:
+        raise SweepError(f"parallel runs must be >= 1, got {parallel!r}")
+    runs, widened, known = [], [], {}
+    rounds = [0]
 
-    def evaluate(value):
-        if len(runs) >= max_runs:
+    def evaluate_all(values):
+        values = [v for v in values if v not in known]
+        if not values:
+            return
+        if len(runs) + len(values) > max_runs:
             raise SweepError(f"{max_runs} runs done and the bracket [{lo!r}, {hi!r}] is not "
                              "within the tolerance yet (raise --max-runs)", EXIT_SEARCH_FAILED)
-        result = run_case(value)
-        passed = outcome_of(result)
-        entry = {"value": value, "passed": passed}
-        if isinstance(result, dict):
-            entry.update({k: v for k, v in result.items() if k not in entry})
-        runs.append(entry)
-        return passed
+        rounds[0] += 1
+        first_error = None
+        for value, result in run_round(run_case, values):
+            if isinstance(result, Exception):
+                first_error = first_error or result
+                continue
+            try:
+                passed = outcome_of(result)
+            except UndecidedRun as err:
+                first_error = first_error or err
+                continue
+            entry = {"value": value, "passed": passed}
+            if isinstance(result, dict):
+                entry.update({k: v for k, v in result.items() if k not in entry})
+            runs.append(entry)
+            known[value] = passed
+        if first_error is not None:
+            raise first_error
+
+    def evaluate(value):
+        evaluate_all([value])
+        return known[value]
 
     def say(text):
         widened.append(text)
         if log is not None:
             print(text, file=log, flush=True)
 
+    if parallel > 1:
+        evaluate_all([lo, hi])
     for attempt in range(max_widen + 1):
         if not evaluate(lo):
             break
@@ -492,9 +551,8 @@ def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=
         new_lo = widened_down(lo, hi)
         say(f"lower end {lo!r} passes: widening the bracket to [{new_lo!r}, {lo!r}]")
         lo, hi = new_lo, lo
-    hi_known = any(r["value"] == hi and r["passed"] for r in runs)
     for attempt in range(max_widen + 1):
-        if hi_known or evaluate(hi):
+        if evaluate(hi):
             break
         if attempt == max_widen:
             raise SweepError(f"no upper end passes, up to {hi!r} (widened {max_widen} times): "
@@ -503,16 +561,16 @@ def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=
         say(f"upper end {hi!r} does not pass: widening the bracket to [{hi!r}, {new_hi!r}]")
         lo, hi = hi, new_hi
     while not converged(lo, hi, tol, rtol):
-        mid = 0.5 * (lo + hi)
-        if mid <= lo or mid >= hi:
+        points = [v for v in round_points(lo, hi, tol, rtol, parallel) if lo < v < hi]
+        if not points:
             break                    # the bracket is as narrow as floating point allows
-        if evaluate(mid):
-            hi = mid
-        else:
-            lo = mid
+        evaluate_all(points)
+        passing = [v for v in points if known[v]]
+        hi = min(passing) if passing else hi
+        lo = max([lo] + [v for v in points if not known[v] and v < hi])
     return {"critical": hi, "midpoint": 0.5 * (lo + hi), "bracket": [lo, hi], "tol": tol,
             "rtol": None if tol is not None else rtol, "runs": runs, "widened": widened,
-            "n_runs": len(runs)}
+            "n_runs": len(runs), "rounds": rounds[0]}
 
 
 def value_text(value):
@@ -571,6 +629,17 @@ class PakfsiRunner:
         # BLAS threads per run: all cores for one search; pass 1 when searches run in parallel.
         self.blas_threads = blas_threads or max(1, (os.cpu_count() or 1) // max(1, np_ranks))
         self.count = 0
+        self.lock = threading.Lock()   # one run folder per call when called from threads
+
+    def __getstate__(self):
+        """Picklable (a process pool): the lock is not sent, each copy makes its own."""
+        state = dict(self.__dict__)
+        del state["lock"]
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self.lock = threading.Lock()
 
     def fingerprint(self, settings):
         """What must agree for an earlier run to stand for a new one."""
@@ -603,21 +672,23 @@ class PakfsiRunner:
                             f"run_{max(numbers)}_{UNSAFE_FOLDER_CHARS.sub('_', text)}")
 
     def __call__(self, value):
-        self.count += 1
         text = value_text(value)
         settings = dict(self.settings)
         settings[self.param] = text
         fingerprint = self.fingerprint(settings)
-        folder, record = self.earlier_run(fingerprint)
-        if record is not None and not was_interrupted(record.get("status", RUN_STARTED)):
-            return self.result(folder, record, reused=True)
-        restart = record is not None and os.path.exists(os.path.join(folder, "checkpoint.bin"))
-        if not restart:
-            folder = folder or self.new_folder(text)
-            record = dict(fingerprint, value=text, wall_s=0.0)
-        record["status"] = RUN_STARTED
-        os.makedirs(folder, exist_ok=True)
-        write_json(os.path.join(folder, RUN_RECORD), record)
+        with self.lock:
+            self.count += 1
+            folder, record = self.earlier_run(fingerprint)
+            if record is not None and not was_interrupted(record.get("status", RUN_STARTED)):
+                return self.result(folder, record, reused=True)
+            restart = record is not None and os.path.exists(os.path.join(folder,
+                                                                         "checkpoint.bin"))
+            if not restart:
+                folder = folder or self.new_folder(text)
+                record = dict(fingerprint, value=text, wall_s=0.0)
+            record["status"] = RUN_STARTED
+            os.makedirs(folder, exist_ok=True)
+            write_json(os.path.join(folder, RUN_RECORD), record)
         if not restart:
             remove_if_present(os.path.join(folder, "summary.json"))
         cmd = pakfsi_command(self.pakfsi, self.deck, folder, settings, self.np_ranks)

@@ -26,7 +26,12 @@ reference critical value), complete: true. Checks:
    3.7 within rtol; a third call runs nothing and gives the same result; a crashed run is
    reused as crashed (no second call, the same error); another setting reuses nothing and
    overwrites no earlier folder.
-Run time: about 4 s.
+8. parallel runs (find_critical parallel=2): on f(x) = x >= 3.7 in [1, 10], tol 1e-3, the
+   result is within tol, two calls run at the same time (a counter of calls in progress), and
+   it takes at most 1 + ceil(log3(9 / 1e-3)) = 10 rounds (against 16 sequential runs);
+   critical_pressure --jobs 2 through the fake solver finds 3.7 within rtol, with one folder
+   per run (no two runs in one folder) and rounds < runs in critical.json.
+Run time: about 6 s.
 """
 
 import concurrent.futures
@@ -35,6 +40,8 @@ import math
 import os
 import subprocess
 import sys
+import threading
+import time
 
 ROOT = os.environ["PAKFSI_ROOT"]
 TMP = os.environ["PAKFSI_TMP"]
@@ -175,6 +182,38 @@ def test_python_api():
               f"parallel search for {threshold}")
 
 
+def test_parallel():
+    """8. two runs at a time."""
+    lo, hi, tol = 1.0, 10.0, 1.0e-3
+    lock = threading.Lock()
+    state = {"now": 0, "most": 0}
+
+    def passes(x):
+        with lock:
+            state["now"] += 1
+            state["most"] = max(state["most"], state["now"])
+        time.sleep(0.02)
+        with lock:
+            state["now"] -= 1
+        return x >= CRITICAL
+
+    result = ps.find_critical(passes, lo, hi, tol=tol, parallel=2)
+    bound = 1 + math.ceil(math.log((hi - lo) / tol) / math.log(3.0))
+    print(f"check 8: find_critical(x >= 3.7, 1, 10, tol 1e-3, parallel 2): measured critical "
+          f"{result['critical']!r}, {result['n_runs']} runs in {result['rounds']} rounds "
+          f"(bound {bound}), at most {state['most']} calls at a time")
+    check(0 <= result["critical"] - CRITICAL <= tol and result["rounds"] <= bound and
+          state["most"] == 2, "parallel rounds, concurrency and tolerance")
+    rc, out, err, rec = search("parallel_cli", "--lo", "1", "--hi", "10", "--jobs", "2")
+    folders = run_folders("parallel_cli")
+    print(f"  measured: --jobs 2: exit {rc}; {out.strip()}; {len(folders)} folders")
+    check(rc == 0 and rec is not None and
+          0 <= rec["critical"] - CRITICAL <= DEFAULT_RTOL * rec["critical"] and
+          len(folders) == rec["n_runs"] and all(len(c) == 1 for c in folders.values()) and
+          rec["rounds"] < rec["n_runs"] and rec["jobs"] == 2,
+          "critical_pressure --jobs 2: one folder per run, fewer rounds than runs")
+
+
 def calls_in(folder):
     """Lines of the fake's call log in a run folder ([] if none)."""
     try:
@@ -244,6 +283,7 @@ def main():
     test_undecided_and_crash()
     test_python_api()
     test_resume()
+    test_parallel()
     print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
     print("FAIL" if failures else "PASS")
     return 1 if failures else 0
