@@ -707,7 +707,7 @@ contains
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    character(len=400) :: text
+    character(len=600) :: text
     character(len=:), allocatable :: name
     name = trim(m%solids(s%bodies(b)%spec)%name)
     call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, stats, ok, why)
@@ -718,7 +718,8 @@ contains
     end if
     call track_nodes(m, s, tracks)
     associate (body => s%bodies(b))
-      write (text, '(a,i0,3(a,f0.3),3(a,i0),3(a,f0.3),a,i0,a,es9.2,a)') context//': solid '// &
+      write (text, '(a,i0,3(a,f0.3),3(a,i0),3(a,f0.3),a,i0,a,es9.2,a,f0.3,a)') context// &
+           ': solid '// &
            name//' remeshed (mesh ', body%generation, '; longest contour segment ', ratio, &
            ' x the mean, mean ', spacing, ' x the built spacing, worst corner sine ', corner, &
            '; now ', body%mesh%nelem, ' elements, ', body%mesh%nnode, ' nodes, ', &
@@ -726,7 +727,9 @@ contains
            pole_segment_length(m, m%fluid%geometry == geom_axisymmetric)), &
            ' x the mean, mean ', spacing_ratio(body), ' x built, worst corner sine ', &
            worst_corner_now(body), '; ', stats%n_outside, &
-           ' points clamped, largest det V0 correction ', stats%max_det_correction, ')'
+           ' points clamped, largest det V0 correction ', stats%max_det_correction, &
+           '; shear strain energy kept ', 100.0_dp * stats%strain_after / &
+           max(stats%strain_before, tiny(1.0_dp)), ' %)'
     end associate
     call info_message(trim(text))
   end subroutine remesh_solid

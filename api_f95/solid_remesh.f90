@@ -48,6 +48,11 @@ module solid_remesh
                                               !< element's diameter [-]
      real(dp) :: max_det_correction = 0.0_dp  !< incompressible: largest |c - 1| of the factors c
                                               !< that scale an old b to det 1 [-]
+     !> int (tr b_iso - 3) dV (b_iso: b at det 1; 2 W / mu of a neo-Hookean solid) of the old
+     !> state at the new Gauss points, and of the new reference stretches: their ratio is the
+     !> share of the stored shear energy the transfer keeps [m^2; m^3/rad]
+     real(dp) :: strain_before = 0.0_dp
+     real(dp) :: strain_after = 0.0_dp
   end type transfer_stats
 
   character(len=*), parameter :: work_stem = 'solid_remesh'
@@ -545,6 +550,7 @@ contains
                    b(1:2, 1:2) = c * b(1:2, 1:2)
                 end if
              end if
+             stats%strain_before = stats%strain_before + w * isochoric_strain(b, axisymmetric)
              b_mean = b_mean + w * b
              p_new(e) = p_new(e) + w * p_old(eo)
              wsum = wsum + w
@@ -557,6 +563,8 @@ contains
        do igp = 2, 4
           vre_new(:, :, igp, e) = vre_new(:, :, 1, e)
        end do
+       stats%strain_after = stats%strain_after + wsum * isochoric_strain(matmul(vre_new(:, :, 1, &
+            e), vre_new(:, :, 1, e)), axisymmetric)
     end do
   end subroutine transfer_gauss_points
 
@@ -728,6 +736,20 @@ contains
        c = 1.0_dp / root_det
     end if
   end function isochoric_factor
+
+  !> tr b_iso - 3 of a left Cauchy-Green tensor, b_iso = b scaled to det 1 as isochoric_factor
+  !> scales it (axisymmetric: all of b; plane strain: its in-plane block) [-]; >= 0.
+  pure real(dp) function isochoric_strain(b, axisymmetric) result(strain)
+    real(dp), intent(in) :: b(3, 3)       !< left Cauchy-Green tensor [-]
+    logical, intent(in)  :: axisymmetric  !< the hoop component counts
+    real(dp) :: c
+    c = isochoric_factor(b, sqrt(b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1)), axisymmetric)
+    if (axisymmetric) then
+       strain = c * (b(1, 1) + b(2, 2) + b(3, 3)) - 3.0_dp
+    else
+       strain = c * (b(1, 1) + b(2, 2)) + b(3, 3) - 3.0_dp
+    end if
+  end function isochoric_strain
 
   !> V = sqrt(b) (in-plane block: the closed-form root (b + d I) / sqrt(tr b + 2 d), d =
   !> sqrt(det b), made exactly symmetric; the third component: sqrt(b33)). Incompressible: V

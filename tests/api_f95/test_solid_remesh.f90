@@ -13,7 +13,8 @@
 !>     sheared one, F = [1/s^2 0.4; 0 s] (both det F = 1 with the hoop s, both keep the axis):
 !>     V0_new = sqrt(F F^T) at every new Gauss point (reference: an eigen-decomposition),
 !>     det V0_new = 1, a linear velocity field v = A x + c reproduced, the uniform pressure kept
-!>     (1e-12: exact maps, rounding only).
+!>     (1e-12: exact maps, rounding only); the stored shear strain int (tr b_iso - 3) dV the
+!>     same before and after (transfer_stats, 1e-12 relative).
 !>  3. SOL4SR on every new element (u = 0, the transferred v, p, V0) gives SOL4ST's Cauchy stress
 !>     on the old elements (neo-Hookean + Kelvin-Voigt, incompressible Q1-P0), 1e-10 relative.
 !>  4. A non-homogeneous map phi = phi2(phi1(X)) that keeps the axis (phi1: r = R (1 + beta
@@ -24,7 +25,8 @@
 !>     the mean quad size h of new2 (bilinear gradients away from the element centre are O(h));
 !>     required observed order >= 0.8. The largest error and its order are printed too (on
 !>     these unstructured meshes it is noisier: from 48 to 96 it fell by 11 % only, from 96 to
-!>     192 and to 384 at order 1.2 and 1.0).
+!>     192 and to 384 at order 1.2 and 1.0). The share of the stored shear strain energy
+!>     (transfer_stats) the two transfers lose must be > 0 and fall at order >= 0.8 too.
 !>  5. A new mesh node far outside the old mesh gives ok = .false. and a message; an axis node
 !>     moved 1e-3 R below the axis is clamped onto the old mesh and counted (ok); a contour that
 !>     crosses the axis makes meshgen fail: ok = .false. and the work files kept.
@@ -50,7 +52,7 @@ program test_solid_remesh
   integer, parameter :: iopt(8) = [3, 1, 2, 0, 0, 0, 0, 0] ! NH + KV, axisymmetric, Q1-P0
   type(solid_mesh) :: built, new
   real(dp), allocatable :: x(:,:)
-  real(dp) :: f(2, 2), err(2), err_max(2), h(2), order
+  real(dp) :: f(2, 2), err(2), err_max(2), h(2), order, loss(2)
   integer :: nfail
   logical :: ok
   character(len=400) :: why
@@ -80,8 +82,8 @@ program test_solid_remesh
   if (ok) call check_homogeneous('sheared', f, built, new, nfail)
 
   ! ---------------------------------------------------------------- 4. convergence
-  call two_step_errors(96, 6, nfail, err(1), err_max(1), h(1))
-  call two_step_errors(192, 12, nfail, err(2), err_max(2), h(2))
+  call two_step_errors(96, 6, nfail, err(1), err_max(1), h(1), loss(1))
+  call two_step_errors(192, 12, nfail, err(2), err_max(2), h(2), loss(2))
   order = log(err(1) / err(2)) / log(h(1) / h(2))
   print '(a,2es10.3,a,f5.2)', '      4. RMS over the Gauss points of |b - b_exact| / |b_exact|: ', &
        err, '; observed order ', order
@@ -89,6 +91,11 @@ program test_solid_remesh
        err_max, '; observed order ', log(err_max(1) / err_max(2)) / log(h(1) / h(2))
   call check('4. RMS error falls at first order in h (0.8 - order)', &
        max(0.0_dp, 0.8_dp - order), 0.0_dp, nfail)
+  order = log(loss(1) / loss(2)) / log(h(1) / h(2))
+  print '(a,2es10.3,a,f5.2)', '      4. shear strain energy lost by the two transfers:        ', &
+       loss, '; observed order ', order
+  call check('4. energy loss positive, falls at first order in h at least (0.8 - order)', &
+       max(0.0_dp, 0.8_dp - order) + merge(0.0_dp, 1.0_dp, minval(loss) > 0.0_dp), 0.0_dp, nfail)
 
   ! ---------------------------------------------------------------- 5. failure paths
   call check_failures(built, nfail)
@@ -315,6 +322,10 @@ contains
          1.0e-12_dp, nfail)
     call check('2. '//label//': uniform pressure kept (rel.)', &
          maxval(abs(p_new - p0)) / abs(p0), 1.0e-12_dp, nfail)
+    print '(a,2es12.4)', '      shear strain before / after: ', stats%strain_before, &
+         stats%strain_after
+    call check('2. '//label//': shear strain energy kept (rel.)', abs(stats%strain_after - &
+         stats%strain_before) / stats%strain_before, 1.0e-12_dp, nfail)
     ! 3. Stress consistency with the element routines.
     call sol4st(old%x0(:, old%conn(:, 1)), u_old(:, old%conn(:, 1)), v_old(:, old%conn(:, 1)), &
          p_old(1), prm, iopt, sig_ref, detf, ierr)
@@ -389,10 +400,11 @@ contains
 
   !> Check 4 at one resolution: the RMS and the largest relative error of b over the Gauss
   !> points of new2, and new2's mean element size h = sqrt(meridian area / quads) [m].
-  subroutine two_step_errors(nc, nl, nfail, err, err_max, h)
+  subroutine two_step_errors(nc, nl, nfail, err, err_max, h, loss)
     integer, intent(in)    :: nc, nl
     integer, intent(inout) :: nfail
     real(dp), intent(out)  :: err, err_max, h
+    real(dp), intent(out)  :: loss   !< share of the shear strain energy both transfers lost [-]
     type(solid_mesh) :: m0, m1, m2
     real(dp), allocatable :: x(:,:), u(:,:), v(:,:), p(:), vre0(:,:,:,:), vre1(:,:,:,:), &
          vre2(:,:,:,:), v1(:,:), p1(:), v2(:,:), p2(:)
@@ -444,7 +456,9 @@ contains
     err = huge(1.0_dp)
     err_max = huge(1.0_dp)
     h = 1.0_dp
+    loss = 0.0_dp
     if (.not. ok4) return
+    loss = 1.0_dp - st1%strain_after / st1%strain_before * st2%strain_after / st2%strain_before
     print '(7(a,i0),a)', '      CONTOUR ', nc, ': quads ', m0%nelem, &
          ' -> ', m1%nelem, ' -> ', m2%nelem, '; points outside the old mesh ', st1%n_outside, &
          ', ', st2%n_outside, ' (of ', st1%n_points + st2%n_points, ')'
