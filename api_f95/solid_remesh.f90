@@ -53,7 +53,12 @@ module solid_remesh
      !> share of the stored shear energy the transfer keeps [m^2; m^3/rad]
      real(dp) :: strain_before = 0.0_dp
      real(dp) :: strain_after = 0.0_dp
+     real(dp) :: max_log_scale = 1.0_dp       !< largest factor alpha of energy_restored [-]
   end type transfer_stats
+
+  !> Largest factor on the logarithm of an element's mean isochoric stretch (energy_restored):
+  !> a mean that needs more (its Gauss points nearly cancel) keeps what this gives [-].
+  real(dp), parameter :: max_log_factor = 2.0_dp
 
   character(len=*), parameter :: work_stem = 'solid_remesh'
   !> Growth of the triangle size away from the contour [m/m] (the fluid's SOLID_GROWTH default).
@@ -518,6 +523,7 @@ contains
     logical, intent(out)                 :: ok                !< every point found
     character(len=*), intent(out)        :: why               !< reason when not
     real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), b_mean(3, 3), root_det, c
+    real(dp) :: strain_e, alpha
     integer :: e, ig, jg, igp, eo
     allocate (p_new(new%nelem), vre_new(3, 3, 4, new%nelem))
     ok = .true.
@@ -527,6 +533,7 @@ contains
        p_new(e) = 0.0_dp
        wsum = 0.0_dp
        b_mean = 0.0_dp
+       strain_e = 0.0_dp
        do ig = 1, 2
           do jg = 1, 2
              igp = 2 * (ig - 1) + jg
@@ -550,14 +557,16 @@ contains
                    b(1:2, 1:2) = c * b(1:2, 1:2)
                 end if
              end if
-             stats%strain_before = stats%strain_before + w * isochoric_strain(b, axisymmetric)
+             strain_e = strain_e + w * isochoric_strain(b, axisymmetric)
              b_mean = b_mean + w * b
              p_new(e) = p_new(e) + w * p_old(eo)
              wsum = wsum + w
           end do
        end do
        p_new(e) = p_new(e) / wsum
-       b_mean = b_mean / wsum
+       b_mean = energy_restored(b_mean / wsum, strain_e / wsum, axisymmetric, alpha)
+       stats%max_log_scale = max(stats%max_log_scale, alpha)
+       stats%strain_before = stats%strain_before + strain_e
        root_det = sqrt(b_mean(1, 1) * b_mean(2, 2) - b_mean(1, 2) * b_mean(2, 1))
        vre_new(:, :, 1, e) = stretch_of(b_mean, root_det, incompressible, axisymmetric, c)
        do igp = 2, 4
@@ -736,6 +745,53 @@ contains
        c = 1.0_dp / root_det
     end if
   end function isochoric_factor
+
+  !> b with the logarithm of its isochoric part scaled by alpha >= 1 so that tr b_iso - 3 =
+  !> target, the volumetric part and the principal directions kept. The element mean of the
+  !> transferred b loses shear strain energy (a mean of det-1 tensors has det >= 1, and scaling
+  !> it back to det 1 shrinks its trace): 1-2 % per remesh at the capillary entrance, 20 um cell;
+  !> this puts the element's neo-Hookean energy back. alpha = 1 (b unchanged) when b already
+  !> holds target or b_iso is the identity; at most max_log_factor.
+  function energy_restored(b, target, axisymmetric, alpha) result(b_new)
+    real(dp), intent(in)  :: b(3, 3)       !< mean left Cauchy-Green tensor [-]
+    real(dp), intent(in)  :: target        !< wanted tr b_iso - 3 (the mean of its samples) [-]
+    logical, intent(in)   :: axisymmetric  !< the hoop component counts
+    real(dp), intent(out) :: alpha         !< the factor applied [-]
+    real(dp) :: b_new(3, 3)
+    real(dp) :: mid, rad, theta, q(2, 2), lam(3), c, l(3), f, df
+    integer :: n, it
+    b_new = b
+    alpha = 1.0_dp
+    mid = 0.5_dp * (b(1, 1) + b(2, 2))
+    rad = sqrt((0.5_dp * (b(1, 1) - b(2, 2)))**2 + b(1, 2)**2)
+    theta = 0.5_dp * atan2(2.0_dp * b(1, 2), b(1, 1) - b(2, 2))
+    q = reshape([cos(theta), sin(theta), -sin(theta), cos(theta)], [2, 2])
+    lam = [mid + rad, mid - rad, b(3, 3)]
+    n = merge(3, 2, axisymmetric)             ! principal values in the isochoric part
+    c = product(lam(1:n))**(-1.0_dp / n)
+    l = 0.0_dp
+    l(1:n) = log(c * lam(1:n))
+    if (maxval(abs(l)) < 1.0e-12_dp .or. strain_of(1.0_dp) >= target) return
+    do it = 1, 60                             ! Newton: f convex and increasing for alpha > 0
+       f = strain_of(alpha) - target
+       df = sum(l(1:n) * exp(alpha * l(1:n)))
+       if (abs(f) <= 1.0e-14_dp * (1.0_dp + target) .or. df <= 0.0_dp) exit
+       alpha = min(max_log_factor, max(1.0_dp, alpha - f / df))
+       if (alpha == max_log_factor .and. strain_of(alpha) <= target) exit
+    end do
+    lam(1:n) = exp(alpha * l(1:n)) / c
+    b_new(1:2, 1:2) = matmul(q, matmul(reshape([lam(1), 0.0_dp, 0.0_dp, lam(2)], [2, 2]), &
+         transpose(q)))
+    b_new(1, 2) = 0.5_dp * (b_new(1, 2) + b_new(2, 1))
+    b_new(2, 1) = b_new(1, 2)
+    b_new(3, 3) = lam(3)
+  contains
+    !> tr b_iso - 3 with the logarithms scaled by a.
+    real(dp) function strain_of(a)
+      real(dp), intent(in) :: a
+      strain_of = sum(exp(a * l(1:n))) - n
+    end function strain_of
+  end function energy_restored
 
   !> tr b_iso - 3 of a left Cauchy-Green tensor, b_iso = b scaled to det 1 as isochoric_factor
   !> scales it (axisymmetric: all of b; plane strain: its in-plane block) [-]; >= 0.

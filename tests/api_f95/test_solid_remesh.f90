@@ -25,8 +25,10 @@
 !>     the mean quad size h of new2 (bilinear gradients away from the element centre are O(h));
 !>     required observed order >= 0.8. The largest error and its order are printed too (on
 !>     these unstructured meshes it is noisier: from 48 to 96 it fell by 11 % only, from 96 to
-!>     192 and to 384 at order 1.2 and 1.0). The share of the stored shear strain energy
-!>     (transfer_stats) the two transfers lose must be > 0 and fall at order >= 0.8 too.
+!>     192 and to 384 at order 1.2 and 1.0). The stored shear strain energy int (tr b_iso - 3)
+!>     dV (transfer_stats) kept by the two transfers: |loss| <= 1e-6 (energy_restored puts back
+!>     what the element means lose; without it they lost 3.0e-3 and 9.6e-4, order 2.07;
+!>     measured now -1.9e-7 and -4.4e-8, a gain at the level of the stretch roots' rounding).
 !>  5. A new mesh node far outside the old mesh gives ok = .false. and a message; an axis node
 !>     moved 1e-3 R below the axis is clamped onto the old mesh and counted (ok); a contour that
 !>     crosses the axis makes meshgen fail: ok = .false. and the work files kept.
@@ -94,8 +96,8 @@ program test_solid_remesh
   order = log(loss(1) / loss(2)) / log(h(1) / h(2))
   print '(a,2es10.3,a,f5.2)', '      4. shear strain energy lost by the two transfers:        ', &
        loss, '; observed order ', order
-  call check('4. energy loss positive, falls at first order in h at least (0.8 - order)', &
-       max(0.0_dp, 0.8_dp - order) + merge(0.0_dp, 1.0_dp, minval(loss) > 0.0_dp), 0.0_dp, nfail)
+  call check('4. shear strain energy kept by both transfers (|loss|)', maxval(abs(loss)), &
+       1.0e-6_dp, nfail)
 
   ! ---------------------------------------------------------------- 5. failure paths
   call check_failures(built, nfail)
