@@ -670,7 +670,8 @@ contains
             spacing = spacing_ratio(s%bodies(b))
             if (ratio > spec%rezone .or. corner < rezone_min_corner .or. &
                  spacing > remesh_spacing_limit) &
-                 call remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, tracks)
+                 call remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, pole, &
+                 tracks)
             cycle
          end if
          ratio = contour_stretch(s%bodies(b))
@@ -692,7 +693,7 @@ contains
 
   !> Remesh solid b (REZONE_MODE=REMESH, solid_remesh_step), find the tracked nodes anew and
   !> report it; a failed remesh is a warning (the body goes on with its mesh).
-  subroutine remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, tracks)
+  subroutine remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, pole, tracks)
     type(model), intent(in)          :: m          !< the model
     type(solid_state), intent(inout) :: s          !< the solids at the end of a converged step
     integer, intent(in)              :: b          !< the body
@@ -703,6 +704,8 @@ contains
     real(dp), intent(in)             :: corner     !< worst corner sine before [-]
     real(dp), intent(in)             :: spacing    !< mean contour segment before over the
                                                    !< built one [-]
+    real(dp), intent(in)             :: pole       !< length a pole segment may have
+                                                   !< (pole_segment_length) [m]
     integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
     type(transfer_stats) :: stats
     logical :: ok
@@ -723,8 +726,7 @@ contains
            name//' remeshed (mesh ', body%generation, '; longest contour segment ', ratio, &
            ' x the mean, mean ', spacing, ' x the built spacing, worst corner sine ', corner, &
            '; now ', body%mesh%nelem, ' elements, ', body%mesh%nnode, ' nodes, ', &
-           size(body%mesh%contour), ' on the contour; longest segment ', contour_stretch(body, &
-           pole_segment_length(m, m%fluid%geometry == geom_axisymmetric)), &
+           size(body%mesh%contour), ' on the contour; longest segment ', contour_stretch(body, pole), &
            ' x the mean, mean ', spacing_ratio(body), ' x built, worst corner sine ', &
            worst_corner_now(body), '; ', stats%n_outside, &
            ' points clamped, largest det V0 correction ', stats%max_det_correction, &

@@ -53,7 +53,6 @@ module solid_remesh
      !> share of the stored shear energy the transfer keeps [m^2; m^3/rad]
      real(dp) :: strain_before = 0.0_dp
      real(dp) :: strain_after = 0.0_dp
-     real(dp) :: max_log_scale = 1.0_dp       !< largest factor alpha of energy_restored [-]
   end type transfer_stats
 
   !> Largest factor on the logarithm of an element's mean isochoric stretch (energy_restored):
@@ -523,7 +522,7 @@ contains
     logical, intent(out)                 :: ok                !< every point found
     character(len=*), intent(out)        :: why               !< reason when not
     real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), b_mean(3, 3), root_det, c
-    real(dp) :: strain_e, alpha
+    real(dp) :: strain_e
     integer :: e, ig, jg, igp, eo
     allocate (p_new(new%nelem), vre_new(3, 3, 4, new%nelem))
     ok = .true.
@@ -564,8 +563,7 @@ contains
           end do
        end do
        p_new(e) = p_new(e) / wsum
-       b_mean = energy_restored(b_mean / wsum, strain_e / wsum, axisymmetric, alpha)
-       stats%max_log_scale = max(stats%max_log_scale, alpha)
+       b_mean = energy_restored(b_mean / wsum, strain_e / wsum, axisymmetric)
        stats%strain_before = stats%strain_before + strain_e
        root_det = sqrt(b_mean(1, 1) * b_mean(2, 2) - b_mean(1, 2) * b_mean(2, 1))
        vre_new(:, :, 1, e) = stretch_of(b_mean, root_det, incompressible, axisymmetric, c)
@@ -752,13 +750,12 @@ contains
   !> it back to det 1 shrinks its trace): 1-2 % per remesh at the capillary entrance, 20 um cell;
   !> this puts the element's neo-Hookean energy back. alpha = 1 (b unchanged) when b already
   !> holds target or b_iso is the identity; at most max_log_factor.
-  function energy_restored(b, target, axisymmetric, alpha) result(b_new)
+  function energy_restored(b, target, axisymmetric) result(b_new)
     real(dp), intent(in)  :: b(3, 3)       !< mean left Cauchy-Green tensor [-]
     real(dp), intent(in)  :: target        !< wanted tr b_iso - 3 (the mean of its samples) [-]
     logical, intent(in)   :: axisymmetric  !< the hoop component counts
-    real(dp), intent(out) :: alpha         !< the factor applied [-]
     real(dp) :: b_new(3, 3)
-    real(dp) :: mid, rad, theta, q(2, 2), lam(3), c, l(3), f, df
+    real(dp) :: mid, rad, theta, q(2, 2), lam(3), c, l(3), f, df, alpha
     integer :: n, it
     b_new = b
     alpha = 1.0_dp

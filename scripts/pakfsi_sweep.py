@@ -461,19 +461,18 @@ def round_points(lo, hi, tol, rtol, parallel):
 
 def run_round(run_case, values):
     """run_case at every value, concurrently (threads: run_case waits on subprocesses); returns
-    [(value, result or the exception it raised)] in the order of values."""
-    if len(values) == 1:
+    [(value, result or the exception it raised)] in the order of values; a single value runs
+    in the calling thread."""
+    def attempt(value):
         try:
-            return [(values[0], run_case(values[0]))]
+            return run_case(value)
         except Exception as err:  # noqa: BLE001 (handed back to find_critical, which re-raises)
-            return [(values[0], err)]
+            return err
+
+    if len(values) == 1:
+        return [(values[0], attempt(values[0]))]
     with concurrent.futures.ThreadPoolExecutor(max_workers=len(values)) as pool:
-        futures = [pool.submit(run_case, v) for v in values]
-    done = []
-    for value, future in zip(values, futures):
-        err = future.exception()
-        done.append((value, err if err is not None else future.result()))
-    return done
+        return list(zip(values, pool.map(attempt, values)))
 
 
 def find_critical(run_case, lo, hi, tol=None, rtol=0.05, max_runs=20, max_widen=DEFAULT_MAX_WIDEN,
