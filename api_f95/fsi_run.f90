@@ -18,7 +18,8 @@ module fsi_run
   use interface_pressure, only: bind_interface_edges, interface_pressure_force
   use solid_rezone, only: contour_stretch, worst_corner_now, rezone_body
   use solid_remesh, only: transfer_stats
-  use solid_remesh_step, only: remesh_body, spacing_ratio, pole_segment_length
+  use solid_remesh_step, only: remesh_body, spacing_ratio, pole_segment_length, &
+       contour_creased, crease_cuts
   use fluid_problem, only: fluid_setup
   use fluid_dofs, only: apply_dirichlet
   use fluid_postprocess, only: part_forces, part_fluxes, circumference_factor
@@ -669,7 +670,7 @@ contains
             ratio = contour_stretch(s%bodies(b), pole)
             spacing = spacing_ratio(s%bodies(b))
             if (ratio > spec%rezone .or. corner < rezone_min_corner .or. &
-                 spacing > remesh_spacing_limit) &
+                 spacing > remesh_spacing_limit .or. contour_creased(s%bodies(b))) &
                  call remesh_solid(m, s, b, workdir, context, ratio, corner, spacing, pole, &
                  tracks)
             cycle
@@ -708,12 +709,15 @@ contains
                                                    !< (pole_segment_length) [m]
     integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
     type(transfer_stats) :: stats
+    type(crease_cuts) :: cuts
     logical :: ok
     character(len=400) :: why
-    character(len=600) :: text
+    character(len=700) :: text
+    character(len=120) :: creases
     character(len=:), allocatable :: name
     name = trim(m%solids(s%bodies(b)%spec)%name)
-    call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, stats, ok, why)
+    call remesh_body(s, b, m%fluid%geometry == geom_axisymmetric, workdir, context, stats, cuts, &
+         ok, why)
     if (.not. ok) then
        call warning_message('rezone_solids', context//': solid '//name//' not remeshed: '// &
             trim(why))
@@ -731,8 +735,13 @@ contains
            worst_corner_now(body), '; ', stats%n_outside, &
            ' points clamped, largest det V0 correction ', stats%max_det_correction, &
            '; shear strain energy kept ', 100.0_dp * stats%strain_after / &
-           max(stats%strain_before, tiny(1.0_dp)), ' %)'
+           max(stats%strain_before, tiny(1.0_dp)), ' %'
     end associate
+    creases = ''
+    if (cuts%n_cut > 0) write (creases, '(a,i0,a,i0,a,es9.2,a,es9.2,a)') '; ', cuts%n_cut, &
+         ' contour crease(s) cut, ', cuts%n_dropped, ' points dropped, widest ', cuts%widest, &
+         ' m, area ', cuts%area, ' m^2'
+    text = trim(text)//trim(creases)//')'
     call info_message(trim(text))
   end subroutine remesh_solid
 

@@ -44,8 +44,8 @@ module solid_remesh
   type, public :: transfer_stats
      integer :: n_points = 0                  !< new nodes and Gauss points located in the old mesh
      integer :: n_outside = 0                 !< of them outside it (clamped to the nearest element)
-     real(dp) :: max_outside = 0.0_dp         !< largest distance of those over the nearest old
-                                              !< element's diameter [-]
+     real(dp) :: max_outside = 0.0_dp         !< largest distance of those beyond the slack over
+                                              !< the nearest old element's diameter [-]
      real(dp) :: max_det_correction = 0.0_dp  !< incompressible: largest |c - 1| of the factors c
                                               !< that scale an old b to det 1 [-]
      !> int (tr b_iso - 3) dV (b_iso: b at det 1; 2 W / mu of a neo-Hookean solid) of the old
@@ -434,10 +434,10 @@ contains
   !>    cmH2O, det F at element centres up to 44 after 33 remeshes and folded elements every
   !>    step.)
   !> Points outside the old mesh by at most outside_tol of the nearest old element's diameter
-  !> take that element's nearest boundary point (counted in stats); farther ones give ok =
-  !> .false. with the reason in why (outputs then undefined).
+  !> (or by at most outside_slack) take that element's nearest boundary point (counted in
+  !> stats); farther ones give ok = .false. with the reason in why (outputs then undefined).
   subroutine transfer_solid_state(old, u_old, nodal_old, p_old, vre_old, axisymmetric, &
-       incompressible, new, nodal_new, p_new, vre_new, stats, ok, why)
+       incompressible, new, nodal_new, p_new, vre_new, stats, ok, why, outside_slack)
     type(solid_mesh), intent(in)       :: old               !< the old mesh (reference x0)
     real(dp), intent(in)               :: u_old(:,:)        !< (2, old%nnode) displacement [m]
     real(dp), intent(in)               :: nodal_old(:,:)    !< (ncomp >= 2, old%nnode) nodal
@@ -453,23 +453,30 @@ contains
     type(transfer_stats), intent(out)  :: stats             !< what was approximated
     logical, intent(out)               :: ok                !< every point found
     character(len=*), intent(out)      :: why               !< reason when not
+    !> distance outside the old mesh that is clamped whatever the element size (a closed
+    !> crease's pocket, contour_creases; default 0) [m]
+    real(dp), intent(in), optional     :: outside_slack
     type(quad_mesh) :: q
     type(bucket_grid) :: grid
+    real(dp) :: slack
     why = ' '
+    slack = 0.0_dp
+    if (present(outside_slack)) slack = outside_slack
     q%nnode = old%nnode
     q%x = old%x0 + u_old
     q%nelem = old%nelem
     q%conn = old%conn
     call build_bucket_grid(q, grid)
-    call transfer_nodal(old, q, grid, nodal_old, axisymmetric, new, nodal_new, stats, ok, why)
+    call transfer_nodal(old, q, grid, nodal_old, axisymmetric, new, slack, nodal_new, stats, ok, &
+         why)
     if (.not. ok) return
     call transfer_gauss_points(old, q, grid, p_old, vre_old, axisymmetric, incompressible, new, &
-         p_new, vre_new, stats, ok, why)
+         slack, p_new, vre_new, stats, ok, why)
   end subroutine transfer_solid_state
 
   !> Nodal fields at the new nodes: contour node k copied from old contour node k where it sits
   !> at that node's place, the others interpolated in the old current mesh q.
-  subroutine transfer_nodal(old, q, grid, f_old, axisymmetric, new, f_new, stats, ok, why)
+  subroutine transfer_nodal(old, q, grid, f_old, axisymmetric, new, slack, f_new, stats, ok, why)
     type(solid_mesh), intent(in)         :: old           !< the old mesh (contour)
     type(quad_mesh), intent(in)          :: q             !< the old mesh in its current positions
     type(bucket_grid), intent(in)        :: grid          !< q's bucket grid
@@ -477,6 +484,7 @@ contains
                                                           !< velocity [m/s]
     logical, intent(in)                  :: axisymmetric  !< radial velocity 0 on the axis
     type(solid_mesh), intent(in)         :: new           !< the new mesh
+    real(dp), intent(in)                 :: slack         !< clamped distance outside [m]
     real(dp), allocatable, intent(out)   :: f_new(:,:)    !< (ncomp, new%nnode)
     type(transfer_stats), intent(inout)  :: stats         !< located points counted
     logical, intent(out)                 :: ok            !< every node found
@@ -497,7 +505,7 @@ contains
     end if
     do i = 1, new%nnode
        if (done(i)) cycle
-       call locate_clamped(q, grid, new%x0(:, i), 'node', i, stats, e, xi, ok, why)
+       call locate_clamped(q, grid, new%x0(:, i), 'node', i, slack, stats, e, xi, ok, why)
        if (.not. ok) return
        f_new(:, i) = interpolate_nodal(q, e, xi, f_old)
        if (axisymmetric .and. new%x0(2, i) == 0.0_dp) f_new(2, i) = 0.0_dp
@@ -507,7 +515,7 @@ contains
   !> Pressures and stretches at the Gauss points of every new element (docs of
   !> transfer_solid_state).
   subroutine transfer_gauss_points(old, q, grid, p_old, vre_old, axisymmetric, incompressible, &
-       new, p_new, vre_new, stats, ok, why)
+       new, slack, p_new, vre_new, stats, ok, why)
     type(solid_mesh), intent(in)         :: old               !< the old mesh (reference x0)
     type(quad_mesh), intent(in)          :: q                 !< the old mesh, current positions
     type(bucket_grid), intent(in)        :: grid              !< q's bucket grid
@@ -516,6 +524,7 @@ contains
     logical, intent(in)                  :: axisymmetric      !< hoop term, r-weighted volumes
     logical, intent(in)                  :: incompressible    !< det V0_new = 1
     type(solid_mesh), intent(in)         :: new               !< the new mesh
+    real(dp), intent(in)                 :: slack             !< clamped distance outside [m]
     real(dp), allocatable, intent(out)   :: p_new(:)          !< (new%nelem) [Pa]
     real(dp), allocatable, intent(out)   :: vre_new(:,:,:,:)  !< (3, 3, 4, new%nelem) [-]
     type(transfer_stats), intent(inout)  :: stats             !< counts and corrections
@@ -537,7 +546,8 @@ contains
           do jg = 1, 2
              igp = 2 * (ig - 1) + jg
              call gauss_point(xe, xg(ig), xg(jg), axisymmetric, xgp, w)
-             call locate_clamped(q, grid, xgp, 'Gauss point of element', e, stats, eo, xi, ok, why)
+             call locate_clamped(q, grid, xgp, 'Gauss point of element', e, slack, stats, eo, &
+                  xi, ok, why)
              if (.not. ok) return
              call old_left_cauchy_green(old%x0(:, old%conn(:, eo)), q%x(:, q%conn(:, eo)), &
                   vre_old(:, :, :, eo), xi, axisymmetric, b, root_det)
@@ -593,13 +603,15 @@ contains
 
   !> Old element and reference coordinates of point x of the new mesh (in q's current
   !> positions): located, or else the nearest boundary point of the nearest element when x lies
-  !> within outside_tol of its diameter (counted in stats); ok = .false. beyond that.
-  subroutine locate_clamped(q, grid, x, what, id, stats, e, xi, ok, why)
+  !> within outside_tol of its diameter or within slack (counted in stats); ok = .false. beyond
+  !> that.
+  subroutine locate_clamped(q, grid, x, what, id, slack, stats, e, xi, ok, why)
     type(quad_mesh), intent(in)         :: q      !< the old mesh, current positions
     type(bucket_grid), intent(in)       :: grid   !< its bucket grid
     real(dp), intent(in)                :: x(2)   !< the point [m]
     character(len=*), intent(in)        :: what   !< 'node' or 'Gauss point of element'
     integer, intent(in)                 :: id     !< node or element of the new mesh
+    real(dp), intent(in)                :: slack  !< distance clamped whatever the element [m]
     type(transfer_stats), intent(inout) :: stats  !< n_points, n_outside, max_outside
     integer, intent(out)                :: e      !< old element
     real(dp), intent(out)               :: xi(2)  !< reference coordinates in it [-]
@@ -612,8 +624,9 @@ contains
     call locate_point(q, grid, x, e, xi)
     if (e /= 0) return
     call nearest_element(q, x, e, xi, dist)
-    dist = dist / element_diameter(q, e)
     stats%n_outside = stats%n_outside + 1
+    if (dist <= slack) return
+    dist = dist / element_diameter(q, e)
     stats%max_outside = max(stats%max_outside, dist)
     if (dist <= outside_tol) return
     ok = .false.

@@ -1,7 +1,8 @@
 !> Purpose: replace a running solid body's mesh by a new one of its current shape (*SOLID
 !> REZONE_MODE=REMESH; docs/theory.md 3.9), between two converged steps.
 !>
-!> The contour is first resampled along its current polyline (the curvature monitor of
+!> The contour's creases narrower than the built spacing are cut first (contour_creases: the
+!> surface folded where it wraps a corner), then it is resampled along its current polyline (the curvature monitor of
 !> solid_rezone; poles and the first node of a closed contour kept, a half disk's segments at
 !> its poles at least pole_clearance times the reach of the axis supports) with as many nodes as keep
 !> the spacing of the mesh as built (a cell stretched along a capillary gets more contour nodes;
@@ -22,9 +23,10 @@ module solid_remesh_step
   use solid_meshes, only: contour_closed, mean_contour_segment
   use boundary_geometry, only: polygon_volume
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
+  use contour_creases, only: crease_cuts, without_creases, has_crease
   implicit none
   private
-  public :: remesh_body, spacing_ratio, pole_segment_length
+  public :: remesh_body, spacing_ratio, pole_segment_length, contour_creased, crease_cuts
 
   !> The contour count is kept while the count that restores the built spacing is within this
   !> fraction of it [-].
@@ -32,28 +34,33 @@ module solid_remesh_step
   !> First and last segment of a resampled half disk / reach of the axis supports: the point next
   !> to a pole starts outside them with a margin for the nose's motion [-].
   real(dp), parameter :: pole_clearance = 2.0_dp
+  !> Widest chord that closes a crease of the contour / the built contour spacing [-]: a
+  !> resampling at that spacing cannot follow a narrower fold.
+  real(dp), parameter :: crease_width = 1.0_dp
+  !> Longest contour a crease may hold / the built contour spacing [-] (a fold 4 spacings deep).
+  real(dp), parameter :: crease_arc = 8.0_dp
 
 contains
 
   !> Remesh body b of s in its current shape (the state at the end of a converged step) and
   !> carry its state over. ok = .false. (body unchanged) with the reason in why when the mesher
   !> fails or a new point cannot be placed in the old mesh.
-  subroutine remesh_body(s, b, axisymmetric, workdir, context, stats, ok, why)
+  subroutine remesh_body(s, b, axisymmetric, workdir, context, stats, cuts, ok, why)
     type(solid_state), intent(inout)  :: s             !< the solids; body b replaced
     integer, intent(in)               :: b             !< the body
     logical, intent(in)               :: axisymmetric  !< x axial, y radial
     character(len=*), intent(in)      :: workdir       !< folder for the mesher's work files
     character(len=*), intent(in)      :: context       !< e.g. 'step 12 (t = ...)', for messages
     type(transfer_stats), intent(out) :: stats         !< what the transfer approximated
+    type(crease_cuts), intent(out)    :: cuts          !< the creases cut from the contour
     logical, intent(out)              :: ok            !< remeshed
     character(len=*), intent(out)     :: why           !< reason when not
     type(solid_mesh) :: new
     real(dp), allocatable :: xc_old(:,:), xc(:,:)
     real(dp), allocatable :: nodal_old(:,:), nodal_new(:,:), p_new(:), vre_new(:,:,:,:)
     associate (body => s%bodies(b))
-      allocate (xc_old(2, size(body%mesh%contour)))
-      xc_old = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
-      xc = resampled_contour(body%mesh, xc_old, contour_count(body), &
+      call current_contour(body, xc_old)
+      xc = resampled_contour(body%mesh, uncreased(body, xc_old, cuts), contour_count(body), &
            pole_segment_length(s%m, axisymmetric))
       call restore_volume(xc_old, contour_closed(body%mesh), axisymmetric, xc)
       call remesh_solid_interior(body%mesh, xc, workdir, context, new, ok, why)
@@ -63,7 +70,7 @@ contains
       nodal_old(3:4, :) = body%x_mat
       call transfer_solid_state(body%mesh, body%u, nodal_old, body%p, body%vre, axisymmetric, &
            s%m%solids(body%spec)%formulation == form_incompressible, new, nodal_new, p_new, &
-           vre_new, stats, ok, why)
+           vre_new, stats, ok, why, outside_slack=cuts%widest)
     end associate
     if (.not. ok) then
        why = context//': state transfer: '//trim(why)
@@ -71,6 +78,49 @@ contains
     end if
     call solid_replace_body(s, b, new, nodal_new(1:2, :), p_new, vre_new, nodal_new(3:4, :))
   end subroutine remesh_body
+
+  !> The body's contour points in their current positions, in contour order [m].
+  subroutine current_contour(body, xc)
+    type(solid_body), intent(in)       :: body     !< the body
+    real(dp), allocatable, intent(out) :: xc(:,:)  !< (2, ncontour)
+    allocate (xc(2, size(body%mesh%contour)))
+    xc = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
+  end subroutine current_contour
+
+  !> The contour points xc without the inner points of the creases narrower than the body's
+  !> built spacing (contour_creases; a closed contour's first point kept) [m].
+  function uncreased(body, xc, cuts) result(xk)
+    type(solid_body), intent(in)   :: body     !< the body
+    real(dp), intent(in)           :: xc(:,:)  !< (2, ncontour) contour points [m]
+    type(crease_cuts), intent(out) :: cuts     !< what was cut
+    real(dp), allocatable          :: xk(:,:)
+    if (contour_closed(body%mesh)) then
+       xk = without_creases(closed_path(xc), crease_width * body%contour_spacing, &
+            crease_arc * body%contour_spacing, cuts)
+       xk = xk(:, :size(xk, 2) - 1)
+    else
+       xk = without_creases(xc, crease_width * body%contour_spacing, &
+            crease_arc * body%contour_spacing, cuts)
+    end if
+  end function uncreased
+
+  !> Whether the body's current contour has a crease that a remesh would cut.
+  logical function contour_creased(body) result(yes)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp), allocatable :: xc(:,:)
+    call current_contour(body, xc)
+    if (contour_closed(body%mesh)) xc = closed_path(xc)
+    yes = has_crease(xc, crease_width * body%contour_spacing, crease_arc * body%contour_spacing)
+  end function contour_creased
+
+  !> A closed contour's points followed by its first point again [m].
+  pure function closed_path(xc) result(xp)
+    real(dp), intent(in)  :: xc(:,:)   !< (2, n) points [m]
+    real(dp), allocatable :: xp(:,:)   !< (2, n + 1)
+    allocate (xp(2, size(xc, 2) + 1))
+    xp(:, :size(xc, 2)) = xc
+    xp(:, size(xc, 2) + 1) = xc(:, 1)
+  end function closed_path
 
   !> Shortest first and last segment of a resampled half-disk contour: pole_clearance times the
   !> reach of the axis supports (*CONTACT AXIS x DISTANCE); 0 without them [m].
