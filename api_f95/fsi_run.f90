@@ -203,8 +203,8 @@ contains
                motion, map, step, t, dt_try, watch)
        end if
        times%output = times%output + wall_time() - t0
-       if (.not. opts%quiet) call fsi_progress(step, max(nsteps, step), t, rep, c%neq, &
-            wall_time() - t_start)
+       if (.not. opts%quiet) call fsi_progress(step, step0, max(nsteps, step), t, rep, &
+            c%neq, wall_time() - t_start)
        if (step == step0 + opts%max_steps .or. decided) exit
     end do
     decided = watch_all_decided(watch)
@@ -869,17 +869,19 @@ contains
     end do
   end subroutine keep_for_transfer
 
-  !> Progress line of an FSI step.
-  subroutine fsi_progress(step, nsteps, t, rep, neq, elapsed)
+  !> Progress line of an FSI step; the time left is estimated from the steps of this process
+  !> (after a restart from step step0 only those since).
+  subroutine fsi_progress(step, step0, nsteps, t, rep, neq, elapsed)
     integer, intent(in)             :: step, nsteps  !< step and number of steps
+    integer, intent(in)             :: step0         !< last step before this process [-]
     real(dp), intent(in)            :: t             !< time [s]
     type(newton_report), intent(in) :: rep           !< Newton's report
     integer(ik), intent(in)         :: neq           !< equations
-    real(dp), intent(in)            :: elapsed       !< wall time so far [s]
+    real(dp), intent(in)            :: elapsed       !< wall time of this process so far [s]
     character(len=200) :: line
     write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,i0,a,f9.1,a,f9.1,a)') 'step ', step, '/', nsteps, &
          '  t = ', t, ' s  dofs ', neq, '  newton ', rep%iterations, '  elapsed ', elapsed, &
-         ' s  left ', elapsed / step * (nsteps - step), ' s'
+         ' s  left ', elapsed / max(1, step - step0) * (nsteps - step), ' s'
     call info_message(trim(line))
   end subroutine fsi_progress
 
