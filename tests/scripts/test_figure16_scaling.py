@@ -10,7 +10,8 @@ stays the computed one), nothing for the failed D = 12; scaled records are marke
 runs; the report (CSV) of the merged records lists 6 rows with the status 'scaled from E = 100 Pa';
 the failed search gets the bounds of its finished runs (2 arrested, 4 passed; one crashed);
 a failed search with held runs only (3 and 5 arrested at D = 14) gets the lower bound (5, None),
-one with a passed run only (7 at D = 16) the upper bound (None, 7).
+one with a passed run only (7 at D = 16) the upper bound (None, 7), one without run folders
+(D = 28) the bounds its critical.json records (64, None).
 Run time: about 2 s.
 """
 import csv
@@ -92,19 +93,23 @@ def main():
                  "n_runs": 2}
     passed_only = {"E": 100.0, "D": 16.0, "critical": None, "status": "failed: stopped",
                    "n_runs": 1}
-    f16.write_outputs(computed + scaled + [held_only, passed_only], "out",
+    recorded = {"E": 100.0, "D": 28.0, "critical": None, "status": "failed: runs elsewhere",
+                "n_runs": 2, "recorded_bounds": [64.0, None]}
+    f16.write_outputs(computed + scaled + [held_only, passed_only, recorded], "out",
                       os.path.join("out", "f16.png"))
     checks.check("held runs only: lower bound (5, None)",
                  held_only.get("run_bounds") == (5.0, None), str(held_only.get("run_bounds")))
     checks.check("passed runs only: upper bound (None, 7)",
                  passed_only.get("run_bounds") == (None, 7.0), str(passed_only.get("run_bounds")))
+    checks.check("no run folders: the recorded bounds (64, None)",
+                 recorded.get("run_bounds") == (64.0, None), str(recorded.get("run_bounds")))
     failed = [r for r in computed if r["D"] == 12.0][0]
     checks.check("failed search: bounds (2, 4] from its finished runs (the crashed one ignored)",
                  failed.get("run_bounds") == (2.0, 4.0), str(failed.get("run_bounds")))
     with open(os.path.join("out", "figure16.csv"), encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
     n_scaled = sum(1 for r in rows if r["status"] == "scaled from E = 100 Pa")
-    checks.check("the CSV has the 6 records and 3 scaled rows", len(rows) == 9 and n_scaled == 3,
+    checks.check("the CSV has the 7 records and 3 scaled rows", len(rows) == 10 and n_scaled == 3,
                  f"{len(rows)} rows, {n_scaled} scaled")
     checks.check("the PNG is written", os.path.getsize(os.path.join("out", "f16.png")) > 1000,
                  "")
