@@ -30,7 +30,9 @@
 !>     what the element means lose; without it they lost 3.0e-3 and 9.6e-4, order 2.07;
 !>     measured now -1.9e-7 and -4.4e-8, a gain at the level of the stretch roots' rounding).
 !>  5. A new mesh node far outside the old mesh gives ok = .false. and a message; an axis node
-!>     moved 1e-3 R below the axis is clamped onto the old mesh and counted (ok); a contour that
+!>     moved 1e-3 R below the axis is clamped onto the old mesh and counted (ok); a contour node
+!>     moved 0.06 R outwards (0.3 um, about 0.3 element diameters) is refused, but clamped with
+!>     outside_slack = 0.08 R (the pocket of a cut crease, contour_creases); a contour that
 !>     crosses the axis makes meshgen fail: ok = .false. and the work files kept.
 !>  6. A full disk in plane strain (closed contour, CONTOUR 48), x = c + F (X - c) with a
 !>     rotating F of det 1: contour kept exactly, corners positive, area = polygon area (1e-12),
@@ -500,6 +502,7 @@ contains
     type(transfer_stats) :: stats
     logical :: ok, exists
     character(len=400) :: why
+    real(dp) :: centre(2)
     integer :: i, inner
     call remesh_solid_interior(old, old%x0(:, old%contour), '.', 'test 5', new, ok, why)
     allocate (u(2, old%nnode), v(2, old%nnode), p(old%nelem), vre(3, 3, 4, old%nelem))
@@ -533,6 +536,20 @@ contains
          ' point(s) outside, by ', stats%max_outside, ' of the element diameter'
     call check('5. slightly outside: clamped and counted, ok', merge(0.0_dp, 1.0_dp, &
          ok .and. stats%n_outside == 1 .and. stats%max_outside > 0.0_dp), 0.0_dp, nfail)
+    bad = new
+    inner = bad%contour(size(bad%contour) / 2)
+    centre = 0.5_dp * (old%x0(:, old%contour(1)) + old%x0(:, old%contour(size(old%contour))))
+    bad%x0(:, inner) = bad%x0(:, inner) + 0.06_dp * radius * (bad%x0(:, inner) - centre) / &
+         norm2(bad%x0(:, inner) - centre)
+    call transfer_solid_state(old, u, v, p, vre, .true., .true., bad, v_new, p_new, vre_new, &
+         stats, ok, why)
+    call check('5. contour node 0.06 R outside: refused without a slack', merge(0.0_dp, 1.0_dp, &
+         .not. ok), 0.0_dp, nfail)
+    call transfer_solid_state(old, u, v, p, vre, .true., .true., bad, v_new, p_new, vre_new, &
+         stats, ok, why, outside_slack=0.08_dp * radius)
+    print '(a,i0,a)', '      5. with a slack of 0.08 R: ', stats%n_outside, ' point(s) outside'
+    call check('5. ... clamped with a slack of 0.08 R (a closed crease), ok', merge(0.0_dp, &
+         1.0_dp, ok .and. stats%n_outside >= 1), 0.0_dp, nfail)
     x = old%x0
     x(2, old%contour(3)) = -0.5_dp * radius
     call remesh_solid_interior(old, x(:, old%contour), '.', 'test 5b', new, ok, why)
