@@ -153,7 +153,27 @@ def test_environment(root, build_dir, profile, tmp_dir):
         "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
         "OPENBLAS_NUM_THREADS": "1",
     })
+    core = blas_core_type()
+    if core:
+        env["OPENBLAS_CORETYPE"] = core
     return env
+
+
+def blas_core_type(cpuinfo="/proc/cpuinfo"):
+    """OpenBLAS kernel set the tests pin: "Haswell" on an x86-64 CPU with AVX2 and FMA, else None
+    (OpenBLAS picks). Its kernels for newer CPUs (SkylakeX, AVX-512) sum in another order; the
+    roundoff then moves a remeshed fluid mesh of the golden FSI scenes (chip_short: a different
+    mesh at step 3, 1e-5 relative in the cell velocities), whose references were made with the
+    Haswell kernels."""
+    try:
+        with open(cpuinfo, encoding="utf-8", errors="replace") as handle:
+            for line in handle:
+                if line.startswith("flags"):
+                    flags = set(line.split(":", 1)[1].split())
+                    return "Haswell" if {"avx2", "fma"} <= flags else None
+    except OSError:
+        pass
+    return None
 
 
 def kill_process_group(proc):
