@@ -2,9 +2,10 @@
 !> REZONE_MODE=REMESH; docs/theory.md 3.9), between two converged steps.
 !>
 !> The contour's creases narrower than the built spacing are cut first (contour_creases: the
-!> surface folded where it wraps a corner), then it is resampled along its current polyline (the curvature monitor of
-!> solid_rezone; poles and the first node of a closed contour kept, a half disk's segments at
-!> its poles at least pole_clearance times the reach of the axis supports) with as many nodes as keep
+!> surface folded where it wraps a corner), then it is resampled along its current polyline
+!> (the curvature monitor of solid_rezone; poles and the first node of a closed contour kept, a
+!> half disk's segments at its poles at least pole_clearance times the reach of the axis
+!> supports) with as many nodes as keep
 !> the spacing of the mesh as built (a cell stretched along a capillary gets more contour nodes;
 !> the count changes only when it is more than count_tolerance off), its volume restored, then
 !> the body is meshed afresh through them (solid_remesh.remesh_solid_interior) and its state
