@@ -30,7 +30,7 @@ module contour_creases
      integer :: n_cut = 0             !< creases cut
      integer :: n_dropped = 0         !< points dropped with them
      real(dp) :: widest = 0.0_dp      !< widest chord that closed one [m]
-     real(dp) :: area = 0.0_dp        !< sum of |area| between the dropped arcs and their chords [m^2]
+     real(dp) :: area = 0.0_dp        !< sum of the |areas| between dropped arcs and chords [m^2]
   end type crease_cuts
 
 contains
