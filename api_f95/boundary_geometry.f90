@@ -7,7 +7,7 @@ module boundary_geometry
   implicit none
   private
   public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
-  public :: segment_distance, polygon_volume
+  public :: segment_distance, polygon_volume, orientation, segments_cross
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -213,6 +213,26 @@ contains
        end associate
     end do
   end function straight_distance
+
+  !> z component of (b - a) x (c - a): > 0 when c lies left of a -> b [m^2].
+  pure real(dp) function orientation(a, b, c)
+    real(dp), intent(in) :: a(2), b(2), c(2)  !< points [m]
+    orientation = (b(1) - a(1)) * (c(2) - a(2)) - (b(2) - a(2)) * (c(1) - a(1))
+  end function orientation
+
+  !> Whether the segments a1-b1 and a2-b2 cross at a point inside both (each has the other's
+  !> end points strictly on opposite sides).
+  pure logical function segments_cross(a1, b1, a2, b2) result(yes)
+    real(dp), intent(in) :: a1(2), b1(2)  !< first segment [m]
+    real(dp), intent(in) :: a2(2), b2(2)  !< second segment [m]
+    yes = opposite(orientation(a1, b1, a2), orientation(a1, b1, b2)) .and. &
+         opposite(orientation(a2, b2, a1), orientation(a2, b2, b1))
+  contains
+    pure logical function opposite(o, p)
+      real(dp), intent(in) :: o, p  !< two orientations [m^2]
+      opposite = (o > 0.0_dp .and. p < 0.0_dp) .or. (o < 0.0_dp .and. p > 0.0_dp)
+    end function opposite
+  end function segments_cross
 
   !> Volume of the region inside a counter-clockwise polygon (closed from its last point to its
   !> first): its area [m^2] (planar, per unit depth), or with axisymmetric (y the radius) the

@@ -18,6 +18,7 @@
 !> (ratio 1) are not creases; of a deeper slot narrower than width, the bottom max_arc is.
 module contour_creases
   use pakfsi_kinds, only: dp
+  use boundary_geometry, only: segments_cross, polygon_volume
   implicit none
   private
   public :: without_creases, has_crease
@@ -60,7 +61,7 @@ contains
        cuts%n_cut = cuts%n_cut + 1
        cuts%n_dropped = cuts%n_dropped + (j - i - 1)
        cuts%widest = max(cuts%widest, norm2(xp(:, j) - xp(:, i)))
-       cuts%area = cuts%area + abs(loop_area(xp(:, i:j)))
+       cuts%area = cuts%area + abs(polygon_volume(xp(:, i:j), .false.))
        i = j
     end do
     allocate (xq(2, count(keep)))
@@ -112,29 +113,4 @@ contains
        end if
     end do
   end function outer_lip
-
-  !> Whether the segments (a, b) and (c, d) cross at a point inside both.
-  pure logical function segments_cross(a, b, c, d) result(yes)
-    real(dp), intent(in) :: a(2), b(2), c(2), d(2)  !< end points [m]
-    yes = side(a, b, c) * side(a, b, d) < 0.0_dp .and. side(c, d, a) * side(c, d, b) < 0.0_dp
-  end function segments_cross
-
-  !> Twice the signed area of the triangle (p, q, r): > 0 when r lies left of p -> q [m^2].
-  pure real(dp) function side(p, q, r)
-    real(dp), intent(in) :: p(2), q(2), r(2)  !< points [m]
-    side = (q(1) - p(1)) * (r(2) - p(2)) - (q(2) - p(2)) * (r(1) - p(1))
-  end function side
-
-  !> Signed area of the polygon closed by the chord from the last point back to the first
-  !> (> 0 counter-clockwise) [m^2].
-  pure real(dp) function loop_area(xl) result(area)
-    real(dp), intent(in) :: xl(:,:)  !< (2, n) points [m]
-    integer :: k, n
-    n = size(xl, 2)
-    area = 0.0_dp
-    do k = 1, n
-       area = area + xl(1, k) * xl(2, modulo(k, n) + 1) - xl(1, modulo(k, n) + 1) * xl(2, k)
-    end do
-    area = 0.5_dp * area
-  end function loop_area
 end module contour_creases

@@ -12,6 +12,7 @@ module geometry_check
        obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        geom_axisymmetric
   use deck_reader, only: location_error, real_text
+  use boundary_geometry, only: orientation, segments_cross
   implicit none
   private
   public :: check_geometry, point_in_fluid, geometry_tolerance
@@ -623,13 +624,10 @@ contains
     real(dp), intent(in)  :: a1(2), b1(2)  !< first segment [m]
     real(dp), intent(in)  :: a2(2), b2(2)  !< second segment [m]
     real(dp), intent(out) :: near(2)       !< where they come closest [m]
-    real(dp) :: o1, o2, o3, o4, d, closest(2)
-    o1 = cross(a1, b1, a2)
-    o2 = cross(a1, b1, b2)
-    o3 = cross(a2, b2, a1)
-    o4 = cross(a2, b2, b1)
-    if (((o1 > 0.0_dp .and. o2 < 0.0_dp) .or. (o1 < 0.0_dp .and. o2 > 0.0_dp)) .and. &
-         ((o3 > 0.0_dp .and. o4 < 0.0_dp) .or. (o3 < 0.0_dp .and. o4 > 0.0_dp))) then
+    real(dp) :: o1, o2, d, closest(2)
+    if (segments_cross(a1, b1, a2, b2)) then
+       o1 = orientation(a1, b1, a2)
+       o2 = orientation(a1, b1, b2)
        near = a2 + (b2 - a2) * (o1 / (o1 - o2))
        dist = 0.0_dp
        return
@@ -651,12 +649,6 @@ contains
        near = closest
     end if
   end function segment_distance
-
-  !> z component of (b - a) x (c - a) [m^2].
-  pure real(dp) function cross(a, b, c)
-    real(dp), intent(in) :: a(2), b(2), c(2)  !< points [m]
-    cross = (b(1) - a(1)) * (c(2) - a(2)) - (b(2) - a(2)) * (c(1) - a(1))
-  end function cross
 
   !> Start point of a piece [m].
   pure function piece_start(p) result(x)
