@@ -11,7 +11,7 @@ module contact_scene
   use ssi_search, only: ssi_contours, ssi_chain, ssi_segments, ssi_candidates, &
        ssi_build_segments, ssi_find_candidates, ssi_msg_len
   use ssi_supports, only: ssi_law, ssi_support_set, ssi_build_supports, ssi_evaluate_supports, &
-       ssi_law_linear, ssi_law_barrier, ssi_normal_oriented
+       ssi_law_linear, ssi_law_barrier, ssi_normal_oriented, ssi_ends_radial, ssi_ends_segment
   use error_handling, only: fatal_error, exit_bad_input, exit_internal
   implicit none
   private
@@ -47,6 +47,7 @@ module contact_scene
      real(dp) :: axis_fraction = 0.5_dp       !< distance of the axis supports / d (0: none)
      real(dp) :: onset = 0.0_dp               !< onset width of the linear law [m]
      integer :: law = contact_linear
+     integer :: wall_ends = ssi_ends_segment  !< force direction beyond a wall segment's end (SUP2SG)
      logical :: axisymmetric = .false.
      integer, allocatable :: axis_parts(:)    !< part ids of the axis chains (axisymmetric)
   end type contact_set
@@ -72,6 +73,7 @@ contains
     cs%axis_fraction = m%contact%axis
     cs%onset = m%contact%onset * m%contact%distance
     cs%law = m%contact%law
+    cs%wall_ends = merge(ssi_ends_segment, ssi_ends_radial, m%contact%wall_ends_segment)
     cs%axisymmetric = m%fluid%geometry == geom_axisymmetric
     allocate (cs%offset(cs%nbody + 1), chains(0), xw(2, 0))
     cs%offset(1) = 0
@@ -185,7 +187,7 @@ contains
     type(contact_set), intent(inout) :: cs      !< the scene
     real(dp), intent(in)             :: x(:,:)  !< (2, nnode) all node positions [m]
     type(ssi_candidates) :: cand
-    type(ssi_law) :: law
+    type(ssi_law) :: law, wall_law
     integer, allocatable :: prev(:), next(:)
     real(dp) :: share
     integer :: i, ierr
@@ -197,7 +199,12 @@ contains
     law%normal = ssi_normal_oriented
     law%d = cs%distance
     law%k = cs%stiffness
-    call ssi_build_supports(cs%segs, cand, law, law, cs%sup, ierr, msg)
+    ! Between bodies the support turns about a segment's end (its forces have no moment); at a
+    ! wall it stays normal to the segment (WALL_ENDS=SEGMENT), so its force is C1 where a node
+    ! slides past a wall corner (docs/theory.md 4.1).
+    wall_law = law
+    wall_law%ends = cs%wall_ends
+    call ssi_build_supports(cs%segs, cand, law, wall_law, cs%sup, ierr, msg)
     if (ierr /= 0) call fatal_error('contact_search', trim(msg), exit_bad_input)
     call contour_neighbours(cs, prev, next)
     do i = 1, cs%sup%n

@@ -801,7 +801,7 @@ contains
     integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
     integer :: choice
     call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
-         'WALLS', 'BODIES', 'ONSET', 'AXIS'])
+         'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
     call require_no_data(d, ic)
     call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
     m%contact%active = .true.
@@ -829,6 +829,8 @@ contains
     call get_yes_no(d, ic, 'BODIES', m%contact%bodies, .true.)
     call card_check(d, ic, m%contact%walls .or. m%contact%bodies, 'WALLS=NO and BODIES=NO '// &
          'leave nothing to interact')
+    call get_choice(d, ic, 'WALL_ENDS', [character(len=kw) :: 'SEGMENT', 'RADIAL'], choice, 1)
+    m%contact%wall_ends_segment = choice == 1
   end subroutine read_contact
 
   !> *PASSAGE: when a solid counts as passed (its rear beyond X) or arrested (at rest).

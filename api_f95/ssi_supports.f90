@@ -16,6 +16,8 @@ module ssi_supports
   integer, parameter, public :: ssi_law_barrier = 2      !< f = k d^2 (1/g - 1/d)
   integer, parameter, public :: ssi_normal_oriented = 1  !< n out of the segment's body (left)
   integer, parameter, public :: ssi_normal_side = 2      !< n towards the side where the node is
+  integer, parameter, public :: ssi_ends_radial = 0      !< beyond a segment end: n from the end to P
+  integer, parameter, public :: ssi_ends_segment = 1     !< beyond a segment end: the segment's normal
   integer, parameter, public :: ssi_nopt = 4             !< length of the kernel's IOPT
   integer, parameter, public :: ssi_nprm = 4             !< length of the kernel's PRM
   !> Kernel IERR values (SUP2SG header).
@@ -26,6 +28,7 @@ module ssi_supports
   type, public :: ssi_law
      integer :: law = ssi_law_linear           !< ssi_law_linear or ssi_law_barrier
      integer :: normal = ssi_normal_oriented   !< ssi_normal_oriented or ssi_normal_side
+     integer :: ends = ssi_ends_radial         !< ssi_ends_radial or ssi_ends_segment (SUP2SG)
      real(dp) :: d = 0.75e-6_dp                !< interaction distance [m]
      real(dp) :: k = 0.0_dp                    !< stiffness per support [N/m per m of gap]
   end type ssi_law
@@ -37,7 +40,7 @@ module ssi_supports
      integer :: body = 0                !< body id of P
      integer :: other = 0               !< part id of the segment: body > 0, wall < 0
      logical :: fixed_segment = .false. !< the segment is a wall: its nodes do not move
-     integer :: iopt(ssi_nopt) = 0      !< kernel options (law, normal, spare)
+     integer :: iopt(ssi_nopt) = 0      !< kernel options (law, normal, ends, spare)
      real(dp) :: prm(ssi_nprm) = 0.0_dp !< kernel parameters (d [m], k [N/m/m], spare)
   end type ssi_support
 
@@ -102,6 +105,8 @@ contains
        write (errmsg, '(2a,i0)') which, ' law: unknown force law ', law%law
     else if (law%normal /= ssi_normal_oriented .and. law%normal /= ssi_normal_side) then
        write (errmsg, '(2a,i0)') which, ' law: unknown normal choice ', law%normal
+    else if (law%ends /= ssi_ends_radial .and. law%ends /= ssi_ends_segment) then
+       write (errmsg, '(2a,i0)') which, ' law: unknown direction beyond segment ends ', law%ends
     else if (.not. (law%d > 0.0_dp)) then
        write (errmsg, '(2a,es12.4)') which, ' law: interaction distance must be > 0, got ', law%d
     else if (.not. (law%k >= 0.0_dp)) then
@@ -120,6 +125,7 @@ contains
     iopt = 0
     iopt(1) = law%law
     iopt(2) = law%normal
+    iopt(3) = law%ends
     prm = 0.0_dp
     prm(1) = law%d
     prm(2) = law%k

@@ -8,7 +8,18 @@ C
 C     Geometry: s = (xp - xa).t / |t|^2, t = xb - xa. For 0 <= s <= 1
 C     the closest point is xc = xa + s t and n is the segment normal;
 C     beyond an end (s < 0 or s > 1) s is clamped, xc is that end and
-C     n = sigma (xp - xc)/|xp - xc|. Gap g = (xp - xc).n.
+C     the gap is g = sigma |xp - xc|. Force direction beyond an end
+C     (IOPT(3)):
+C       0 RADIAL: n = sigma (xp - xc)/|xp - xc|, the gradient of the
+C         distance; the moment of the forces is zero. Its derivative
+C         jumps at the end by f (I - n n^T)/g (the normal starts to
+C         turn about the end), which can make Newton cycle when a node
+C         slides past a wall corner close to it.
+C       1 SEGMENT: n = the segment normal (sigma on the side of P),
+C         the support stays perpendicular to its segment; g and n are
+C         then C1 across the end, and so are the forces. The moment of
+C         the pair is f (xp - xc) x n, not zero: meant for fixed
+C         segments (walls), whose reactions are not used.
 C     Normal (IOPT(2)):
 C       1 ORIENTED: the segment's body lies on the left of A->B, so
 C         n = (t_y, -t_x)/|t| points out of it; g < 0 is penetration
@@ -25,8 +36,9 @@ C         g = d, infinite at g -> 0, so a gap never closes)
 C     Forces (EXTERNAL forces on the nodes, the sign of EDG2PR: the
 C     assembler SUBTRACTS FE from R = F_int - F_ext and SKE from K):
 C       on P:  +f n,   on A: -(1 - s) f n,   on B: -s f n.
-C     They sum to zero exactly and their moment about any point is
-C     exactly zero, since xp - xc = g n is parallel to n.
+C     They sum to zero exactly; with IOPT(3) = 0 their moment about
+C     any point is exactly zero too, since xp - xc = g n is parallel
+C     to n (with 1 only inside the segment).
 C
 C     XE(2,3)   (I) current coordinates of P, A, B (columns)       [m]
 C     PRM(4)    (I) PRM(1) = d interaction distance > 0            [m]
@@ -37,7 +49,8 @@ C                   0 <= e < d (must be 0 with the barrier law)    [m]
 C                   PRM(4) spare, must be 0
 C     IOPT(4)   (I) IOPT(1) law: 1 linear, 2 barrier
 C                   IOPT(2) normal: 1 oriented, 2 side of P
-C                   IOPT(3:4) spare, must be 0                    [-]
+C                   IOPT(3) beyond an end: 0 radial, 1 segment
+C                   IOPT(4) spare, must be 0                      [-]
 C     FE(6)     (O) forces (P x,y, A x,y, B x,y), external     [N/m]
 C     SKE(6,6)  (O) dFE/dXE, columns (xp,yp, xa,ya, xb,yb)   [N/m/m]
 C     GS(2)     (O) GS(1) = gap g [m], GS(2) = clamped s [-] (set
@@ -50,12 +63,14 @@ C-----------------------------------------------------------------------
       IMPLICIT NONE
       DOUBLE PRECISION XE(2,3), PRM(4), FE(6), SKE(6,6), GS(2)
       INTEGER IOPT(4), IERR
-      INTEGER LAWLIN, LAWBAR, NRMORI, NRMSID
+      INTEGER LAWLIN, LAWBAR, NRMORI, NRMSID, ENDRAD, ENDSEG
       PARAMETER (LAWLIN = 1, LAWBAR = 2, NRMORI = 1, NRMSID = 2)
+      PARAMETER (ENDRAD = 0, ENDSEG = 1)
       DOUBLE PRECISION ZERO, ONE, EPSSEG
       PARAMETER (ZERO = 0.0D0, ONE = 1.0D0, EPSSEG = 1.0D-12)
-      DOUBLE PRECISION T(2), W(2), AL2, S, SIGMA, G, F, DF
+      DOUBLE PRECISION T(2), W(2), AL2, S, SIDE, SIGMA, G, F, DF
       DOUBLE PRECISION AN(2), DG(6), DN(2,6), DS(6), WN(3), DWN(3,6)
+      DOUBLE PRECISION SSEG, GSEG, DGSEG(6), DSSEG(6)
       INTEGER I, Q, IN, IEND
 C
       CALL SUPZER(FE, SKE)
@@ -64,7 +79,8 @@ C
       IERR = 0
       IF ((IOPT(1) .NE. LAWLIN .AND. IOPT(1) .NE. LAWBAR) .OR.
      &    (IOPT(2) .NE. NRMORI .AND. IOPT(2) .NE. NRMSID) .OR.
-     &    IOPT(3) .NE. 0 .OR. IOPT(4) .NE. 0) THEN
+     &    (IOPT(3) .NE. ENDRAD .AND. IOPT(3) .NE. ENDSEG) .OR.
+     &    IOPT(4) .NE. 0) THEN
          IERR = 2
          RETURN
       END IF
@@ -87,10 +103,11 @@ C
       S = (W(1)*T(1) + W(2)*T(2))/AL2
 C     Side of P with respect to the oriented normal (t_y, -t_x).
       IF (W(1)*T(2) - W(2)*T(1) .GE. ZERO) THEN
-         SIGMA = ONE
+         SIDE = ONE
       ELSE
-         SIGMA = -ONE
+         SIDE = -ONE
       END IF
+      SIGMA = SIDE
       IF (S .GE. ZERO .AND. S .LE. ONE) THEN
          IF (IOPT(2) .EQ. NRMORI) SIGMA = ONE
          CALL SUPGSG(XE, SIGMA, S, G, AN, DG, DN, DS)
@@ -105,6 +122,10 @@ C     Side of P with respect to the oriented normal (t_y, -t_x).
             S = ONE
          END IF
          CALL SUPGEN(XE, IEND, SIGMA, G, AN, DG, DN)
+C        SEGMENT: keep g and dg, take n and dn of the segment normal
+C        on the side of P.
+         IF (IOPT(3) .EQ. ENDSEG)
+     &      CALL SUPGSG(XE, SIDE, SSEG, GSEG, AN, DGSEG, DN, DSSEG)
          DO Q = 1, 6
             DS(Q) = ZERO
          END DO

@@ -1,14 +1,15 @@
 !> Test: the tangent SKE of the elastic-support kernel SUP2SG against central finite
 !> differences of FE, at random non-degenerate configurations, for both force laws and both
 !> normal choices: node projecting inside the segment, near an end (s = 0.97..0.995) and beyond
-!> each end (end-point branch), and penetrating (g < 0, linear law, oriented normal).
+!> each end (end-point branch, with both force directions there: radial and segment normal,
+!> IOPT(3) = 0 and 1), and penetrating (g < 0, linear law, oriented normal).
 !> Reference: dFE/dx by central differences, step h = 1e-6 d. Tolerance: 1e-6 max|SKE| per
 !> configuration (the truncation error is ~ h^2 |F'''| ~ 1e-11 of it).
 program test_ssi_kernel_tangent
   use pakfsi_kinds, only: dp
   use pak_kernels, only: sup2sg
   use ssi_supports, only: ssi_law_linear, ssi_law_barrier, ssi_normal_oriented, &
-       ssi_normal_side
+       ssi_normal_side, ssi_ends_radial, ssi_ends_segment
   use ssi_test_kit, only: check_le, finish, seed_random, uniform, segment_normal
   implicit none
   integer, parameter :: ntrial = 40            !< random configurations per case
@@ -21,7 +22,7 @@ program test_ssi_kernel_tangent
   character(len=*), parameter :: case_name(ncase) = [character(len=22) :: &
        'inside the segment', 'near end b (s < 1)', 'beyond end b (s > 1)', &
        'beyond end a (s < 0)', 'penetrating (g < 0)']
-  integer :: law, nrm, icase, nfail, ntest, ion
+  integer :: law, nrm, icase, nfail, ntest, ion, ends
   real(dp) :: worst, onset
   character(len=120) :: label
 
@@ -34,12 +35,14 @@ program test_ssi_kernel_tangent
      onset = ion * onset_fraction * dist
      do nrm = ssi_normal_oriented, ssi_normal_side
         do icase = 1, ncase
+         do ends = ssi_ends_radial, merge(ssi_ends_segment, ssi_ends_radial, icase == 3 .or. icase == 4)
            if (icase == 5 .and. (law == ssi_law_barrier .or. nrm == ssi_normal_side)) cycle
-           call run_case(law, nrm, icase, onset, worst, ntest)
-           write (label, '(a,i0,a,f4.2,a,i0,3a,i0,a)') 'law ', law, ' onset/d ', onset / dist, &
-                ' normal ', nrm, ', ', trim(case_name(icase)), ': max |SKE - FD|/max|SKE| over ', &
-                ntest, ' configs'
+           call run_case(law, nrm, ends, icase, onset, worst, ntest)
+           write (label, '(a,i0,a,f4.2,a,i0,a,i0,3a,i0,a)') 'law ', law, ' onset/d ', onset / dist, &
+                ' normal ', nrm, ' ends ', ends, ', ', trim(case_name(icase)), &
+                ': max |SKE - FD|/max|SKE| over ', ntest, ' configs'
            call check_le(trim(label), worst, tol_rel, nfail)
+         end do
         end do
      end do
    end do
@@ -49,15 +52,16 @@ program test_ssi_kernel_tangent
 contains
 
   !> Worst relative tangent error over ntrial random configurations of one case.
-  subroutine run_case(law, nrm, icase, onset, worst, ntest)
-    integer, intent(in)   :: law, nrm, icase  !< kernel law, normal choice, placement case
+  subroutine run_case(law, nrm, ends, icase, onset, worst, ntest)
+    integer, intent(in)   :: law, nrm, ends   !< kernel law, normal choice, direction beyond ends
+    integer, intent(in)   :: icase            !< placement case
     real(dp), intent(in)  :: onset            !< onset width of the linear law [m]
     real(dp), intent(out) :: worst            !< worst relative error [-]
     integer, intent(out)  :: ntest            !< configurations tested (active supports)
     real(dp) :: xe(2,3), prm(4), fe(6), ske(6,6), gs(2), kfd(6,6), err
     integer :: iopt(4), it, ierr
     prm = [dist, stiff, onset, 0.0_dp]
-    iopt = [law, nrm, 0, 0]
+    iopt = [law, nrm, ends, 0]
     worst = 0.0_dp
     ntest = 0
     do it = 1, ntrial
