@@ -47,7 +47,7 @@ module contact_scene
      real(dp) :: axis_fraction = 0.5_dp       !< distance of the axis supports / d (0: none)
      real(dp) :: onset = 0.0_dp               !< onset width of the linear law [m]
      integer :: law = contact_linear
-     integer :: wall_ends = ssi_ends_segment  !< force direction beyond a wall segment's end (SUP2SG)
+     integer :: wall_ends = ssi_ends_radial   !< force direction beyond a wall segment's end (SUP2SG)
      logical :: axisymmetric = .false.
      integer, allocatable :: axis_parts(:)    !< part ids of the axis chains (axisymmetric)
   end type contact_set
@@ -200,8 +200,8 @@ contains
     law%d = cs%distance
     law%k = cs%stiffness
     ! Between bodies the support turns about a segment's end (its forces have no moment); at a
-    ! wall it stays normal to the segment (WALL_ENDS=SEGMENT), so its force is C1 where a node
-    ! slides past a wall corner (docs/theory.md 4.1).
+    ! wall too, unless WALL_ENDS=SEGMENT keeps it normal to the segment (C1 where a node slides
+    ! past a wall corner, but biased there: docs/theory.md 4.1).
     wall_law = law
     wall_law%ends = cs%wall_ends
     call ssi_build_supports(cs%segs, cand, law, wall_law, cs%sup, ierr, msg)

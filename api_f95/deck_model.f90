@@ -829,8 +829,8 @@ contains
     call get_yes_no(d, ic, 'BODIES', m%contact%bodies, .true.)
     call card_check(d, ic, m%contact%walls .or. m%contact%bodies, 'WALLS=NO and BODIES=NO '// &
          'leave nothing to interact')
-    call get_choice(d, ic, 'WALL_ENDS', [character(len=kw) :: 'SEGMENT', 'RADIAL'], choice, 1)
-    m%contact%wall_ends_segment = choice == 1
+    call get_choice(d, ic, 'WALL_ENDS', [character(len=kw) :: 'RADIAL', 'SEGMENT'], choice, 1)
+    m%contact%wall_ends_segment = choice == 2
   end subroutine read_contact
 
   !> *PASSAGE: when a solid counts as passed (its rear beyond X) or arrested (at rest).

@@ -183,8 +183,9 @@ module model_types
      real(dp) :: axis = 0.5_dp              !< axisymmetric: distance of the axis supports / d, 0: none [-]
      logical :: walls = .true.              !< supports against the NOSLIP parts
      logical :: bodies = .true.             !< supports between bodies
-     logical :: wall_ends_segment = .true.  !< WALL_ENDS=SEGMENT: beyond a wall segment's end the
-                                            !< support stays normal to it (RADIAL: turns about the end)
+     logical :: wall_ends_segment = .false. !< WALL_ENDS=SEGMENT: beyond a wall segment's end the
+                                            !< support stays normal to it (RADIAL, the default:
+                                            !< it turns about the end)
      integer :: line = 0                    !< deck line of the card
   end type contact_spec
 
