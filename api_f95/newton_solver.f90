@@ -18,6 +18,10 @@
 !> the last tangent (a chord step: one assembly and one solve, no factorisation); as soon as a
 !> chord step reduces the residual by less than that ratio, the tangent is factorised again.
 !> This changes the path, never the converged solution (the residual test is exact).
+!> Cycles: when the residual norms of the last 2p + 1 iterates repeat with period p = 2 or 3
+!> (to cycle_rtol), Newton is bouncing between p states (a kink of the residual between them:
+!> docs/theory.md 4.1) and will not converge; the solve fails at once, so that the caller can
+!> retry a smaller step, instead of running to the iteration limit.
 module newton_solver
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use pakfsi_kinds, only: dp, ik
@@ -39,6 +43,10 @@ module newton_solver
   !> Two stagnating steps in a row end the iteration when the residual is below floor_rtol times
   !> its scale (the round-off floor; see newton_solve).
   real(dp), parameter :: floor_rtol = 1.0e-6_dp
+  !> Two residual norms this close (relative) count as the same state of a cycle.
+  real(dp), parameter :: cycle_rtol = 1.0e-3_dp
+  !> Longest cycle looked for; the residual history kept is 2 * max_period + 1 long.
+  integer, parameter :: max_period = 3
   !> Residual reduction per iteration below which the last factorisation is kept.
   real(dp), parameter :: reuse_ratio = 0.05_dp
   !> An increment after which the assembly fails (an inverted element) is halved, at most this
@@ -129,7 +137,8 @@ contains
     character(len=*), intent(out), optional :: failure !< why it failed ('' = converged)
     real(dp), allocatable :: r(:), du(:)
     real(dp) :: t0, dvmax, dpmax, resid_prev
-    integer :: stagnations, backtracks
+    real(dp) :: history(2 * max_period + 1)
+    integer :: stagnations, backtracks, period
     character(len=200) :: bad
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
@@ -139,6 +148,7 @@ contains
     resid_prev = huge(1.0_dp)
     stagnations = 0
     backtracks = 0
+    history = -1.0_dp
     do
        t0 = wall_time()
        call sys%assemble(r, bad)
@@ -181,6 +191,15 @@ contains
           call give_up(trim(msg))
           return
        end if
+       history = [history(2:), rep%resid]
+       period = cycle_period(history)
+       if (period > 0) then
+          write (msg, '(a,i0,a,i0,a,es10.3,a,es10.3)') 'Newton is cycling between ', period, &
+               ' states (iteration ', rep%iterations, '): ||R|| = ', rep%resid, ', ||R_0|| = ', &
+               rep%resid0
+          call give_up(trim(msg))
+          return
+       end if
        if (.not. (tol%reuse .and. rep%factorizations > 0 .and. &
             rep%resid <= reuse_ratio * resid_prev)) then
           call sys%factorize(solver, context)
@@ -204,6 +223,26 @@ contains
       end if
     end subroutine give_up
   end subroutine newton_solve
+
+  !> Period p (2 .. max_period) with which the residual norms of the last 2p + 1 iterates
+  !> repeat, h(k) ~ h(k - p) for the last p + 1 of them; 0 if none. history: oldest first,
+  !> -1 where not yet filled.
+  pure integer function cycle_period(history) result(period)
+    real(dp), intent(in) :: history(:)  !< residual norms of the last iterates, newest last
+    integer :: p, n, k
+    logical :: repeats
+    n = size(history)
+    do period = 2, (n - 1) / 2
+       p = period
+       if (history(n - 2 * p) < 0.0_dp) cycle
+       repeats = .true.
+       do k = n - p, n
+          repeats = repeats .and. abs(history(k) - history(k - p)) <= cycle_rtol * history(k)
+       end do
+       if (repeats) return
+    end do
+    period = 0
+  end function cycle_period
 
   !> The convergence test stated in the module header.
   logical function converged(sys, tol, rep, dvmax, resid_before)

@@ -1,0 +1,145 @@
+!> Test: newton_solve gives up on a Newton iteration that cycles, and only on one that does.
+!> One unknown x, solved through the linear solver like every system (UMFPACK, 1 x 1):
+!>   kinked: f(x) = sqrt(x) for x >= 0, -2 sqrt(-x) for x < 0. Newton maps x to -x exactly
+!>     (f/f' = 2x on both branches), so from x = 1 it bounces between 1 and -1 with |f| = 1, 2:
+!>     a 2-cycle; expected: failure 'Newton is cycling between 2 states' at iteration 4 (the
+!>     first at which 2 periods + 1 iterate are known), far below MAX_ITER = 25.
+!>   smooth: f(x) = atan(x - 2) from x = 2.5 (inside Newton's basin, |x0 - 2| < 1.39):
+!>     expected: converged to x = 2 within 1e-10 (RTOL 1e-10 x the residual scale 1, and
+!>     |f| ~ |x - 2| there) in at most 8 iterations, no failure.
+!> Reference: the closed-form Newton maps above; tolerances as stated.
+!> The test's system: one scalar equation f(x) = 0 of two kinds (see the program's header).
+module scalar_equations
+  use pakfsi_kinds, only: dp, ik
+  use linear_solver, only: sparse_solver, solver_factorize
+  use newton_solver, only: nonlinear_system
+  implicit none
+  private
+
+  integer, parameter, public :: kinked = 1, smooth = 2
+
+  !> One equation f(x) = 0 of the kind above.
+  type, extends(nonlinear_system), public :: scalar_equation
+     integer :: kind = kinked
+     real(dp) :: x = 0.0_dp      !< the unknown
+     real(dp) :: slope = 0.0_dp  !< f'(x) of the last assembly
+   contains
+     procedure :: equation_count => one_equation
+     procedure :: assemble => assemble_scalar
+     procedure :: factorize => factorize_scalar
+     procedure :: apply_increment => increment_scalar
+     procedure :: state_norms => norms_scalar
+     procedure :: is_linear => never_linear
+     procedure :: residual_scale => unit_scale
+  end type scalar_equation
+
+contains
+
+  !> One unknown.
+  function one_equation(self) result(n)
+    class(scalar_equation), intent(in) :: self  !< the equation
+    integer(ik) :: n
+    n = 1
+  end function one_equation
+
+  !> r = f(x), slope = f'(x).
+  subroutine assemble_scalar(self, r, bad)
+    class(scalar_equation), intent(inout) :: self  !< the equation
+    real(dp), intent(out)                 :: r(:)  !< (1) residual
+    character(len=*), intent(out)         :: bad   !< always ''
+    bad = ''
+    if (self%kind == kinked) then
+       if (self%x >= 0.0_dp) then
+          r(1) = sqrt(self%x)
+          self%slope = 0.5_dp / sqrt(self%x)
+       else
+          r(1) = -2.0_dp * sqrt(-self%x)
+          self%slope = 1.0_dp / sqrt(-self%x)
+       end if
+    else
+       r(1) = atan(self%x - 2.0_dp)
+       self%slope = 1.0_dp / (1.0_dp + (self%x - 2.0_dp)**2)
+    end if
+  end subroutine assemble_scalar
+
+  !> Factorise the 1 x 1 tangent.
+  subroutine factorize_scalar(self, solver, context)
+    class(scalar_equation), intent(inout) :: self     !< the equation
+    type(sparse_solver), intent(inout)    :: solver   !< the solver (pattern 1 x 1)
+    character(len=*), intent(in)          :: context  !< for messages
+    call solver_factorize(solver, [self%slope], context)
+  end subroutine factorize_scalar
+
+  !> x += du.
+  subroutine increment_scalar(self, du, dvmax, dpmax)
+    class(scalar_equation), intent(inout) :: self          !< the equation
+    real(dp), intent(in)                  :: du(:)         !< (1) increment
+    real(dp), intent(out)                 :: dvmax, dpmax  !< |du|, 0
+    self%x = self%x + du(1)
+    dvmax = abs(du(1))
+    dpmax = 0.0_dp
+  end subroutine increment_scalar
+
+  !> |x| as the velocity-like norm.
+  subroutine norms_scalar(self, vmax, pmax)
+    class(scalar_equation), intent(in) :: self        !< the equation
+    real(dp), intent(out)              :: vmax, pmax  !< |x|, 0
+    vmax = abs(self%x)
+    pmax = 0.0_dp
+  end subroutine norms_scalar
+
+  !> Nonlinear.
+  logical function never_linear(self)
+    class(scalar_equation), intent(in) :: self  !< the equation
+    never_linear = .false.
+  end function never_linear
+
+  !> Residual scale 1.
+  real(dp) function unit_scale(self)
+    class(scalar_equation), intent(in) :: self  !< the equation
+    unit_scale = 1.0_dp
+  end function unit_scale
+end module scalar_equations
+
+program test_newton_cycles
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: newton_spec, solver_umfpack
+  use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_close
+  use newton_solver, only: newton_solve, newton_report
+  use run_timers, only: phase_times
+  use api_test_kit, only: check_report, finish_checks
+  use scalar_equations, only: scalar_equation, kinked, smooth
+  implicit none
+  type(sparse_solver) :: solver
+  type(scalar_equation) :: eq
+  type(newton_spec) :: tol
+  type(newton_report) :: rep
+  type(phase_times) :: times
+  character(len=200) :: failure
+  integer :: nfail
+
+  nfail = 0
+  call solver_open(solver, solver_umfpack)
+  call solver_set_pattern(solver, 1_ik, [1_ik], [1_ik])
+  tol%max_iter = 25
+
+  eq%kind = kinked
+  eq%x = 1.0_dp
+  call newton_solve(eq, solver, tol, 'kinked', times, rep, failure)
+  write (*, '(2a)') '  failure: ', trim(failure)
+  call check_report('kinked: failure text names a cycle of 2 states (0 = yes)', &
+       merge(0.0_dp, 1.0_dp, index(failure, 'Newton is cycling between 2 states') > 0), 0.0_dp, nfail)
+  call check_report('kinked: |iterations - 4|', abs(rep%iterations - 4.0_dp), 0.0_dp, nfail)
+
+  eq%kind = smooth
+  eq%x = 2.5_dp
+  call newton_solve(eq, solver, tol, 'smooth', times, rep, failure)
+  write (*, '(a,i0,a,es10.3)') '  smooth: ', rep%iterations, ' iterations, x - 2 = ', eq%x - 2.0_dp
+  call check_report('smooth: failure text length (0 = converged)', real(len_trim(failure), dp), &
+       0.0_dp, nfail)
+  call check_report('smooth: |x - 2|', abs(eq%x - 2.0_dp), 1.0e-10_dp, nfail)
+  call check_report('smooth: iterations (at most 8)', real(rep%iterations, dp), 8.0_dp, nfail)
+
+  call solver_close(solver)
+  call finish_checks('test_newton_cycles', nfail)
+end program test_newton_cycles
