@@ -60,6 +60,19 @@ static int symmetric_graph(const pk_csr *a, idx_t **xadj, idx_t **adjncy)
  *   a       (in)  CSR matrix, order n
  *   perm_in (out) (n) perm_in[i] = 1-based pivot position of variable i+1 (MUMPS PERM_IN)
  * Returns PK_OK, or PK_ERR_INTERNAL when METIS fails or memory runs out. */
+/* What a METIS return code means. METIS_ERROR is also what a SIGTERM sent to the process while
+ * METIS runs turns into: METIS's GKlib traps SIGTERM during the call and returns this code. */
+static const char *metis_status_text(int status)
+{
+  switch (status) {
+    case METIS_ERROR_INPUT: return "METIS_ERROR_INPUT: bad graph";
+    case METIS_ERROR_MEMORY: return "METIS_ERROR_MEMORY: out of memory";
+    case METIS_ERROR: return "METIS_ERROR: an internal error, or the process was sent SIGTERM "
+                             "(kill) while METIS ran, which METIS reports so";
+    default: return "an unknown METIS code";
+  }
+}
+
 int pk_metis_nested_dissection(const pk_csr *a, int32_t *perm_in)
 {
   const char *me = "pk_metis_nested_dissection";
@@ -87,8 +100,8 @@ int pk_metis_nested_dissection(const pk_csr *a, int32_t *perm_in)
     for (idx_t i = 0; i < nvtxs; ++i) perm_in[i] = (int32_t)iperm[i] + 1;
     rc = PK_OK;
   } else {
-    rc = pk_fail(PK_ERR_INTERNAL, me, "METIS_NodeND returned %d (n = %lld)", status,
-                 (long long)a->n);
+    rc = pk_fail(PK_ERR_INTERNAL, me, "METIS_NodeND returned %d, %s (n = %lld)", status,
+                 metis_status_text(status), (long long)a->n);
   }
   free(xadj); free(adjncy); free(perm); free(iperm);
   return rc;

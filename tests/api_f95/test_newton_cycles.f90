@@ -23,6 +23,8 @@ module scalar_equations
      integer :: kind = kinked
      real(dp) :: x = 0.0_dp      !< the unknown
      real(dp) :: slope = 0.0_dp  !< f'(x) of the last assembly
+     real(dp) :: scale = 1.0_dp  !< residual scale S
+     logical :: linear = .false. !< neither kind is linear
    contains
      procedure :: equation_count => one_equation
      procedure :: assemble => assemble_scalar
@@ -39,7 +41,7 @@ contains
   function one_equation(self) result(n)
     class(scalar_equation), intent(in) :: self  !< the equation
     integer(ik) :: n
-    n = 1
+    n = size([self%x], kind=ik)
   end function one_equation
 
   !> r = f(x), slope = f'(x).
@@ -88,16 +90,16 @@ contains
     pmax = 0.0_dp
   end subroutine norms_scalar
 
-  !> Nonlinear.
+  !> Nonlinear (linear = .false.).
   logical function never_linear(self)
     class(scalar_equation), intent(in) :: self  !< the equation
-    never_linear = .false.
+    never_linear = self%linear
   end function never_linear
 
-  !> Residual scale 1.
+  !> Residual scale S (1).
   real(dp) function unit_scale(self)
     class(scalar_equation), intent(in) :: self  !< the equation
-    unit_scale = 1.0_dp
+    unit_scale = self%scale
   end function unit_scale
 end module scalar_equations
 
