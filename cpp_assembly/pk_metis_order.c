@@ -56,10 +56,6 @@ static int symmetric_graph(const pk_csr *a, idx_t **xadj, idx_t **adjncy)
   return PK_OK;
 }
 
-/* METIS nested-dissection ordering of A + A^T for MUMPS (ICNTL(7) = 1).
- *   a       (in)  CSR matrix, order n
- *   perm_in (out) (n) perm_in[i] = 1-based pivot position of variable i+1 (MUMPS PERM_IN)
- * Returns PK_OK, or PK_ERR_INTERNAL when METIS fails or memory runs out. */
 /* What a METIS return code means. METIS_ERROR is also what a SIGTERM sent to the process while
  * METIS runs turns into: METIS's GKlib traps SIGTERM during the call and returns this code. */
 static const char *metis_status_text(int status)
@@ -73,6 +69,10 @@ static const char *metis_status_text(int status)
   }
 }
 
+/* METIS nested-dissection ordering of A + A^T for MUMPS (ICNTL(7) = 1).
+ *   a       (in)  CSR matrix, order n
+ *   perm_in (out) (n) perm_in[i] = 1-based pivot position of variable i+1 (MUMPS PERM_IN)
+ * Returns PK_OK, or PK_ERR_INTERNAL when METIS fails or memory runs out. */
 int pk_metis_nested_dissection(const pk_csr *a, int32_t *perm_in)
 {
   const char *me = "pk_metis_nested_dissection";
