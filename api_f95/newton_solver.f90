@@ -232,16 +232,18 @@ contains
     integer :: p, n, k
     logical :: repeats
     n = size(history)
-    do period = 2, (n - 1) / 2
-       p = period
+    period = 0
+    do p = 2, (n - 1) / 2
        if (history(n - 2 * p) < 0.0_dp) cycle
        repeats = .true.
        do k = n - p, n
           repeats = repeats .and. abs(history(k) - history(k - p)) <= cycle_rtol * history(k)
        end do
-       if (repeats) return
+       if (repeats) then
+          period = p
+          return
+       end if
     end do
-    period = 0
   end function cycle_period
 
   !> The convergence test stated in the module header.
