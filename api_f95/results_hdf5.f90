@@ -84,7 +84,8 @@ contains
 
   !> Open an existing DIR/results.h5 to append steps after a restart (existing steps kept).
   !> With last_step, step groups with a number > last_step (written after the checkpoint by the
-  !> killed run) are removed first; the XDMF file is rewritten at once.
+  !> killed run) are removed first, and with them the meshes only those steps lived on (the
+  !> restarted run writes them anew); the XDMF file is rewritten at once.
   subroutine results_reopen(rf, dir, stat, msg, last_step)
     type(results_file), intent(inout) :: rf         !< results file; must not be open
     character(len=*), intent(in)      :: dir        !< output folder holding results.h5
@@ -106,6 +107,7 @@ contains
     rf%dir = dir
     if (present(last_step)) then
       call remove_steps_after(rf, last_step, stat, msg)
+      if (stat == 0) call remove_unreferenced_meshes(rf, stat, msg)
       if (stat /= 0) return
     end if
     call write_xdmf(rf, stat, msg)
@@ -590,6 +592,46 @@ contains
     if (failed(hdferr, 'results: cannot read the shape of a dataset (rank '// &
                int_text(rank)//', expected 1 or 2)', stat, msg)) return
   end subroutine dataset_dims
+
+  !> Remove every /meshes/<name> that no group of the remaining steps lives on (attribute 'mesh'):
+  !> after remove_steps_after, the meshes a killed run wrote after its checkpoint (a fluid mesh
+  !> named after its step, a rezoned solid's next mesh), which the restarted run writes again,
+  !> possibly different (another step size): left in the file, the fluid mesh's name would clash
+  !> and a solid's stale mesh would be taken as the new one.
+  subroutine remove_unreferenced_meshes(rf, stat, msg)
+    type(results_file), intent(inout) :: rf    !< open results file
+    integer, intent(out)              :: stat  !< 0 ok, results_io_error
+    character(len=*), intent(inout)   :: msg   !< error message when stat /= 0
+    character(len=results_max_name_len), allocatable :: meshes(:), steps(:), groups(:)
+    character(len=results_max_name_len) :: mesh
+    character(len=:), allocatable :: group_path
+    logical, allocatable :: used(:)
+    integer(hid_t) :: group_id
+    integer :: i, j, k, hdferr
+    call list_links(rf%file_id, 'meshes', meshes, stat, msg)
+    if (stat == 0) call list_links(rf%file_id, 'steps', steps, stat, msg)
+    if (stat /= 0) return
+    allocate (used(size(meshes)), source=.false.)
+    do i = 1, size(steps)
+      call list_links(rf%file_id, 'steps/'//trim(steps(i)), groups, stat, msg)
+      if (stat /= 0) return
+      do j = 1, size(groups)
+        group_path = 'steps/'//trim(steps(i))//'/'//trim(groups(j))
+        call h5gopen_f(rf%file_id, group_path, group_id, hdferr)
+        if (failed(hdferr, 'results_reopen: cannot open /'//group_path, stat, msg)) return
+        call read_string_attribute(group_id, 'mesh', mesh, stat, msg)
+        call h5gclose_f(group_id, hdferr)
+        if (stat /= 0) return
+        where (meshes == mesh) used = .true.
+      end do
+    end do
+    do k = 1, size(meshes)
+      if (used(k)) cycle
+      call h5ldelete_f(rf%file_id, 'meshes/'//trim(meshes(k)), hdferr)
+      if (failed(hdferr, 'results_reopen: cannot remove /meshes/'//trim(meshes(k)), stat, msg)) &
+        return
+    end do
+  end subroutine remove_unreferenced_meshes
 
   !> Names of the links in group `name` of loc_id, in increasing name order.
   subroutine list_links(loc_id, name, names, stat, msg)

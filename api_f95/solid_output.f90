@@ -18,7 +18,7 @@ module solid_output
   private
   public :: track_nodes, body_volume, solid_history_columns, solid_history_row, write_solid_fields
   public :: body_centroid, add_track_keys, put_solid_state, get_solid_state, tracked_displacement, &
-       built_displacement
+       built_displacement, solid_mesh_name
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
@@ -312,15 +312,17 @@ contains
   end subroutine write_solid_fields
 
   !> Name of a body's current mesh in results.h5: solid_<name>, after its k-th remesh
-  !> solid_<name>_m<kkk>.
+  !> solid_<name>_m<kkk> (k with at least 3 digits).
   function solid_mesh_name(m, body) result(name)
     type(model), intent(in)       :: m     !< the model
     type(solid_body), intent(in)  :: body  !< the body
     character(len=:), allocatable :: name
-    character(len=8) :: suffix
+    character(len=16) :: suffix
     name = 'solid_'//trim(m%solids(body%spec)%name)
     if (body%generation == 0) return
-    write (suffix, '(a,i3.3)') '_m', body%generation
+    ! At least 3 digits, more when needed (a 28 um cell near its critical pressure is rezoned
+    ! more than 999 times).
+    write (suffix, '(a,i0.3)') '_m', body%generation
     name = name//trim(suffix)
   end function solid_mesh_name
 end module solid_output

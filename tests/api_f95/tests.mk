@@ -1,7 +1,8 @@
 # tests/api_f95: compiled tests of the API modules (linked with the whole solver).
 API_TESTS := $(TESTBIN)/test_mms $(TESTBIN)/test_transfer $(TESTBIN)/test_passage_watch \
   $(TESTBIN)/test_interface_pressure $(TESTBIN)/test_solid_rezone $(TESTBIN)/test_target_smooth \
-  $(TESTBIN)/test_solid_remesh $(TESTBIN)/test_contour_creases $(TESTBIN)/test_newton_cycles
+  $(TESTBIN)/test_solid_remesh $(TESTBIN)/test_contour_creases $(TESTBIN)/test_newton_cycles \
+  $(TESTBIN)/test_solid_mesh_name
 TEST_PROGRAMS += $(API_TESTS)
 API_TEST_OBJ := $(BUILD)/tests/api_f95
 

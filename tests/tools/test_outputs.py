@@ -6,7 +6,9 @@ json, csv and xml.etree and checks every value, the XDMF structure, and every HD
 dimension the XDMF references. Then it runs the writer again in --restart mode (results_reopen
 with last_step=1, csv_reopen with keep_rows=2, step 2 and row 3 written again) and checks that
 the files hold exactly the same values (a restart that failed to drop step 2 or row 3 would
-either stop with an error or leave 4 rows).
+either stop with an error or leave 4 rows; one that kept the mesh only step 2 lived on would
+stop with 'mesh bar is already in the file', as pakfsi's restart did before 2026-12-21 when a
+run was killed between an output step and its checkpoint).
 Reference: the formulas the writer uses (see tests/tools/write_outputs.f90), exact equality
 (17 significant digits round-trip a float64 exactly); tolerance 0.
 """

@@ -126,10 +126,10 @@ contains
       call check(stat, msg)
       call write_quad_fields(rf, qxy, real(step, dp))
       if (step == 2) then
-        if (.not. results_has_mesh(rf, bar_mesh)) then
-          call results_add_mesh(rf, bar_mesh, bxy, bconn, stat, msg)
-          call check(stat, msg)
-        end if
+        ! Added with the step, as pakfsi adds a remeshed fluid: on --restart the bar mesh, which
+        ! only step 2 lived on, must have gone with that step, or adding it again fails.
+        call results_add_mesh(rf, bar_mesh, bxy, bconn, stat, msg)
+        call check(stat, msg)
         call write_bar_fields(rf, bxy)
       end if
       call results_end_step(rf, stat, msg)
