@@ -29,13 +29,13 @@ contains
     integer, intent(in)          :: generation  !< remeshes so far
     character(len=*), intent(in) :: expected    !< the name the rule gives
     character(len=:), allocatable :: name
-    character(len=12) :: count
+    character(len=12) :: number
     real(dp) :: err
     body%generation = generation
     name = solid_mesh_name(m, body)
     err = merge(0.0_dp, 1.0_dp, name == expected)
-    write (count, '(i0)') generation
-    call check_report('after '//trim(count)//' remeshes: "'//name//'" (expected "'// &
+    write (number, '(i0)') generation
+    call check_report('after '//trim(number)//' remeshes: "'//name//'" (expected "'// &
          expected//'")', err, 0.0_dp, nfail)
   end subroutine expect_name
 end program test_solid_mesh_name
