@@ -92,7 +92,7 @@ contains
     type(solid_position), allocatable :: x_prev(:)
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
-    real(dp) :: t, dt, t_start, t0
+    real(dp) :: t, dt, t_start, t0, t_begin
     integer :: nsteps, step, b, total_iter, mode, step0
     logical :: complete, last, decided
     real(dp) :: dt_try
@@ -133,6 +133,7 @@ contains
     if (opts%restart) call read_fsi_checkpoint(trim(dir)//'/checkpoint.bin', m, c, q_old, u_old, &
          x_prev, motion, map, step0, t, dt_try, watch)
     if (opts%restart) call track_nodes(m, c%s, tracks)
+    t_begin = t
     call start_run_outputs(rf, dir, cols, opts%restart, step0)
     call solver_open(solver, m%solver%kind)
     if (m%time%coupling == coupling_partitioned) then
@@ -142,7 +143,6 @@ contains
        call solver_set_pattern(solver_s, c%s%neq, c%s%irow, c%s%jcol)
     end if
     dt = m%time%dt
-    nsteps = max(1, nint(m%time%end_time / dt))
     total_iter = 0
     step = step0
     ! The loop runs on time: a failed step is retried with half the step (down to DT_MIN), after
@@ -203,8 +203,8 @@ contains
                motion, map, step, t, dt_try, watch)
        end if
        times%output = times%output + wall_time() - t0
-       if (.not. opts%quiet) call fsi_progress(step, step0, max(nsteps, step), t, rep, &
-            c%neq, wall_time() - t_start)
+       if (.not. opts%quiet) call fsi_progress(step, t, t_begin, m%time%end_time, rep, c%neq, &
+            wall_time() - t_start)
        if (step == step0 + opts%max_steps .or. decided) exit
     end do
     decided = watch_all_decided(watch)
@@ -869,19 +869,24 @@ contains
     end do
   end subroutine keep_for_transfer
 
-  !> Progress line of an FSI step; the time left is estimated from the steps of this process
-  !> (after a restart from step step0 only those since).
-  subroutine fsi_progress(step, step0, nsteps, t, rep, neq, elapsed)
-    integer, intent(in)             :: step, nsteps  !< step and number of steps
-    integer, intent(in)             :: step0         !< last step before this process [-]
-    real(dp), intent(in)            :: t             !< time [s]
+  !> Progress line of an FSI step. The steps are adaptive, so the time left is estimated from
+  !> the simulated time this process has advanced (after a restart only that since t_begin) at
+  !> its mean rate; a run that stops when its solids are decided may end sooner.
+  subroutine fsi_progress(step, t, t_begin, t_end, rep, neq, elapsed)
+    integer, intent(in)             :: step          !< step [-]
+    real(dp), intent(in)            :: t             !< time at the step's end [s]
+    real(dp), intent(in)            :: t_begin       !< time when this process began [s]
+    real(dp), intent(in)            :: t_end         !< the deck's end time [s]
     type(newton_report), intent(in) :: rep           !< Newton's report
     integer(ik), intent(in)         :: neq           !< equations
     real(dp), intent(in)            :: elapsed       !< wall time of this process so far [s]
     character(len=200) :: line
-    write (line, '(a,i0,a,i0,a,es11.4,a,i0,a,i0,a,f9.1,a,f9.1,a)') 'step ', step, '/', nsteps, &
-         '  t = ', t, ' s  dofs ', neq, '  newton ', rep%iterations, '  elapsed ', elapsed, &
-         ' s  left ', elapsed / max(1, step - step0) * (nsteps - step), ' s'
+    real(dp) :: left
+    left = 0.0_dp
+    if (t > t_begin) left = elapsed / (t - t_begin) * max(0.0_dp, t_end - t)
+    write (line, '(a,i0,a,es11.4,a,es10.3,a,i0,a,i0,a,f9.1,a,f9.1,a)') 'step ', step, &
+         '  t = ', t, ' of ', t_end, ' s  dofs ', neq, '  newton ', rep%iterations, &
+         '  elapsed ', elapsed, ' s  left ', left, ' s'
     call info_message(trim(line))
   end subroutine fsi_progress
 

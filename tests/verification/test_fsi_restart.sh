@@ -7,7 +7,9 @@
 #  1. a run killed with SIGKILL during step > 5, then continued with --restart, ends with the
 #     history and fields of the uninterrupted run;
 #  2. the shell-driven loop scripts/run_steps.sh (3 steps per pakfsi call) gives the same history;
-#  3. --restart on a folder without a checkpoint exits 2 with a message naming the file.
+#  3. --restart on a folder without a checkpoint exits 2 with a message naming the file;
+#  4. the progress lines of a restarted run give the deck's END and estimate the time left from
+#     the simulated time since the restart: > 0 on every step before END, 0 on the last.
 set -u
 root=${PAKFSI_ROOT:-$(pwd)}; bin=${PAKFSI_BIN:-$root/bin}
 deck=$root/inputs/examples/fsi_disk_uniform.dat
@@ -15,7 +17,7 @@ numdiff="/usr/bin/python3 $root/scripts/numdiff.py --rtol 1e-10 --atol 1e-13"
 fail=0
 check() { if "$@"; then echo "ok   $*"; else echo "FAIL $*"; fail=1; fi; }
 
-rm -rf full killed loop empty
+rm -rf full killed loop empty progress
 "$bin/pakfsi" "$deck" --out full --quiet || { echo "FAIL reference run"; exit 1; }
 
 # 1. kill -9 once the step-5 checkpoint exists and the run is beyond it
@@ -43,6 +45,15 @@ mkdir -p empty
 "$bin/pakfsi" "$deck" --out empty --restart --quiet 2> err.txt; rc=$?
 check test "$rc" -eq 2
 check grep -q "checkpoint.bin" err.txt
+
+# 4. progress lines after a restart from the step-5 checkpoint
+"$bin/pakfsi" "$deck" --out progress --steps 5 --quiet
+"$bin/pakfsi" "$deck" --out progress --restart 2> progress.txt
+grep '^step [0-9]*  t = ' progress.txt > progress_lines.txt
+check test "$(wc -l < progress_lines.txt)" -eq 15
+check awk '$6 != "of" || $7 + 0 != 1.0 { exit 1 }' progress_lines.txt
+check awk '{ left = $(NF - 1) + 0; last = ($2 == 20) }
+           (last && left != 0) || (!last && left <= 0) { exit 1 }' progress_lines.txt
 
 [ $fail -eq 0 ] && echo PASS || echo FAIL
 exit $fail
