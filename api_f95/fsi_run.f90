@@ -92,7 +92,7 @@ contains
     type(solid_position), allocatable :: x_prev(:)
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
-    real(dp) :: t, dt, t_start, t0, t_begin
+    real(dp) :: t, dt, t_start, t0, t_begin, t_loop
     integer :: nsteps, step, b, total_iter, mode, step0
     logical :: complete, last, decided
     real(dp) :: dt_try
@@ -145,6 +145,7 @@ contains
     dt = m%time%dt
     total_iter = 0
     step = step0
+    t_loop = wall_time()
     ! The loop runs on time: a failed step is retried with half the step (down to DT_MIN), after
     ! which the step grows back towards DT.
     do while (t < m%time%end_time - 1.0e-9_dp * dt)
@@ -204,7 +205,7 @@ contains
        end if
        times%output = times%output + wall_time() - t0
        if (.not. opts%quiet) call fsi_progress(step, t, t_begin, m%time%end_time, rep, c%neq, &
-            wall_time() - t_start)
+            wall_time() - t_start, wall_time() - t_loop)
        if (step == step0 + opts%max_steps .or. decided) exit
     end do
     decided = watch_all_decided(watch)
@@ -871,8 +872,9 @@ contains
 
   !> Progress line of an FSI step. The steps are adaptive, so the time left is estimated from
   !> the simulated time this process has advanced (after a restart only that since t_begin) at
-  !> its mean rate; a run that stops when its solids are decided may end sooner.
-  subroutine fsi_progress(step, t, t_begin, t_end, rep, neq, elapsed)
+  !> the mean rate of its step loop (set-up and checkpoint reading left out); a run that stops
+  !> when its solids are decided may end sooner.
+  subroutine fsi_progress(step, t, t_begin, t_end, rep, neq, elapsed, stepping)
     integer, intent(in)             :: step          !< step [-]
     real(dp), intent(in)            :: t             !< time at the step's end [s]
     real(dp), intent(in)            :: t_begin       !< time when this process began [s]
@@ -880,10 +882,11 @@ contains
     type(newton_report), intent(in) :: rep           !< Newton's report
     integer(ik), intent(in)         :: neq           !< equations
     real(dp), intent(in)            :: elapsed       !< wall time of this process so far [s]
+    real(dp), intent(in)            :: stepping      !< wall time of its step loop so far [s]
     character(len=200) :: line
     real(dp) :: left
     left = 0.0_dp
-    if (t > t_begin) left = elapsed / (t - t_begin) * max(0.0_dp, t_end - t)
+    if (t > t_begin) left = stepping / (t - t_begin) * max(0.0_dp, t_end - t)
     write (line, '(a,i0,a,es11.4,a,es10.3,a,i0,a,i0,a,f9.1,a,f9.1,a)') 'step ', step, &
          '  t = ', t, ' of ', t_end, ' s  dofs ', neq, '  newton ', rep%iterations, &
          '  elapsed ', elapsed, ' s  left ', left, ' s'
