@@ -93,7 +93,7 @@ contains
     integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
     real(dp) :: t, dt, t_start, t0, t_begin, t_loop
-    integer :: nsteps, step, b, total_iter, mode, step0
+    integer :: step, b, total_iter, mode, step0
     logical :: complete, last, decided
     real(dp) :: dt_try
     type(motion_reference) :: motion
@@ -215,10 +215,9 @@ contains
             ' s: run ended'
        call info_message(trim(line))
     end if
-    nsteps = step
     call close_outputs(rf)
     times%total = times%startup + times%deck + wall_time() - t_start
-    call write_fsi_summary(m, c, dir, tracks, rep_b, watch, fforce, nsteps, t, total_iter, &
+    call write_fsi_summary(m, c, dir, tracks, rep_b, watch, fforce, step, t, total_iter, &
          complete, solver_stats(solver), motion%remesh_count, times)
     call solver_close(solver)
   end subroutine run_fsi_model
