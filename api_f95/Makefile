@@ -1,12 +1,16 @@
-# api_f95: Fortran 95 modules (one module per file) -> $(PAKAPI_LIB), and the program bin/pakfsi.
+# api_f95: Fortran 95 modules (one module per file, in folders by concern) -> $(PAKAPI_LIB), and the program bin/pakfsi.
 # Module dependencies are generated from the USE statements (scripts/fortran_deps.sh).
 include ../config.mk
 
 OBJDIR  := $(BUILD)/api_f95
-SOURCES := $(sort $(wildcard *.f90))
+# The modules live in folders by concern (base, deck, model, mesh, fluid, solid, fsi, contact,
+# output, solver; README's layout table); the program's main is at the top.
+CONCERNS := base deck model mesh fluid solid fsi contact output solver
+SOURCES := $(sort $(wildcard *.f90 $(addsuffix /*.f90,$(CONCERNS))))
+vpath %.f90 $(CONCERNS)
 PROGRAM_SRC := pakfsi_main.f90
 LIB_SRC := $(filter-out $(PROGRAM_SRC),$(SOURCES))
-LIB_OBJ := $(addprefix $(OBJDIR)/,$(LIB_SRC:.f90=.o))
+LIB_OBJ := $(addprefix $(OBJDIR)/,$(notdir $(LIB_SRC:.f90=.o)))
 FFLAGS_API := $(F95FLAGS) $(HDF5_CFLAGS) -J$(MODDIR) -I$(MODDIR)
 LINK_LIBS := $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
 

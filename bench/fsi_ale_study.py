@@ -353,7 +353,7 @@ def markdown_sections(outdir):
     rows = read_csv_rows(os.path.join(outdir, "fsi_transfer.csv"))
     if rows:
         lines += ["", "## Transfer error per remesh and its accumulation", "",
-                  "transfer_bench (api_f95/field_transfer) on meshgen + tri2quad meshes of the "
+                  "transfer_bench (api_f95/mesh/field_transfer) on meshgen + tri2quad meshes of the "
                   "channel [0,5] x [0,1] with a hole R = 0.1 moved by 0.01 per remesh, %d "
                   "remeshes. Smooth field: max nodal error of one transfer of the exact field "
                   "(per remesh) and of the field carried through all remeshes (after 1, 5, 20; "

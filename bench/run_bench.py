@@ -358,7 +358,7 @@ def fluid_report(rows, env, outdir):
                                     FLUID_RATIO_TABLE), "",
         "rest = pslg + output + (total - sum of the phases). It can be negative: pakfsi times "
         "the CSR pattern build (part of csr) inside numbering as well "
-        "(solver_set_pattern in api_f95/fluid_run.f90).", "",
+        "(solver_set_pattern in api_f95/fluid/fluid_run.f90).", "",
         "## Largest level against the targets", ""] + ratios + [
         "", "## Against the peers", ""] + peers + [
         "", "## Observations", ""] + observations + [

@@ -1,7 +1,7 @@
 /* pakfsi_c.h -- the one C header of the Fortran <-> C boundary.
  *
  * Every function here is declared once more, with bind(C) and iso_c_binding kinds, in
- * api_f95/c_bridge.f90, and nowhere else. Fortran passes 1-based indices; the conversion to
+ * api_f95/solver/c_bridge.f90, and nowhere else. Fortran passes 1-based indices; the conversion to
  * 0-based happens inside pk_solver_set_pattern and nowhere else.
  *
  * Return codes: 0 = success; any other value is an error whose text pk_last_error() gives.
@@ -22,7 +22,7 @@ extern "C" {
 #endif
 
 /* Integer width of equation numbers and nonzero counts: the same switch (PK_INDEX_BITS) sizes
- * the Fortran kind `ik` in api_f95/pakfsi_kinds.f90. */
+ * the Fortran kind `ik` in api_f95/base/pakfsi_kinds.f90. */
 #if defined(PK_INDEX_BITS) && PK_INDEX_BITS == 64
 typedef int64_t pk_idx;
 #else
@@ -33,7 +33,7 @@ typedef int32_t pk_idx;
 enum { PK_SOLVER_MUMPS = 1, PK_SOLVER_UMFPACK = 2 };
 
 /* Return codes of the functions below (added; the same numbers as the program's exit codes
- * in api_f95/error_handling.f90): 0 success, 1 internal or environment failure (out of memory,
+ * in api_f95/base/error_handling.f90): 0 success, 1 internal or environment failure (out of memory,
  * MPI not initialised, a library failed for a reason that is not the input), 2 bad input
  * (n < 1, an index out of range, a call out of order), 3 numerical failure (singular matrix,
  * workspace still too small after the retries). */

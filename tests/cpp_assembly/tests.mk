@@ -22,11 +22,11 @@ $(TESTBIN)/test_solver_stokes: $(CPPA_OBJ)/test_solver_stokes.o $(CPPA_OBJ)/test
 	@mkdir -p $(TESTBIN)
 	$(FC) -o $@ $(CPPA_OBJ)/test_solver_stokes.o $(CPPA_OBJ)/test_support.o $(PKSOLVER_LIBS)
 
-$(CPPA_OBJ)/pakfsi_kinds.o: $(TOP)/api_f95/pakfsi_kinds.f90
+$(CPPA_OBJ)/pakfsi_kinds.o: $(TOP)/api_f95/base/pakfsi_kinds.f90
 	@mkdir -p $(CPPA_MOD)
 	$(FC) $(F95FLAGS) -J$(CPPA_MOD) -c $< -o $@
 
-$(CPPA_OBJ)/c_bridge.o: $(TOP)/api_f95/c_bridge.f90 $(CPPA_OBJ)/pakfsi_kinds.o
+$(CPPA_OBJ)/c_bridge.o: $(TOP)/api_f95/solver/c_bridge.f90 $(CPPA_OBJ)/pakfsi_kinds.o
 	$(FC) $(F95FLAGS) -J$(CPPA_MOD) -c $< -o $@
 
 $(CPPA_OBJ)/test_c_bridge.o: $(CPPA_DIR)/test_c_bridge.f90 $(CPPA_OBJ)/c_bridge.o

@@ -1,4 +1,4 @@
-!> Purpose: stand-in for api_f95/c_bridge.f90 (written by another engineer) so that the deck
+!> Purpose: stand-in for api_f95/solver/c_bridge.f90 (written by another engineer) so that the deck
 !> tests link without the C solver layer: only pk_abort, which ends the process with a code.
 module c_bridge
   use, intrinsic :: iso_c_binding, only: c_int

@@ -1,4 +1,4 @@
-!> Purpose: test of api_f95/solid_meshes (build_solid_mesh). Rectangles: node, quad and edge
+!> Purpose: test of api_f95/solid/solid_meshes (build_solid_mesh). Rectangles: node, quad and edge
 !> counts, area exact (1e-12 relative), edge sets complete, on their sides and oriented (solid
 !> on the left), contour counter-clockwise from corner0. Disks (CONTOUR 8..128, LAYERS 1, 4, 8):
 !> mesh area = area of the contour polygon (1e-12), which is the inscribed N-gon

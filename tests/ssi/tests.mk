@@ -1,6 +1,6 @@
 # tests/ssi: unit tests of the solid-solid interaction parts: the support kernel SUP2SG
-# (pak_f77/supports), the node search (api_f95/ssi_search) and the support constructor
-# (api_f95/ssi_supports). Included by tests/Makefile after config.mk; programs go to $(TESTBIN),
+# (pak_f77/supports), the node search (api_f95/contact/ssi_search) and the support constructor
+# (api_f95/contact/ssi_supports). Included by tests/Makefile after config.mk; programs go to $(TESTBIN),
 # objects and the test module to $(BUILD)/tests/ssi.
 .DEFAULT_GOAL := all
 SSI_TEST_SRC := $(TOP)/tests/ssi

@@ -14,7 +14,9 @@ TEST_PROGRAMS += $(TESTBIN)/tools_write_outputs $(TESTBIN)/test_output_errors
 $(TOOLS_OBJ) $(MODDIR) $(TESTBIN):
 	@mkdir -p $@
 
-$(TOOLS_OBJ)/%.o: $(TOP)/api_f95/%.f90 | $(TOOLS_OBJ) $(MODDIR)
+$(TOOLS_OBJ)/pakfsi_kinds.o: $(TOP)/api_f95/base/pakfsi_kinds.f90 | $(TOOLS_OBJ) $(MODDIR)
+	$(FC) $(TOOLS_FFLAGS) -J$(MODDIR) -c $< -o $@
+$(TOOLS_OBJ)/%.o: $(TOP)/api_f95/output/%.f90 | $(TOOLS_OBJ) $(MODDIR)
 	$(FC) $(TOOLS_FFLAGS) -J$(MODDIR) -c $< -o $@
 
 $(TOOLS_OBJ)/json_writer.o $(TOOLS_OBJ)/csv_writer.o $(TOOLS_OBJ)/results_hdf5.o: \

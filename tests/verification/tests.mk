@@ -1,5 +1,5 @@
 # tests/verification: compiled helpers of the verification tests and benchmarks (the tests
-# themselves are scripts). transfer_bench drives api_f95/field_transfer for bench/fsi_bench.py;
+# themselves are scripts). transfer_bench drives api_f95/mesh/field_transfer for bench/fsi_bench.py;
 # it is not a test (no test_ prefix), built here because it links the solver library.
 VERIFICATION_PROGRAMS := $(TESTBIN)/transfer_bench
 TEST_PROGRAMS += $(VERIFICATION_PROGRAMS)

@@ -1,4 +1,4 @@
-!> Benchmark driver (not a test): the field transfer of api_f95/field_transfer on given meshes,
+!> Benchmark driver (not a test): the field transfer of api_f95/mesh/field_transfer on given meshes,
 !> for bench/fsi_bench.py (transfer error per remesh, its accumulation, cost against n).
 !> usage: transfer_bench chain MESH0 MESH1 ... MESHK
 !>          smooth field f(x, y) = sin(3x) cos(2y) + x y / 2 given at MESH0's nodes, carried
