@@ -5,7 +5,7 @@
 !>  2. a half circle finely sampled (h / 10): no crease (chord / arc ratio near 1 everywhere);
 !>  3. a right-angle corner (two legs of 10 points, spacing h): no crease (arc / chord <= sqrt 2);
 !>  4. a straight line with a V-notch 0.4 um deep and 0.2 um wide at its mouth (the fold seen
-!>     at the 20 and 24 um cells' entrance corner, session 9), two points on each flank: has_crease,
+!>     at the 24 um cell's entrance corner, docs/theory.md 3.9), two points on each flank: has_crease,
 !>     one cut, the 5 points between the lips dropped (two on each flank and the tip), widest
 !>     chord = the mouth 0.2 um, area = the triangle 0.2 * 0.4 / 2 = 0.04 um^2 (tol 1e-12);
 !>  5. a line that crosses itself in a small curl (radius 0.3 um, 6 points, the loop 2.7 um):

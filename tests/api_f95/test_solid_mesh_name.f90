@@ -1,7 +1,8 @@
 !> Test: solid_mesh_name, the name of a body's current mesh in results.h5, for the built mesh
 !> and after k remeshes: solid_<name> for k = 0, solid_<name>_m<k> with at least 3 digits after.
-!> The 999th remesh was the last that the old format (i3.3) could name: a 28 um cell near its
-!> critical pressure (70 cmH2O, session 13) stopped at its 1000th with the name "solid_cell_m***".
+!> A fixed 3-digit format (i3.3) names no more than 999 remeshes: a 28 um cell near its critical
+!> pressure (70 cmH2O, docs/validation.md, "Figure 16") has about 1 500, and with i3.3 its
+!> 1000th would be named "solid_cell_m***".
 !> Reference: the naming rule above; exact string equality.
 program test_solid_mesh_name
   use pakfsi_kinds, only: dp

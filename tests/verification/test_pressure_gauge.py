@@ -11,8 +11,8 @@ Case pair: the inlet at p = 0 and the outlet at -P (the deck), and both raised b
 Reference: a uniform pressure added to the fluid changes an incompressible solid's stress by
 -G I and nothing else (the Stokes fluid's velocity and the cell's motion are unchanged), so the
 two runs must give the same history. Tolerances: centroid x within 1e-5 of its travel and the
-deformation index within 1e-5 at every common step (solver tolerance level: measured 5.6e-7
-and 2.4e-7 in session 4).
+deformation index within 1e-5 at every common step (solver tolerance level; the test prints
+the measured differences).
 Control (the test can fail): the same pair with *COUPLING PRESSURE=FROZEN (the pressure load on
 the contour of the step's start) differs by more than 10 times those tolerances (measured 5e-2 of the
 travel and 3e-2 in the deformation index), so the invariance is the coupling's doing.
