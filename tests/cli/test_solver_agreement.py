@@ -21,8 +21,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/benchmarks/dfg_2d1.dat"
-COARSE = [("*MESH, SIZE=0.03,", "*MESH, SIZE=0.12,"),
-          ("*REFINE, PART=cylinder, SIZE=0.004,", "*REFINE, PART=cylinder, SIZE=0.02,")]
+COARSE = [("*MESH, SIZE=0.024,", "*MESH, SIZE=0.12,"),
+          ("*REFINE, PART=cylinder, SIZE=0.0032,", "*REFINE, PART=cylinder, SIZE=0.02,")]
 FIELD_RTOL = 1e-10
 RUNS = {   # name: (extra deck cards, extra command-line arguments, kind, nprocs, ordering)
     "mumps_np1": ([], [], "mumps", 1, "metis"),

@@ -22,8 +22,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/benchmarks/dfg_2d1.dat"
-MESH_CARD = "*MESH, SIZE=0.03,"                      # as written in the benchmark deck
-REFINE_CARD = "*REFINE, PART=cylinder, SIZE=0.004,"
+MESH_CARD = "*MESH, SIZE=0.024,"                      # as written in the benchmark deck
+REFINE_CARD = "*REFINE, PART=cylinder, SIZE=0.0032,"
 LEVELS = [(0.06, 0.008), (0.03, 0.004), (0.015, 0.002)]   # (mesh size, cylinder size) [m]
 REFERENCE = {"cD": 5.57953523384, "cL": 0.010618948146, "dp": 0.11752016697}
 FINEST_RTOL = {"cD": 5e-3, "cL": 5e-2, "dp": 5e-3}

@@ -5,7 +5,7 @@
 FSI deck: inputs/examples/fsi_held_disk.dat (disk R = 0.05 at (0.2, 0.2), 64 contour nodes,
 E = 2e3 Pa ~ 1e6 x mu Umean/D, two *ANCHOR nodes, 3 backward-Euler steps of 50 s: steady).
 Reference: the fluid-only steady solution of the same channel with a *CIRCLE obstacle of the same
-radius (inputs/benchmarks/dfg_2d1.dat, its *MESH, SIZE=0.03 kept, *REFINE, PART=cylinder,
+radius (inputs/benchmarks/dfg_2d1.dat with *MESH, SIZE=0.03 as in the FSI deck, *REFINE, PART=cylinder,
 SIZE = 2 pi R / 32, DISTANCE=0, GROWTH=0.2: the size field the FSI path uses next to a solid
 contour, so both meshes have 64 interface nodes on the circle), drag from the residual.
 Pass: |F_fsi / F_fluid - 1| <= 0.5 %; the disk's centroid moves by <= 1e-3 R (held, stiff);
@@ -35,7 +35,8 @@ def main():
     checks = pr.Checks()
     interface_size = 2.0 * math.pi * R / (CONTOUR // 2)
     deck = pr.derive_deck(FLUID_DECK, "fluid.dat", replace=[
-        ("*REFINE, PART=cylinder, SIZE=0.004, DISTANCE=0.005, GROWTH=0.12",
+        ("*MESH, SIZE=0.024,", "*MESH, SIZE=0.03,"),
+        ("*REFINE, PART=cylinder, SIZE=0.0032, DISTANCE=0.005, GROWTH=0.12",
          "*REFINE, PART=cylinder, SIZE=%.10g, DISTANCE=0, GROWTH=0.2" % interface_size)])
     fluid, wall_f = pr.run_deck(deck, "fluid")
     fsi, wall_s = pr.run_deck(pr.repo_path(FSI_DECK), "fsi")
