@@ -1,4 +1,4 @@
-"""Studies of bench/fsi_bench.py for remeshing on demand and the field transfer (issue 4).
+"""Studies of bench/fsi_bench.py for remeshing on demand and the field transfer.
 
 remesh_study: every step against on demand (time, remeshes, accuracy), fsi_remesh.csv + .png.
 transfer_study: transfer error per remesh and accumulated, 3 mesh sizes, + round trip of the
