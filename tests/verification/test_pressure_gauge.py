@@ -14,8 +14,8 @@ two runs must give the same history. Tolerances: centroid x within 1e-5 of its t
 deformation index within 1e-5 at every common step (solver tolerance level; the test prints
 the measured differences).
 Control (the test can fail): the same pair with *COUPLING PRESSURE=FROZEN (the pressure load on
-the contour of the step's start) differs by more than 10 times those tolerances (measured 5e-2 of the
-travel and 3e-2 in the deformation index), so the invariance is the coupling's doing.
+the contour of the step's start) differs by more than 10 times those tolerances (measured 6.1e-2 of the
+travel and 3.9e-2 in the deformation index), so the invariance is the coupling's doing.
 Run time: about 15 s (four runs of 3-4 s).
 """
 import os
