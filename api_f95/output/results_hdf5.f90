@@ -22,6 +22,7 @@
 module results_hdf5
   use pakfsi_kinds, only: dp
   use hdf5
+  use, intrinsic :: iso_c_binding, only: c_ptr, c_loc
   implicit none
   private
   public :: results_file, results_open, results_reopen, results_close
@@ -140,11 +141,13 @@ contains
   subroutine results_add_mesh(rf, mesh_name, coords, conn, stat, msg, node_marker)
     type(results_file), intent(inout) :: rf              !< open results file
     character(len=*), intent(in)      :: mesh_name       !< new mesh name (not yet in the file)
-    real(dp), intent(in)              :: coords(:, :)    !< (2, n) node coordinates [m]
+    real(dp), intent(in), target, contiguous :: coords(:, :)  !< (2, n) node coordinates [m]
     integer, intent(in)               :: conn(:, :)      !< (4, ne) 1-based node numbers per quad
     integer, intent(out)              :: stat            !< 0 ok, results_bad_input, ..._io_error
     character(len=*), intent(inout)   :: msg             !< error message when stat /= 0
-    integer, intent(in), optional     :: node_marker(:)  !< (n) boundary marker per node
+    integer, intent(in), optional, target, contiguous :: node_marker(:)  !< (n) boundary marker
+                                                                         !< per node
+    integer, allocatable, target :: conn_0based(:, :)
     integer(hid_t) :: group_id
     integer :: hdferr, n_nodes
     stat = 0
@@ -184,10 +187,14 @@ contains
     end if
     call h5gcreate_f(rf%file_id, 'meshes/'//mesh_name, group_id, hdferr)
     if (failed(hdferr, 'results_add_mesh: cannot create /meshes/'//mesh_name, stat, msg)) return
-    call write_real_2d(group_id, 'coordinates', coords, stat, msg)
-    if (stat == 0) call write_int_2d(group_id, 'connectivity', conn - 1, stat, msg)
-    if (stat == 0 .and. present(node_marker)) &
-      call write_int_1d(group_id, 'node_marker', node_marker, stat, msg)
+    conn_0based = conn - 1
+    call write_dataset(group_id, 'coordinates', H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &
+                       shape(coords), c_loc(coords), stat, msg)
+    if (stat == 0) call write_dataset(group_id, 'connectivity', H5T_STD_I32LE, &
+                                      H5T_NATIVE_INTEGER, shape(conn_0based), &
+                                      c_loc(conn_0based), stat, msg)
+    if (stat == 0 .and. present(node_marker)) call write_dataset(group_id, 'node_marker', &
+      H5T_STD_I32LE, H5T_NATIVE_INTEGER, shape(node_marker), c_loc(node_marker), stat, msg)
     call h5gclose_f(group_id, hdferr)
     if (stat == 0) then
       if (failed(hdferr, 'results_add_mesh: cannot close /meshes/'//mesh_name, stat, msg)) return
@@ -197,8 +204,8 @@ contains
   !> Start output step `step` at time `time`: creates /steps/<kkkkkk> with its attributes.
   subroutine results_begin_step(rf, step, time, stat, msg)
     type(results_file), intent(inout) :: rf    !< open results file, no step in progress
-    integer, intent(in)               :: step  !< step number, 0..999999, not yet in the file
-    real(dp), intent(in)              :: time  !< physical time of the step [s]
+    integer, intent(in), target       :: step  !< step number, 0..999999, not yet in the file
+    real(dp), intent(in), target      :: time  !< physical time of the step [s]
     integer, intent(out)              :: stat  !< 0 ok, results_bad_input, results_io_error
     character(len=*), intent(inout)   :: msg   !< error message when stat /= 0
     character(len=step_digits) :: tag
@@ -219,8 +226,10 @@ contains
     if (failed(hdferr, 'results_begin_step: cannot create /steps/'//tag, stat, msg)) return
     rf%in_step = .true.
     rf%step = step
-    call write_real_attribute(rf%step_id, 'time', time, stat, msg)
-    if (stat == 0) call write_int_attribute(rf%step_id, 'step', step, stat, msg)
+    call write_attribute(rf%step_id, 'time', H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c_loc(time), &
+                         stat, msg)
+    if (stat == 0) call write_attribute(rf%step_id, 'step', H5T_STD_I32LE, H5T_NATIVE_INTEGER, &
+                                        c_loc(step), stat, msg)
   end subroutine results_begin_step
 
   !> Write a node field of the current step: /steps/<k>/<group>/<field_name>, (n,) or (n, 3).
@@ -278,7 +287,7 @@ contains
     integer, intent(out)              :: stat          !< 0 ok, results_bad_input, ..._io_error
     character(len=*), intent(inout)   :: msg           !< error message when stat /= 0
     character(len=*), parameter :: here = 'results_write_field'
-    real(dp), allocatable :: padded(:, :)
+    real(dp), allocatable, target :: stored(:, :)
     integer(hid_t) :: group_id, dset_id
     integer :: n_nodes, n_elements, n_expected, ncomp, hdferr
     if (.not. check_state(rf, .true., here, stat, msg)) return
@@ -300,13 +309,17 @@ contains
     if (link_exists(group_id, field_name)) then
       call set_error(stat, msg, results_bad_input, here//': field '//group//'/'//field_name// &
                      ' written twice in step '//step_tag(rf%step))
-    else if (ncomp == 1) then
-      call write_real_1d(group_id, field_name, values(1, :), stat, msg)
     else
-      allocate (padded(padded_components, size(values, 2)))
-      padded = 0.0_dp
-      padded(1:ncomp, :) = values
-      call write_real_2d(group_id, field_name, padded, stat, msg)
+      ! A scalar is stored as (n,), a vector as (n, 3) with its missing components 0.
+      allocate (stored(merge(1, padded_components, ncomp == 1), n_expected), source=0.0_dp)
+      stored(1:ncomp, :) = values
+      if (ncomp == 1) then
+        call write_dataset(group_id, field_name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &
+                           [n_expected], c_loc(stored), stat, msg)
+      else
+        call write_dataset(group_id, field_name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &
+                           shape(stored), c_loc(stored), stat, msg)
+      end if
     end if
     if (stat == 0) then
       call h5dopen_f(group_id, field_name, dset_id, hdferr)
@@ -678,161 +691,67 @@ contains
     if (hdferr /= 0) link_exists = .false.
   end function link_exists
 
-  !> Write a float64 dataset of shape (size(values)).
-  subroutine write_real_1d(loc_id, name, values, stat, msg)
-    integer(hid_t), intent(in)      :: loc_id     !< group
-    character(len=*), intent(in)    :: name       !< dataset name
-    real(dp), intent(in)            :: values(:)  !< data
-    integer, intent(out)            :: stat       !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg        !< error message when stat /= 0
+  !> Write one dataset, the generic path of every array written: HDF5 type file_type on disk,
+  !> memory_type in memory, Fortran-order extents `extents` (h5py shows them reversed).
+  subroutine write_dataset(loc_id, name, file_type, memory_type, extents, buffer, stat, msg)
+    integer(hid_t), intent(in)      :: loc_id       !< group
+    character(len=*), intent(in)    :: name         !< dataset name
+    integer(hid_t), intent(in)      :: file_type    !< e.g. H5T_IEEE_F64LE, H5T_STD_I32LE
+    integer(hid_t), intent(in)      :: memory_type  !< e.g. H5T_NATIVE_DOUBLE, H5T_NATIVE_INTEGER
+    integer, intent(in)             :: extents(:)   !< Fortran-order extents (rank 1 or 2)
+    type(c_ptr), intent(in)         :: buffer       !< address of the contiguous data
+    integer, intent(out)            :: stat         !< 0 ok, results_io_error
+    character(len=*), intent(inout) :: msg          !< error message when stat /= 0
     integer(hid_t) :: space_id, dset_id
-    integer(hsize_t) :: dims(1)
     integer :: hdferr, ignore
-    dims = int(shape(values), hsize_t)
-    call h5screate_simple_f(1, dims, space_id, hdferr)
+    call h5screate_simple_f(size(extents), int(extents, hsize_t), space_id, hdferr)
     if (failed(hdferr, 'results: cannot create dataspace of '//name, stat, msg)) return
-    call h5dcreate_f(loc_id, name, H5T_IEEE_F64LE, space_id, dset_id, hdferr)
+    call h5dcreate_f(loc_id, name, file_type, space_id, dset_id, hdferr)
     if (hdferr == 0) then
-      call h5dwrite_f(dset_id, H5T_NATIVE_DOUBLE, values, dims, hdferr)
+      call h5dwrite_f(dset_id, memory_type, buffer, hdferr)
       call h5dclose_f(dset_id, ignore)
     end if
     call h5sclose_f(space_id, ignore)
     if (failed(hdferr, 'results: cannot write dataset '//name, stat, msg)) return
-  end subroutine write_real_1d
+  end subroutine write_dataset
 
-  !> Write a float64 dataset of Fortran shape (m, n), i.e. (n, m) as h5py shows it.
-  subroutine write_real_2d(loc_id, name, values, stat, msg)
-    integer(hid_t), intent(in)      :: loc_id        !< group
-    character(len=*), intent(in)    :: name          !< dataset name
-    real(dp), intent(in)            :: values(:, :)  !< data
-    integer, intent(out)            :: stat          !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg           !< error message when stat /= 0
-    integer(hid_t) :: space_id, dset_id
-    integer(hsize_t) :: dims(2)
-    integer :: hdferr, ignore
-    dims = int(shape(values), hsize_t)
-    call h5screate_simple_f(2, dims, space_id, hdferr)
-    if (failed(hdferr, 'results: cannot create dataspace of '//name, stat, msg)) return
-    call h5dcreate_f(loc_id, name, H5T_IEEE_F64LE, space_id, dset_id, hdferr)
-    if (hdferr == 0) then
-      call h5dwrite_f(dset_id, H5T_NATIVE_DOUBLE, values, dims, hdferr)
-      call h5dclose_f(dset_id, ignore)
-    end if
-    call h5sclose_f(space_id, ignore)
-    if (failed(hdferr, 'results: cannot write dataset '//name, stat, msg)) return
-  end subroutine write_real_2d
-
-  !> Write an int32 dataset of shape (size(values)).
-  subroutine write_int_1d(loc_id, name, values, stat, msg)
-    integer(hid_t), intent(in)      :: loc_id     !< group
-    character(len=*), intent(in)    :: name       !< dataset name
-    integer, intent(in)             :: values(:)  !< data
-    integer, intent(out)            :: stat       !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg        !< error message when stat /= 0
-    integer(hid_t) :: space_id, dset_id
-    integer(hsize_t) :: dims(1)
-    integer :: hdferr, ignore
-    dims = int(shape(values), hsize_t)
-    call h5screate_simple_f(1, dims, space_id, hdferr)
-    if (failed(hdferr, 'results: cannot create dataspace of '//name, stat, msg)) return
-    call h5dcreate_f(loc_id, name, H5T_STD_I32LE, space_id, dset_id, hdferr)
-    if (hdferr == 0) then
-      call h5dwrite_f(dset_id, H5T_NATIVE_INTEGER, values, dims, hdferr)
-      call h5dclose_f(dset_id, ignore)
-    end if
-    call h5sclose_f(space_id, ignore)
-    if (failed(hdferr, 'results: cannot write dataset '//name, stat, msg)) return
-  end subroutine write_int_1d
-
-  !> Write an int32 dataset of Fortran shape (m, n), i.e. (n, m) as h5py shows it.
-  subroutine write_int_2d(loc_id, name, values, stat, msg)
-    integer(hid_t), intent(in)      :: loc_id        !< group
-    character(len=*), intent(in)    :: name          !< dataset name
-    integer, intent(in)             :: values(:, :)  !< data
-    integer, intent(out)            :: stat          !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg           !< error message when stat /= 0
-    integer(hid_t) :: space_id, dset_id
-    integer(hsize_t) :: dims(2)
-    integer :: hdferr, ignore
-    dims = int(shape(values), hsize_t)
-    call h5screate_simple_f(2, dims, space_id, hdferr)
-    if (failed(hdferr, 'results: cannot create dataspace of '//name, stat, msg)) return
-    call h5dcreate_f(loc_id, name, H5T_STD_I32LE, space_id, dset_id, hdferr)
-    if (hdferr == 0) then
-      call h5dwrite_f(dset_id, H5T_NATIVE_INTEGER, values, dims, hdferr)
-      call h5dclose_f(dset_id, ignore)
-    end if
-    call h5sclose_f(space_id, ignore)
-    if (failed(hdferr, 'results: cannot write dataset '//name, stat, msg)) return
-  end subroutine write_int_2d
-
-  !> Attach a scalar float64 attribute.
-  subroutine write_real_attribute(obj_id, name, value, stat, msg)
-    integer(hid_t), intent(in)      :: obj_id  !< group or dataset
-    character(len=*), intent(in)    :: name    !< attribute name
-    real(dp), intent(in)            :: value   !< value
-    integer, intent(out)            :: stat    !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg     !< error message when stat /= 0
+  !> Attach a scalar attribute: HDF5 type file_type on disk, memory_type in memory.
+  subroutine write_attribute(obj_id, name, file_type, memory_type, buffer, stat, msg)
+    integer(hid_t), intent(in)      :: obj_id       !< group or dataset
+    character(len=*), intent(in)    :: name         !< attribute name
+    integer(hid_t), intent(in)      :: file_type    !< e.g. H5T_IEEE_F64LE, a string type
+    integer(hid_t), intent(in)      :: memory_type  !< e.g. H5T_NATIVE_DOUBLE, the string type
+    type(c_ptr), intent(in)         :: buffer       !< address of the value
+    integer, intent(out)            :: stat         !< 0 ok, results_io_error
+    character(len=*), intent(inout) :: msg          !< error message when stat /= 0
     integer(hid_t) :: space_id, attr_id
-    integer(hsize_t), parameter :: scalar_dims(1) = [1_hsize_t]
     integer :: hdferr, ignore
     call h5screate_f(H5S_SCALAR_F, space_id, hdferr)
     if (failed(hdferr, 'results: cannot create a scalar dataspace', stat, msg)) return
-    call h5acreate_f(obj_id, name, H5T_IEEE_F64LE, space_id, attr_id, hdferr)
+    call h5acreate_f(obj_id, name, file_type, space_id, attr_id, hdferr)
     if (hdferr == 0) then
-      call h5awrite_f(attr_id, H5T_NATIVE_DOUBLE, value, scalar_dims, hdferr)
+      call h5awrite_f(attr_id, memory_type, buffer, hdferr)
       call h5aclose_f(attr_id, ignore)
     end if
     call h5sclose_f(space_id, ignore)
     if (failed(hdferr, 'results: cannot write attribute '//name, stat, msg)) return
-  end subroutine write_real_attribute
-
-  !> Attach a scalar int32 attribute.
-  subroutine write_int_attribute(obj_id, name, value, stat, msg)
-    integer(hid_t), intent(in)      :: obj_id  !< group or dataset
-    character(len=*), intent(in)    :: name    !< attribute name
-    integer, intent(in)             :: value   !< value
-    integer, intent(out)            :: stat    !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg     !< error message when stat /= 0
-    integer(hid_t) :: space_id, attr_id
-    integer(hsize_t), parameter :: scalar_dims(1) = [1_hsize_t]
-    integer :: hdferr, ignore
-    call h5screate_f(H5S_SCALAR_F, space_id, hdferr)
-    if (failed(hdferr, 'results: cannot create a scalar dataspace', stat, msg)) return
-    call h5acreate_f(obj_id, name, H5T_STD_I32LE, space_id, attr_id, hdferr)
-    if (hdferr == 0) then
-      call h5awrite_f(attr_id, H5T_NATIVE_INTEGER, value, scalar_dims, hdferr)
-      call h5aclose_f(attr_id, ignore)
-    end if
-    call h5sclose_f(space_id, ignore)
-    if (failed(hdferr, 'results: cannot write attribute '//name, stat, msg)) return
-  end subroutine write_int_attribute
+  end subroutine write_attribute
 
   !> Attach a fixed-length, null-padded string attribute (h5py reads it as bytes).
   subroutine write_string_attribute(obj_id, name, value, stat, msg)
-    integer(hid_t), intent(in)      :: obj_id  !< group or dataset
-    character(len=*), intent(in)    :: name    !< attribute name
-    character(len=*), intent(in)    :: value   !< non-empty text
-    integer, intent(out)            :: stat    !< 0 ok, results_io_error
-    character(len=*), intent(inout) :: msg     !< error message when stat /= 0
-    integer(hid_t) :: space_id, attr_id, type_id
-    integer(hsize_t), parameter :: scalar_dims(1) = [1_hsize_t]
+    integer(hid_t), intent(in)       :: obj_id  !< group or dataset
+    character(len=*), intent(in)     :: name    !< attribute name
+    character(len=*), intent(in), target :: value  !< non-empty text
+    integer, intent(out)             :: stat    !< 0 ok, results_io_error
+    character(len=*), intent(inout)  :: msg     !< error message when stat /= 0
+    integer(hid_t) :: type_id
     integer :: hdferr, ignore
     call h5tcopy_f(H5T_NATIVE_CHARACTER, type_id, hdferr)
     if (hdferr == 0) call h5tset_size_f(type_id, int(len(value), size_t), hdferr)
     if (hdferr == 0) call h5tset_strpad_f(type_id, H5T_STR_NULLPAD_F, hdferr)
     if (failed(hdferr, 'results: cannot make a string type', stat, msg)) return
-    call h5screate_f(H5S_SCALAR_F, space_id, hdferr)
-    if (hdferr == 0) then
-      call h5acreate_f(obj_id, name, type_id, space_id, attr_id, hdferr)
-      if (hdferr == 0) then
-        call h5awrite_f(attr_id, type_id, value, scalar_dims, hdferr)
-        call h5aclose_f(attr_id, ignore)
-      end if
-      call h5sclose_f(space_id, ignore)
-    end if
+    call write_attribute(obj_id, name, type_id, type_id, c_loc(value), stat, msg)
     call h5tclose_f(type_id, ignore)
-    if (failed(hdferr, 'results: cannot write attribute '//name, stat, msg)) return
   end subroutine write_string_attribute
 
   !> Read a scalar float64 attribute.

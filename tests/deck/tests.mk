@@ -5,6 +5,8 @@ DECK_TEST_OBJDIR := $(BUILD)/tests/deck
 DECK_TEST_MODDIR := $(DECK_TEST_OBJDIR)/mod
 DECK_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/model_types.f90 \
   $(TOP)/tests/deck/c_bridge_standin.f90 $(TOP)/api_f95/base/error_handling.f90 \
+  $(TOP)/api_f95/deck/deck_strings.f90 $(TOP)/api_f95/deck/deck_expression.f90 \
+  $(TOP)/api_f95/deck/deck_cards.f90 $(TOP)/api_f95/deck/deck_getters.f90 \
   $(TOP)/api_f95/deck/deck_reader.f90 $(TOP)/api_f95/model/boundary_geometry.f90 \
   $(TOP)/api_f95/model/geometry_check.f90 \
   $(TOP)/api_f95/deck/deck_model.f90 $(TOP)/tests/deck/deck_dump.f90
