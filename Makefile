@@ -1,7 +1,7 @@
 # pakfsi top-level Makefile: builds every folder into bin/ (programs) and build/<profile>/ (objects).
 #   make            build everything (installs missing Debian packages first)
 #   make run        build, then run the default scene (inputs/ctc_capillary.dat, or DECK=...)
-#   make test       build, then run the whole test suite (ends with "N passed, N failed")
+#   make test       build, then run the whole test suite (ends with "N passed, N failed, N skipped")
 #   make bench      build, then run the benchmarks (bench/)
 #   make debug      build with run-time checks (-fcheck=all -finit-real=snan -ffpe-trap=...)
 #                   into build/debug/bin; run the tests under it with  make test PROFILE=debug

@@ -12,10 +12,16 @@ Each test runs with cwd = PAKFSI_TMP (a fresh empty folder) and the environment
 A script may declare, in its first 20 lines,
   # pakfsi-test: timeout=N      (seconds; default --timeout, 600)
   # pakfsi-test: serial         (runs alone, after the parallel batch)
-Output: one line per test "PASS name (1.2 s)" / "FAIL name (exit 3, 4.5 s)", the last 40 lines of
-the log of every failure, and, alone on the last line, "N passed, N failed".
-Logs: <root>/build/<profile>/test-logs/<name>.log. Exit 0 if every test passed, 1 if any failed or
-if no test ran at all, 2 on a bad command line.
+  # pakfsi-test: may-skip       (a skip of this test is legitimate, also under CI)
+Skips: a test that cannot run here (a missing optional tool, another build profile's reference)
+exits with 77 (EXIT_SKIP, as automake's test driver) after printing why. It is reported
+"SKIP name (1.2 s): <last line of its log>" and counted apart. Under CI=true, a skip of a test
+that does not declare may-skip is a failure ("FAIL name (skipped, ...)"): CI has every tool.
+Output: one line per test "PASS name (1.2 s)" / "FAIL name (exit 3, 4.5 s)" / "SKIP ...", the
+last 40 lines of the log of every failure, and, alone on the last line,
+"N passed, N failed, N skipped".
+Logs: <root>/build/<profile>/test-logs/<name>.log. Exit 0 if no test failed (skips allowed), 1 if
+any failed or if no test ran at all, 2 on a bad command line.
 """
 
 import argparse
@@ -39,28 +45,40 @@ DIRECTIVE_LINES = 20          # how many leading lines may hold "# pakfsi-test:"
 LOG_TAIL_LINES = 40           # lines of a failing test's log that are printed
 KILL_GRACE_S = 5.0            # wait after SIGTERM before SIGKILL [s]
 DIRECTIVE_RE = re.compile(r"#\s*pakfsi-test:\s*(.*)$")
+EXIT_SKIP = 77                # exit code of a test that skipped (automake's convention)
+PASSED, FAILED, SKIPPED = "passed", "failed", "skipped"   # outcomes of one test run
 
 
 class TestCase:
     """One discovered test: its executable, display name and run settings."""
 
-    def __init__(self, path, name, timeout, serial):
-        self.path = path          # absolute path of the executable
-        self.name = name          # display name (path relative to the root)
+    def __init__(self, path, name, directives):
+        self.path = path                      # absolute path of the executable
+        self.name = name                      # display name (path relative to the root)
+        self.timeout = directives.timeout     # wall-clock limit [s]
+        self.serial = directives.serial       # True: must run alone
+        self.may_skip = directives.may_skip   # True: a skip is legitimate, also under CI
+
+
+class Directives:
+    """The '# pakfsi-test:' settings of one test."""
+
+    def __init__(self, timeout):
         self.timeout = timeout    # wall-clock limit [s]
-        self.serial = serial      # True: must run alone
+        self.serial = False       # runs alone
+        self.may_skip = False     # a skip is not a failure under CI
 
 
 def read_directives(path, default_timeout):
-    """Return (timeout [s], serial flag) from the '# pakfsi-test:' lines of a script.
+    """Return the Directives of the '# pakfsi-test:' lines of a script.
 
     path: test file; default_timeout: limit [s] when none is declared. Binary files (compiled
     tests) carry no directives and get the defaults."""
-    timeout, serial = default_timeout, False
+    found = Directives(default_timeout)
     try:
         with open(path, "rb") as handle:
             if handle.read(2) != b"#!":
-                return timeout, serial
+                return found
         with open(path, "r", encoding="utf-8", errors="replace") as handle:
             for _, line in zip(range(DIRECTIVE_LINES), handle):
                 match = DIRECTIVE_RE.search(line)
@@ -68,14 +86,16 @@ def read_directives(path, default_timeout):
                     continue
                 for word in match.group(1).replace(",", " ").split():
                     if word == "serial":
-                        serial = True
+                        found.serial = True
+                    elif word == "may-skip":
+                        found.may_skip = True
                     elif word.startswith("timeout="):
-                        timeout = float(word.split("=", 1)[1])
+                        found.timeout = float(word.split("=", 1)[1])
                     else:
                         print(f"*WARNING in read_directives: {path}: unknown directive {word!r}")
     except (OSError, ValueError) as err:
         print(f"*WARNING in read_directives: {path}: {err}")
-    return timeout, serial
+    return found
 
 
 def is_reference_folder(rel_parts):
@@ -109,8 +129,8 @@ def discover_script_tests(root, default_timeout):
                         print(f"*WARNING in discover_script_tests: {path} has a shebang but "
                               "no execute bit: not run")
                 continue
-            timeout, serial = read_directives(path, default_timeout)
-            found.append(TestCase(path, os.path.relpath(path, root), timeout, serial))
+            found.append(TestCase(path, os.path.relpath(path, root),
+                                  read_directives(path, default_timeout)))
     return found
 
 
@@ -123,8 +143,8 @@ def discover_compiled_tests(root, build_dir, default_timeout):
     for fname in sorted(os.listdir(test_bin)):
         path = os.path.join(test_bin, fname)
         if fname.startswith("test_") and is_executable_file(path):
-            timeout, serial = read_directives(path, default_timeout)
-            found.append(TestCase(path, os.path.relpath(path, root), timeout, serial))
+            found.append(TestCase(path, os.path.relpath(path, root),
+                                  read_directives(path, default_timeout)))
     return found
 
 
@@ -191,7 +211,7 @@ def kill_process_group(proc):
 
 
 def run_one(test, root, build_dir, profile, log_dir, tmp_root):
-    """Run one test; return (passed, status text, elapsed [s], log path)."""
+    """Run one test; return (outcome PASSED/FAILED/SKIPPED, status text, elapsed [s], log path)."""
     tag = safe_name(test.name)
     log_path = os.path.join(log_dir, tag + ".log")
     tmp_dir = os.path.join(tmp_root, tag)
@@ -206,7 +226,7 @@ def run_one(test, root, build_dir, profile, log_dir, tmp_root):
                                     start_new_session=True)
         except OSError as err:
             log.write(f"*ERROR in run_one: cannot start {test.path}: {err}\n".encode())
-            return False, "cannot start", time.monotonic() - start, log_path
+            return FAILED, "cannot start", time.monotonic() - start, log_path
         try:
             code = proc.wait(timeout=test.timeout * timeout_factor(profile))
         except subprocess.TimeoutExpired:
@@ -214,16 +234,29 @@ def run_one(test, root, build_dir, profile, log_dir, tmp_root):
             elapsed = time.monotonic() - start
             log.write(f"\n*ERROR in run_one: timeout after "
                       f"{test.timeout * timeout_factor(profile):g} s\n".encode())
-            return False, f"timeout {test.timeout:g} s", elapsed, log_path
+            return FAILED, f"timeout {test.timeout:g} s", elapsed, log_path
         # Stray children of a finished test (e.g. a leftover mpirun) are stopped too.
         kill_process_group(proc)
     elapsed = time.monotonic() - start
-    if code == 0:
+    if code in (0, EXIT_SKIP):
         shutil.rmtree(tmp_dir, ignore_errors=True)
-        return True, "ok", elapsed, log_path
+        return (PASSED, "ok", elapsed, log_path) if code == 0 else \
+            (SKIPPED, "skipped", elapsed, log_path)
     if code < 0:
-        return False, f"signal {-code}", elapsed, log_path
-    return False, f"exit {code}", elapsed, log_path
+        return FAILED, f"signal {-code}", elapsed, log_path
+    return FAILED, f"exit {code}", elapsed, log_path
+
+
+def skip_reason(log_path):
+    """The last non-blank line of a skipped test's log (where it says why it skipped)."""
+    lines = [line.strip() for line in log_tail(log_path, LOG_TAIL_LINES).splitlines()]
+    lines = [line for line in lines if line]
+    return lines[-1] if lines else "(no reason printed)"
+
+
+def ci_run():
+    """True when the environment says this is a CI run (CI=true, as CI services set it)."""
+    return os.environ.get("CI", "").strip().lower() == "true"
 
 
 def log_tail(log_path, nlines):
@@ -239,19 +272,27 @@ def log_tail(log_path, nlines):
 class Reporter:
     """Prints results as they come in (one lock, so parallel reports do not interleave)."""
 
-    def __init__(self):
+    def __init__(self, skips_fail):
         self.lock = threading.Lock()
+        self.skips_fail = skips_fail   # True (CI): a skip without may-skip is a failure
         self.passed = 0
+        self.skipped = 0
         self.failed = []
 
     def report(self, test, result):
-        """Print the PASS/FAIL line of one test (and its log tail on failure)."""
-        passed, status, elapsed, log_path = result
+        """Print the PASS/SKIP/FAIL line of one test (and its log tail on failure)."""
+        outcome, status, elapsed, log_path = result
         with self.lock:
-            if passed:
+            if outcome == PASSED:
                 self.passed += 1
                 print(f"PASS {test.name} ({elapsed:.1f} s)", flush=True)
                 return
+            if outcome == SKIPPED and (test.may_skip or not self.skips_fail):
+                self.skipped += 1
+                print(f"SKIP {test.name} ({elapsed:.1f} s): {skip_reason(log_path)}", flush=True)
+                return
+            if outcome == SKIPPED:
+                status = "skipped under CI=true without '# pakfsi-test: may-skip'"
             self.failed.append(test.name)
             print(f"FAIL {test.name} ({status}, {elapsed:.1f} s)", flush=True)
             print(f"---- last {LOG_TAIL_LINES} lines of {log_path}")
@@ -260,13 +301,14 @@ class Reporter:
 
 
 def run_all(tests, jobs, root, build_dir, profile):
-    """Run the parallel tests (up to jobs at a time), then the serial ones alone; return Reporter."""
+    """Run the parallel tests (up to jobs at a time), then the serial ones alone; return the
+    Reporter."""
     log_dir = os.path.join(build_dir, "test-logs")
     os.makedirs(log_dir, exist_ok=True)
     os.makedirs(os.path.join(build_dir, "test-tmp"), exist_ok=True)
     # One scratch root per runner, so two runners at once never share (or delete) a test folder.
     tmp_root = tempfile.mkdtemp(prefix="run-", dir=os.path.join(build_dir, "test-tmp"))
-    reporter = Reporter()
+    reporter = Reporter(skips_fail=ci_run())
     parallel = [t for t in tests if not t.serial]
     serial = [t for t in tests if t.serial]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
@@ -307,19 +349,25 @@ def main(argv):
         tests = [t for t in tests if any(s in t.name for s in args.select)]
     if args.list:
         for test in tests:
-            flags = (" [serial]" if test.serial else "") + f" [timeout {test.timeout:g} s]"
+            flags = ((" [serial]" if test.serial else "") + (" [may-skip]" if test.may_skip else "")
+                     + f" [timeout {test.timeout:g} s]")
             print(test.name + flags)
         return 0
     if not tests:
         print("*ERROR in run_tests: no test ran (none found"
               + (f" matching {args.select}" if args.select else "") + ")")
-        print("0 passed, 0 failed")
+        print(summary_line(0, 0, 0))
         return 1
     reporter = run_all(tests, args.jobs, root, build_dir, args.profile)
     if reporter.failed:
         print("failed: " + " ".join(sorted(reporter.failed)))
-    print(f"{reporter.passed} passed, {len(reporter.failed)} failed", flush=True)
+    print(summary_line(reporter.passed, len(reporter.failed), reporter.skipped), flush=True)
     return 1 if reporter.failed else 0
+
+
+def summary_line(passed, failed, skipped):
+    """The runner's closing line: "N passed, N failed, N skipped"."""
+    return f"{passed} passed, {failed} failed, {skipped} skipped"
 
 
 if __name__ == "__main__":

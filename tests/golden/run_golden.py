@@ -11,7 +11,7 @@ A case folder holds
                     every key but "cmd_args" and "profiles" names an output file to
                     compare (see scripts/numdiff.py for the meaning of the entries);
                     "profiles": ["release"] limits the comparison to those build profiles
-                    (other profiles skip the case: FSI meshes follow the round-off)
+                    (other profiles skip the case, exit 77: FSI meshes follow the round-off)
 The case runs as   $PAKFSI_BIN/pakfsi CASE_DIR/deck.dat --out OUT [cmd_args...]   (cwd CASE_DIR);
 the environment variable PAKFSI_GOLDEN_CMD (a shell-quoted command) replaces the program, for
 tests of this driver. OUT is a fresh folder under --out (default $PAKFSI_TMP, else a temporary
@@ -19,7 +19,8 @@ folder). Each listed file of OUT is compared with reference/<file> by numdiff.
 --update (re)writes reference/ from the run instead of comparing: only for a deliberate
 regeneration, committed on its own with the reason.
 Exit 0 when every case passes (or was updated), 1 when a case fails (run failed, file missing,
-numbers out of tolerance), 2 on a bad case folder or command line.
+numbers out of tolerance), 2 on a bad case folder or command line, 77 (the test runner's skip)
+when no case failed but at least one was skipped; so the worst outcome wins: 2, 1, 77, 0.
 """
 
 import argparse
@@ -43,7 +44,8 @@ CMD_ARGS_KEY = "cmd_args"
 PROFILES_KEY = "profiles"   # optional: the build profiles whose round-off the reference is of
 DEFAULT_TIMEOUT_S = 600.0
 LOG_TAIL_LINES = 40
-EXIT_PASS, EXIT_FAIL, EXIT_BAD_CASE = 0, 1, 2
+EXIT_PASS, EXIT_FAIL, EXIT_BAD_CASE, EXIT_SKIP = 0, 1, 2, 77
+EXIT_CODES_BEST_FIRST = (EXIT_PASS, EXIT_SKIP, EXIT_FAIL, EXIT_BAD_CASE)
 
 
 class BadCase(Exception):
@@ -165,7 +167,7 @@ def golden_case(case_dir, update, out_root, timeout):
         # mesh generator other input bits, hence another mesh; the reference is of its profile.
         print(f"run_golden: SKIP {case_dir}: reference made with the {', '.join(profiles)} "
               f"build, this is {profile}")
-        return EXIT_PASS
+        return EXIT_SKIP
     out_dir = tempfile.mkdtemp(prefix=os.path.basename(os.path.abspath(case_dir)) + "-",
                                dir=out_root)
     ok, why = run_case(case_dir, deck, cmd_args, out_dir, timeout)
@@ -190,7 +192,7 @@ def main(argv):
     if args.out:
         os.makedirs(args.out, exist_ok=True)
     codes = [golden_case(case, args.update, args.out, args.timeout) for case in args.cases]
-    return max(codes)
+    return max(codes, key=EXIT_CODES_BEST_FIRST.index)
 
 
 if __name__ == "__main__":

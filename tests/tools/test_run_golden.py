@@ -7,7 +7,9 @@ summary.json and history.csv into --out, recording the extra command-line argume
 Checks: --update writes reference/; a rerun passes; a drag change inside the tolerance
 (rtol 1e-3 of |5.57|) passes and outside fails with the worst entry printed; a failing run, a
 missing output file and a case folder without deck.dat are reported with exit 1, 1 and 2; the
-cmd_args of tolerances.json reach the program.
+cmd_args of tolerances.json reach the program; a case limited to another build profile
+("profiles") is skipped with exit 77 (the test runner's skip), and over several cases the worst
+outcome wins (a pass and a skip: 77; a failure and a skip: 1; a bad case and a skip: 2).
 """
 
 import json
@@ -103,9 +105,24 @@ def main():
     case("failing run fails", case_dir, [], 1, ["run exited with 3", "asked to fail"])
     write(deck, "drag = 5.57\nskip_csv = 1\n")
     case("missing output file fails", case_dir, [], 1, ["OUT file missing"])
+    skip_case = os.path.join(TMP, "case_other_profile")
+    os.makedirs(skip_case)
+    write(os.path.join(skip_case, "deck.dat"), "drag = 5.57\n")
+    write(os.path.join(skip_case, "tolerances.json"), json.dumps({
+        "summary.json": {"rtol": 1e-3, "atol": 0.0}, "profiles": ["no_such_profile"]}))
+    case("a case of another build profile skips", skip_case, [], 77,
+         ["run_golden: SKIP", "reference made with the no_such_profile build"])
+    write(deck, "drag = 5.57\n")
+    case("a pass and a skip: the skip wins", case_dir, [skip_case], 77,
+         ["run_golden: PASS", "run_golden: SKIP"])
+    write(deck, "drag = 5.58\n")
+    case("a failure and a skip: the failure wins", case_dir, [skip_case], 1,
+         ["run_golden: FAIL", "run_golden: SKIP"])
     empty_case = os.path.join(TMP, "case_empty")
     os.makedirs(empty_case)
     case("case folder without deck.dat", empty_case, [], 2, ["no deck.dat"])
+    case("a bad case and a skip: the bad case wins", empty_case, [skip_case], 2,
+         ["no deck.dat", "run_golden: SKIP"])
     print(f"{len(failures)} case(s) failed: {failures}" if failures else "all cases passed")
     return 1 if failures else 0
 

@@ -5,13 +5,20 @@
 Tree: tests/a/test_pass.sh (checks its environment), tests/a/test_fail.sh (exit 3),
 tests/a/test_slow.sh (timeout=1 declared, sleeps 30 s in a child), tests/a/test_serial.sh
 (serial), tests/a/test_noexec.sh (no execute bit: not run), tests/golden/c/reference/test_ref.sh
-(inside a reference folder: not run), build/release/tests/test_compiled (a "compiled" test).
-Expected: last line "3 passed, 2 failed", exit 1, "FAIL a/test_fail.sh (exit 3", the timeout
-reported, the failing log's tail printed, the slow test's child killed, logs kept; -k selects;
-no matching test -> exit 1 and "no test ran"; --list marks the serial test.
+(inside a reference folder: not run), build/release/tests/test_compiled (a "compiled" test),
+tests/a/test_skip.sh (prints why, exits 77) and tests/a/test_mayskip.sh (the same, declaring
+may-skip).
+Expected (the runner's documented behaviour, tests/run_tests.py): last line
+"3 passed, 2 failed, 2 skipped" (and it parses as "N passed, N failed" + ", N skipped"), exit 1,
+"FAIL a/test_fail.sh (exit 3", the timeout reported, the failing log's tail printed, the slow
+test's child killed, a log per test kept, "SKIP tests/a/test_skip.sh (...): <its reason>";
+skips alone: exit 0; under CI=true the skip without may-skip is a failure naming may-skip (exit
+1, "0 passed, 1 failed, 1 skipped") and the may-skip one stays a skip; -k selects; no matching
+test -> exit 1 and "no test ran"; --list marks the serial and the may-skip tests.
 """
 
 import os
+import re
 import subprocess
 import sys
 import time
@@ -43,7 +50,11 @@ echo "environment ok"
     "tests/a/test_noexec.sh": "#!/bin/sh\nexit 1\n",
     "tests/golden/c/reference/test_ref.sh": "#!/bin/sh\nexit 1\n",
     "build/release/tests/test_compiled": "#!/bin/sh\necho compiled ok\n",
+    "tests/a/test_skip.sh": "#!/bin/sh\necho 'skip: the frobnicator is not installed'\nexit 77\n",
+    "tests/a/test_mayskip.sh": "#!/bin/sh\n# pakfsi-test: may-skip\n"
+                               "echo 'skip: reference of another profile'\nexit 77\n",
 }
+SUMMARY_RE = re.compile(r"^(\d+) passed, (\d+) failed, (\d+) skipped$")
 NOT_EXECUTABLE = {"tests/a/test_noexec.sh"}
 
 
@@ -57,11 +68,15 @@ def build_tree():
         os.chmod(path, 0o644 if rel in NOT_EXECUTABLE else 0o755)
 
 
-def runner(*args):
-    """Run the runner on the tree; return (exit code, output, elapsed s)."""
+def runner(*args, ci=False):
+    """Run the runner on the tree (CI=true in its environment if ci, else no CI variable);
+    return (exit code, output, elapsed s)."""
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    if ci:
+        env["CI"] = "true"
     start = time.monotonic()
     proc = subprocess.run([sys.executable, RUNNER, "--root", TREE, *args], capture_output=True,
-                          text=True, check=False)
+                          text=True, check=False, env=env)
     return proc.returncode, proc.stdout + proc.stderr, time.monotonic() - start
 
 
@@ -94,7 +109,17 @@ def main():
     code, out, elapsed = runner("--jobs", "2")
     print("     | " + out.strip().replace("\n", "\n     | "))
     lines = out.strip().splitlines()
-    check("summary line", lines[-1] == "3 passed, 2 failed", "'3 passed, 2 failed'", repr(lines[-1]))
+    check("summary line", lines[-1] == "3 passed, 2 failed, 2 skipped",
+          "'3 passed, 2 failed, 2 skipped'", repr(lines[-1]))
+    match = SUMMARY_RE.match(lines[-1])
+    check("summary parses as 'N passed, N failed' + ', N skipped'",
+          match is not None and match.groups() == ("3", "2", "2"), "(3, 2, 2)",
+          match.groups() if match else "no match")
+    check("skip line with the test's reason",
+          "SKIP tests/a/test_skip.sh (" in out
+          and "): skip: the frobnicator is not installed" in out,
+          "'SKIP tests/a/test_skip.sh (...): skip: the frobnicator is not installed'",
+          "present" if "SKIP tests/a/test_skip.sh" in out else "absent")
     check("exit code with failures", code == 1, 1, code)
     check("failing test line", "FAIL tests/a/test_fail.sh (exit 3," in out,
           "'FAIL tests/a/test_fail.sh (exit 3, ...'", "present" if "exit 3," in out else "absent")
@@ -118,20 +143,34 @@ def main():
               not in out and "reference/test_ref" not in out, "absent", "absent")
     log_dir = os.path.join(TREE, "build", "release", "test-logs")
     logs = sorted(os.listdir(log_dir)) if os.path.isdir(log_dir) else []
-    check("one log per test kept", len(logs) == 5, 5, logs)
+    check("one log per test kept", len(logs) == 7, 7, logs)
+
+    code, out, _ = runner("-k", "skip")
+    last = out.strip().splitlines()[-1]
+    check("skips alone pass the run", code == 0 and last == "0 passed, 0 failed, 2 skipped",
+          "exit 0, '0 passed, 0 failed, 2 skipped'", f"exit {code}, {last!r}")
+    code, out, _ = runner("-k", "skip", ci=True)
+    last = out.strip().splitlines()[-1]
+    check("CI=true: a skip without may-skip fails, the may-skip one stays a skip",
+          code == 1 and last == "0 passed, 1 failed, 1 skipped"
+          and "FAIL tests/a/test_skip.sh (skipped under CI=true without '# pakfsi-test: may-skip'"
+          in out and "SKIP tests/a/test_mayskip.sh (" in out,
+          "exit 1, '0 passed, 1 failed, 1 skipped', FAIL test_skip.sh naming may-skip, "
+          "SKIP test_mayskip.sh", f"exit {code}, {last!r}")
 
     code, out, _ = runner("-k", "test_pass")
     last = out.strip().splitlines()[-1]
-    check("-k test_pass", code == 0 and last == "1 passed, 0 failed",
-          "exit 0, '1 passed, 0 failed'", f"exit {code}, {last!r}")
+    check("-k test_pass", code == 0 and last == "1 passed, 0 failed, 0 skipped",
+          "exit 0, '1 passed, 0 failed, 0 skipped'", f"exit {code}, {last!r}")
     code, out, _ = runner("-k", "no_such_test")
     check("-k with no match", code == 1 and "no test ran" in out and
-          out.strip().splitlines()[-1] == "0 passed, 0 failed",
-          "exit 1, 'no test ran', '0 passed, 0 failed'", f"exit {code}, {out.strip()!r}")
+          out.strip().splitlines()[-1] == "0 passed, 0 failed, 0 skipped",
+          "exit 1, 'no test ran', '0 passed, 0 failed, 0 skipped'", f"exit {code}, {out.strip()!r}")
     code, out, _ = runner("--list")
     check("--list", code == 0 and "tests/a/test_serial.sh [serial]" in out
-          and "tests/a/test_slow.sh [timeout 1 s]" in out and out.count("[timeout") == 5,
-          "exit 0, 5 tests, serial and timeout marked", f"exit {code}, {out.strip()!r}")
+          and "tests/a/test_slow.sh [timeout 1 s]" in out and out.count("[timeout") == 7
+          and "tests/a/test_mayskip.sh [may-skip]" in out and out.count("[may-skip]") == 1,
+          "exit 0, 7 tests, serial, may-skip and timeout marked", f"exit {code}, {out.strip()!r}")
     print(f"{len(failures)} check(s) failed" if failures else "all checks passed")
     return 1 if failures else 0
 
