@@ -13,6 +13,7 @@
 !>   call csv_close(hist, stat, msg)
 module csv_writer
   use pakfsi_kinds, only: dp
+  use output_status, only: set_error, int_text
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite, ieee_is_nan
   implicit none
   private
@@ -312,15 +313,6 @@ contains
     cf%n_nonfinite = cf%n_nonfinite + 1
   end function value_text
 
-  !> Text of an integer without blanks.
-  function int_text(value) result(text)
-    integer, intent(in) :: value          !< value
-    character(len=:), allocatable :: text !< e.g. "7"
-    character(len=24) :: buffer
-    write (buffer, '(i0)') value
-    text = trim(buffer)
-  end function int_text
-
   !> Turn an iostat into stat/msg.
   subroutine check_io(ios, where, path, stat, msg)
     integer, intent(in)             :: ios    !< iostat of the last I/O statement
@@ -332,14 +324,4 @@ contains
     if (ios /= 0) call set_error(stat, msg, csv_io_error, where//': I/O error on '//path// &
                                  ' (iostat '//int_text(ios)//')')
   end subroutine check_io
-
-  !> Set stat to code and msg to text.
-  subroutine set_error(stat, msg, code, text)
-    integer, intent(out)            :: stat  !< status returned to the caller
-    character(len=*), intent(inout) :: msg   !< message returned to the caller (truncated to len)
-    integer, intent(in)             :: code  !< csv_bad_input or csv_io_error
-    character(len=*), intent(in)    :: text  !< message
-    stat = code
-    msg = text
-  end subroutine set_error
 end module csv_writer

@@ -16,6 +16,7 @@
 !>   if (json_nonfinite_count(doc) > 0) ...                 ! a null was written
 module json_writer
   use pakfsi_kinds, only: dp
+  use output_status, only: set_error, int_text
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite, ieee_is_nan
   implicit none
   private
@@ -285,15 +286,6 @@ contains
     text = trim(adjustl(buffer))
   end function real_text
 
-  !> Text of an integer without blanks.
-  function int_text(value) result(text)
-    integer, intent(in) :: value          !< value to print
-    character(len=:), allocatable :: text !< e.g. "42"
-    character(len=24) :: buffer
-    write (buffer, '(i0)') value
-    text = trim(buffer)
-  end function int_text
-
   !> The text in double quotes with ", \ and control characters escaped (JSON rules).
   function quoted(raw) result(text)
     character(len=*), intent(in) :: raw   !< unescaped text
@@ -343,14 +335,4 @@ contains
     if (ios /= 0) call set_error(stat, msg, json_io_error, where//': write failed on '// &
                                  doc%path//tmp_suffix//' (iostat '//int_text(ios)//')')
   end subroutine check_io
-
-  !> Set stat to code and msg to text.
-  subroutine set_error(stat, msg, code, text)
-    integer, intent(out)            :: stat  !< status returned to the caller
-    character(len=*), intent(inout) :: msg   !< message returned to the caller (truncated to len)
-    integer, intent(in)             :: code  !< json_bad_input or json_io_error
-    character(len=*), intent(in)    :: text  !< message
-    stat = code
-    msg = text
-  end subroutine set_error
 end module json_writer

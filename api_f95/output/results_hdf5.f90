@@ -21,6 +21,7 @@
 !>   at the end:      results_close(rf, ...)
 module results_hdf5
   use pakfsi_kinds, only: dp
+  use output_status, only: set_error, int_text
   use hdf5
   use, intrinsic :: iso_c_binding, only: c_ptr, c_loc
   implicit none
@@ -882,23 +883,4 @@ contains
     write (buffer, real_format) value
     text = trim(adjustl(buffer))
   end function real_text
-
-  !> Text of an integer without blanks.
-  function int_text(value) result(text)
-    integer, intent(in) :: value             !< value
-    character(len=:), allocatable :: text    !< e.g. "12"
-    character(len=24) :: buffer
-    write (buffer, '(i0)') value
-    text = trim(buffer)
-  end function int_text
-
-  !> Set stat to code and msg to text.
-  subroutine set_error(stat, msg, code, text)
-    integer, intent(inout)          :: stat  !< status returned to the caller
-    character(len=*), intent(inout) :: msg   !< message returned to the caller (truncated to len)
-    integer, intent(in)             :: code  !< results_bad_input or results_io_error
-    character(len=*), intent(in)    :: text  !< message
-    stat = code
-    msg = text
-  end subroutine set_error
 end module results_hdf5
