@@ -20,7 +20,7 @@ Checks, each for both openings (reference: results.h5, whose layout docs/outputs
     component (vtkDataArray.GetRange) is the datasets' min and max (exact).
 Skips (exit 77) when pvbatch is not installed (Debian packages paraview and python3-paraview,
 installed by scripts/install_deps.sh).
-Run time: about 15 s (the scene's run about 9 s, each pvbatch reading about 3 s).
+Run time: 15-30 s on a shared 2-core machine (the scene's run about 9 s, then two pvbatch readings).
 """
 import os
 import shutil
