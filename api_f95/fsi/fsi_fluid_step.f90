@@ -1,0 +1,157 @@
+!> Purpose: the fluid side of an FSI step on the step's mesh: its initial state (the old fields
+!> carried over, the interface moving with the solids), its time data and prescribed values,
+!> the interface dofs shared with the solids, the coupled system's pattern; and what is kept
+!> for the next step's transfer.
+module fsi_fluid_step
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, geom_axisymmetric
+  use mesh_types, only: quad_mesh
+  use mesh_motion, only: mesh_velocity
+  use fsi_interface, only: interface_map
+  use fsi_problem, only: fsi_state, fsi_combine_pattern
+  use fsi_step_types, only: fsi_step_state, solid_position
+  use interface_pressure, only: bind_interface_edges
+  use fluid_problem, only: fluid_setup
+  use fluid_dofs, only: apply_dirichlet
+  use solid_problem, only: solid_share_equations, body_ids
+  use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
+  use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
+  use run_timers, only: phase_times, wall_time
+  implicit none
+  private
+  public :: set_up_coupled_system, initial_fluid_state, start_fluid_step, &
+       set_interface_velocity, keep_for_transfer
+
+contains
+
+  !> Number the step's coupled system (monolithic): the fluid on st%q with its initial state
+  !> and the values prescribed at the step's end, the solid contour nodes on the fluid's
+  !> interface equations, the interface pressure edges bound, the combined pattern.
+  subroutine set_up_coupled_system(m, c, st, times)
+    type(model), intent(in)          :: m      !< the model
+    type(fsi_state), intent(inout)   :: c      !< the coupled system, numbered
+    type(fsi_step_state), intent(in) :: st     !< the step (mesh, old fields, clock)
+    type(phase_times), intent(inout) :: times  !< numbering (and transfer) time added
+    real(dp) :: t0
+    t0 = wall_time()
+    call fluid_setup(c%f, m, st%q)
+    call initial_fluid_state(m, c, st, times)
+    call start_fluid_step(m, c, st%q, st%clock%t + st%clock%dt, st%clock%dt)
+    call share_interface(c, st%map)
+    call bind_interface_edges(c%s, c%f%d, st%map, st%q, m%time%follower_pressure, &
+         m%fluid%geometry == geom_axisymmetric, c%edges)
+    call fsi_combine_pattern(c)
+    times%numbering = times%numbering + wall_time() - t0
+  end subroutine set_up_coupled_system
+
+  !> The fluid state on the step's mesh: the initial velocity at the first step; on a new mesh
+  !> the old fields carried over (nodes the old mesh does not cover, where a solid was, take the
+  !> solid's velocity there and the nearest pressure); on a moved mesh (no remesh) the old
+  !> nodal values as they are, with the mesh velocity w = (x - x_old)/dt (ALE). Interface
+  !> nodes take the solid velocity.
+  subroutine initial_fluid_state(m, c, st, times)
+    type(model), intent(in)          :: m      !< the model
+    type(fsi_state), intent(inout)   :: c      !< the coupled system (fluid state set)
+    type(fsi_step_state), intent(in) :: st     !< the step (mesh, old fields, clock)
+    type(phase_times), intent(inout) :: times  !< transfer time added
+    type(transfer_report) :: rep
+    logical, allocatable :: found(:)
+    real(dp) :: t0
+    t0 = wall_time()
+    if (.not. allocated(st%u_old)) then
+       c%f%u(1, :) = m%initial_velocity(1)
+       c%f%u(2, :) = m%initial_velocity(2)
+       c%f%u(3, :) = 0.0_dp
+    else if (.not. st%remeshed) then
+       c%f%u = st%u_old
+       call mesh_velocity(st%q_old%x, st%q%x, st%clock%dt, c%f%wmesh)
+    else
+       allocate (found(st%q%nnode))
+       call transfer_fields(st%q_old, st%u_old, st%q, c%f%u, found, rep)
+       if (rep%unresolved > 0) then
+          call fill_from_nearest(st%q%x, c%f%u, found)
+          call velocity_from_solids(c, st%q, st%x_prev)
+       end if
+    end if
+    call set_interface_velocity(c, st%map)
+    times%transfer = times%transfer + wall_time() - t0
+  end subroutine initial_fluid_state
+
+  !> The fluid velocity at the interface nodes = the solid velocity at the start of the step.
+  subroutine set_interface_velocity(c, map)
+    type(fsi_state), intent(inout)  :: c    !< the coupled system
+    type(interface_map), intent(in) :: map  !< the interface
+    integer :: b, k
+    do b = 1, size(c%s%bodies)
+       do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
+          c%f%u(1:2, map%fluid_node(k, b)) = c%s%bodies(b)%v(:, c%s%bodies(b)%mesh%contour(k))
+       end do
+    end do
+  end subroutine set_interface_velocity
+
+  !> Time data of the fluid step and its prescribed values at t.
+  subroutine start_fluid_step(m, c, q, t, dt)
+    type(model), intent(in)        :: m      !< the model whose conditions apply
+    type(fsi_state), intent(inout) :: c      !< the coupled system
+    type(quad_mesh), intent(in)    :: q      !< the fluid mesh
+    real(dp), intent(in)           :: t, dt  !< end of the step and step [s]
+    c%f%uold = c%f%u
+    c%f%dt = dt
+    c%f%t = t
+    c%f%steady = .false.
+    call apply_dirichlet(m, q, c%f%d, t, .false., c%f%u)
+  end subroutine start_fluid_step
+
+  !> Give fluid nodes that lie inside a solid's previous position that solid's velocity there.
+  subroutine velocity_from_solids(c, q, x_prev)
+    type(fsi_state), intent(inout)   :: c               !< the coupled system
+    type(quad_mesh), intent(in)      :: q               !< the new fluid mesh
+    type(solid_position), intent(in) :: x_prev(:)       !< solid node positions of the old mesh
+    type(quad_mesh) :: sq
+    type(bucket_grid) :: grid
+    real(dp) :: xi(2)
+    integer :: b, i, e
+    do b = 1, size(c%s%bodies)
+       sq%nnode = c%s%bodies(b)%mesh%nnode
+       sq%nelem = c%s%bodies(b)%mesh%nelem
+       sq%x = x_prev(b)%x
+       sq%conn = c%s%bodies(b)%mesh%conn
+       call build_bucket_grid(sq, grid)
+       do i = 1, q%nnode
+          call locate_point(sq, grid, q%x(:, i), e, xi)
+          if (e > 0) c%f%u(1:2, i) = interpolate_nodal(sq, e, xi, c%s%bodies(b)%v)
+       end do
+    end do
+  end subroutine velocity_from_solids
+
+  !> Give the solid contour nodes the fluid's velocity equation ids and renumber the solids.
+  subroutine share_interface(c, map)
+    type(fsi_state), intent(inout)  :: c    !< the coupled system
+    type(interface_map), intent(in) :: map  !< the interface
+    type(body_ids), allocatable :: shared(:)
+    integer :: b, k
+    allocate (shared(size(c%s%bodies)))
+    do b = 1, size(c%s%bodies)
+       allocate (shared(b)%id(2, c%s%bodies(b)%mesh%nnode))
+       shared(b)%id = 0
+       do k = 1, map%ncontour(b)
+          if (map%fluid_node(k, b) == 0) cycle
+          shared(b)%id(:, c%s%bodies(b)%mesh%contour(k)) = c%f%d%id(1:2, map%fluid_node(k, b))
+       end do
+    end do
+    call solid_share_equations(c%s, c%f%d%neq, shared)
+  end subroutine share_interface
+
+  !> Keep the step's fluid mesh, its state and the solid node positions for the next transfer.
+  subroutine keep_for_transfer(c, st)
+    type(fsi_state), intent(in)         :: c   !< the coupled system after the step
+    type(fsi_step_state), intent(inout) :: st  !< q_old, u_old, x_prev set
+    integer :: b
+    st%q_old = st%q
+    st%u_old = c%f%u
+    do b = 1, size(c%s%bodies)
+       st%x_prev(b)%x = c%s%bodies(b)%mesh%x0 + c%s%bodies(b)%u_t
+    end do
+  end subroutine keep_for_transfer
+end module fsi_fluid_step
