@@ -1,6 +1,7 @@
 # pakfsi top-level Makefile: builds every folder into bin/ (programs) and build/<profile>/ (objects).
 #   make            build everything (installs missing Debian packages first)
-#   make run        build, then run the default scene (inputs/ctc_capillary.dat, or DECK=...)
+#   make run        build, then run the default scene (inputs/ctc_capillary.dat, or DEFAULT_DECK=...)
+#                   and print its summary and a picture of the final state (scripts/scene_report)
 #   make test       build, then run the whole test suite (ends with "N passed, N failed")
 #   make bench      build, then run the benchmarks (bench/)
 #   make debug      build with run-time checks (-fcheck=all -finit-real=snan -ffpe-trap=...)
@@ -32,9 +33,14 @@ api_f95: pak_f77 cpp_assembly
 tests: api_f95 triangle_quad
 	@$(MAKE) --no-print-directory -C $@ PROFILE=$(PROFILE)
 
+# The run, then its account (scripts/scene_report: outcome, deformation, volume, wall time, a PNG
+# of the final state), also after a failed run that wrote its summary; the exit code is pakfsi's.
 run: all
 	@mkdir -p $(dir $(RUN_OUT))
-	$(BIN)/pakfsi $(DEFAULT_DECK) --out $(RUN_OUT)
+	$(BIN)/pakfsi $(DEFAULT_DECK) --out $(RUN_OUT); rc=$$?; \
+	  if [ -f $(RUN_OUT)/summary.json ]; then \
+	    scripts/scene_report $(RUN_OUT) --deck $(DEFAULT_DECK) || [ $$rc -ne 0 ] || rc=1; fi; \
+	  exit $$rc
 
 test: all
 	@/usr/bin/python3 tests/run_tests.py --profile $(PROFILE)
