@@ -19,8 +19,8 @@ module fsi_fluid_step
   use run_timers, only: phase_times, wall_time
   implicit none
   private
-  public :: set_up_coupled_system, initial_fluid_state, start_fluid_step, &
-       set_interface_velocity, keep_for_transfer
+  public :: set_up_coupled_system, start_fluid_on_step_mesh, set_interface_velocity, &
+       keep_for_transfer
 
 contains
 
@@ -34,15 +34,27 @@ contains
     type(phase_times), intent(inout) :: times  !< numbering (and transfer) time added
     real(dp) :: t0
     t0 = wall_time()
-    call fluid_setup(c%f, m, st%q)
-    call initial_fluid_state(m, c, st, times)
-    call start_fluid_step(m, c, st%q, st%clock%t + st%clock%dt, st%clock%dt)
+    call start_fluid_on_step_mesh(m, m, c, st, times)
     call share_interface(c, st%map)
     call bind_interface_edges(c%s, c%f%d, st%map, st%q, m%time%follower_pressure, &
          m%fluid%geometry == geom_axisymmetric, c%edges)
     call fsi_combine_pattern(c)
     times%numbering = times%numbering + wall_time() - t0
   end subroutine set_up_coupled_system
+
+  !> The fluid of the step on st%q: numbered with the conditions of model m_bc, its initial
+  !> state (initial_fluid_state), its time data and the values prescribed at the step's end.
+  subroutine start_fluid_on_step_mesh(m, m_bc, c, st, times)
+    type(model), intent(in)          :: m      !< the model
+    type(model), intent(in)          :: m_bc   !< the model whose conditions apply (m, or the
+                                               !< partitioned variant's m with walls)
+    type(fsi_state), intent(inout)   :: c      !< the coupled system (fluid set up)
+    type(fsi_step_state), intent(in) :: st     !< the step (mesh, old fields, clock)
+    type(phase_times), intent(inout) :: times  !< transfer time added
+    call fluid_setup(c%f, m_bc, st%q)
+    call initial_fluid_state(m, c, st, times)
+    call start_fluid_step(m_bc, c, st%q, st%clock%t + st%clock%dt, st%clock%dt)
+  end subroutine start_fluid_on_step_mesh
 
   !> The fluid state on the step's mesh: the initial velocity at the first step; on a new mesh
   !> the old fields carried over (nodes the old mesh does not cover, where a solid was, take the

@@ -7,8 +7,7 @@ module fsi_partitioned
   use model_types, only: model
   use fsi_problem, only: fsi_state
   use fsi_step_types, only: fsi_step_state
-  use fsi_fluid_step, only: initial_fluid_state, start_fluid_step, set_interface_velocity
-  use fluid_problem, only: fluid_setup
+  use fsi_fluid_step, only: start_fluid_on_step_mesh, set_interface_velocity
   use linear_solver, only: sparse_solver, solver_set_pattern
   use newton_solver, only: newton_report, newton_solve
   use run_timers, only: phase_times, wall_time
@@ -31,9 +30,7 @@ contains
     type(newton_report) :: rep_s
     real(dp) :: t0
     t0 = wall_time()
-    call fluid_setup(c%f, m_walls, st%q)
-    call initial_fluid_state(m, c, st, times)
-    call start_fluid_step(m_walls, c, st%q, st%clock%t + st%clock%dt, st%clock%dt)
+    call start_fluid_on_step_mesh(m, m_walls, c, st, times)
     call set_interface_velocity(c, st%map)
     times%numbering = times%numbering + wall_time() - t0
     call solver_set_pattern(solver, c%f%d%neq, c%f%sys%irow, c%f%sys%jcol)

@@ -2,7 +2,7 @@
 # pakfsi-test: timeout=240
 """scripts/scene_report, the account `make run` ends with, on three runs of the default scene
 inputs/ctc_capillary.dat: as shipped (the cell passes), cut by --steps 3, and failing (*NEWTON,
-MAX_ITER=6 with DT_MIN = DT/4, as tests/verification/test_fsi_failure_summary.py: exit 3).
+MAX_ITER=6 with DT_MIN = DT/4: pakfsi_run.failing_scene_deck, exit 3).
 
 Reference: each run's own summary.json and results.h5, read here with json and plain h5py.
 Checks (exact: the numbers as the script formats them, from the same doubles):
@@ -31,7 +31,6 @@ import plot_test_kit as kit  # noqa: E402
 
 pr = kit.run
 DECK = "inputs/ctc_capillary.dat"
-TRANSIENT_TAIL = "OUTPUT_EVERY=5, MAX_MOVE=0.5\n"
 
 
 def last_output_step(run_dir):
@@ -82,11 +81,8 @@ def check_cut_and_failed_runs(checks):
     pr.run_pakfsi([pr.repo_path(DECK), "--out", "cut", "--steps", "3", "--quiet"])
     out = kit.script_ok("scene_report", ["cut", "--no-picture"])
     checks.check("cut run: 'cut short', 3 steps", "cut short" in out and "3 steps" in out)
-    deck = pr.derive_deck(DECK, "failing.dat",
-                          replace=[(TRANSIENT_TAIL, TRANSIENT_TAIL.rstrip("\n")
-                                    + ", DT_MIN={0.0005/P_CMH2O}\n")],
-                          append=["*NEWTON, MAX_ITER=6"])
-    pr.run_pakfsi([deck, "--out", "failed", "--quiet"], expect_rc=pr.EXIT_NUMERICAL)
+    pr.run_pakfsi([pr.failing_scene_deck("failing.dat"), "--out", "failed", "--quiet"],
+                  expect_rc=pr.EXIT_NUMERICAL)
     failure = pr.load_summary("failed")["failure"]
     out = kit.script_ok("scene_report", ["failed", "--no-picture"])
     print(out)

@@ -64,6 +64,16 @@ def derive_deck(source, target, replace=(), append=()):
     return target
 
 
+def failing_scene_deck(target):
+    """Write to `target` the default scene inputs/ctc_capillary.dat made to fail numerically:
+    *NEWTON, MAX_ITER=6 with DT_MIN = DT/4 (from about step 15 on a step needs more Newton
+    iterations at every allowed size, so pakfsi exits 3). Returns target."""
+    tail = "OUTPUT_EVERY=5, MAX_MOVE=0.5\n"
+    return derive_deck("inputs/ctc_capillary.dat", target,
+                       replace=[(tail, tail.rstrip("\n") + ", DT_MIN={0.0005/P_CMH2O}\n")],
+                       append=["*NEWTON, MAX_ITER=6"])
+
+
 def run_pakfsi(args, expect_rc=EXIT_OK, timeout=None):
     """Run bin/pakfsi with the argument list `args`; return (completed process, wall time [s]).
     timeout: limit [s]; None gives DEFAULT_RUN_TIMEOUT_S (times SLOW_PROFILE_FACTOR for debug).

@@ -3,10 +3,10 @@
 """An FSI run that fails numerically (exit 3) still writes summary.json, for sweeps that read
 summaries.
 
-Deck: inputs/ctc_capillary.dat with *NEWTON, MAX_ITER=6 and DT_MIN = DT/4 (the default scene
-needs 7-8 Newton iterations per step from about step 20 on, so a step fails at every allowed
-size and the run stops; which step that is depends on the build's round-off and is read from the
-run's own *ERROR line, not assumed).
+Deck: inputs/ctc_capillary.dat with *NEWTON, MAX_ITER=6 and DT_MIN = DT/4
+(pakfsi_run.failing_scene_deck: the default scene needs 7-8 Newton iterations per step from
+about step 20 on, so a step fails at every allowed size and the run stops; which step that is
+depends on the build's round-off and is read from the run's own *ERROR line, not assumed).
 Reference: the rule of docs/deck.md (*TRANSIENT): a failed FSI step is retried with half the
 step down to DT_MIN, then the run stops with exit code 3; docs/outputs.md: its summary.json has
 complete = false, failure {message, step, time, exit_code} and last_good_step {step, time}.
@@ -28,17 +28,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_capillary.dat"
-TRANSIENT_TAIL = "OUTPUT_EVERY=5, MAX_MOVE=0.5\n"
 ERROR_RE = re.compile(r"^\*ERROR in run_fsi_model: (step (\d+) \(t = +(\S+) s\): .*)$", re.M)
 LABEL_RTOL = 1e-5   # the *ERROR line's time has 5 significant digits (es12.5)
 
 
 def main():
     checks = pr.Checks()
-    deck = pr.derive_deck(DECK, "failing.dat",
-                          replace=[(TRANSIENT_TAIL, TRANSIENT_TAIL.rstrip("\n")
-                                    + ", DT_MIN={0.0005/P_CMH2O}\n")],
-                          append=["*NEWTON, MAX_ITER=6"])
+    deck = pr.failing_scene_deck("failing.dat")
     proc, wall = pr.run_pakfsi([deck, "--out", "failed", "--quiet"], expect_rc=None)
     checks.check("exit code 3 (numerical failure)", proc.returncode == pr.EXIT_NUMERICAL,
                  "%d (%.1f s)" % (proc.returncode, wall))
