@@ -103,8 +103,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except pr.TestFailure as err:
-        print("FAIL:", err)
-        sys.exit(1)
+    pr.main_guard(main)
