@@ -64,7 +64,7 @@ def check_passing_run(checks):
                  f"  wall time  {summary['timing']['total_s']:.1f} s" in out)
     picture = os.path.join("pass", "speed_step%06d.png" % last_output_step("pass"))
     checks.check("picture line names the last output step's PNG next to the results",
-                 f"  picture    {picture}\n" in out, picture)
+                 f"  picture    {picture}  (last output step: step " in out, picture)
     ok = os.path.isfile(picture)
     if checks.check("the PNG exists and PIL opens it", ok):
         with Image.open(picture) as image:
