@@ -4,7 +4,7 @@ module pak_kernels
   implicit none
   private
   public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4qr, sol4sr, sol4vl, edg2pr, &
-            sup2sg
+            sup2sg, flu9q, shp9q, jac9q, gauss1
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE; we = nodal
@@ -87,5 +87,30 @@ module pak_kernels
        double precision, intent(out) :: fe(6), ske(6,6), gs(2)
        integer, intent(out)          :: ierr
      end subroutine sup2sg
+     !> Q2/P1disc 9-node fluid element (Galerkin): residual RE and tangent SKE = dRE/d(ve, pe);
+     !> pe = (p0, dp/dx, dp/dy) about node 9; unknowns ve node-major, then pe.
+     subroutine flu9q(xe, ve, pe, vold, we, bf, prm, iopt, ske, re, ierr)
+       double precision, intent(in)  :: xe(2,9), ve(2,9), pe(3), vold(2,9), we(2,9), bf(2,9), prm(8)
+       integer, intent(in)           :: iopt(8)
+       double precision, intent(out) :: ske(21,21), re(21)
+       integer, intent(out)          :: ierr
+     end subroutine flu9q
+     !> Biquadratic shape functions (VTK_BIQUADRATIC_QUAD order) and reference derivatives.
+     subroutine shp9q(xi, eta, sn, dnxi)
+       double precision, intent(in)  :: xi, eta
+       double precision, intent(out) :: sn(9), dnxi(2,9)
+     end subroutine shp9q
+     !> Jacobian determinant and physical first derivatives of the 9-node shape functions.
+     subroutine jac9q(xe, dnxi, dnx, detj, ierr)
+       double precision, intent(in)  :: xe(2,9), dnxi(2,9)
+       double precision, intent(out) :: dnx(2,9), detj
+       integer, intent(out)          :: ierr
+     end subroutine jac9q
+     !> Gauss-Legendre points and weights on [-1,1], ng = 1..3.
+     subroutine gauss1(ng, xg, wg, ierr)
+       integer, intent(in)           :: ng
+       double precision, intent(out) :: xg(3), wg(3)
+       integer, intent(out)          :: ierr
+     end subroutine gauss1
   end interface
 end module pak_kernels

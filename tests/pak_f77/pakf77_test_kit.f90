@@ -6,7 +6,7 @@ module pakf77_test_kit
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
-       central_pair
+       central_pair, straight_quad9, curved_quad9, quad9_edge
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -211,6 +211,57 @@ contains
       e(4) = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
     end if
   end subroutine fd_tangent_errors
+
+  !> The 9-node element with the corners of distorted_quad, midside nodes at the midpoints of the
+  !> sides and node 9 at the mean of the corners: straight sides, a bilinear (non-affine) map, so
+  !> every polynomial of degree 2 in x, y lies in its isoparametric Q2 space. SHP9Q node order.
+  subroutine straight_quad9(xe)
+    real(dp), intent(out) :: xe(2,9)   !< node coordinates [m]
+    integer :: k
+    call distorted_quad(xe(:,1:4))
+    do k = 1, 4
+      xe(:,k+4) = 0.5_dp*(xe(:,k) + xe(:,mod(k,4)+1))
+    end do
+    xe(:,9) = 0.25_dp*sum(xe(:,1:4), dim=2)
+  end subroutine straight_quad9
+
+  !> straight_quad9 with curved sides: every midside node moved off its chord (by 6-12 % of the
+  !> side length, outwards and inwards) and node 9 moved off the centre; a biquadratic map, still
+  !> in y > 0 and with det J > 0 throughout. SHP9Q node order.
+  subroutine curved_quad9(xe)
+    real(dp), intent(out) :: xe(2,9)   !< node coordinates [m]
+    call straight_quad9(xe)
+    xe(:,5) = xe(:,5) + [0.03_dp, -0.08_dp]
+    xe(:,6) = xe(:,6) + [0.07_dp, 0.02_dp]
+    xe(:,7) = xe(:,7) + [-0.02_dp, -0.06_dp]
+    xe(:,8) = xe(:,8) + [-0.05_dp, 0.03_dp]
+    xe(:,9) = xe(:,9) + [0.04_dp, -0.03_dp]
+  end subroutine curved_quad9
+
+  !> A point of side k of a 9-node element (SHP9Q order; side k runs counter-clockwise from corner
+  !> k through midside node k+4 to the next corner), at the 1-D reference coordinate s in [-1,1]:
+  !> its local nodes, their 1-D quadratic shape functions (the traces of the N_a), the position
+  !> and dx/ds. The outward normal times ds is (dy/ds, -dx/ds) ds.
+  subroutine quad9_edge(xe, k, s, nodes, sl, x, dxds)
+    real(dp), intent(in) :: xe(2,9)     !< node coordinates [m]
+    integer, intent(in) :: k            !< side, 1..4
+    real(dp), intent(in) :: s           !< reference coordinate on the side [-]
+    integer, intent(out) :: nodes(3)    !< local nodes at s = -1, 0, 1
+    real(dp), intent(out) :: sl(3)      !< their shape functions at s [-]
+    real(dp), intent(out) :: x(2)       !< position [m]
+    real(dp), intent(out) :: dxds(2)    !< tangent dx/ds [m]
+    real(dp) :: dl(3)
+    integer :: j
+    nodes = [k, k + 4, mod(k,4) + 1]
+    sl = [0.5_dp*s*(s - 1.0_dp), 1.0_dp - s*s, 0.5_dp*s*(s + 1.0_dp)]
+    dl = [s - 0.5_dp, -2.0_dp*s, s + 0.5_dp]
+    x = 0.0_dp
+    dxds = 0.0_dp
+    do j = 1, 3
+      x = x + sl(j)*xe(:,nodes(j))
+      dxds = dxds + dl(j)*xe(:,nodes(j))
+    end do
+  end subroutine quad9_edge
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

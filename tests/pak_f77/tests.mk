@@ -11,7 +11,10 @@ PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_fl
                    test_sol4q_tangent test_sol4q_patch test_sol4q_rigid test_sol4q_mass \
                    test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking \
                    test_sol4qr_prestretch
-TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS))
+# Tests of the 9-node Q2/P1disc kernels: they take the kernels' interfaces from api_f95's
+# pak_kernels (compiled here on its own: it is interfaces only).
+PAKF77_Q2_TESTS := test_pakf77_shape9
+TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS) $(PAKF77_Q2_TESTS))
 
 $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
 	@mkdir -p $(PAKF77_TEST_OBJ)
@@ -19,5 +22,14 @@ $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
 
 $(addprefix $(TESTBIN)/,$(PAKF77_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90 \
 		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
+
+$(PAKF77_TEST_OBJ)/pak_kernels.o: $(TOP)/api_f95/solver/pak_kernels.f90
+	@mkdir -p $(PAKF77_TEST_OBJ)
+	$(FC) $(F95FLAGS) -J$(PAKF77_TEST_OBJ) -c $< -o $@
+
+$(addprefix $(TESTBIN)/,$(PAKF77_Q2_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90 \
+		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_TEST_OBJ)/pak_kernels.o $(PAKF77_LIB)
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
