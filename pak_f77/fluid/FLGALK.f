@@ -3,13 +3,10 @@
 C-----------------------------------------------------------------------
 C     Purpose: add the Galerkin residual and its exact tangent at one
 C     Gauss point to the element arrays of the 4-node fluid quad:
-C       R_a,i = int [ N_a (rho (v-v_old)/dt + rho grad v.a - f)_i
-C                     + visc(N_a, v)_i - p (dN_a/dx_i + d_i2 N_a/r) ]
-C       R_a,p = int N_a div v,   div v = v_x,x + v_y,y + v_y/r
-C     visc(N_a, v)_i: Laplacian  mu grad N_a . grad v_i
-C                                + d_i2 mu N_a v_y/r^2,
-C                     stress     mu grad N_a . (grad v_i + d_i v)
-C                                + d_i2 2 mu N_a v_y/r^2.
+C     the momentum rows (FLGMOM, which gives their formula) and
+C       R_a,p = int N_a div v,   div v = v_x,x + v_y,y + v_y/r,
+C     with the pressure columns of the momentum rows (pressure
+C     interpolated bilinearly, as the velocity).
 C     a = c v - w is the convective velocity relative to the mesh
 C     (a = c v on a fixed mesh). Planar: RINV = 0 (no hoop terms).
 C
@@ -37,59 +34,29 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION W, RHO, AMU, DT, RINV, SN(4), DNX(2,4), VG(2)
       DOUBLE PRECISION AC(2)
       DOUBLE PRECISION GV(2,2), PG, FG(2), VOG(2), SKE(12,12), RE(12)
-      DOUBLE PRECISION ZERO, TWO
-      PARAMETER (ZERO = 0.0D0, TWO = 2.0D0)
-      DOUBLE PRECISION RDT, RC, DIVV, SIGV(2,2), HOOP, DNA(2), DNB(2)
-      DOUBLE PRECISION VDN, GNN, AKIJ
-      INTEGER I, J, IA, IB, JA, JB
+C     Nodes, unknowns per node (vx, vy, p) and element unknowns.
+      INTEGER NEN, NDF, NEQ
+      PARAMETER (NEN = 4, NDF = 3, NEQ = 12)
+      DOUBLE PRECISION DIVV, DNA(2), DNB(2)
+      INTEGER I, IA, IB, JA, JB
 C
-      RDT = ZERO
-      IF (DT .GT. ZERO) RDT = RHO/DT
-      RC = RHO*DBLE(ICONV)
+      CALL FLGMOM(NEN, NDF, NEQ, W, RHO, AMU, DT, ICONV, IVISC, RINV,
+     &            SN, DNX, VG, AC, GV, PG, FG, VOG, SKE, RE)
       DIVV = GV(1,1) + GV(2,2) + VG(2)*RINV
-C     Viscous flux SIGV(i,j), contracted with dN_a/dx_j.
-      DO I = 1, 2
-         DO J = 1, 2
-            SIGV(I,J) = AMU*GV(I,J)
-            IF (IVISC .EQ. 1) SIGV(I,J) = SIGV(I,J) + AMU*GV(J,I)
-         END DO
-      END DO
-      HOOP = AMU*RINV**2
-      IF (IVISC .EQ. 1) HOOP = TWO*HOOP
-C
       DO IA = 1, 4
          JA = 3*(IA - 1)
 C        Pressure test direction: grad N_a plus the hoop part.
          DNA(1) = DNX(1,IA)
          DNA(2) = DNX(2,IA) + SN(IA)*RINV
-         DO I = 1, 2
-            RE(JA+I) = RE(JA+I) + W*(SN(IA)*(RDT*(VG(I) - VOG(I))
-     &           + RHO*(GV(I,1)*AC(1) + GV(I,2)*AC(2)) - FG(I))
-     &           + DNX(1,IA)*SIGV(I,1) + DNX(2,IA)*SIGV(I,2)
-     &           - PG*DNA(I))
-         END DO
-         RE(JA+2) = RE(JA+2) + W*HOOP*SN(IA)*VG(2)
          RE(JA+3) = RE(JA+3) + W*SN(IA)*DIVV
-C
          DO IB = 1, 4
             JB = 3*(IB - 1)
             DNB(1) = DNX(1,IB)
             DNB(2) = DNX(2,IB) + SN(IB)*RINV
-            VDN = AC(1)*DNX(1,IB) + AC(2)*DNX(2,IB)
-            GNN = DNX(1,IA)*DNX(1,IB) + DNX(2,IA)*DNX(2,IB)
             DO I = 1, 2
-               DO J = 1, 2
-                  AKIJ = RC*SN(IA)*SN(IB)*GV(I,J)
-                  IF (IVISC .EQ. 1)
-     &               AKIJ = AKIJ + AMU*DNX(J,IA)*DNX(I,IB)
-                  IF (I .EQ. J) AKIJ = AKIJ + SN(IA)*(RDT*SN(IB)
-     &                               + RHO*VDN) + AMU*GNN
-                  SKE(JA+I,JB+J) = SKE(JA+I,JB+J) + W*AKIJ
-               END DO
                SKE(JA+I,JB+3) = SKE(JA+I,JB+3) - W*DNA(I)*SN(IB)
                SKE(JA+3,JB+I) = SKE(JA+3,JB+I) + W*SN(IA)*DNB(I)
             END DO
-            SKE(JA+2,JB+2) = SKE(JA+2,JB+2) + W*HOOP*SN(IA)*SN(IB)
          END DO
       END DO
       RETURN

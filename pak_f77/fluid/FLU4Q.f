@@ -62,14 +62,9 @@ C     Element-size options (option 2, sqrt(4A/pi), is the default).
       DOUBLE PRECISION VT(2), WG(2), AC(2)
       DOUBLE PRECISION HDIA, HARE, H, DHDV(2), TAUM, DTAUDV(2)
       DOUBLE PRECISION DM(2,2,4), RM(2), DRM(2,12), DTAU(12)
-      INTEGER I, J, IG, JG, IB
+      INTEGER I, IG, JG, IB
 C
-      DO I = 1, 12
-         RE(I) = ZERO
-         DO J = 1, 12
-            SKE(I,J) = ZERO
-         END DO
-      END DO
+      CALL FLZERO(12, SKE, RE)
       CALL FLU4CK(PRM, IOPT, IERR)
       IF (IERR .NE. 0) RETURN
       RHO = PRM(1)
@@ -147,11 +142,6 @@ C           stabilisation sees c (v - w) only: Stokes stays linear.
 C
 C     Error exit: no partial results.
   900 CONTINUE
-      DO I = 1, 12
-         RE(I) = ZERO
-         DO J = 1, 12
-            SKE(I,J) = ZERO
-         END DO
-      END DO
+      CALL FLZERO(12, SKE, RE)
       RETURN
       END

@@ -59,9 +59,10 @@ C-----------------------------------------------------------------------
       INTEGER IOPT(8), IERR
       DOUBLE PRECISION ZERO, ONE
       PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-C     Gauss points per direction; geometry option value.
-      INTEGER NG, IAXSYM
-      PARAMETER (NG = 3, IAXSYM = 1)
+C     Gauss points per direction; geometry option value; velocity
+C     nodes, velocity unknowns per node, element unknowns.
+      INTEGER NG, IAXSYM, NEN, NDF, NEQ
+      PARAMETER (NG = 3, IAXSYM = 1, NEN = 9, NDF = 2, NEQ = 21)
       DOUBLE PRECISION RHO, AMU, DT
       INTEGER ICONV, IAXI, IVISC
       DOUBLE PRECISION XGP(3), WGP(3), SN(9), DNXI(2,9), DNX(2,9)
@@ -69,7 +70,7 @@ C     Gauss points per direction; geometry option value.
       DOUBLE PRECISION FG(2), VOG(2), WG(2), RG, AC(2)
       INTEGER I, IG, JG
 C
-      CALL FLU9ZR(SKE, RE)
+      CALL FLZERO(NEQ, SKE, RE)
       CALL FLU9CK(PRM, IOPT, IERR)
       IF (IERR .NE. 0) RETURN
       RHO = PRM(1)
@@ -102,15 +103,15 @@ C           Velocity that convects v relative to the mesh, c v - w.
                W = W*RG
                RINV = ONE/RG
             END IF
-            CALL FLU9MO(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
-     &                  VG, AC, GV, FG, VOG, SKE, RE)
-            CALL FLU9PC(W, RINV, SN, DNX, GV, VG, PSI, PG, SKE, RE)
+            CALL FLGMOM(NEN, NDF, NEQ, W, RHO, AMU, DT, ICONV, IVISC,
+     &                  RINV, SN, DNX, VG, AC, GV, PG, FG, VOG, SKE, RE)
+            CALL FLU9PC(W, RINV, SN, DNX, GV, VG, PSI, SKE, RE)
          END DO
       END DO
       RETURN
 C
 C     Error exit: no partial results.
   900 CONTINUE
-      CALL FLU9ZR(SKE, RE)
+      CALL FLZERO(NEQ, SKE, RE)
       RETURN
       END

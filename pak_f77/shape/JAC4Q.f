@@ -12,17 +12,17 @@ C     D2NXI(3,4) (I)  d2N_a/dxi2, d2N_a/deta2, d2N_a/dxideta         [-]
 C     DNX(2,4)   (O)  dN_a/dx, dN_a/dy                             [1/m]
 C     D2NX(3,4)  (O)  d2N_a/dx2, d2N_a/dy2, d2N_a/dxdy           [1/m^2]
 C     DETJ       (O)  det J                                        [m^2]
-C     IERR        (O) 0 ok, 1 det J <= DETTOL*|J|^2 (inverted or
-C                     degenerate element); outputs then zero       [-]
+C     IERR        (O) 0 ok, 1 det J <= DETTOL*|J|^2 (JACINV:
+C                     inverted or degenerate element); outputs then
+C                     zero                                         [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
       DOUBLE PRECISION XE(2,4), DNXI(2,4), D2NXI(3,4)
       DOUBLE PRECISION DNX(2,4), D2NX(3,4), DETJ
       INTEGER IERR
-C     Relative threshold on det J below which the map is degenerate.
-      DOUBLE PRECISION DETTOL, ZERO
-      PARAMETER (DETTOL = 1.0D-12, ZERO = 0.0D0)
-      DOUBLE PRECISION XJ(2,2), AI(2,2), XKL(2,3), AM(2,2), AJSQ
+      DOUBLE PRECISION ZERO
+      PARAMETER (ZERO = 0.0D0)
+      DOUBLE PRECISION XJ(2,2), AI(2,2), XKL(2,3), AM(2,2)
       INTEGER I, K, L, IA, M
 C
       IERR = 0
@@ -40,11 +40,8 @@ C
             END DO
          END DO
       END DO
-      DETJ = XJ(1,1)*XJ(2,2) - XJ(1,2)*XJ(2,1)
-      AJSQ = XJ(1,1)**2 + XJ(1,2)**2 + XJ(2,1)**2 + XJ(2,2)**2
-      IF (DETJ .LE. DETTOL*AJSQ) THEN
-         IERR = 1
-         DETJ = ZERO
+      CALL JACINV(XJ, AI, DETJ, IERR)
+      IF (IERR .NE. 0) THEN
          DO IA = 1, 4
             DNX(1,IA) = ZERO
             DNX(2,IA) = ZERO
@@ -54,11 +51,6 @@ C
          END DO
          RETURN
       END IF
-C     AI(k,i) = dxi_k/dx_i = (J^-1)(k,i)
-      AI(1,1) = XJ(2,2)/DETJ
-      AI(1,2) = -XJ(1,2)/DETJ
-      AI(2,1) = -XJ(2,1)/DETJ
-      AI(2,2) = XJ(1,1)/DETJ
       DO IA = 1, 4
          DO I = 1, 2
             DNX(I,IA) = AI(1,I)*DNXI(1,IA) + AI(2,I)*DNXI(2,IA)
