@@ -2,7 +2,8 @@
      &                  FG, VOG, WG, RG)
 C-----------------------------------------------------------------------
 C     Purpose: interpolate the fluid state of a 4-node quadrilateral to
-C     one Gauss point.
+C     one Gauss point (the velocity fields by FLINTP; pressure, its
+C     gradient and the radius here).
 C
 C     XE(2,4)    (I)  node coordinates                               [m]
 C     UE(3,4)    (I)  nodal vx, vy, p                          [m/s, Pa]
@@ -26,34 +27,25 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION SN(4)
       DOUBLE PRECISION DNX(2,4), VG(2), GV(2,2), PG, GP(2), FG(2)
       DOUBLE PRECISION VOG(2), WG(2), RG
+C     Velocity nodes, and unknowns per node in UE (vx, vy, p).
+      INTEGER NEN, LDU
+      PARAMETER (NEN = 4, LDU = 3)
       DOUBLE PRECISION ZERO
       PARAMETER (ZERO = 0.0D0)
-      INTEGER I, J, IA
+      INTEGER I, IA
 C
+      CALL FLINTP(NEN, LDU, UE, VOLD, WE, BF, SN, DNX, VG, GV, FG, VOG,
+     &            WG)
       PG = ZERO
       RG = ZERO
       DO I = 1, 2
-         VG(I) = ZERO
          GP(I) = ZERO
-         FG(I) = ZERO
-         VOG(I) = ZERO
-         WG(I) = ZERO
-         DO J = 1, 2
-            GV(I,J) = ZERO
-         END DO
       END DO
       DO IA = 1, 4
          PG = PG + SN(IA)*UE(3,IA)
          RG = RG + SN(IA)*XE(2,IA)
          DO I = 1, 2
-            VG(I) = VG(I) + SN(IA)*UE(I,IA)
             GP(I) = GP(I) + DNX(I,IA)*UE(3,IA)
-            FG(I) = FG(I) + SN(IA)*BF(I,IA)
-            VOG(I) = VOG(I) + SN(IA)*VOLD(I,IA)
-            WG(I) = WG(I) + SN(IA)*WE(I,IA)
-            DO J = 1, 2
-               GV(I,J) = GV(I,J) + DNX(J,IA)*UE(I,IA)
-            END DO
          END DO
       END DO
       RETURN

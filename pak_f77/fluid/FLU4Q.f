@@ -49,11 +49,11 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION SKE(12,12), RE(12)
       INTEGER IOPT(8), IERR
 C     Defaults for PRM entries given as 0, and option values.
-      DOUBLE PRECISION ZERO, ONE, TSDEF, CIDEF
-      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0, TSDEF = 1.0D0, CIDEF = 4.D0)
+      DOUBLE PRECISION ZERO, TSDEF, CIDEF
+      PARAMETER (ZERO = 0.0D0, TSDEF = 1.0D0, CIDEF = 4.D0)
 C     Element-size options (option 2, sqrt(4A/pi), is the default).
-      INTEGER IHDIA, IHFLO, NGDEF, IAXSYM
-      PARAMETER (IHDIA = 1, IHFLO = 3, NGDEF = 2, IAXSYM = 1)
+      INTEGER IHDIA, IHFLO, NGDEF
+      PARAMETER (IHDIA = 1, IHFLO = 3, NGDEF = 2)
       DOUBLE PRECISION RHO, AMU, DT, TSCAL, CI
       INTEGER ICONV, IAXI, IVISC, IHOPT, ISTAB, IVSTR, IDT, NG
       DOUBLE PRECISION XGP(3), WGP(3), SN(4), DNXI(2,4), D2NXI(3,4)
@@ -103,15 +103,8 @@ C           stabilisation sees c (v - w) only: Stokes stays linear.
                VT(I) = DBLE(ICONV)*(VG(I) - WG(I))
             END DO
             W = WGP(IG)*WGP(JG)*DETJ
-            RINV = ZERO
-            IF (IAXI .EQ. IAXSYM) THEN
-               IF (RG .LE. ZERO) THEN
-                  IERR = 4
-                  GOTO 900
-               END IF
-               W = W*RG
-               RINV = ONE/RG
-            END IF
+            CALL FLAXWT(IAXI, RG, W, RINV, IERR)
+            IF (IERR .NE. 0) GOTO 900
             CALL FLGALK(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
      &                  VG, AC, GV, PG, FG, VOG, SKE, RE)
             IF (ISTAB .EQ. 1) THEN

@@ -57,12 +57,10 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION BF(2,9), PRM(8)
       DOUBLE PRECISION SKE(21,21), RE(21)
       INTEGER IOPT(8), IERR
-      DOUBLE PRECISION ZERO, ONE
-      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-C     Gauss points per direction; geometry option value; velocity
-C     nodes, velocity unknowns per node, element unknowns.
-      INTEGER NG, IAXSYM, NEN, NDF, NEQ
-      PARAMETER (NG = 3, IAXSYM = 1, NEN = 9, NDF = 2, NEQ = 21)
+C     Gauss points per direction; velocity nodes, velocity unknowns
+C     per node, element unknowns.
+      INTEGER NG, NEN, NDF, NEQ
+      PARAMETER (NG = 3, NEN = 9, NDF = 2, NEQ = 21)
       DOUBLE PRECISION RHO, AMU, DT
       INTEGER ICONV, IAXI, IVISC
       DOUBLE PRECISION XGP(3), WGP(3), SN(9), DNXI(2,9), DNX(2,9)
@@ -94,15 +92,8 @@ C           Velocity that convects v relative to the mesh, c v - w.
                AC(I) = DBLE(ICONV)*VG(I) - WG(I)
             END DO
             W = WGP(IG)*WGP(JG)*DETJ
-            RINV = ZERO
-            IF (IAXI .EQ. IAXSYM) THEN
-               IF (RG .LE. ZERO) THEN
-                  IERR = 4
-                  GOTO 900
-               END IF
-               W = W*RG
-               RINV = ONE/RG
-            END IF
+            CALL FLAXWT(IAXI, RG, W, RINV, IERR)
+            IF (IERR .NE. 0) GOTO 900
             CALL FLGMOM(NEN, NDF, NEQ, W, RHO, AMU, DT, ICONV, IVISC,
      &                  RINV, SN, DNX, VG, AC, GV, PG, FG, VOG, SKE, RE)
             CALL FLU9PC(W, RINV, SN, DNX, GV, VG, PSI, SKE, RE)

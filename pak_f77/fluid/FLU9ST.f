@@ -3,7 +3,7 @@
 C-----------------------------------------------------------------------
 C     Purpose: interpolate the fluid state of a 9-node Q2/P1disc
 C     quadrilateral to one point: biquadratic velocity, body force,
-C     old and mesh velocity; linear discontinuous pressure
+C     old and mesh velocity (FLINTP); linear discontinuous pressure
 C     p = PE(1) + PE(2) (x - xc) + PE(3) (y - yc), (xc, yc) = node 9,
 C     with its basis PSI = (1, x - xc, y - yc).
 C
@@ -32,32 +32,21 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION RG
       DOUBLE PRECISION ZERO, ONE
       PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-C     Node whose position is the origin of the pressure basis.
-      INTEGER ICENT
-      PARAMETER (ICENT = 9)
+C     Velocity nodes, unknowns per node in VE, and the node whose
+C     position is the origin of the pressure basis.
+      INTEGER NEN, LDU, ICENT
+      PARAMETER (NEN = 9, LDU = 2, ICENT = 9)
       DOUBLE PRECISION XG(2)
-      INTEGER I, J, IA
+      INTEGER I, IA
 C
+      CALL FLINTP(NEN, LDU, VE, VOLD, WE, BF, SN, DNX, VG, GV, FG, VOG,
+     &            WG)
       DO I = 1, 2
          XG(I) = ZERO
-         VG(I) = ZERO
-         FG(I) = ZERO
-         VOG(I) = ZERO
-         WG(I) = ZERO
-         DO J = 1, 2
-            GV(I,J) = ZERO
-         END DO
       END DO
       DO IA = 1, 9
          DO I = 1, 2
             XG(I) = XG(I) + SN(IA)*XE(I,IA)
-            VG(I) = VG(I) + SN(IA)*VE(I,IA)
-            FG(I) = FG(I) + SN(IA)*BF(I,IA)
-            VOG(I) = VOG(I) + SN(IA)*VOLD(I,IA)
-            WG(I) = WG(I) + SN(IA)*WE(I,IA)
-            DO J = 1, 2
-               GV(I,J) = GV(I,J) + DNX(J,IA)*VE(I,IA)
-            END DO
          END DO
       END DO
       RG = XG(2)
