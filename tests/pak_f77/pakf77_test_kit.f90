@@ -6,7 +6,7 @@ module pakf77_test_kit
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
-       central_pair, straight_quad9, curved_quad9, quad9_edge
+       central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -237,6 +237,27 @@ contains
     xe(:,8) = xe(:,8) + [-0.05_dp, 0.03_dp]
     xe(:,9) = xe(:,9) + [0.04_dp, -0.03_dp]
   end subroutine curved_quad9
+
+  !> The 9-node test element: igeo = 0 straight_quad9, 1 curved_quad9.
+  subroutine quad9_element(igeo, xe)
+    integer, intent(in) :: igeo          !< 0 straight-sided distorted, 1 curved
+    real(dp), intent(out) :: xe(2,9)     !< node coordinates [m]
+    if (igeo == 0) then
+      call straight_quad9(xe)
+    else
+      call curved_quad9(xe)
+    end if
+  end subroutine quad9_element
+
+  !> Stop the test with a failure (exit 1) if the kernel named who returned an error code.
+  subroutine stop_on_ierr(ierr, who)
+    integer, intent(in) :: ierr            !< error code returned by the kernel
+    character(len=*), intent(in) :: who    !< kernel name
+    if (ierr /= 0) then
+      write(*,'(a,a,a,i3)') 'FAIL: ', who, ' returned IERR =', ierr
+      call exit(1)
+    end if
+  end subroutine stop_on_ierr
 
   !> A point of side k of a 9-node element (SHP9Q order; side k runs counter-clockwise from corner
   !> k through midside node k+4 to the next corner), at the 1-D reference coordinate s in [-1,1]:

@@ -14,7 +14,8 @@
 !> the isoparametric space; Q2 quadratics are not). Pass: |R_19 - outflow| and max|R_19..21| are
 !> <= 1e-13 times the element's boundary flux int |v.n| (r) ds (round-off).
 program test_flu9q_mass
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, quad9_element, &
+                             stop_on_ierr
   use pak_kernels, only: flu9q, gauss1
   implicit none
   real(dp), parameter :: tol = 1.0e-13_dp
@@ -30,7 +31,7 @@ program test_flu9q_mass
   prm(1:2) = [1.0_dp, 1.0_dp]
   ! --- (a) R_19 = net outflow, arbitrary nodal velocities
   do igeo = 0, 1
-    call element_geometry(igeo, xe)
+    call quad9_element(igeo, xe)
     do a = 1, 9
       ve(:,a) = [0.8_dp + 0.3_dp*sin(1.7_dp*a), -0.4_dp + 0.5_dp*cos(2.3_dp*a)]
     end do
@@ -77,17 +78,6 @@ program test_flu9q_mass
 
 contains
 
-  !> The test element: 0 straight-sided distorted, 1 curved.
-  subroutine element_geometry(igeo, xe)
-    integer, intent(in) :: igeo          !< 0 straight, 1 curved
-    real(dp), intent(out) :: xe(2,9)     !< node coordinates [m]
-    if (igeo == 0) then
-      call straight_quad9(xe)
-    else
-      call curved_quad9(xe)
-    end if
-  end subroutine element_geometry
-
   !> FLU9Q residual (Stokes, steady) of the field ve: its rows 19..21 are the continuity rows.
   subroutine continuity_rows(xe, ve, iaxi, re)
     real(dp), intent(in) :: xe(2,9), ve(2,9)   !< nodes [m], nodal velocities [m/s]
@@ -97,10 +87,7 @@ contains
     iopt = 0
     iopt(2) = iaxi
     call flu9q(xe, ve, pe, z, z, z, prm, iopt, ske, re, ierr)
-    if (ierr /= 0) then
-      write(*,'(a,i3)') 'FAIL: FLU9Q returned IERR =', ierr
-      call exit(1)
-    end if
+    call stop_on_ierr(ierr, 'FLU9Q')
   end subroutine continuity_rows
 
   !> Net outflow int v.n ds and flux scale int |v.n| ds (times r if axisymmetric) through the four

@@ -18,7 +18,7 @@
 !> Pass: max_rows |R - F_traction| <= 1e-13 max|F_traction| (round-off), and
 !>       max |R_19..21| <= 1e-13 times the element's boundary flux int |v.n| (r) ds.
 program test_flu9q_poiseuille
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, quad9_edge
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, quad9_edge, stop_on_ierr
   use pak_kernels, only: flu9q, gauss1
   implicit none
   real(dp), parameter :: grad_p = 4.0_dp, mu = 0.7_dp, rho = 1.3_dp, hgt = 1.6_dp, p_ref = 2.5_dp
@@ -53,10 +53,7 @@ program test_flu9q_poiseuille
         prm = 0.0_dp
         prm(1:3) = [rho, mu, merge(dt_transient, 0.0_dp, itime == 1)]
         call flu9q(xe, ve, pe, ve, we, bf, prm, iopt, ske, re, ierr)
-        if (ierr /= 0) then
-          write(*,'(a,i3)') 'FAIL: FLU9Q returned IERR =', ierr
-          call exit(1)
-        end if
+        call stop_on_ierr(ierr, 'FLU9Q')
         emom = maxval(abs(re(1:18) - ft))/maxval(abs(ft))
         econ = maxval(abs(re(19:21)))/flux
         wmom = max(wmom, emom)

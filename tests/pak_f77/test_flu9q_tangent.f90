@@ -10,7 +10,7 @@
 !> Also: the Stokes tangent (steady, fixed mesh) has the saddle-point structure [A -B^T; B 0] with A
 !> symmetric and a zero pressure-pressure block (pass: asymmetry <= 1e-14 max|K|).
 program test_flu9q_tangent
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9
+  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr
   use pak_kernels, only: flu9q
   implicit none
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
@@ -31,7 +31,7 @@ program test_flu9q_tangent
   write(*,'(a,es8.1,a,es8.1,a)') 'relative FD step ', rel_step, ', tolerance max|K-Kfd| <= ', tol_rel, &
     ' max|K|'
   do igeo = 0, 1
-    call element_geometry(igeo, xe)
+    call quad9_element(igeo, xe)
     call element_state(xe, ve, pe, vold, bf)
     do iw = 0, 1
       call mesh_velocity(iw, xe, we)
@@ -74,7 +74,7 @@ program test_flu9q_tangent
     call element_state(xe, ve, pe, vold, bf)
     we = 0.0_dp
     call flu9q(xe, ve, pe, vold, we, bf, prm, iopt, ske, re, ierr)
-    call require_ok(ierr)
+    call stop_on_ierr(ierr, 'FLU9Q')
     sym = max(maxval(abs(ske(1:18,1:18) - transpose(ske(1:18,1:18)))), &
               maxval(abs(ske(1:18,19:21) + transpose(ske(19:21,1:18)))), maxval(abs(ske(19:21,19:21))))
     call check_le(merge('axisymmetric', 'planar      ', iaxi == 1)// &
@@ -88,17 +88,6 @@ program test_flu9q_tangent
   write(*,'(a)') 'PASS'
 
 contains
-
-  !> The test element: 0 straight-sided distorted, 1 curved.
-  subroutine element_geometry(igeo, xe)
-    integer, intent(in) :: igeo          !< 0 straight, 1 curved
-    real(dp), intent(out) :: xe(2,9)     !< node coordinates [m]
-    if (igeo == 0) then
-      call straight_quad9(xe)
-    else
-      call curved_quad9(xe)
-    end if
-  end subroutine element_geometry
 
   !> A non-trivial element state: velocity O(1) with O(0.3) gradients, pressure dofs O(1), a previous
   !> velocity differing from the current one, and a body force.
@@ -144,7 +133,7 @@ contains
     real(dp) :: dlt
     integer :: ierr, k
     call flu9q(xe, ve, pe, vold, we, bf, prm, iopt, ske, re, ierr)
-    call require_ok(ierr)
+    call stop_on_ierr(ierr, 'FLU9Q')
     u(1:18) = reshape(ve, [18])
     u(19:21) = pe
     do k = 1, nu
@@ -154,22 +143,13 @@ contains
       up(k) = u(k) + dlt
       um(k) = u(k) - dlt
       call flu9q(xe, reshape(up(1:18), [2,9]), up(19:21), vold, we, bf, prm, iopt, kscr, rp, ierr)
-      call require_ok(ierr)
+      call stop_on_ierr(ierr, 'FLU9Q')
       call flu9q(xe, reshape(um(1:18), [2,9]), um(19:21), vold, we, bf, prm, iopt, kscr, rm, ierr)
-      call require_ok(ierr)
+      call stop_on_ierr(ierr, 'FLU9Q')
       skd(:,k) = (rp - rm)/(2.0_dp*dlt)
     end do
     kmax = maxval(abs(ske))
     err = maxval(abs(ske - skd))
   end subroutine tangent_error
-
-  !> Stop the test with a failure if a kernel returned an error code.
-  subroutine require_ok(ierr)
-    integer, intent(in) :: ierr   !< error code returned by a kernel
-    if (ierr /= 0) then
-      write(*,'(a,i3)') 'FAIL: FLU9Q returned IERR =', ierr
-      call exit(1)
-    end if
-  end subroutine require_ok
 
 end program test_flu9q_tangent

@@ -8,7 +8,7 @@
 !> of x dy along the three-node parabolic sides, a cubic in s, exact with 3 points); det J > 0 at
 !> all 3x3 Gauss points of the curved test element; JAC9Q flags an inverted element (IERR = 1).
 program test_pakf77_shape9
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, stop_on_ierr
   use pak_kernels, only: shp9q, jac9q, gauss1
   implicit none
   real(dp), parameter :: tol_round = 1.0e-13_dp   ! round-off level checks
@@ -58,7 +58,7 @@ program test_pakf77_shape9
   do ip = 1, size(pts, 2)
     call shp9q(pts(1,ip), pts(2,ip), sn, dnxi)
     call jac9q(xs, dnxi, dnx, detj, ierr)
-    call require_ok(ierr)
+    call stop_on_ierr(ierr, 'JAC9Q')
     xq = sum(sn*xs(1,:))
     yq = sum(sn*xs(2,:))
     e = max(e, abs(sum(dnx(1,:)*phi) - (2.0_dp + 1.4_dp*xq - 1.1_dp*yq)), &
@@ -74,13 +74,13 @@ program test_pakf77_shape9
   do ip = 1, size(pts, 2)
     call shp9q(pts(1,ip), pts(2,ip), sn, dnxi)
     call jac9q(xc, dnxi, dnx, detj, ierr)
-    call require_ok(ierr)
+    call stop_on_ierr(ierr, 'JAC9Q')
     e = max(e, abs(sum(dnx(1,:)*phi) + 3.0_dp), abs(sum(dnx(2,:)*phi) - 5.0_dp))
   end do
   call check_le('linear field, curved element: gradient error (ref exact)', e, 10*tol_round, nfail)
   ! --- area: 3x3 Gauss of det J against the shoelace / contour-integral areas
   call gauss1(3, xg, wg, ierr)
-  call require_ok(ierr)
+  call stop_on_ierr(ierr, 'JAC9Q')
   area = 0.0_dp
   do k = 1, 4
     area = area + 0.5_dp*(xs(1,k)*xs(2,mod(k,4)+1) - xs(1,mod(k,4)+1)*xs(2,k))
@@ -128,20 +128,11 @@ contains
       do j = 1, 3
         call shp9q(x1(i), x1(j), s9, d9)
         call jac9q(xe, d9, dx9, dj, ie)
-        call require_ok(ie)
+        call stop_on_ierr(ie, 'JAC9Q')
         gauss_area = gauss_area + w1(i)*w1(j)*dj
         detmin = min(detmin, dj)
       end do
     end do
   end function gauss_area
-
-  !> Stop the test with a failure if a kernel returned an error code.
-  subroutine require_ok(ierr)
-    integer, intent(in) :: ierr   !< error code returned by a kernel
-    if (ierr /= 0) then
-      write(*,'(a,i3)') 'FAIL: kernel returned IERR =', ierr
-      call exit(1)
-    end if
-  end subroutine require_ok
 
 end program test_pakf77_shape9
