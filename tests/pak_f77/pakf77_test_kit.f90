@@ -6,7 +6,8 @@ module pakf77_test_kit
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
-       central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr
+       central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
+       finish_test
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -283,6 +284,16 @@ contains
       dxds = dxds + dl(j)*xe(:,nodes(j))
     end do
   end subroutine quad9_edge
+
+  !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
+  subroutine finish_test(nfail)
+    integer, intent(in) :: nfail           !< number of failed checks
+    if (nfail /= 0) then
+      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
+      call exit(1)
+    end if
+    write(*,'(a)') 'PASS'
+  end subroutine finish_test
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

@@ -5,7 +5,7 @@
 !> axisymmetric element reaching r <= 0 -> 4; SKE and RE zero after every error (no partial
 !> results); the valid element gives IERR = 0 and a non-zero residual (the calls are live).
 program test_flu9q_errors
-  use pakf77_test_kit, only: dp, check_le, straight_quad9
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, finish_test
   use pak_kernels, only: flu9q
   implicit none
   real(dp) :: xe(2,9), xbad(2,9), ve(2,9), pe(3), z(2,9), prm(8), pok(8), ske(21,21), re(21)
@@ -55,11 +55,7 @@ program test_flu9q_errors
   xbad = xe
   xbad(2,:) = xe(2,:) - 1.0_dp
   call expect_ierr('axisymmetric element crossing r = 0', xbad, pok, iopt, 4)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_test(nfail)
 
 contains
 

@@ -15,7 +15,7 @@
 !> <= 1e-13 times the element's boundary flux int |v.n| (r) ds (round-off).
 program test_flu9q_mass
   use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, quad9_element, &
-                             stop_on_ierr
+                             stop_on_ierr, finish_test
   use pak_kernels, only: flu9q, gauss1
   implicit none
   real(dp), parameter :: tol = 1.0e-13_dp
@@ -70,11 +70,7 @@ program test_flu9q_mass
     ve(:,a) = [0.9_dp + 1.2_dp*xe(1,a), -0.6_dp*xe(2,a)]
   end do
   call check_solenoidal('curved element, axisymmetric, vx = 0.9 + 1.2 x, vr = -0.6 r', xe, ve, 1, nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_test(nfail)
 
 contains
 

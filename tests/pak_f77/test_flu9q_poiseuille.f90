@@ -18,7 +18,7 @@
 !> Pass: max_rows |R - F_traction| <= 1e-13 max|F_traction| (round-off), and
 !>       max |R_19..21| <= 1e-13 times the element's boundary flux int |v.n| (r) ds.
 program test_flu9q_poiseuille
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, quad9_edge, stop_on_ierr
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, quad9_edge, stop_on_ierr, finish_test
   use pak_kernels, only: flu9q, gauss1
   implicit none
   real(dp), parameter :: grad_p = 4.0_dp, mu = 0.7_dp, rho = 1.3_dp, hgt = 1.6_dp, p_ref = 2.5_dp
@@ -70,11 +70,7 @@ program test_flu9q_poiseuille
     call check_le(trim(geo(iaxi))//': max|R - F_traction| / max|F_traction| (ref 0)', wmom, tol, nfail)
     call check_le(trim(geo(iaxi))//': continuity rows max|R_19..21| / flux (ref 0)', wcon, tol, nfail)
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_test(nfail)
 
 contains
 

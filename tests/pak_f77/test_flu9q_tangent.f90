@@ -10,7 +10,7 @@
 !> Also: the Stokes tangent (steady, fixed mesh) has the saddle-point structure [A -B^T; B 0] with A
 !> symmetric and a zero pressure-pressure block (pass: asymmetry <= 1e-14 max|K|).
 program test_flu9q_tangent
-  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr
+  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_test
   use pak_kernels, only: flu9q
   implicit none
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
@@ -81,11 +81,7 @@ program test_flu9q_tangent
                   ' Stokes: |A - A^T|, |B12 + B21^T|, |K_pp| / max|K| (ref 0)', sym/maxval(abs(ske)), &
                   tol_sym, nfail)
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_test(nfail)
 
 contains
 

@@ -8,7 +8,7 @@
 !> of x dy along the three-node parabolic sides, a cubic in s, exact with 3 points); det J > 0 at
 !> all 3x3 Gauss points of the curved test element; JAC9Q flags an inverted element (IERR = 1).
 program test_pakf77_shape9
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, stop_on_ierr
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, stop_on_ierr, finish_test
   use pak_kernels, only: shp9q, jac9q, gauss1
   implicit none
   real(dp), parameter :: tol_round = 1.0e-13_dp   ! round-off level checks
@@ -107,11 +107,7 @@ program test_pakf77_shape9
   call jac9q(xs, dnxi, dnx, detj, ierr)
   call check_le('mirrored (clockwise) element: JAC9Q IERR = 1, det J = 0', &
                 real(abs(ierr - 1), dp) + abs(detj), 0.0_dp, nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_test(nfail)
 
 contains
 
