@@ -7,8 +7,9 @@ C     axisymmetric, backward Euler in time, on a fixed (WE = 0) or
 C     moving (ALE, WE /= 0) mesh). Velocity: isoparametric
 C     biquadratic (SHP9Q node order = VTK_BIQUADRATIC_QUAD; curved
 C     edges allowed). Pressure: linear, discontinuous between
-C     elements, in PHYSICAL coordinates ("non-parametric" P1disc,
-C     the variant that is inf-sup stable on general quadrilaterals):
+C     elements, in PHYSICAL coordinates (the unmapped or
+C     "non-parametric" P1disc, which keeps second-order pressure on
+C     general, non-parallelogram quads; P1 in xi, eta would not):
 C       p = PE(1) + PE(2) (x - xc) + PE(3) (y - yc),  (xc,yc) = node 9.
 C     Pure Galerkin: the pair is LBB-stable (no PSPG), and there is no
 C     SUPG: at the element Reynolds numbers of the decks
