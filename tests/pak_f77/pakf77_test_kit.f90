@@ -7,7 +7,7 @@ module pakf77_test_kit
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
-       finish_test
+       finish_test, dense_solve, quad9_outflow
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -284,6 +284,67 @@ contains
       dxds = dxds + dl(j)*xe(:,nodes(j))
     end do
   end subroutine quad9_edge
+
+  !> Solve A x = b by Gaussian elimination with partial pivoting (b is overwritten by x).
+  subroutine dense_solve(n, a, b)
+    integer, intent(in) :: n            !< order
+    real(dp), intent(inout) :: a(n,n)   !< matrix, destroyed
+    real(dp), intent(inout) :: b(n)     !< right-hand side in, solution out
+    real(dp) :: rowt(n), t, f
+    integer :: k, p, i
+    do k = 1, n
+      p = k - 1 + maxloc(abs(a(k:n,k)), dim=1)
+      if (a(p,k) == 0.0_dp) then
+        write(*,'(a)') 'FAIL: singular system in dense_solve'
+        call exit(1)
+      end if
+      if (p /= k) then
+        rowt = a(k,:)
+        a(k,:) = a(p,:)
+        a(p,:) = rowt
+        t = b(k)
+        b(k) = b(p)
+        b(p) = t
+      end if
+      do i = k + 1, n
+        f = a(i,k)/a(k,k)
+        if (f /= 0.0_dp) then
+          a(i,k:n) = a(i,k:n) - f*a(k,k:n)
+          b(i) = b(i) - f*b(k)
+        end if
+      end do
+    end do
+    do k = n, 1, -1
+      b(k) = (b(k) - dot_product(a(k,k+1:n), b(k+1:n)))/a(k,k)
+    end do
+  end subroutine dense_solve
+
+  !> Net outflow int v.n ds and flux scale int |v.n| ds (times r if axisymmetric) of the nodal
+  !> velocity field ve through the four three-node sides of a 9-node element, 3-point Gauss per side
+  !> (exact for the polynomial integrands of straight and curved sides).
+  subroutine quad9_outflow(xe, ve, iaxi, outflow, flux)
+    real(dp), intent(in) :: xe(2,9), ve(2,9)   !< nodes [m], nodal velocities [m/s]
+    integer, intent(in) :: iaxi                !< 0 planar, 1 axisymmetric
+    real(dp), intent(out) :: outflow, flux     !< [m^2/s; m^3/s per rad]
+    real(dp) :: sg(3), wg(3), sl(3), xs(2), dxds(2), vs(2), vn
+    integer :: k, ig, j, nodes(3), ie
+    call gauss1(3, sg, wg, ie)
+    outflow = 0.0_dp
+    flux = 0.0_dp
+    do k = 1, 4
+      do ig = 1, 3
+        call quad9_edge(xe, k, sg(ig), nodes, sl, xs, dxds)
+        vs = 0.0_dp
+        do j = 1, 3
+          vs = vs + sl(j)*ve(:,nodes(j))
+        end do
+        vn = wg(ig)*(vs(1)*dxds(2) - vs(2)*dxds(1))
+        if (iaxi == 1) vn = vn*xs(2)
+        outflow = outflow + vn
+        flux = flux + abs(vn)
+      end do
+    end do
+  end subroutine quad9_outflow
 
   !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
   subroutine finish_test(nfail)

@@ -2,7 +2,7 @@
 !> forms, on distorted (non-parallelogram) meshes of the pipe section x in [0,L], r in [0,R].
 !> Exact: vx = G (R^2 - r^2)/(4 mu), vr = 0, p = -G x (here G = 4 Pa/m, mu = 1 Pa s, R = L = 0.5 m).
 !> BCs: wall r = R no-slip; axis r = 0: vr = 0; inlet/outlet: exact vx, vr = 0; p fixed at one
-!> node. Dense Gaussian elimination (test-only). Meshes nr = 4, 8, 16. References: velocity error
+!> node. Dense Gaussian elimination (dense_solve of the test kit). Meshes nr = 4, 8, 16. References: velocity error
 !> O(h^2) for bilinear elements (pass: observed order >= 1.7; finest error <= 6e-3 = 2 x the
 !> coarse error 5e-2 scaled by (1/4)^2); pressure error O(h): the PSPG residual misses mu vx,rr,
 !> which the bilinear interpolant cannot represent (docs/theory.md), so the pressure carries an
@@ -137,39 +137,5 @@ contains
     errv = errv/vx_exact(0.0_dp)
     errp = errp/(grad_p*len)
   end subroutine solve_pipe
-
-  !> Solve A x = b by Gaussian elimination with partial pivoting (b is overwritten by x).
-  subroutine dense_solve(n, a, b)
-    integer, intent(in) :: n            !< order
-    real(dp), intent(inout) :: a(n,n)   !< matrix, destroyed
-    real(dp), intent(inout) :: b(n)     !< right-hand side in, solution out
-    real(dp) :: rowt(n), t, f
-    integer :: k, p, i
-    do k = 1, n
-      p = k - 1 + maxloc(abs(a(k:n,k)), dim=1)
-      if (a(p,k) == 0.0_dp) then
-        write(*,'(a)') 'FAIL: singular system in dense_solve'
-        call exit(1)
-      end if
-      if (p /= k) then
-        rowt = a(k,:)
-        a(k,:) = a(p,:)
-        a(p,:) = rowt
-        t = b(k)
-        b(k) = b(p)
-        b(p) = t
-      end if
-      do i = k + 1, n
-        f = a(i,k)/a(k,k)
-        if (f /= 0.0_dp) then
-          a(i,k:n) = a(i,k:n) - f*a(k,k:n)
-          b(i) = b(i) - f*b(k)
-        end if
-      end do
-    end do
-    do k = n, 1, -1
-      b(k) = (b(k) - dot_product(a(k,k+1:n), b(k+1:n)))/a(k,k)
-    end do
-  end subroutine dense_solve
 
 end program test_flu4q_poiseuille

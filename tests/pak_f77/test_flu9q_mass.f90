@@ -14,9 +14,9 @@
 !> the isoparametric space; Q2 quadratics are not). Pass: |R_19 - outflow| and max|R_19..21| are
 !> <= 1e-13 times the element's boundary flux int |v.n| (r) ds (round-off).
 program test_flu9q_mass
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_edge, quad9_element, &
-                             stop_on_ierr, finish_test
-  use pak_kernels, only: flu9q, gauss1
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, curved_quad9, quad9_element, stop_on_ierr, &
+                             finish_test, quad9_outflow
+  use pak_kernels, only: flu9q
   implicit none
   real(dp), parameter :: tol = 1.0e-13_dp
   real(dp) :: xe(2,9), ve(2,9), pe(3), z(2,9), prm(8), ske(21,21), re(21), outflow, flux, x, y
@@ -37,7 +37,7 @@ program test_flu9q_mass
     end do
     do iaxi = 0, 1
       call continuity_rows(xe, ve, iaxi, re)
-      call boundary_flux(xe, ve, iaxi, outflow, flux)
+      call quad9_outflow(xe, ve, iaxi, outflow, flux)
       write(*,'(a,a,a,a,es11.3,a,es10.3)') trim(geo(igeo)), ' element, ', trim(axi(iaxi)), &
         ': R_19 =', re(19), ', boundary flux int |v.n| =', flux
       call check_le('  non-solenoidal field: |R_19 - outflow through the sides| / flux (ref 0)', &
@@ -86,32 +86,6 @@ contains
     call stop_on_ierr(ierr, 'FLU9Q')
   end subroutine continuity_rows
 
-  !> Net outflow int v.n ds and flux scale int |v.n| ds (times r if axisymmetric) through the four
-  !> sides, 3-point Gauss per side.
-  subroutine boundary_flux(xe, ve, iaxi, outflow, flux)
-    real(dp), intent(in) :: xe(2,9), ve(2,9)   !< nodes [m], nodal velocities [m/s]
-    integer, intent(in) :: iaxi                !< 0 planar, 1 axisymmetric
-    real(dp), intent(out) :: outflow, flux     !< [m^2/s; m^3/s per rad]
-    real(dp) :: sg(3), wg(3), sl(3), xs(2), dxds(2), vs(2), vn
-    integer :: k, ig, j, nodes(3), ie
-    call gauss1(3, sg, wg, ie)
-    outflow = 0.0_dp
-    flux = 0.0_dp
-    do k = 1, 4
-      do ig = 1, 3
-        call quad9_edge(xe, k, sg(ig), nodes, sl, xs, dxds)
-        vs = 0.0_dp
-        do j = 1, 3
-          vs = vs + sl(j)*ve(:,nodes(j))
-        end do
-        vn = wg(ig)*(vs(1)*dxds(2) - vs(2)*dxds(1))
-        if (iaxi == 1) vn = vn*xs(2)
-        outflow = outflow + vn
-        flux = flux + abs(vn)
-      end do
-    end do
-  end subroutine boundary_flux
-
   !> Check that the continuity rows of a divergence-free field in the element's space vanish.
   subroutine check_solenoidal(what, xe, ve, iaxi, nfail)
     character(len=*), intent(in) :: what       !< description
@@ -120,7 +94,7 @@ contains
     integer, intent(inout) :: nfail            !< failure counter
     real(dp) :: r(21), outf, scl
     call continuity_rows(xe, ve, iaxi, r)
-    call boundary_flux(xe, ve, iaxi, outf, scl)
+    call quad9_outflow(xe, ve, iaxi, outf, scl)
     call check_le(what//': max|R_19..21| / flux (ref 0)', maxval(abs(r(19:21)))/scl, tol, nfail)
   end subroutine check_solenoidal
 

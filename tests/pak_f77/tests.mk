@@ -14,7 +14,7 @@ PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_fl
 # Tests of the 9-node Q2/P1disc kernels: they take the kernels' interfaces from api_f95's
 # pak_kernels (compiled here on its own: it is interfaces only).
 PAKF77_Q2_TESTS := test_pakf77_shape9 test_flu9q_tangent test_flu9q_poiseuille test_flu9q_mass \
-                   test_flu9q_errors
+                   test_flu9q_errors test_flu9q_mms
 TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS) $(PAKF77_Q2_TESTS))
 
 $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90

@@ -1,0 +1,251 @@
+!> Test (verification): convergence of FLU9Q (Q2/P1disc, Stokes) on assembled meshes of distorted,
+!> straight-sided 9-node quads (interior corners moved alternately by 0.2 h and 0.15 h, so that no
+!> element is a parallelogram at any level), with manufactured smooth solutions:
+!>   planar, stress form, unit square:  vx = sin(pi x) cos(pi y), vy = -cos(pi x) sin(pi y),
+!>     p = cos(pi x) cos(pi y), f = 2 pi^2 mu v + grad p;
+!>   axisymmetric, Laplacian form, x in [0,1], r in [0.5,1.5]:  v from the Stokes stream function
+!>     psi = sin(pi x) sin(pi r) (vx = psi_r/r, vr = -psi_x/r, so div v = vx,x + vr,r + vr/r = 0),
+!>     p = r cos(pi x), f = -mu Lap v + grad p (vector Laplacian with its hoop term, docs/theory.md
+!>     section 1.2).
+!> Velocity Dirichlet (exact) on the whole boundary, p0 of element 1 fixed to the exact value, body
+!> force interpolated from the nodes; dense solve (Stokes: one linear solve). Meshes n x n, n = 2,
+!> 4, 8. References: Q2/P1disc converges as h^3 (velocity, L2) and h^2 (pressure, L2, mean
+!> removed) on such meshes when the pressure is linear in physical coordinates. Pass: observed
+!> orders on the last refinement >= 2.7 and >= 1.7; and at the solution of every mesh the mass
+!> balance of every element, |R_19| (its net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
+program test_flu9q_mms
+  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, dense_solve, quad9_outflow
+  use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
+  implicit none
+  real(dp), parameter :: pi = 3.14159265358979324_dp, mu = 0.5_dp, rho = 1.0_dp
+  real(dp), parameter :: min_order_v = 2.7_dp, min_order_p = 1.7_dp, tol_mass = 1.0e-12_dp
+  integer, parameter :: nlev = 3, n_coarse = 2
+  real(dp) :: ev(nlev), ep(nlev), em(nlev), order_v, order_p
+  integer :: iaxi, lev, nfail
+  character(len=*), parameter :: case_name(0:1) = ['planar, stress form         ', &
+                                                   'axisymmetric, Laplacian form']
+
+  nfail = 0
+  do iaxi = 0, 1
+    write(*,'(a)') trim(case_name(iaxi))
+    do lev = 1, nlev
+      call solve_mms(iaxi, n_coarse*2**(lev-1), ev(lev), ep(lev), em(lev))
+      write(*,'(3x,a,i3,a,es10.3,a,es10.3,a,es10.3)') 'n =', n_coarse*2**(lev-1), &
+        ': |v - v_ex|_L2/|v_ex| =', ev(lev), '  |p - p_ex|_L2/|p_ex| =', ep(lev), &
+        '  max_e |R_19|/flux_e =', em(lev)
+    end do
+    order_v = log(ev(nlev-1)/ev(nlev))/log(2.0_dp)
+    order_p = log(ep(nlev-1)/ep(nlev))/log(2.0_dp)
+    write(*,'(3x,a,f6.3,a,f6.3,a)') 'observed orders: velocity ', order_v, ' (ref 3), pressure ', &
+      order_p, ' (ref 2)'
+    call check_le('  3 - velocity order (pass: order >= 2.7)', 3.0_dp - order_v, 3.0_dp - min_order_v, nfail)
+    call check_le('  2 - pressure order (pass: order >= 1.7)', 2.0_dp - order_p, 2.0_dp - min_order_p, nfail)
+    call check_le('  element mass balance, worst over meshes and elements', maxval(em), tol_mass, nfail)
+  end do
+  call finish_test(nfail)
+
+contains
+
+  !> Exact velocity, pressure and body force of the manufactured solution at (x, y).
+  subroutine exact(iaxi, x, y, v, p, f)
+    integer, intent(in) :: iaxi          !< 0 planar, 1 axisymmetric (y = r)
+    real(dp), intent(in) :: x, y         !< point [m]
+    real(dp), intent(out) :: v(2)        !< velocity [m/s]
+    real(dp), intent(out) :: p           !< pressure [Pa]
+    real(dp), intent(out) :: f(2)        !< body force [N/m^3]
+    real(dp) :: c, c1, c2, s, s1, s2, lapx, lapr
+    if (iaxi == 0) then
+      v = [sin(pi*x)*cos(pi*y), -cos(pi*x)*sin(pi*y)]
+      p = cos(pi*x)*cos(pi*y)
+      f = 2.0_dp*pi**2*mu*v + [-pi*sin(pi*x)*cos(pi*y), -pi*cos(pi*x)*sin(pi*y)]
+    else
+      ! vx = pi sin(pi x) c(r), c = cos(pi r)/r;  vr = -pi cos(pi x) s(r), s = sin(pi r)/r
+      c = cos(pi*y)/y
+      c1 = -pi*sin(pi*y)/y - cos(pi*y)/y**2
+      c2 = -pi**2*cos(pi*y)/y + 2.0_dp*pi*sin(pi*y)/y**2 + 2.0_dp*cos(pi*y)/y**3
+      s = sin(pi*y)/y
+      s1 = pi*cos(pi*y)/y - sin(pi*y)/y**2
+      s2 = -pi**2*sin(pi*y)/y - 2.0_dp*pi*cos(pi*y)/y**2 + 2.0_dp*sin(pi*y)/y**3
+      v = [pi*sin(pi*x)*c, -pi*cos(pi*x)*s]
+      p = y*cos(pi*x)
+      lapx = pi*sin(pi*x)*(-pi**2*c + c2 + c1/y)
+      lapr = -pi*cos(pi*x)*(-pi**2*s + s2 + s1/y - s/y**2)
+      f = -mu*[lapx, lapr] + [-pi*y*sin(pi*x), cos(pi*x)]
+    end if
+  end subroutine exact
+
+  !> Node grid of the n x n mesh of 9-node quads: (2n+1)^2 nodes, node (i,j) numbered j*(2n+1)+i+1;
+  !> interior corner nodes (even i, j) moved, midside and centre nodes at the means of the corners.
+  subroutine mesh_nodes(iaxi, n, xn)
+    integer, intent(in) :: iaxi          !< 0 unit square, 1 [0,1] x [0.5,1.5]
+    integer, intent(in) :: n             !< elements per direction
+    real(dp), intent(out) :: xn(:,:)     !< node coordinates (2, (2n+1)^2) [m]
+    integer :: i, j, m
+    real(dp) :: h, y0
+    m = 2*n + 1
+    h = 1.0_dp/n
+    y0 = merge(0.5_dp, 0.0_dp, iaxi == 1)
+    do j = 0, 2*n, 2
+      do i = 0, 2*n, 2
+        xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
+        if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
+          + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
+      end do
+    end do
+    do j = 0, 2*n
+      do i = 0, 2*n
+        if (mod(i,2) == 1 .and. mod(j,2) == 0) xn(:,j*m+i+1) = 0.5_dp*(xn(:,j*m+i) + xn(:,j*m+i+2))
+        if (mod(i,2) == 0 .and. mod(j,2) == 1) xn(:,j*m+i+1) = 0.5_dp*(xn(:,(j-1)*m+i+1) + xn(:,(j+1)*m+i+1))
+      end do
+    end do
+    do j = 1, 2*n, 2
+      do i = 1, 2*n, 2
+        xn(:,j*m+i+1) = 0.25_dp*(xn(:,(j-1)*m+i) + xn(:,(j-1)*m+i+2) + xn(:,(j+1)*m+i) + xn(:,(j+1)*m+i+2))
+      end do
+    end do
+  end subroutine mesh_nodes
+
+  !> Global node numbers of element (ie, je), SHP9Q order.
+  function element_nodes(n, ie, je) result(nodes)
+    integer, intent(in) :: n, ie, je     !< elements per direction; element indices 0..n-1
+    integer :: nodes(9)
+    integer :: m, i, j
+    m = 2*n + 1
+    i = 2*ie
+    j = 2*je
+    nodes = [j*m+i+1, j*m+i+3, (j+2)*m+i+3, (j+2)*m+i+1, j*m+i+2, (j+1)*m+i+3, (j+2)*m+i+2, &
+             (j+1)*m+i+1, (j+1)*m+i+2]
+  end function element_nodes
+
+  !> Assemble, solve and measure one mesh: L2 errors and the worst element mass balance.
+  subroutine solve_mms(iaxi, n, errv, errp, emass)
+    integer, intent(in) :: iaxi          !< 0 planar, 1 axisymmetric
+    integer, intent(in) :: n             !< elements per direction
+    real(dp), intent(out) :: errv        !< |v_h - v|_L2 / |v|_L2
+    real(dp), intent(out) :: errp        !< |p_h - p - mean|_L2 / |p - mean(p)|_L2
+    real(dp), intent(out) :: emass       !< max over elements of |R_19| / int |v.n| (r) ds
+    real(dp), allocatable :: xn(:,:), u(:), ak(:,:), rhs(:), bn(:,:)
+    logical, allocatable :: fixed(:)
+    real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), z(2,9), ske(21,21), re(21), prm(8), pdum, vdum(2)
+    real(dp) :: outf, flux
+    integer :: iopt(8), nn, neq, np0, k, ie, je, e, a, ierr, dofs(21), nodes(9), ib, jb
+    nn = (2*n + 1)**2
+    np0 = 2*nn
+    neq = np0 + 3*n*n
+    allocate(xn(2,nn), u(neq), ak(neq,neq), rhs(neq), fixed(neq), bn(2,nn))
+    call mesh_nodes(iaxi, n, xn)
+    u = 0.0_dp
+    fixed = .false.
+    do k = 1, nn
+      call exact(iaxi, xn(1,k), xn(2,k), vdum, pdum, bn(:,k))
+      ib = mod(k - 1, 2*n + 1)
+      jb = (k - 1)/(2*n + 1)
+      if (ib == 0 .or. jb == 0 .or. ib == 2*n .or. jb == 2*n) then
+        fixed(2*k-1:2*k) = .true.
+        u(2*k-1:2*k) = vdum
+      end if
+    end do
+    nodes = element_nodes(n, 0, 0)
+    call exact(iaxi, xn(1,nodes(9)), xn(2,nodes(9)), vdum, u(np0+1), bf(:,1))
+    fixed(np0+1) = .true.
+    prm = 0.0_dp
+    prm(1:2) = [rho, mu]
+    iopt = 0
+    iopt(2) = iaxi
+    iopt(3) = 1 - iaxi
+    z = 0.0_dp
+    ak = 0.0_dp
+    rhs = 0.0_dp
+    do je = 0, n - 1
+      do ie = 0, n - 1
+        call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
+        call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
+        call stop_on_ierr(ierr, 'FLU9Q')
+        do a = 1, 21
+          rhs(dofs(a)) = rhs(dofs(a)) - re(a)
+          ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
+        end do
+      end do
+    end do
+    do a = 1, neq
+      if (fixed(a)) then
+        ak(a,:) = 0.0_dp
+        ak(a,a) = 1.0_dp
+        rhs(a) = 0.0_dp
+      end if
+    end do
+    call dense_solve(neq, ak, rhs)
+    u = u + rhs
+    ! errors and element mass balance
+    emass = 0.0_dp
+    call l2_errors(iaxi, n, xn, bn, u, np0, errv, errp)
+    do je = 0, n - 1
+      do ie = 0, n - 1
+        e = je*n + ie + 1
+        call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
+        call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
+        call quad9_outflow(xe, ve, iaxi, outf, flux)
+        emass = max(emass, abs(re(19))/flux)
+      end do
+    end do
+  end subroutine solve_mms
+
+  !> Element (ie, je): node coordinates, nodal velocities, pressure dofs, body force, global dofs.
+  subroutine gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
+    integer, intent(in) :: n, ie, je, np0          !< mesh size, element, first pressure dof - 1
+    real(dp), intent(in) :: xn(:,:), bn(:,:), u(:) !< nodes [m], nodal body force, unknowns
+    real(dp), intent(out) :: xe(2,9), ve(2,9), pe(3), bf(2,9)
+    integer, intent(out) :: dofs(21)               !< global dof of each element unknown
+    integer :: nodes(9), a, e
+    nodes = element_nodes(n, ie, je)
+    e = je*n + ie + 1
+    do a = 1, 9
+      xe(:,a) = xn(:,nodes(a))
+      bf(:,a) = bn(:,nodes(a))
+      dofs(2*a-1:2*a) = [2*nodes(a)-1, 2*nodes(a)]
+      ve(:,a) = u(dofs(2*a-1:2*a))
+    end do
+    dofs(19:21) = np0 + 3*(e - 1) + [1, 2, 3]
+    pe = u(dofs(19:21))
+  end subroutine gather
+
+  !> Relative L2 errors of velocity and (mean-removed) pressure, 3x3 Gauss per element.
+  subroutine l2_errors(iaxi, n, xn, bn, u, np0, errv, errp)
+    integer, intent(in) :: iaxi, n, np0            !< geometry, mesh size, first pressure dof - 1
+    real(dp), intent(in) :: xn(:,:), bn(:,:), u(:) !< nodes [m], nodal body force, unknowns
+    real(dp), intent(out) :: errv, errp            !< relative errors [-]
+    real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), sn(9), dnxi(2,9), dnx(2,9), xg(3), wg(3), detj
+    real(dp) :: x(2), vh(2), ph, v(2), p, f(2), w, sv, sve, sw, sp, sp2, se, se2
+    integer :: ie, je, ig, jg, dofs(21), ierr
+    call gauss1(3, xg, wg, ierr)
+    sv = 0.0_dp; sve = 0.0_dp; sw = 0.0_dp; sp = 0.0_dp; sp2 = 0.0_dp; se = 0.0_dp; se2 = 0.0_dp
+    do je = 0, n - 1
+      do ie = 0, n - 1
+        call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
+        do ig = 1, 3
+          do jg = 1, 3
+            call shp9q(xg(ig), xg(jg), sn, dnxi)
+            call jac9q(xe, dnxi, dnx, detj, ierr)
+            call stop_on_ierr(ierr, 'JAC9Q')
+            x = matmul(xe, sn)
+            vh = matmul(ve, sn)
+            ph = pe(1) + pe(2)*(x(1) - xe(1,9)) + pe(3)*(x(2) - xe(2,9))
+            call exact(iaxi, x(1), x(2), v, p, f)
+            w = wg(ig)*wg(jg)*detj
+            if (iaxi == 1) w = w*x(2)
+            sv = sv + w*sum(v**2)
+            sve = sve + w*sum((vh - v)**2)
+            sw = sw + w
+            sp = sp + w*p
+            sp2 = sp2 + w*p**2
+            se = se + w*(ph - p)
+            se2 = se2 + w*(ph - p)**2
+          end do
+        end do
+      end do
+    end do
+    errv = sqrt(sve/sv)
+    errp = sqrt((se2 - se**2/sw)/(sp2 - sp**2/sw))
+  end subroutine l2_errors
+
+end program test_flu9q_mms
