@@ -12,9 +12,11 @@ C     "non-parametric" P1disc, which keeps second-order pressure on
 C     general, non-parallelogram quads; P1 in xi, eta would not):
 C       p = PE(1) + PE(2) (x - xc) + PE(3) (y - yc),  (xc,yc) = node 9.
 C     Pure Galerkin: the pair is LBB-stable (no PSPG), and there is no
-C     SUPG: at the element Reynolds numbers of the decks
-C     (rho |v| h / (2 mu) of order 1 or below) Galerkin convection
-C     needs none; an element with rho |v| h / mu >> 1 would.
+C     SUPG: at the element Reynolds numbers rho |v| h / (2 mu) of the
+C     capillary and chip decks (<< 1) and of DFG 2D-1 and FSI1 (about
+C     1 at Re = 20) Galerkin convection needs none; FSI3 (Re = 200)
+C     and other runs with rho |v| h / mu >> 1 would (docs/theory.md
+C     1.9).
 C     R = Galerkin terms - body-force load; at a Dirichlet node R_a
 C     is the reaction (force of the boundary on the fluid). SKE =
 C     dRE/dU exactly (consistent Newton), U = (VE, PE). Unknown order:
