@@ -7,12 +7,19 @@
 !>     psi = sin(pi x) sin(pi r) (vx = psi_r/r, vr = -psi_x/r, so div v = vx,x + vr,r + vr/r = 0),
 !>     p = r cos(pi x), f = -mu Lap v + grad p (vector Laplacian with its hoop term, docs/theory.md
 !>     section 1.2).
+!> Curved boundaries: planar Couette flow in the quarter annulus 1 <= r <= 2, 0 <= theta <= pi/2,
+!>   v = (r - 4/r) e_theta (a Stokes solution with grad p = f), p = x y, f = (y, x) (stress form),
+!> on polar meshes whose nodes all lie on the polar grid (isoparametric: sides on the arcs), and,
+!> for comparison, the same corners with straight sides (midside nodes on the chords: a polygonal
+!> domain).
 !> Velocity Dirichlet (exact) on the whole boundary, p0 of element 1 fixed to the exact value, body
 !> force interpolated from the nodes; dense solve (Stokes: one linear solve). Meshes n x n, n = 2,
 !> 4, 8. References: Q2/P1disc converges as h^3 (velocity, L2) and h^2 (pressure, L2, mean
-!> removed) on such meshes when the pressure is linear in physical coordinates. Pass: observed
-!> orders on the last refinement >= 2.7 and >= 1.7; and at the solution of every mesh the mass
-!> balance of every element, |R_19| (its net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
+!> removed) on such meshes when the pressure is linear in physical coordinates and curved
+!> boundaries are isoparametric. Pass: observed orders on the last refinement >= 2.7 and >= 1.7
+!> (the straight-sided annulus is only reported, and must have the larger velocity error on the
+!> finest mesh); and at the solution of every mesh the mass balance of every element, |R_19| (its
+!> net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
 program test_flu9q_mms
   use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, dense_solve, quad9_outflow
   use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
@@ -21,15 +28,21 @@ program test_flu9q_mms
   real(dp), parameter :: min_order_v = 2.7_dp, min_order_p = 1.7_dp, tol_mass = 1.0e-12_dp
   integer, parameter :: nlev = 3, n_coarse = 2
   real(dp) :: ev(nlev), ep(nlev), em(nlev), order_v, order_p
-  integer :: iaxi, lev, nfail
-  character(len=*), parameter :: case_name(0:1) = ['planar, stress form         ', &
-                                                   'axisymmetric, Laplacian form']
+  integer, parameter :: isquare = 0, ipipe = 1, iannulus = 2, ichord = 3   ! the cases
+  real(dp) :: ev_curved
+  integer :: icase, lev, nfail
+  character(len=*), parameter :: case_name(0:3) = [ &
+    'square, planar, stress form                        ', &
+    'pipe section, axisymmetric, Laplacian form         ', &
+    'quarter annulus, planar, isoparametric (curved)    ', &
+    'quarter annulus, planar, straight sides (polygonal)']
 
   nfail = 0
-  do iaxi = 0, 1
-    write(*,'(a)') trim(case_name(iaxi))
+  ev_curved = 0.0_dp
+  do icase = isquare, ichord
+    write(*,'(a)') trim(case_name(icase))
     do lev = 1, nlev
-      call solve_mms(iaxi, n_coarse*2**(lev-1), ev(lev), ep(lev), em(lev))
+      call solve_mms(icase, n_coarse*2**(lev-1), ev(lev), ep(lev), em(lev))
       write(*,'(3x,a,i3,a,es10.3,a,es10.3,a,es10.3)') 'n =', n_coarse*2**(lev-1), &
         ': |v - v_ex|_L2/|v_ex| =', ev(lev), '  |p - p_ex|_L2/|p_ex| =', ep(lev), &
         '  max_e |R_19|/flux_e =', em(lev)
@@ -38,8 +51,16 @@ program test_flu9q_mms
     order_p = log(ep(nlev-1)/ep(nlev))/log(2.0_dp)
     write(*,'(3x,a,f6.3,a,f6.3,a)') 'observed orders: velocity ', order_v, ' (ref 3), pressure ', &
       order_p, ' (ref 2)'
-    call check_le('  3 - velocity order (pass: order >= 2.7)', 3.0_dp - order_v, 3.0_dp - min_order_v, nfail)
-    call check_le('  2 - pressure order (pass: order >= 1.7)', 2.0_dp - order_p, 2.0_dp - min_order_p, nfail)
+    if (icase == ichord) then
+      call check_le('  isoparametric / straight-sided velocity error, finest mesh (pass: < 1)', &
+                    ev_curved/ev(nlev), 1.0_dp, nfail)
+    else
+      call check_le('  3 - velocity order (pass: order >= 2.7)', 3.0_dp - order_v, 3.0_dp - min_order_v, &
+                    nfail)
+      call check_le('  2 - pressure order (pass: order >= 1.7)', 2.0_dp - order_p, 2.0_dp - min_order_p, &
+                    nfail)
+    end if
+    if (icase == iannulus) ev_curved = ev(nlev)
     call check_le('  element mass balance, worst over meshes and elements', maxval(em), tol_mass, nfail)
   end do
   call finish_test(nfail)
@@ -47,14 +68,19 @@ program test_flu9q_mms
 contains
 
   !> Exact velocity, pressure and body force of the manufactured solution at (x, y).
-  subroutine exact(iaxi, x, y, v, p, f)
-    integer, intent(in) :: iaxi          !< 0 planar, 1 axisymmetric (y = r)
+  subroutine exact(icase, x, y, v, p, f)
+    integer, intent(in) :: icase         !< isquare, ipipe (y = r), iannulus or ichord
     real(dp), intent(in) :: x, y         !< point [m]
     real(dp), intent(out) :: v(2)        !< velocity [m/s]
     real(dp), intent(out) :: p           !< pressure [Pa]
     real(dp), intent(out) :: f(2)        !< body force [N/m^3]
-    real(dp) :: c, c1, c2, s, s1, s2, lapx, lapr
-    if (iaxi == 0) then
+    real(dp) :: c, c1, c2, s, s1, s2, lapx, lapr, r
+    if (icase == iannulus .or. icase == ichord) then
+      r = sqrt(x**2 + y**2)
+      v = (1.0_dp - 4.0_dp/r**2)*[-y, x]
+      p = x*y
+      f = [y, x]
+    else if (icase == isquare) then
       v = [sin(pi*x)*cos(pi*y), -cos(pi*x)*sin(pi*y)]
       p = cos(pi*x)*cos(pi*y)
       f = 2.0_dp*pi**2*mu*v + [-pi*sin(pi*x)*cos(pi*y), -pi*cos(pi*x)*sin(pi*y)]
@@ -74,24 +100,35 @@ contains
     end if
   end subroutine exact
 
-  !> Node grid of the n x n mesh of 9-node quads: (2n+1)^2 nodes, node (i,j) numbered j*(2n+1)+i+1;
-  !> interior corner nodes (even i, j) moved, midside and centre nodes at the means of the corners.
-  subroutine mesh_nodes(iaxi, n, xn)
-    integer, intent(in) :: iaxi          !< 0 unit square, 1 [0,1] x [0.5,1.5]
+  !> Node grid of the n x n mesh of 9-node quads: (2n+1)^2 nodes, node (i,j) numbered j*(2n+1)+i+1.
+  !> Square and pipe section: interior corner nodes (even i, j) moved; annulus: corners on the polar
+  !> grid. Midside and centre nodes at the means of the corners (straight sides), except for the
+  !> isoparametric annulus, where every node is on the polar grid (sides on the arcs and rays).
+  subroutine mesh_nodes(icase, n, xn)
+    integer, intent(in) :: icase         !< isquare, ipipe, iannulus or ichord
     integer, intent(in) :: n             !< elements per direction
     real(dp), intent(out) :: xn(:,:)     !< node coordinates (2, (2n+1)^2) [m]
     integer :: i, j, m
     real(dp) :: h, y0
     m = 2*n + 1
     h = 1.0_dp/n
-    y0 = merge(0.5_dp, 0.0_dp, iaxi == 1)
-    do j = 0, 2*n, 2
-      do i = 0, 2*n, 2
-        xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
-        if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
-          + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
+    if (icase == iannulus .or. icase == ichord) then
+      do j = 0, 2*n
+        do i = 0, 2*n
+          xn(:,j*m+i+1) = (1.0_dp + 0.5_dp*i*h)*[cos(0.25_dp*pi*j*h), sin(0.25_dp*pi*j*h)]
+        end do
       end do
-    end do
+      if (icase == iannulus) return
+    else
+      y0 = merge(0.5_dp, 0.0_dp, icase == ipipe)
+      do j = 0, 2*n, 2
+        do i = 0, 2*n, 2
+          xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
+          if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
+            + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
+        end do
+      end do
+    end if
     do j = 0, 2*n
       do i = 0, 2*n
         if (mod(i,2) == 1 .and. mod(j,2) == 0) xn(:,j*m+i+1) = 0.5_dp*(xn(:,j*m+i) + xn(:,j*m+i+2))
@@ -118,8 +155,8 @@ contains
   end function element_nodes
 
   !> Assemble, solve and measure one mesh: L2 errors and the worst element mass balance.
-  subroutine solve_mms(iaxi, n, errv, errp, emass)
-    integer, intent(in) :: iaxi          !< 0 planar, 1 axisymmetric
+  subroutine solve_mms(icase, n, errv, errp, emass)
+    integer, intent(in) :: icase         !< isquare, ipipe, iannulus or ichord
     integer, intent(in) :: n             !< elements per direction
     real(dp), intent(out) :: errv        !< |v_h - v|_L2 / |v|_L2
     real(dp), intent(out) :: errp        !< |p_h - p - mean|_L2 / |p - mean(p)|_L2
@@ -128,16 +165,17 @@ contains
     logical, allocatable :: fixed(:)
     real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), z(2,9), ske(21,21), re(21), prm(8), pdum, vdum(2)
     real(dp) :: outf, flux
-    integer :: iopt(8), nn, neq, np0, k, ie, je, e, a, ierr, dofs(21), nodes(9), ib, jb
+    integer :: iopt(8), nn, neq, np0, k, ie, je, e, a, ierr, dofs(21), nodes(9), ib, jb, iaxi
+    iaxi = merge(1, 0, icase == ipipe)
     nn = (2*n + 1)**2
     np0 = 2*nn
     neq = np0 + 3*n*n
     allocate(xn(2,nn), u(neq), ak(neq,neq), rhs(neq), fixed(neq), bn(2,nn))
-    call mesh_nodes(iaxi, n, xn)
+    call mesh_nodes(icase, n, xn)
     u = 0.0_dp
     fixed = .false.
     do k = 1, nn
-      call exact(iaxi, xn(1,k), xn(2,k), vdum, pdum, bn(:,k))
+      call exact(icase, xn(1,k), xn(2,k), vdum, pdum, bn(:,k))
       ib = mod(k - 1, 2*n + 1)
       jb = (k - 1)/(2*n + 1)
       if (ib == 0 .or. jb == 0 .or. ib == 2*n .or. jb == 2*n) then
@@ -146,13 +184,13 @@ contains
       end if
     end do
     nodes = element_nodes(n, 0, 0)
-    call exact(iaxi, xn(1,nodes(9)), xn(2,nodes(9)), vdum, u(np0+1), bf(:,1))
+    call exact(icase, xn(1,nodes(9)), xn(2,nodes(9)), vdum, u(np0+1), bf(:,1))
     fixed(np0+1) = .true.
     prm = 0.0_dp
     prm(1:2) = [rho, mu]
     iopt = 0
     iopt(2) = iaxi
-    iopt(3) = 1 - iaxi
+    iopt(3) = merge(0, 1, icase == ipipe)
     z = 0.0_dp
     ak = 0.0_dp
     rhs = 0.0_dp
@@ -178,7 +216,7 @@ contains
     u = u + rhs
     ! errors and element mass balance
     emass = 0.0_dp
-    call l2_errors(iaxi, n, xn, bn, u, np0, errv, errp)
+    call l2_errors(icase, n, xn, bn, u, np0, errv, errp)
     do je = 0, n - 1
       do ie = 0, n - 1
         e = je*n + ie + 1
@@ -210,8 +248,8 @@ contains
   end subroutine gather
 
   !> Relative L2 errors of velocity and (mean-removed) pressure, 3x3 Gauss per element.
-  subroutine l2_errors(iaxi, n, xn, bn, u, np0, errv, errp)
-    integer, intent(in) :: iaxi, n, np0            !< geometry, mesh size, first pressure dof - 1
+  subroutine l2_errors(icase, n, xn, bn, u, np0, errv, errp)
+    integer, intent(in) :: icase, n, np0           !< case, mesh size, first pressure dof - 1
     real(dp), intent(in) :: xn(:,:), bn(:,:), u(:) !< nodes [m], nodal body force, unknowns
     real(dp), intent(out) :: errv, errp            !< relative errors [-]
     real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), sn(9), dnxi(2,9), dnx(2,9), xg(3), wg(3), detj
@@ -230,9 +268,9 @@ contains
             x = matmul(xe, sn)
             vh = matmul(ve, sn)
             ph = pe(1) + pe(2)*(x(1) - xe(1,9)) + pe(3)*(x(2) - xe(2,9))
-            call exact(iaxi, x(1), x(2), v, p, f)
+            call exact(icase, x(1), x(2), v, p, f)
             w = wg(ig)*wg(jg)*detj
-            if (iaxi == 1) w = w*x(2)
+            if (icase == ipipe) w = w*x(2)
             sv = sv + w*sum(v**2)
             sve = sve + w*sum((vh - v)**2)
             sw = sw + w
