@@ -2,7 +2,10 @@
 !> straight-sided 9-node quads (interior corners moved alternately by 0.2 h and 0.15 h, so that no
 !> element is a parallelogram at any level), with manufactured smooth solutions:
 !>   planar, stress form, unit square:  vx = sin(pi x) cos(pi y), vy = -cos(pi x) sin(pi y),
-!>     p = cos(pi x) cos(pi y), f = 2 pi^2 mu v + grad p;
+!>     p = cos(pi x) cos(pi y), f = 2 pi^2 mu v + grad p (Stokes, mu = 0.5), and the same flow as
+!>     Navier-Stokes at Re = rho U L / mu = 20 (mu = 0.05), f + rho (v.grad) v with
+!>     (v.grad) v = pi (sin(pi x) cos(pi x), sin(pi y) cos(pi y)), solved by Newton from v = 0
+!>     inside (pass: converged, max|du| <= 1e-12 max|u|, in at most 8 iterations);
 !>   axisymmetric, Laplacian form, x in [0,1], r in [0.5,1.5]:  v from the Stokes stream function
 !>     psi = sin(pi x) sin(pi r) (vx = psi_r/r, vr = -psi_x/r, so div v = vx,x + vr,r + vr/r = 0),
 !>     p = r cos(pi x), f = -mu Lap v + grad p (vector Laplacian with its hoop term, docs/theory.md
@@ -13,7 +16,8 @@
 !> for comparison, the same corners with straight sides (midside nodes on the chords: a polygonal
 !> domain).
 !> Velocity Dirichlet (exact) on the whole boundary, p0 of element 1 fixed to the exact value, body
-!> force interpolated from the nodes; dense solve (Stokes: one linear solve). Meshes n x n, n = 2,
+!> force interpolated from the nodes; dense solves (Stokes: the second Newton step is round-off).
+!> Meshes n x n, n = 2,
 !> 4, 8. References: Q2/P1disc converges as h^3 (velocity, L2) and h^2 (pressure, L2, mean
 !> removed) on such meshes when the pressure is linear in physical coordinates and curved
 !> boundaries are isoparametric. Pass: observed orders on the last refinement >= 2.7 and >= 1.7
@@ -24,28 +28,31 @@ program test_flu9q_mms
   use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, dense_solve, quad9_outflow
   use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
   implicit none
-  real(dp), parameter :: pi = 3.14159265358979324_dp, mu = 0.5_dp, rho = 1.0_dp
+  real(dp), parameter :: pi = 3.14159265358979324_dp, mu_stokes = 0.5_dp, mu_ns = 0.05_dp, rho = 1.0_dp
+  real(dp), parameter :: tol_newton = 1.0e-12_dp
+  integer, parameter :: max_newton = 8
   real(dp), parameter :: min_order_v = 2.7_dp, min_order_p = 1.7_dp, tol_mass = 1.0e-12_dp
   integer, parameter :: nlev = 3, n_coarse = 2
   real(dp) :: ev(nlev), ep(nlev), em(nlev), order_v, order_p
-  integer, parameter :: isquare = 0, ipipe = 1, iannulus = 2, ichord = 3   ! the cases
+  integer, parameter :: isquare = 0, ipipe = 1, iannulus = 2, ichord = 3, inavier = 4  ! the cases
   real(dp) :: ev_curved
-  integer :: icase, lev, nfail
-  character(len=*), parameter :: case_name(0:3) = [ &
+  integer :: icase, lev, nfail, nit(nlev)
+  character(len=*), parameter :: case_name(0:4) = [ &
     'square, planar, stress form                        ', &
     'pipe section, axisymmetric, Laplacian form         ', &
     'quarter annulus, planar, isoparametric (curved)    ', &
-    'quarter annulus, planar, straight sides (polygonal)']
+    'quarter annulus, planar, straight sides (polygonal)', &
+    'square, planar, stress form, Navier-Stokes, Re = 20']
 
   nfail = 0
   ev_curved = 0.0_dp
-  do icase = isquare, ichord
+  do icase = isquare, inavier
     write(*,'(a)') trim(case_name(icase))
     do lev = 1, nlev
-      call solve_mms(icase, n_coarse*2**(lev-1), ev(lev), ep(lev), em(lev))
-      write(*,'(3x,a,i3,a,es10.3,a,es10.3,a,es10.3)') 'n =', n_coarse*2**(lev-1), &
+      call solve_mms(icase, n_coarse*2**(lev-1), ev(lev), ep(lev), em(lev), nit(lev))
+      write(*,'(3x,a,i3,a,es10.3,a,es10.3,a,es10.3,a,i2)') 'n =', n_coarse*2**(lev-1), &
         ': |v - v_ex|_L2/|v_ex| =', ev(lev), '  |p - p_ex|_L2/|p_ex| =', ep(lev), &
-        '  max_e |R_19|/flux_e =', em(lev)
+        '  max_e |R_19|/flux_e =', em(lev), '  Newton steps', nit(lev)
     end do
     order_v = log(ev(nlev-1)/ev(nlev))/log(2.0_dp)
     order_p = log(ep(nlev-1)/ep(nlev))/log(2.0_dp)
@@ -62,6 +69,8 @@ program test_flu9q_mms
     end if
     if (icase == iannulus) ev_curved = ev(nlev)
     call check_le('  element mass balance, worst over meshes and elements', maxval(em), tol_mass, nfail)
+    call check_le('  Newton steps to max|du| <= 1e-12 max|u|, worst mesh (pass: <= 8)', &
+                  real(maxval(nit), dp), real(max_newton, dp), nfail)
   end do
   call finish_test(nfail)
 
@@ -74,16 +83,18 @@ contains
     real(dp), intent(out) :: v(2)        !< velocity [m/s]
     real(dp), intent(out) :: p           !< pressure [Pa]
     real(dp), intent(out) :: f(2)        !< body force [N/m^3]
-    real(dp) :: c, c1, c2, s, s1, s2, lapx, lapr, r
+    real(dp) :: c, c1, c2, s, s1, s2, lapx, lapr, r, mu
+    mu = viscosity(icase)
     if (icase == iannulus .or. icase == ichord) then
       r = sqrt(x**2 + y**2)
       v = (1.0_dp - 4.0_dp/r**2)*[-y, x]
       p = x*y
       f = [y, x]
-    else if (icase == isquare) then
+    else if (icase == isquare .or. icase == inavier) then
       v = [sin(pi*x)*cos(pi*y), -cos(pi*x)*sin(pi*y)]
       p = cos(pi*x)*cos(pi*y)
       f = 2.0_dp*pi**2*mu*v + [-pi*sin(pi*x)*cos(pi*y), -pi*cos(pi*x)*sin(pi*y)]
+      if (icase == inavier) f = f + rho*pi*[sin(pi*x)*cos(pi*x), sin(pi*y)*cos(pi*y)]
     else
       ! vx = pi sin(pi x) c(r), c = cos(pi r)/r;  vr = -pi cos(pi x) s(r), s = sin(pi r)/r
       c = cos(pi*y)/y
@@ -99,6 +110,12 @@ contains
       f = -mu*[lapx, lapr] + [-pi*y*sin(pi*x), cos(pi*x)]
     end if
   end subroutine exact
+
+  !> Viscosity of a case [Pa s].
+  real(dp) function viscosity(icase)
+    integer, intent(in) :: icase         !< the case
+    viscosity = merge(mu_ns, mu_stokes, icase == inavier)
+  end function viscosity
 
   !> Node grid of the n x n mesh of 9-node quads: (2n+1)^2 nodes, node (i,j) numbered j*(2n+1)+i+1.
   !> Square and pipe section: interior corner nodes (even i, j) moved; annulus: corners on the polar
@@ -155,12 +172,13 @@ contains
   end function element_nodes
 
   !> Assemble, solve and measure one mesh: L2 errors and the worst element mass balance.
-  subroutine solve_mms(icase, n, errv, errp, emass)
+  subroutine solve_mms(icase, n, errv, errp, emass, niter)
     integer, intent(in) :: icase         !< isquare, ipipe, iannulus or ichord
     integer, intent(in) :: n             !< elements per direction
     real(dp), intent(out) :: errv        !< |v_h - v|_L2 / |v|_L2
     real(dp), intent(out) :: errp        !< |p_h - p - mean|_L2 / |p - mean(p)|_L2
     real(dp), intent(out) :: emass       !< max over elements of |R_19| / int |v.n| (r) ds
+    integer, intent(out) :: niter        !< Newton steps taken
     real(dp), allocatable :: xn(:,:), u(:), ak(:,:), rhs(:), bn(:,:)
     logical, allocatable :: fixed(:)
     real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), z(2,9), ske(21,21), re(21), prm(8), pdum, vdum(2)
@@ -187,33 +205,38 @@ contains
     call exact(icase, xn(1,nodes(9)), xn(2,nodes(9)), vdum, u(np0+1), bf(:,1))
     fixed(np0+1) = .true.
     prm = 0.0_dp
-    prm(1:2) = [rho, mu]
+    prm(1:2) = [rho, viscosity(icase)]
     iopt = 0
+    iopt(1) = merge(1, 0, icase == inavier)
     iopt(2) = iaxi
     iopt(3) = merge(0, 1, icase == ipipe)
     z = 0.0_dp
-    ak = 0.0_dp
-    rhs = 0.0_dp
-    do je = 0, n - 1
-      do ie = 0, n - 1
-        call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
-        call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
-        call stop_on_ierr(ierr, 'FLU9Q')
-        do a = 1, 21
-          rhs(dofs(a)) = rhs(dofs(a)) - re(a)
-          ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
+    do niter = 1, max_newton
+      ak = 0.0_dp
+      rhs = 0.0_dp
+      do je = 0, n - 1
+        do ie = 0, n - 1
+          call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
+          call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
+          call stop_on_ierr(ierr, 'FLU9Q')
+          do a = 1, 21
+            rhs(dofs(a)) = rhs(dofs(a)) - re(a)
+            ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
+          end do
         end do
       end do
+      do a = 1, neq
+        if (fixed(a)) then
+          ak(a,:) = 0.0_dp
+          ak(a,a) = 1.0_dp
+          rhs(a) = 0.0_dp
+        end if
+      end do
+      call dense_solve(neq, ak, rhs)
+      u = u + rhs
+      if (maxval(abs(rhs)) <= tol_newton*maxval(abs(u))) exit
     end do
-    do a = 1, neq
-      if (fixed(a)) then
-        ak(a,:) = 0.0_dp
-        ak(a,a) = 1.0_dp
-        rhs(a) = 0.0_dp
-      end if
-    end do
-    call dense_solve(neq, ak, rhs)
-    u = u + rhs
+    niter = min(niter, max_newton + 1)
     ! errors and element mass balance
     emass = 0.0_dp
     call l2_errors(icase, n, xn, bn, u, np0, errv, errp)
