@@ -7,7 +7,7 @@ module pakf77_test_kit
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
-       finish_test, dense_solve, quad9_outflow
+       finish_test, dense_solve, quad9_outflow, scatter_element, newton_update
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -345,6 +345,39 @@ contains
       end do
     end do
   end subroutine quad9_outflow
+
+  !> Add an element's residual and tangent to the global arrays (dense, test-only): rhs = -R, ak = K.
+  subroutine scatter_element(dofs, ske, re, ak, rhs)
+    integer, intent(in) :: dofs(:)                          !< global dof of each element unknown
+    real(dp), intent(in) :: ske(size(dofs),size(dofs))      !< element tangent
+    real(dp), intent(in) :: re(size(dofs))                  !< element residual
+    real(dp), intent(inout) :: ak(:,:)                      !< global tangent
+    real(dp), intent(inout) :: rhs(:)                       !< global right-hand side -R
+    integer :: a
+    do a = 1, size(dofs)
+      rhs(dofs(a)) = rhs(dofs(a)) - re(a)
+      ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
+    end do
+  end subroutine scatter_element
+
+  !> One Newton update of the assembled system: Dirichlet rows (fixed dofs keep their values) made
+  !> identity rows with zero right-hand side, K du = -R solved densely, u = u + du; rhs returns du.
+  subroutine newton_update(fixed, ak, rhs, u)
+    logical, intent(in) :: fixed(:)                !< prescribed dofs
+    real(dp), intent(inout) :: ak(:,:)             !< global tangent, destroyed
+    real(dp), intent(inout) :: rhs(:)              !< -R in, du out
+    real(dp), intent(inout) :: u(:)                !< unknowns, updated
+    integer :: a
+    do a = 1, size(u)
+      if (fixed(a)) then
+        ak(a,:) = 0.0_dp
+        ak(a,a) = 1.0_dp
+        rhs(a) = 0.0_dp
+      end if
+    end do
+    call dense_solve(size(u), ak, rhs)
+    u = u + rhs
+  end subroutine newton_update
 
   !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
   subroutine finish_test(nfail)

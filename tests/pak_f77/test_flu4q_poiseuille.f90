@@ -2,7 +2,7 @@
 !> forms, on distorted (non-parallelogram) meshes of the pipe section x in [0,L], r in [0,R].
 !> Exact: vx = G (R^2 - r^2)/(4 mu), vr = 0, p = -G x (here G = 4 Pa/m, mu = 1 Pa s, R = L = 0.5 m).
 !> BCs: wall r = R no-slip; axis r = 0: vr = 0; inlet/outlet: exact vx, vr = 0; p fixed at one
-!> node. Dense Gaussian elimination (dense_solve of the test kit). Meshes nr = 4, 8, 16. References: velocity error
+!> node. Dense Gaussian elimination (newton_update of the test kit). Meshes nr = 4, 8, 16. References: velocity error
 !> O(h^2) for bilinear elements (pass: observed order >= 1.7; finest error <= 6e-3 = 2 x the
 !> coarse error 5e-2 scaled by (1/4)^2); pressure error O(h): the PSPG residual misses mu vx,rr,
 !> which the bilinear interpolant cannot represent (docs/theory.md), so the pressure carries an
@@ -59,7 +59,7 @@ contains
     real(dp), allocatable :: xn(:,:), u(:), ak(:,:), rhs(:)
     logical, allocatable :: fixed(:)
     real(dp) :: xe(2,4), ue(3,4), vz(2,4), ske(12,12), re(12), prm(nprm), hx, hr
-    integer :: iopt(nopt), nn, neq, i, j, n, e, a, ia, ib, dofs(12), ierr
+    integer :: iopt(nopt), nn, neq, i, j, n, e, a, dofs(12), ierr
     nn = (nr + 1)**2
     neq = 3*nn
     allocate(xn(2,nn), u(neq), ak(neq,neq), rhs(neq), fixed(neq))
@@ -111,23 +111,10 @@ contains
           write(*,'(a,i2)') 'FAIL: FLU4Q returned IERR =', ierr
           call exit(1)
         end if
-        do ia = 1, 12
-          rhs(dofs(ia)) = rhs(dofs(ia)) - re(ia)
-          do ib = 1, 12
-            ak(dofs(ia),dofs(ib)) = ak(dofs(ia),dofs(ib)) + ske(ia,ib)
-          end do
-        end do
+        call scatter_element(dofs, ske, re, ak, rhs)
       end do
     end do
-    do a = 1, neq
-      if (fixed(a)) then
-        ak(a,:) = 0.0_dp
-        ak(a,a) = 1.0_dp
-        rhs(a) = 0.0_dp
-      end if
-    end do
-    call dense_solve(neq, ak, rhs)
-    u = u + rhs
+    call newton_update(fixed, ak, rhs, u)
     errv = 0.0_dp
     errp = 0.0_dp
     do n = 1, nn

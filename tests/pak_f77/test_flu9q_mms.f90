@@ -25,7 +25,8 @@
 !> finest mesh); and at the solution of every mesh the mass balance of every element, |R_19| (its
 !> net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
 program test_flu9q_mms
-  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, dense_solve, quad9_outflow
+  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_outflow, scatter_element, &
+                             newton_update
   use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
   implicit none
   real(dp), parameter :: pi = 3.14159265358979324_dp, mu_stokes = 0.5_dp, mu_ns = 0.05_dp, rho = 1.0_dp
@@ -183,7 +184,7 @@ contains
     logical, allocatable :: fixed(:)
     real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), z(2,9), ske(21,21), re(21), prm(8), pdum, vdum(2)
     real(dp) :: outf, flux
-    integer :: iopt(8), nn, neq, np0, k, ie, je, e, a, ierr, dofs(21), nodes(9), ib, jb, iaxi
+    integer :: iopt(8), nn, neq, np0, k, ie, je, ierr, dofs(21), nodes(9), ib, jb, iaxi
     iaxi = merge(1, 0, icase == ipipe)
     nn = (2*n + 1)**2
     np0 = 2*nn
@@ -219,21 +220,10 @@ contains
           call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
           call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
           call stop_on_ierr(ierr, 'FLU9Q')
-          do a = 1, 21
-            rhs(dofs(a)) = rhs(dofs(a)) - re(a)
-            ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
-          end do
+          call scatter_element(dofs, ske, re, ak, rhs)
         end do
       end do
-      do a = 1, neq
-        if (fixed(a)) then
-          ak(a,:) = 0.0_dp
-          ak(a,a) = 1.0_dp
-          rhs(a) = 0.0_dp
-        end if
-      end do
-      call dense_solve(neq, ak, rhs)
-      u = u + rhs
+      call newton_update(fixed, ak, rhs, u)
       if (maxval(abs(rhs)) <= tol_newton*maxval(abs(u))) exit
     end do
     niter = min(niter, max_newton + 1)
@@ -242,9 +232,9 @@ contains
     call l2_errors(icase, n, xn, bn, u, np0, errv, errp)
     do je = 0, n - 1
       do ie = 0, n - 1
-        e = je*n + ie + 1
         call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
         call flu9q(xe, ve, pe, z, z, bf, prm, iopt, ske, re, ierr)
+        call stop_on_ierr(ierr, 'FLU9Q')
         call quad9_outflow(xe, ve, iaxi, outf, flux)
         emass = max(emass, abs(re(19))/flux)
       end do

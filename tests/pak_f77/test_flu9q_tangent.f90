@@ -10,7 +10,8 @@
 !> Also: the Stokes tangent (steady, fixed mesh) has the saddle-point structure [A -B^T; B 0] with A
 !> symmetric and a zero pressure-pressure block (pass: asymmetry <= 1e-14 max|K|).
 program test_flu9q_tangent
-  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_test
+  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_test, &
+                             central_pair
   use pak_kernels, only: flu9q
   implicit none
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
@@ -125,22 +126,18 @@ contains
     integer, intent(in) :: iopt(8)                                        !< FLU9Q options
     real(dp), intent(out) :: err    !< max |K - K_fd| [mixed units]
     real(dp), intent(out) :: kmax   !< max |K|
-    real(dp) :: ske(nu,nu), re(nu), skd(nu,nu), kscr(nu,nu), rp(nu), rm(nu), u(nu), up(nu), um(nu)
-    real(dp) :: dlt
+    real(dp) :: ske(nu,nu), re(nu), skd(nu,nu), kscr(nu,nu), rp(nu), rm(nu), u(nu,1), up(nu,1)
+    real(dp) :: um(nu,1), dlt
     integer :: ierr, k
     call flu9q(xe, ve, pe, vold, we, bf, prm, iopt, ske, re, ierr)
     call stop_on_ierr(ierr, 'FLU9Q')
-    u(1:18) = reshape(ve, [18])
-    u(19:21) = pe
+    u(1:18,1) = reshape(ve, [18])
+    u(19:21,1) = pe
     do k = 1, nu
-      dlt = rel_step*max(abs(u(k)), 1.0_dp)
-      up = u
-      um = u
-      up(k) = u(k) + dlt
-      um(k) = u(k) - dlt
-      call flu9q(xe, reshape(up(1:18), [2,9]), up(19:21), vold, we, bf, prm, iopt, kscr, rp, ierr)
+      call central_pair(u, k, rel_step, up, um, dlt)
+      call flu9q(xe, reshape(up(1:18,1), [2,9]), up(19:21,1), vold, we, bf, prm, iopt, kscr, rp, ierr)
       call stop_on_ierr(ierr, 'FLU9Q')
-      call flu9q(xe, reshape(um(1:18), [2,9]), um(19:21), vold, we, bf, prm, iopt, kscr, rm, ierr)
+      call flu9q(xe, reshape(um(1:18,1), [2,9]), um(19:21,1), vold, we, bf, prm, iopt, kscr, rm, ierr)
       call stop_on_ierr(ierr, 'FLU9Q')
       skd(:,k) = (rp - rm)/(2.0_dp*dlt)
     end do
