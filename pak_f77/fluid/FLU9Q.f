@@ -28,8 +28,7 @@ C     (Navier-Stokes: v - w; Stokes: -w), as in FLU4Q.
 C     The continuity rows RE(19..21) are int psi_k div v: RE(19) is
 C     the element's net outflow (volume per unit time, per unit depth
 C     or per radian), so RE(19) = 0 is the element's mass balance.
-C     Quadrature: 3x3 Gauss. Theory: docs/theory.md, section "Fluid
-C     element (FLU9Q, Q2/P1disc)".
+C     Quadrature: 3x3 Gauss. Theory: docs/theory.md, section 1.9.
 C
 C     XE(2,9)   (I) node coordinates, SHP9Q order                  [m]
 C     VE(2,9)   (I) current velocity iterate per node: vx, vy    [m/s]

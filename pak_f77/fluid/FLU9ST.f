@@ -9,7 +9,8 @@ C     with its basis PSI = (1, x - xc, y - yc).
 C
 C     XE(2,9)    (I)  node coordinates, SHP9Q order                  [m]
 C     VE(2,9)    (I)  nodal vx, vy                                 [m/s]
-C     PE(3)      (I)  pressure dofs p0, dp/dx, dp/dy      [Pa, Pa/m, Pa/m]
+C     PE(3)      (I)  pressure dofs p0, dp/dx, dp/dy
+C                                                    [Pa, Pa/m, Pa/m]
 C     VOLD(2,9)  (I)  nodal velocity at the start of the step      [m/s]
 C     WE(2,9)    (I)  nodal mesh velocity                          [m/s]
 C     BF(2,9)    (I)  nodal body force per unit volume           [N/m^3]
@@ -18,7 +19,7 @@ C     DNX(2,9)   (I)  physical shape-function derivatives          [1/m]
 C     VG(2)      (O)  velocity                                     [m/s]
 C     GV(2,2)    (O)  velocity gradient, GV(i,j) = dv_i/dx_j       [1/s]
 C     PG         (O)  pressure                                      [Pa]
-C     PSI(3)     (O)  pressure basis (1, x - xc, y - yc)          [-, m, m]
+C     PSI(3)     (O)  pressure basis (1, x - xc, y - yc)       [-, m, m]
 C     FG(2)      (O)  body force                                 [N/m^3]
 C     VOG(2)     (O)  velocity at the start of the step            [m/s]
 C     WG(2)      (O)  mesh velocity                                [m/s]
