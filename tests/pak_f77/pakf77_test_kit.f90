@@ -7,7 +7,8 @@ module pakf77_test_kit
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
-       finish_test, dense_solve, quad9_outflow, scatter_element, newton_update
+       finish_test, dense_solve, quad9_outflow, scatter_element, newton_update, &
+       quad9_grid_nodes, quad9_grid_element
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -378,6 +379,54 @@ contains
     call dense_solve(size(u), ak, rhs)
     u = u + rhs
   end subroutine newton_update
+
+  !> Nodes of an n x n grid of straight-sided 9-node quads: (2n+1)^2 nodes, node (i,j), i, j = 0..2n,
+  !> numbered j*(2n+1)+i+1 (corners at even i and j). With place_corners the corners are those of
+  !> the square [0,1] x [y0,y0+1], the interior ones moved alternately by 0.2 h in x and 0.15 h in y
+  !> (h = 1/n; no element is a parallelogram); without, the corners already in xn are kept. Midside
+  !> nodes are then put at the midpoints of the sides and centre nodes at the means of the corners.
+  subroutine quad9_grid_nodes(n, y0, place_corners, xn)
+    integer, intent(in) :: n                 !< elements per direction
+    real(dp), intent(in) :: y0               !< lower side of the square [m]
+    logical, intent(in) :: place_corners     !< set the corner nodes (else keep them)
+    real(dp), intent(inout) :: xn(:,:)       !< node coordinates (2, (2n+1)^2) [m]
+    integer :: i, j, m
+    real(dp) :: h
+    m = 2*n + 1
+    h = 1.0_dp/n
+    if (place_corners) then
+      do j = 0, 2*n, 2
+        do i = 0, 2*n, 2
+          xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
+          if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
+            + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
+        end do
+      end do
+    end if
+    do j = 0, 2*n
+      do i = 0, 2*n
+        if (mod(i,2) == 1 .and. mod(j,2) == 0) xn(:,j*m+i+1) = 0.5_dp*(xn(:,j*m+i) + xn(:,j*m+i+2))
+        if (mod(i,2) == 0 .and. mod(j,2) == 1) xn(:,j*m+i+1) = 0.5_dp*(xn(:,(j-1)*m+i+1) + xn(:,(j+1)*m+i+1))
+      end do
+    end do
+    do j = 1, 2*n, 2
+      do i = 1, 2*n, 2
+        xn(:,j*m+i+1) = 0.25_dp*(xn(:,(j-1)*m+i) + xn(:,(j-1)*m+i+2) + xn(:,(j+1)*m+i) + xn(:,(j+1)*m+i+2))
+      end do
+    end do
+  end subroutine quad9_grid_nodes
+
+  !> Global node numbers of element (ie, je) of quad9_grid_nodes' grid, SHP9Q order.
+  function quad9_grid_element(n, ie, je) result(nodes)
+    integer, intent(in) :: n, ie, je     !< elements per direction; element indices 0..n-1
+    integer :: nodes(9)
+    integer :: m, i, j
+    m = 2*n + 1
+    i = 2*ie
+    j = 2*je
+    nodes = [j*m+i+1, j*m+i+3, (j+2)*m+i+3, (j+2)*m+i+1, j*m+i+2, (j+1)*m+i+3, (j+2)*m+i+2, &
+             (j+1)*m+i+1, (j+1)*m+i+2]
+  end function quad9_grid_element
 
   !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
   subroutine finish_test(nfail)

@@ -26,7 +26,7 @@
 !> net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
 program test_flu9q_mms
   use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_outflow, scatter_element, &
-                             newton_update
+                             newton_update, quad9_grid_nodes, quad9_grid_element
   use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
   implicit none
   real(dp), parameter :: pi = 3.14159265358979324_dp, mu_stokes = 0.5_dp, mu_ns = 0.05_dp, rho = 1.0_dp
@@ -119,58 +119,28 @@ contains
   end function viscosity
 
   !> Node grid of the n x n mesh of 9-node quads: (2n+1)^2 nodes, node (i,j) numbered j*(2n+1)+i+1.
-  !> Square and pipe section: interior corner nodes (even i, j) moved; annulus: corners on the polar
-  !> grid. Midside and centre nodes at the means of the corners (straight sides), except for the
-  !> isoparametric annulus, where every node is on the polar grid (sides on the arcs and rays).
+  !> Square and pipe section: quad9_grid_nodes (distorted, straight sides). Annulus: corners on the
+  !> polar grid; straight sides (midside and centre nodes at the means of the corners), except for
+  !> the isoparametric annulus, where every node is on the polar grid (sides on the arcs and rays).
   subroutine mesh_nodes(icase, n, xn)
     integer, intent(in) :: icase         !< isquare, ipipe, iannulus or ichord
     integer, intent(in) :: n             !< elements per direction
     real(dp), intent(out) :: xn(:,:)     !< node coordinates (2, (2n+1)^2) [m]
     integer :: i, j, m
-    real(dp) :: h, y0
+    real(dp) :: h
+    if (icase /= iannulus .and. icase /= ichord) then
+      call quad9_grid_nodes(n, merge(0.5_dp, 0.0_dp, icase == ipipe), .true., xn)
+      return
+    end if
     m = 2*n + 1
     h = 1.0_dp/n
-    if (icase == iannulus .or. icase == ichord) then
-      do j = 0, 2*n
-        do i = 0, 2*n
-          xn(:,j*m+i+1) = (1.0_dp + 0.5_dp*i*h)*[cos(0.25_dp*pi*j*h), sin(0.25_dp*pi*j*h)]
-        end do
-      end do
-      if (icase == iannulus) return
-    else
-      y0 = merge(0.5_dp, 0.0_dp, icase == ipipe)
-      do j = 0, 2*n, 2
-        do i = 0, 2*n, 2
-          xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
-          if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
-            + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
-        end do
-      end do
-    end if
     do j = 0, 2*n
       do i = 0, 2*n
-        if (mod(i,2) == 1 .and. mod(j,2) == 0) xn(:,j*m+i+1) = 0.5_dp*(xn(:,j*m+i) + xn(:,j*m+i+2))
-        if (mod(i,2) == 0 .and. mod(j,2) == 1) xn(:,j*m+i+1) = 0.5_dp*(xn(:,(j-1)*m+i+1) + xn(:,(j+1)*m+i+1))
+        xn(:,j*m+i+1) = (1.0_dp + 0.5_dp*i*h)*[cos(0.25_dp*pi*j*h), sin(0.25_dp*pi*j*h)]
       end do
     end do
-    do j = 1, 2*n, 2
-      do i = 1, 2*n, 2
-        xn(:,j*m+i+1) = 0.25_dp*(xn(:,(j-1)*m+i) + xn(:,(j-1)*m+i+2) + xn(:,(j+1)*m+i) + xn(:,(j+1)*m+i+2))
-      end do
-    end do
+    if (icase == ichord) call quad9_grid_nodes(n, 0.0_dp, .false., xn)
   end subroutine mesh_nodes
-
-  !> Global node numbers of element (ie, je), SHP9Q order.
-  function element_nodes(n, ie, je) result(nodes)
-    integer, intent(in) :: n, ie, je     !< elements per direction; element indices 0..n-1
-    integer :: nodes(9)
-    integer :: m, i, j
-    m = 2*n + 1
-    i = 2*ie
-    j = 2*je
-    nodes = [j*m+i+1, j*m+i+3, (j+2)*m+i+3, (j+2)*m+i+1, j*m+i+2, (j+1)*m+i+3, (j+2)*m+i+2, &
-             (j+1)*m+i+1, (j+1)*m+i+2]
-  end function element_nodes
 
   !> Assemble, solve and measure one mesh: L2 errors and the worst element mass balance.
   subroutine solve_mms(icase, n, errv, errp, emass, niter)
@@ -202,7 +172,7 @@ contains
         u(2*k-1:2*k) = vdum
       end if
     end do
-    nodes = element_nodes(n, 0, 0)
+    nodes = quad9_grid_element(n, 0, 0)
     call exact(icase, xn(1,nodes(9)), xn(2,nodes(9)), vdum, u(np0+1), bf(:,1))
     fixed(np0+1) = .true.
     prm = 0.0_dp
@@ -248,7 +218,7 @@ contains
     real(dp), intent(out) :: xe(2,9), ve(2,9), pe(3), bf(2,9)
     integer, intent(out) :: dofs(21)               !< global dof of each element unknown
     integer :: nodes(9), a, e
-    nodes = element_nodes(n, ie, je)
+    nodes = quad9_grid_element(n, ie, je)
     e = je*n + ie + 1
     do a = 1, 9
       xe(:,a) = xn(:,nodes(a))
