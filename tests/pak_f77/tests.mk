@@ -34,3 +34,11 @@ $(addprefix $(TESTBIN)/,$(PAKF77_Q2_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.
 		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_TEST_OBJ)/pak_kernels.o $(PAKF77_LIB)
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
+
+# The inf-sup check needs LAPACK (dense eigenvalues).
+TEST_PROGRAMS += $(TESTBIN)/test_flu9q_infsup
+$(TESTBIN)/test_flu9q_infsup: $(PAKF77_TEST_SRC)/test_flu9q_infsup.f90 \
+		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_TEST_OBJ)/pak_kernels.o $(PAKF77_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) \
+		$(BLAS_LIBS) -o $@
