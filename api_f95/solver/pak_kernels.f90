@@ -4,7 +4,7 @@ module pak_kernels
   implicit none
   private
   public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4qr, sol4sr, sol4vl, edg2pr, &
-            sup2sg, flu9q, shp9q, jac9q, gauss1
+            sup2sg, flu9q, flu9gp, shp9q, jac9q, gauss1
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE; we = nodal
@@ -95,6 +95,13 @@ module pak_kernels
        double precision, intent(out) :: ske(21,21), re(21)
        integer, intent(out)          :: ierr
      end subroutine flu9q
+     !> Gauss points (3x3), weights (with det J and r) and interpolated (vx, vy, p) of a 9-node quad.
+     subroutine flu9gp(xe, ve, pe, iaxi, xg, wg, ug, ierr)
+       double precision, intent(in)  :: xe(2,9), ve(2,9), pe(3)
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: xg(2,9), wg(9), ug(3,9)
+       integer, intent(out)          :: ierr
+     end subroutine flu9gp
      !> Biquadratic shape functions (VTK_BIQUADRATIC_QUAD order) and reference derivatives.
      subroutine shp9q(xi, eta, sn, dnxi)
        double precision, intent(in)  :: xi, eta

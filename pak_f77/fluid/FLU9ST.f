@@ -5,7 +5,7 @@ C     Purpose: interpolate the fluid state of a 9-node Q2/P1disc
 C     quadrilateral to one point: biquadratic velocity, body force,
 C     old and mesh velocity (FLINTP); linear discontinuous pressure
 C     p = PE(1) + PE(2) (x - xc) + PE(3) (y - yc), (xc, yc) = node 9,
-C     with its basis PSI = (1, x - xc, y - yc).
+C     with its basis PSI = (1, x - xc, y - yc) (FLU9PB).
 C
 C     XE(2,9)    (I)  node coordinates, SHP9Q order                  [m]
 C     VE(2,9)    (I)  nodal vx, vy                                 [m/s]
@@ -31,29 +31,15 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION BF(2,9), SN(9), DNX(2,9)
       DOUBLE PRECISION VG(2), GV(2,2), PG, PSI(3), FG(2), VOG(2), WG(2)
       DOUBLE PRECISION RG
-      DOUBLE PRECISION ZERO, ONE
-      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-C     Velocity nodes, unknowns per node in VE, and the node whose
-C     position is the origin of the pressure basis.
-      INTEGER NEN, LDU, ICENT
-      PARAMETER (NEN = 9, LDU = 2, ICENT = 9)
+C     Velocity nodes, unknowns per node in VE.
+      INTEGER NEN, LDU
+      PARAMETER (NEN = 9, LDU = 2)
       DOUBLE PRECISION XG(2)
-      INTEGER I, IA
 C
       CALL FLINTP(NEN, LDU, VE, VOLD, WE, BF, SN, DNX, VG, GV, FG, VOG,
      &            WG)
-      DO I = 1, 2
-         XG(I) = ZERO
-      END DO
-      DO IA = 1, 9
-         DO I = 1, 2
-            XG(I) = XG(I) + SN(IA)*XE(I,IA)
-         END DO
-      END DO
+      CALL FLU9PB(XE, SN, XG, PSI)
       RG = XG(2)
-      PSI(1) = ONE
-      PSI(2) = XG(1) - XE(1,ICENT)
-      PSI(3) = XG(2) - XE(2,ICENT)
       PG = PSI(1)*PE(1) + PSI(2)*PE(2) + PSI(3)*PE(3)
       RETURN
       END

@@ -12,7 +12,7 @@
 program test_flu9q_infsup
   use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_grid_nodes, &
                              quad9_grid_element
-  use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
+  use pak_kernels, only: flu9q, flu9gp
   implicit none
   integer, parameter :: nlev = 3, n_coarse = 2
   real(dp), parameter :: tol_zero = 1.0e-10_dp, min_ratio = 0.5_dp
@@ -113,24 +113,21 @@ contains
     node_of = (ia + 1)/2
   end function node_of
 
-  !> Pressure mass matrix of one element, int psi_k psi_l dA, psi = (1, x - x9, y - y9), 3x3 Gauss.
+  !> Pressure mass matrix of one element, int psi_k psi_l dA, psi = (1, x - x9, y - y9), at FLU9GP's
+  !> 3x3 Gauss points.
   subroutine pressure_mass(xe, me)
     real(dp), intent(in) :: xe(2,9)      !< node coordinates [m]
     real(dp), intent(out) :: me(3,3)     !< [m^2, m^3, m^4]
-    real(dp) :: xg(3), wg(3), sn(9), dnxi(2,9), dnx(2,9), detj, psi(3), x(2)
-    integer :: ig, jg, ierr, k
-    call gauss1(3, xg, wg, ierr)
+    real(dp) :: xg(2,9), wg(9), ug(3,9), psi(3), z(2,9)
+    integer :: g, ierr, k
+    z = 0.0_dp
+    call flu9gp(xe, z, [1.0_dp, 0.0_dp, 0.0_dp], 0, xg, wg, ug, ierr)
+    call stop_on_ierr(ierr, 'FLU9GP')
     me = 0.0_dp
-    do ig = 1, 3
-      do jg = 1, 3
-        call shp9q(xg(ig), xg(jg), sn, dnxi)
-        call jac9q(xe, dnxi, dnx, detj, ierr)
-        call stop_on_ierr(ierr, 'JAC9Q')
-        x = matmul(xe, sn)
-        psi = [1.0_dp, x(1) - xe(1,9), x(2) - xe(2,9)]
-        do k = 1, 3
-          me(:,k) = me(:,k) + wg(ig)*wg(jg)*detj*psi*psi(k)
-        end do
+    do g = 1, 9
+      psi = [1.0_dp, xg(1,g) - xe(1,9), xg(2,g) - xe(2,9)]
+      do k = 1, 3
+        me(:,k) = me(:,k) + wg(g)*psi*psi(k)
       end do
     end do
   end subroutine pressure_mass

@@ -27,7 +27,7 @@
 program test_flu9q_mms
   use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_outflow, scatter_element, &
                              newton_update, quad9_grid_nodes, quad9_grid_element
-  use pak_kernels, only: flu9q, shp9q, jac9q, gauss1
+  use pak_kernels, only: flu9q, flu9gp
   implicit none
   real(dp), parameter :: pi = 3.14159265358979324_dp, mu_stokes = 0.5_dp, mu_ns = 0.05_dp, rho = 1.0_dp
   real(dp), parameter :: tol_newton = 1.0e-12_dp
@@ -230,38 +230,29 @@ contains
     pe = u(dofs(19:21))
   end subroutine gather
 
-  !> Relative L2 errors of velocity and (mean-removed) pressure, 3x3 Gauss per element.
+  !> Relative L2 errors of velocity and (mean-removed) pressure, at FLU9GP's 3x3 Gauss points.
   subroutine l2_errors(icase, n, xn, bn, u, np0, errv, errp)
     integer, intent(in) :: icase, n, np0           !< case, mesh size, first pressure dof - 1
     real(dp), intent(in) :: xn(:,:), bn(:,:), u(:) !< nodes [m], nodal body force, unknowns
     real(dp), intent(out) :: errv, errp            !< relative errors [-]
-    real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), sn(9), dnxi(2,9), dnx(2,9), xg(3), wg(3), detj
-    real(dp) :: x(2), vh(2), ph, v(2), p, f(2), w, sv, sve, sw, sp, sp2, se, se2
-    integer :: ie, je, ig, jg, dofs(21), ierr
-    call gauss1(3, xg, wg, ierr)
+    real(dp) :: xe(2,9), ve(2,9), pe(3), bf(2,9), xg(2,9), wg(9), ug(3,9), v(2), p, f(2)
+    real(dp) :: sv, sve, sw, sp, sp2, se, se2
+    integer :: ie, je, g, dofs(21), ierr
     sv = 0.0_dp; sve = 0.0_dp; sw = 0.0_dp; sp = 0.0_dp; sp2 = 0.0_dp; se = 0.0_dp; se2 = 0.0_dp
     do je = 0, n - 1
       do ie = 0, n - 1
         call gather(n, ie, je, xn, bn, u, np0, xe, ve, pe, bf, dofs)
-        do ig = 1, 3
-          do jg = 1, 3
-            call shp9q(xg(ig), xg(jg), sn, dnxi)
-            call jac9q(xe, dnxi, dnx, detj, ierr)
-            call stop_on_ierr(ierr, 'JAC9Q')
-            x = matmul(xe, sn)
-            vh = matmul(ve, sn)
-            ph = pe(1) + pe(2)*(x(1) - xe(1,9)) + pe(3)*(x(2) - xe(2,9))
-            call exact(icase, x(1), x(2), v, p, f)
-            w = wg(ig)*wg(jg)*detj
-            if (icase == ipipe) w = w*x(2)
-            sv = sv + w*sum(v**2)
-            sve = sve + w*sum((vh - v)**2)
-            sw = sw + w
-            sp = sp + w*p
-            sp2 = sp2 + w*p**2
-            se = se + w*(ph - p)
-            se2 = se2 + w*(ph - p)**2
-          end do
+        call flu9gp(xe, ve, pe, merge(1, 0, icase == ipipe), xg, wg, ug, ierr)
+        call stop_on_ierr(ierr, 'FLU9GP')
+        do g = 1, 9
+          call exact(icase, xg(1,g), xg(2,g), v, p, f)
+          sv = sv + wg(g)*sum(v**2)
+          sve = sve + wg(g)*sum((ug(1:2,g) - v)**2)
+          sw = sw + wg(g)
+          sp = sp + wg(g)*p
+          sp2 = sp2 + wg(g)*p**2
+          se = se + wg(g)*(ug(3,g) - p)
+          se2 = se2 + wg(g)*(ug(3,g) - p)**2
         end do
       end do
     end do
