@@ -49,11 +49,11 @@ C-----------------------------------------------------------------------
       DOUBLE PRECISION SKE(12,12), RE(12)
       INTEGER IOPT(8), IERR
 C     Defaults for PRM entries given as 0, and option values.
-      DOUBLE PRECISION ZERO, ONE, TSDEF, CIDEF
-      PARAMETER (ZERO = 0.0D0, ONE = 1.0D0, TSDEF = 1.0D0, CIDEF = 4.D0)
+      DOUBLE PRECISION ZERO, TSDEF, CIDEF
+      PARAMETER (ZERO = 0.0D0, TSDEF = 1.0D0, CIDEF = 4.D0)
 C     Element-size options (option 2, sqrt(4A/pi), is the default).
-      INTEGER IHDIA, IHFLO, NGDEF, IAXSYM
-      PARAMETER (IHDIA = 1, IHFLO = 3, NGDEF = 2, IAXSYM = 1)
+      INTEGER IHDIA, IHFLO, NGDEF
+      PARAMETER (IHDIA = 1, IHFLO = 3, NGDEF = 2)
       DOUBLE PRECISION RHO, AMU, DT, TSCAL, CI
       INTEGER ICONV, IAXI, IVISC, IHOPT, ISTAB, IVSTR, IDT, NG
       DOUBLE PRECISION XGP(3), WGP(3), SN(4), DNXI(2,4), D2NXI(3,4)
@@ -62,14 +62,9 @@ C     Element-size options (option 2, sqrt(4A/pi), is the default).
       DOUBLE PRECISION VT(2), WG(2), AC(2)
       DOUBLE PRECISION HDIA, HARE, H, DHDV(2), TAUM, DTAUDV(2)
       DOUBLE PRECISION DM(2,2,4), RM(2), DRM(2,12), DTAU(12)
-      INTEGER I, J, IG, JG, IB
+      INTEGER I, IG, JG, IB
 C
-      DO I = 1, 12
-         RE(I) = ZERO
-         DO J = 1, 12
-            SKE(I,J) = ZERO
-         END DO
-      END DO
+      CALL FLZERO(12, SKE, RE)
       CALL FLU4CK(PRM, IOPT, IERR)
       IF (IERR .NE. 0) RETURN
       RHO = PRM(1)
@@ -108,15 +103,8 @@ C           stabilisation sees c (v - w) only: Stokes stays linear.
                VT(I) = DBLE(ICONV)*(VG(I) - WG(I))
             END DO
             W = WGP(IG)*WGP(JG)*DETJ
-            RINV = ZERO
-            IF (IAXI .EQ. IAXSYM) THEN
-               IF (RG .LE. ZERO) THEN
-                  IERR = 4
-                  GOTO 900
-               END IF
-               W = W*RG
-               RINV = ONE/RG
-            END IF
+            CALL FLAXWT(IAXI, RG, W, RINV, IERR)
+            IF (IERR .NE. 0) GOTO 900
             CALL FLGALK(W, RHO, AMU, DT, ICONV, IVISC, RINV, SN, DNX,
      &                  VG, AC, GV, PG, FG, VOG, SKE, RE)
             IF (ISTAB .EQ. 1) THEN
@@ -147,11 +135,6 @@ C           stabilisation sees c (v - w) only: Stokes stays linear.
 C
 C     Error exit: no partial results.
   900 CONTINUE
-      DO I = 1, 12
-         RE(I) = ZERO
-         DO J = 1, 12
-            SKE(I,J) = ZERO
-         END DO
-      END DO
+      CALL FLZERO(12, SKE, RE)
       RETURN
       END

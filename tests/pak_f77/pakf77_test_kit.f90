@@ -6,7 +6,9 @@ module pakf77_test_kit
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
-       central_pair
+       central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
+       finish_test, dense_solve, quad9_outflow, scatter_element, newton_update, &
+       quad9_grid_nodes, quad9_grid_element
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -211,6 +213,230 @@ contains
       e(4) = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
     end if
   end subroutine fd_tangent_errors
+
+  !> The 9-node element with the corners of distorted_quad, midside nodes at the midpoints of the
+  !> sides and node 9 at the mean of the corners: straight sides, a bilinear (non-affine) map, so
+  !> every polynomial of degree 2 in x, y lies in its isoparametric Q2 space. SHP9Q node order.
+  subroutine straight_quad9(xe)
+    real(dp), intent(out) :: xe(2,9)   !< node coordinates [m]
+    integer :: k
+    call distorted_quad(xe(:,1:4))
+    do k = 1, 4
+      xe(:,k+4) = 0.5_dp*(xe(:,k) + xe(:,mod(k,4)+1))
+    end do
+    xe(:,9) = 0.25_dp*sum(xe(:,1:4), dim=2)
+  end subroutine straight_quad9
+
+  !> straight_quad9 with curved sides: every midside node moved off its chord (by 6-12 % of the
+  !> side length, outwards and inwards) and node 9 moved off the centre; a biquadratic map, still
+  !> in y > 0 and with det J > 0 throughout. SHP9Q node order.
+  subroutine curved_quad9(xe)
+    real(dp), intent(out) :: xe(2,9)   !< node coordinates [m]
+    call straight_quad9(xe)
+    xe(:,5) = xe(:,5) + [0.03_dp, -0.08_dp]
+    xe(:,6) = xe(:,6) + [0.07_dp, 0.02_dp]
+    xe(:,7) = xe(:,7) + [-0.02_dp, -0.06_dp]
+    xe(:,8) = xe(:,8) + [-0.05_dp, 0.03_dp]
+    xe(:,9) = xe(:,9) + [0.04_dp, -0.03_dp]
+  end subroutine curved_quad9
+
+  !> The 9-node test element: igeo = 0 straight_quad9, 1 curved_quad9.
+  subroutine quad9_element(igeo, xe)
+    integer, intent(in) :: igeo          !< 0 straight-sided distorted, 1 curved
+    real(dp), intent(out) :: xe(2,9)     !< node coordinates [m]
+    if (igeo == 0) then
+      call straight_quad9(xe)
+    else
+      call curved_quad9(xe)
+    end if
+  end subroutine quad9_element
+
+  !> Stop the test with a failure (exit 1) if the kernel named who returned an error code.
+  subroutine stop_on_ierr(ierr, who)
+    integer, intent(in) :: ierr            !< error code returned by the kernel
+    character(len=*), intent(in) :: who    !< kernel name
+    if (ierr /= 0) then
+      write(*,'(a,a,a,i3)') 'FAIL: ', who, ' returned IERR =', ierr
+      call exit(1)
+    end if
+  end subroutine stop_on_ierr
+
+  !> A point of side k of a 9-node element (SHP9Q order; side k runs counter-clockwise from corner
+  !> k through midside node k+4 to the next corner), at the 1-D reference coordinate s in [-1,1]:
+  !> its local nodes, their 1-D quadratic shape functions (the traces of the N_a), the position
+  !> and dx/ds. The outward normal times ds is (dy/ds, -dx/ds) ds.
+  subroutine quad9_edge(xe, k, s, nodes, sl, x, dxds)
+    real(dp), intent(in) :: xe(2,9)     !< node coordinates [m]
+    integer, intent(in) :: k            !< side, 1..4
+    real(dp), intent(in) :: s           !< reference coordinate on the side [-]
+    integer, intent(out) :: nodes(3)    !< local nodes at s = -1, 0, 1
+    real(dp), intent(out) :: sl(3)      !< their shape functions at s [-]
+    real(dp), intent(out) :: x(2)       !< position [m]
+    real(dp), intent(out) :: dxds(2)    !< tangent dx/ds [m]
+    real(dp) :: dl(3)
+    integer :: j
+    nodes = [k, k + 4, mod(k,4) + 1]
+    sl = [0.5_dp*s*(s - 1.0_dp), 1.0_dp - s*s, 0.5_dp*s*(s + 1.0_dp)]
+    dl = [s - 0.5_dp, -2.0_dp*s, s + 0.5_dp]
+    x = 0.0_dp
+    dxds = 0.0_dp
+    do j = 1, 3
+      x = x + sl(j)*xe(:,nodes(j))
+      dxds = dxds + dl(j)*xe(:,nodes(j))
+    end do
+  end subroutine quad9_edge
+
+  !> Solve A x = b by Gaussian elimination with partial pivoting (b is overwritten by x).
+  subroutine dense_solve(n, a, b)
+    integer, intent(in) :: n            !< order
+    real(dp), intent(inout) :: a(n,n)   !< matrix, destroyed
+    real(dp), intent(inout) :: b(n)     !< right-hand side in, solution out
+    real(dp) :: rowt(n), t, f
+    integer :: k, p, i
+    do k = 1, n
+      p = k - 1 + maxloc(abs(a(k:n,k)), dim=1)
+      if (a(p,k) == 0.0_dp) then
+        write(*,'(a)') 'FAIL: singular system in dense_solve'
+        call exit(1)
+      end if
+      if (p /= k) then
+        rowt = a(k,:)
+        a(k,:) = a(p,:)
+        a(p,:) = rowt
+        t = b(k)
+        b(k) = b(p)
+        b(p) = t
+      end if
+      do i = k + 1, n
+        f = a(i,k)/a(k,k)
+        if (f /= 0.0_dp) then
+          a(i,k:n) = a(i,k:n) - f*a(k,k:n)
+          b(i) = b(i) - f*b(k)
+        end if
+      end do
+    end do
+    do k = n, 1, -1
+      b(k) = (b(k) - dot_product(a(k,k+1:n), b(k+1:n)))/a(k,k)
+    end do
+  end subroutine dense_solve
+
+  !> Net outflow int v.n ds and flux scale int |v.n| ds (times r if axisymmetric) of the nodal
+  !> velocity field ve through the four three-node sides of a 9-node element, 3-point Gauss per side
+  !> (exact for the polynomial integrands of straight and curved sides).
+  subroutine quad9_outflow(xe, ve, iaxi, outflow, flux)
+    real(dp), intent(in) :: xe(2,9), ve(2,9)   !< nodes [m], nodal velocities [m/s]
+    integer, intent(in) :: iaxi                !< 0 planar, 1 axisymmetric
+    real(dp), intent(out) :: outflow, flux     !< [m^2/s; m^3/s per rad]
+    real(dp) :: sg(3), wg(3), sl(3), xs(2), dxds(2), vs(2), vn
+    integer :: k, ig, j, nodes(3), ie
+    call gauss1(3, sg, wg, ie)
+    outflow = 0.0_dp
+    flux = 0.0_dp
+    do k = 1, 4
+      do ig = 1, 3
+        call quad9_edge(xe, k, sg(ig), nodes, sl, xs, dxds)
+        vs = 0.0_dp
+        do j = 1, 3
+          vs = vs + sl(j)*ve(:,nodes(j))
+        end do
+        vn = wg(ig)*(vs(1)*dxds(2) - vs(2)*dxds(1))
+        if (iaxi == 1) vn = vn*xs(2)
+        outflow = outflow + vn
+        flux = flux + abs(vn)
+      end do
+    end do
+  end subroutine quad9_outflow
+
+  !> Add an element's residual and tangent to the global arrays (dense, test-only): rhs = -R, ak = K.
+  subroutine scatter_element(dofs, ske, re, ak, rhs)
+    integer, intent(in) :: dofs(:)                          !< global dof of each element unknown
+    real(dp), intent(in) :: ske(size(dofs),size(dofs))      !< element tangent
+    real(dp), intent(in) :: re(size(dofs))                  !< element residual
+    real(dp), intent(inout) :: ak(:,:)                      !< global tangent
+    real(dp), intent(inout) :: rhs(:)                       !< global right-hand side -R
+    integer :: a
+    do a = 1, size(dofs)
+      rhs(dofs(a)) = rhs(dofs(a)) - re(a)
+      ak(dofs(a),dofs) = ak(dofs(a),dofs) + ske(a,:)
+    end do
+  end subroutine scatter_element
+
+  !> One Newton update of the assembled system: Dirichlet rows (fixed dofs keep their values) made
+  !> identity rows with zero right-hand side, K du = -R solved densely, u = u + du; rhs returns du.
+  subroutine newton_update(fixed, ak, rhs, u)
+    logical, intent(in) :: fixed(:)                !< prescribed dofs
+    real(dp), intent(inout) :: ak(:,:)             !< global tangent, destroyed
+    real(dp), intent(inout) :: rhs(:)              !< -R in, du out
+    real(dp), intent(inout) :: u(:)                !< unknowns, updated
+    integer :: a
+    do a = 1, size(u)
+      if (fixed(a)) then
+        ak(a,:) = 0.0_dp
+        ak(a,a) = 1.0_dp
+        rhs(a) = 0.0_dp
+      end if
+    end do
+    call dense_solve(size(u), ak, rhs)
+    u = u + rhs
+  end subroutine newton_update
+
+  !> Nodes of an n x n grid of straight-sided 9-node quads: (2n+1)^2 nodes, node (i,j), i, j = 0..2n,
+  !> numbered j*(2n+1)+i+1 (corners at even i and j). With place_corners the corners are those of
+  !> the square [0,1] x [y0,y0+1], the interior ones moved alternately by 0.2 h in x and 0.15 h in y
+  !> (h = 1/n; no element is a parallelogram); without, the corners already in xn are kept. Midside
+  !> nodes are then put at the midpoints of the sides and centre nodes at the means of the corners.
+  subroutine quad9_grid_nodes(n, y0, place_corners, xn)
+    integer, intent(in) :: n                 !< elements per direction
+    real(dp), intent(in) :: y0               !< lower side of the square [m]
+    logical, intent(in) :: place_corners     !< set the corner nodes (else keep them)
+    real(dp), intent(inout) :: xn(:,:)       !< node coordinates (2, (2n+1)^2) [m]
+    integer :: i, j, m
+    real(dp) :: h
+    m = 2*n + 1
+    h = 1.0_dp/n
+    if (place_corners) then
+      do j = 0, 2*n, 2
+        do i = 0, 2*n, 2
+          xn(:,j*m+i+1) = [0.5_dp*i*h, y0 + 0.5_dp*j*h]
+          if (i > 0 .and. i < 2*n .and. j > 0 .and. j < 2*n) xn(:,j*m+i+1) = xn(:,j*m+i+1) &
+            + [0.2_dp*h*(-1)**((i+j)/2), 0.15_dp*h*(-1)**(i/2)]
+        end do
+      end do
+    end if
+    do j = 0, 2*n
+      do i = 0, 2*n
+        if (mod(i,2) == 1 .and. mod(j,2) == 0) xn(:,j*m+i+1) = 0.5_dp*(xn(:,j*m+i) + xn(:,j*m+i+2))
+        if (mod(i,2) == 0 .and. mod(j,2) == 1) xn(:,j*m+i+1) = 0.5_dp*(xn(:,(j-1)*m+i+1) + xn(:,(j+1)*m+i+1))
+      end do
+    end do
+    do j = 1, 2*n, 2
+      do i = 1, 2*n, 2
+        xn(:,j*m+i+1) = 0.25_dp*(xn(:,(j-1)*m+i) + xn(:,(j-1)*m+i+2) + xn(:,(j+1)*m+i) + xn(:,(j+1)*m+i+2))
+      end do
+    end do
+  end subroutine quad9_grid_nodes
+
+  !> Global node numbers of element (ie, je) of quad9_grid_nodes' grid, SHP9Q order.
+  function quad9_grid_element(n, ie, je) result(nodes)
+    integer, intent(in) :: n, ie, je     !< elements per direction; element indices 0..n-1
+    integer :: nodes(9)
+    integer :: m, i, j
+    m = 2*n + 1
+    i = 2*ie
+    j = 2*je
+    nodes = [j*m+i+1, j*m+i+3, (j+2)*m+i+3, (j+2)*m+i+1, j*m+i+2, (j+1)*m+i+3, (j+2)*m+i+2, &
+             (j+1)*m+i+1, (j+1)*m+i+2]
+  end function quad9_grid_element
+
+  !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
+  subroutine finish_test(nfail)
+    integer, intent(in) :: nfail           !< number of failed checks
+    if (nfail /= 0) then
+      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
+      call exit(1)
+    end if
+    write(*,'(a)') 'PASS'
+  end subroutine finish_test
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

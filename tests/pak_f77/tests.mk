@@ -1,6 +1,6 @@
 # tests/pak_f77: unit tests of the Fortran 77 element kernels (shape functions, Gauss rules, fluid
 # quad FLU4Q, edge load FLU2TR, Gauss-point export FLU4GP, solid quad SOL4Q, SOL4ST, SOL4VL, and
-# its pre-stretched-reference form SOL4QR, SOL4SR).
+# its pre-stretched-reference form SOL4QR, SOL4SR; the 9-node Q2/P1disc family SHP9Q, JAC9Q, FLU9Q).
 # Included by tests/Makefile after config.mk; programs go to $(TESTBIN), objects and the test module to $(BUILD)/tests/pak_f77.
 # tests/Makefile declares "all" after including the fragments: keep it the default goal.
 .DEFAULT_GOAL := all
@@ -11,7 +11,11 @@ PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_fl
                    test_sol4q_tangent test_sol4q_patch test_sol4q_rigid test_sol4q_mass \
                    test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking \
                    test_sol4qr_prestretch
-TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS))
+# Tests of the 9-node Q2/P1disc kernels: they take the kernels' interfaces from api_f95's
+# pak_kernels (compiled here on its own: it is interfaces only).
+PAKF77_Q2_TESTS := test_pakf77_shape9 test_flu9q_tangent test_flu9q_poiseuille test_flu9q_mass \
+                   test_flu9q_errors test_flu9q_mms
+TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS) $(PAKF77_Q2_TESTS))
 
 $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
 	@mkdir -p $(PAKF77_TEST_OBJ)
@@ -21,3 +25,20 @@ $(addprefix $(TESTBIN)/,$(PAKF77_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90
 		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB)
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
+
+$(PAKF77_TEST_OBJ)/pak_kernels.o: $(TOP)/api_f95/solver/pak_kernels.f90
+	@mkdir -p $(PAKF77_TEST_OBJ)
+	$(FC) $(F95FLAGS) -J$(PAKF77_TEST_OBJ) -c $< -o $@
+
+$(addprefix $(TESTBIN)/,$(PAKF77_Q2_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90 \
+		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_TEST_OBJ)/pak_kernels.o $(PAKF77_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
+
+# The inf-sup check needs LAPACK (dense eigenvalues).
+TEST_PROGRAMS += $(TESTBIN)/test_flu9q_infsup
+$(TESTBIN)/test_flu9q_infsup: $(PAKF77_TEST_SRC)/test_flu9q_infsup.f90 \
+		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_TEST_OBJ)/pak_kernels.o $(PAKF77_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) \
+		$(BLAS_LIBS) -o $@
