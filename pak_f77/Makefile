@@ -14,9 +14,12 @@ $(PAKF77_LIB): $(OBJECTS)
 	rm -f $@
 	ar rcs $@ $^
 
+# Named PRM/IOPT slots and material codes of the solid kernels (one include, solid/SOLPAR.inc).
+$(filter $(OBJDIR)/solid/%,$(OBJECTS)): solid/SOLPAR.inc
+
 $(OBJDIR)/%.o: %.f
 	@mkdir -p $(dir $@)
-	$(FC) $(F77FLAGS) -c $< -o $@
+	$(FC) $(F77FLAGS) -Isolid -c $< -o $@
 
 clean:
 	rm -rf $(OBJDIR) $(PAKF77_LIB)

@@ -4,6 +4,8 @@
 !> Coordinates: planar (x, y); axisymmetric (x axial, y = r radial, axis at y = 0).
 module model_types
   use pakfsi_kinds, only: dp
+  use material_laws, only: mat_svk, mat_neohooke, mat_viscoelastic, mat_mooney_rivlin, &
+       form_displacement, form_mean_dilatation, form_incompressible, law_nconst
   implicit none
   private
 
@@ -40,14 +42,9 @@ module model_types
   integer, parameter, public :: hsize_flow     = 3  !< element length in the local flow direction (Tezduyar)
   ! Linear solvers.
   integer, parameter, public :: solver_mumps = 1, solver_umfpack = 2
-  ! Solid materials (pak_f77/solid, docs/theory.md).
-  integer, parameter, public :: mat_svk = 1           !< St. Venant-Kirchhoff
-  integer, parameter, public :: mat_neohooke = 2      !< compressible neo-Hookean
-  integer, parameter, public :: mat_viscoelastic = 3  !< neo-Hookean + Kelvin-Voigt viscous stress
-  ! Solid element formulations.
-  integer, parameter, public :: form_displacement = 0     !< plain 2x2 displacement (locks as nu -> 0.5)
-  integer, parameter, public :: form_mean_dilatation = 1  !< Q1/P0 mean dilatation, pressure condensed
-  integer, parameter, public :: form_incompressible = 2   !< Q1/P0 with a pressure unknown, nu = 0.5
+  ! Solid material laws and element formulations: defined in material_laws (the table of laws).
+  public :: mat_svk, mat_neohooke, mat_viscoelastic, mat_mooney_rivlin
+  public :: form_displacement, form_mean_dilatation, form_incompressible
   ! Solid shapes (structured meshes built once from the deck).
   integer, parameter, public :: shape_disk = 1       !< O-grid disk (half disk on the axis if axisymmetric)
   integer, parameter, public :: shape_rectangle = 2  !< nx x ny elements
@@ -268,6 +265,8 @@ module model_types
      real(dp) :: young = 0.0_dp             !< Young's modulus [Pa]
      real(dp) :: poisson = 0.0_dp           !< Poisson's ratio [-] (0.5 with form_incompressible)
      real(dp) :: viscosity = 0.0_dp         !< Kelvin-Voigt viscosity [Pa s]
+     real(dp) :: law_constants(law_nconst) = 0.0_dp  !< the law's constants beyond E and nu
+                                            !< (material_law_table; Mooney-Rivlin: C01) [Pa]
      integer :: formulation = form_mean_dilatation
      real(dp) :: gravity(2) = 0.0_dp        !< body force per unit mass [m/s^2]
      real(dp) :: rezone = 0.0_dp            !< FSI: rezone the mesh when the longest contour segment

@@ -11,6 +11,9 @@
 module solid_problem
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, solid_spec, geom_axisymmetric, form_incompressible, name_len
+  use material_laws, only: solid_nprm, solid_nopt, prm_density, prm_young, prm_poisson, &
+       prm_viscosity, prm_body_x, prm_body_y, prm_law, law_nconst, opt_material, opt_geometry, &
+       opt_formulation, kernel_plane_strain, kernel_axisymmetric
   use mesh_types, only: solid_mesh
   use solid_meshes, only: build_solid_mesh, contour_closed, mean_contour_segment
   use pak_kernels, only: sol4qr, flu2tr, edg2pr
@@ -465,14 +468,22 @@ contains
   subroutine solid_kernel_options(m, spec, prm, iopt)
     type(model), intent(in)      :: m        !< the model
     type(solid_spec), intent(in) :: spec     !< the body
-    real(dp), intent(out)        :: prm(8)   !< rho0, E, nu, eta, gx, gy
-    integer, intent(out)         :: iopt(8)  !< material, geometry, formulation
+    real(dp), intent(out)        :: prm(solid_nprm)  !< slots prm_density .. prm_law (material_laws)
+    integer, intent(out)         :: iopt(solid_nopt) !< slots opt_material .. opt_formulation
     prm = 0.0_dp
-    prm(1:6) = [spec%density, spec%young, spec%poisson, spec%viscosity, spec%gravity]
+    prm = 0.0_dp
+    prm(prm_density) = spec%density
+    prm(prm_young) = spec%young
+    prm(prm_poisson) = spec%poisson
+    prm(prm_viscosity) = spec%viscosity
+    prm(prm_body_x) = spec%gravity(1)
+    prm(prm_body_y) = spec%gravity(2)
+    prm(prm_law:prm_law + law_nconst - 1) = spec%law_constants
     iopt = 0
-    iopt(1) = spec%material
-    iopt(2) = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
-    iopt(3) = spec%formulation
+    iopt(opt_material) = spec%material
+    iopt(opt_geometry) = merge(kernel_axisymmetric, kernel_plane_strain, &
+         m%fluid%geometry == geom_axisymmetric)
+    iopt(opt_formulation) = spec%formulation
   end subroutine solid_kernel_options
 
   !> Start a step: remember the state at t, set the step's time data.

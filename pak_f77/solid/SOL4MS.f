@@ -15,7 +15,8 @@ C     FB(8)      (O)  body-force load                     [N/m; N/rad]
 C     IERR       (O)  0 ok; 1 det J0 <= 0; 4 axisymmetric R <= 0     [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION XE0(2,4), PRM(8), SM(8,8), FB(8)
+      INCLUDE 'SOLPAR.inc'
+      DOUBLE PRECISION XE0(2,4), PRM(NSPRM), SM(8,8), FB(8)
       INTEGER IAXI, IERR
       DOUBLE PRECISION ZERO
       PARAMETER (ZERO = 0.0D0)
@@ -35,10 +36,11 @@ C
          DO JG = 1, NGM
             CALL SOLKIN(XE0, XG(IG), XG(JG), IAXI, SN, BMAT, DV0, IERR)
             IF (IERR .NE. 0) RETURN
-            WR = WG(IG)*WG(JG)*DV0*PRM(1)
+            WR = WG(IG)*WG(JG)*DV0*PRM(IPRHO)
             DO IA = 1, 4
                DO ID = 1, 2
-                  FB(2*IA-2+ID) = FB(2*IA-2+ID) + WR*SN(IA)*PRM(4+ID)
+                  FB(2*IA-2+ID) = FB(2*IA-2+ID)
+     &                          + WR*SN(IA)*PRM(IPBX-1+ID)
                   DO IB = 1, 4
                      SM(2*IA-2+ID,2*IB-2+ID) = SM(2*IA-2+ID,2*IB-2+ID)
      &                                      + WR*SN(IA)*SN(IB)

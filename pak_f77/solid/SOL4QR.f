@@ -63,22 +63,23 @@ C                     PRM, 4 R <= 0), and 3 also for a bad VRE. All
 C                     outputs are zero when IERR /= 0.              [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(8)
+      INCLUDE 'SOLPAR.inc'
+      DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(NSPRM)
       DOUBLE PRECISION VRE(3,3,4)
       DOUBLE PRECISION FINT(8), SKU(8,8), SKV(8,8), SM(8,8), FB(8)
       DOUBLE PRECISION GVOL(8), CVOL
-      INTEGER IOPT(8), IERR
+      INTEGER IOPT(NSOPT), IERR
       DOUBLE PRECISION ZERO, ONE
       PARAMETER (ZERO = 0.0D0, ONE = 1.0D0)
-      INTEGER NGK, NGP, IFMEAN, IFINC
-      PARAMETER (NGK = 2, NGP = 4, IFMEAN = 1, IFINC = 2)
+      INTEGER NGK, NGP
+      PARAMETER (NGK = 2, NGP = 4)
       DOUBLE PRECISION AMU, ABULK, ETA, THBAR, VOL0, U1, U2
       DOUBLE PRECISION XG(3), WG(3), SN(4), BMAT(5,8), DV0, W
       DOUBLE PRECISION FR(3,3), FDR(3,3), F(3,3), FDOT(3,3), P(3,3)
       DOUBLE PRECISION A(3,3,3,3), AVV(3,3,3,3), THF(3,3), DETF
       DOUBLE PRECISION PR(3,3), AR(3,3,3,3), AVVR(3,3,3,3), THFR(3,3)
       DOUBLE PRECISION GV(8), FSCR(8), ZP(3,3), DETV(4), VOLS, VOLR
-      DOUBLE PRECISION PRMR(8)
+      DOUBLE PRECISION PRMR(NSPRM)
       INTEGER IMAT, IAXI, IFORM, IG, JG, IGP, M, N, I, J
 C
       CALL SOL4ZR(FINT, SKU, SKV, SM, FB, GVOL, CVOL)
@@ -88,10 +89,10 @@ C
          CALL SOLVCK(VRE(1,1,IGP), DETV(IGP), IERR)
          IF (IERR .NE. 0) RETURN
       END DO
-      IMAT = IOPT(1)
-      IAXI = IOPT(2)
-      IFORM = IOPT(3)
-      ETA = PRM(4)
+      IMAT = IOPT(IOMAT)
+      IAXI = IOPT(IOGEO)
+      IFORM = IOPT(IOFRM)
+      ETA = PRM(IPETA)
       CALL SOLMOD(PRM, IOPT, AMU, ABULK)
       THBAR = ZERO
       VOL0 = ZERO
@@ -122,8 +123,8 @@ C
             CALL SOLGRD(BMAT, VE, 0, FDR)
             CALL SOLFRV(FR, VRE(1,1,IGP), F)
             CALL SOLFRV(FDR, VRE(1,1,IGP), FDOT)
-            CALL SOLGPS(IMAT, IFORM, AMU, ABULK, ETA, F, FDOT, THBAR,
-     &                  PE, P, A, AVV, THF, DETF, IERR)
+            CALL SOLGPS(IMAT, IFORM, AMU, ABULK, ETA, PRM(IPLAW), F,
+     &                  FDOT, THBAR, PE, P, A, AVV, THF, DETF, IERR)
             IF (IERR .NE. 0) GOTO 900
             CALL SOLPRS(VRE(1,1,IGP), P, A, PR, AR)
             CALL SOLPRS(VRE(1,1,IGP), THF, AVV, THFR, AVVR)
@@ -156,10 +157,10 @@ C        U''(theta_bar)/V0 g g^T, g = d(int theta dV0)/dUE.
       END IF
 C     Element-constant density per unit reference volume (mass of the
 C     stress-free element / reference volume); rho0 exactly if V0 = I.
-      DO M = 1, 8
+      DO M = 1, NSPRM
          PRMR(M) = PRM(M)
       END DO
-      PRMR(1) = PRM(1)*(VOLS/VOLR)
+      PRMR(IPRHO) = PRM(IPRHO)*(VOLS/VOLR)
       CALL SOL4MS(XE0, PRMR, IAXI, SM, FB, IERR)
       IF (IERR .NE. 0) GOTO 900
       RETURN

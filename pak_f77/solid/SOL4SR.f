@@ -28,13 +28,14 @@ C                     the stress-free state                          [-]
 C     IERR       (O)  as SOL4QR; SIG and DETF zero on error          [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(8)
+      INCLUDE 'SOLPAR.inc'
+      DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(NSPRM)
       DOUBLE PRECISION VRE(3,3,4), SIG(4), DETF
-      INTEGER IOPT(8), IERR
+      INTEGER IOPT(NSOPT), IERR
       DOUBLE PRECISION ZERO, QUART
       PARAMETER (ZERO = 0.0D0, QUART = 0.25D0)
-      INTEGER NGP, IFMEAN
-      PARAMETER (NGP = 4, IFMEAN = 1)
+      INTEGER NGP
+      PARAMETER (NGP = 4)
       DOUBLE PRECISION AMU, ABULK, THBAR, VOL0, SN(4), BMAT(5,8), DV0
       DOUBLE PRECISION FR(3,3), FDR(3,3), F(3,3), FDOT(3,3), P(3,3)
       DOUBLE PRECISION A(3,3,3,3), AVV(3,3,3,3), THF(3,3), CS(3,3)
@@ -68,19 +69,20 @@ C
       END DO
       CALL SOLMOD(PRM, IOPT, AMU, ABULK)
       THBAR = ZERO
-      IF (IOPT(3) .EQ. IFMEAN) THEN
-         CALL SOLTHB(XE0, UE, VRE, IOPT(1), IOPT(3), IOPT(2), THBAR,
-     &               VOL0, IERR)
+      IF (IOPT(IOFRM) .EQ. IFMEAN) THEN
+         CALL SOLTHB(XE0, UE, VRE, IOPT(IOMAT), IOPT(IOFRM),
+     &               IOPT(IOGEO), THBAR, VOL0, IERR)
          IF (IERR .NE. 0) RETURN
       END IF
-      CALL SOLKIN(XE0, ZERO, ZERO, IOPT(2), SN, BMAT, DV0, IERR)
+      CALL SOLKIN(XE0, ZERO, ZERO, IOPT(IOGEO), SN, BMAT, DV0, IERR)
       IF (IERR .NE. 0) RETURN
       CALL SOLGRD(BMAT, UE, 1, FR)
       CALL SOLGRD(BMAT, VE, 0, FDR)
       CALL SOLFRV(FR, VC, F)
       CALL SOLFRV(FDR, VC, FDOT)
-      CALL SOLGPS(IOPT(1), IOPT(3), AMU, ABULK, PRM(4), F, FDOT, THBAR,
-     &            PE, P, A, AVV, THF, DETF, IERR)
+      CALL SOLGPS(IOPT(IOMAT), IOPT(IOFRM), AMU, ABULK, PRM(IPETA),
+     &            PRM(IPLAW), F, FDOT, THBAR, PE, P, A, AVV, THF, DETF,
+     &            IERR)
       IF (IERR .NE. 0) THEN
          DETF = ZERO
          RETURN

@@ -11,7 +11,7 @@ C     XE0(2,4)   (I)  reference node coordinates                     [m]
 C     UE(2,4)    (I)  nodal displacements                            [m]
 C     VE(2,4)    (I)  nodal velocities (Kelvin-Voigt only)         [m/s]
 C     PE         (I)  element pressure multiplier (IOPT(3) = 2)     [Pa]
-C     PRM(8)     (I)  material parameters, as SOL4Q                  [*]
+C     PRM(NSPRM)     (I)  material parameters, as SOL4Q                  [*]
 C     IOPT(8)    (I)  options, as SOL4Q                              [-]
 C     SIG(4)     (O)  Cauchy stress xx, yy, xy, zz (zz: out-of-plane
 C                     in plane strain, hoop in axisymmetry)         [Pa]
@@ -19,9 +19,10 @@ C     DETF       (O)  det F at the centre                            [-]
 C     IERR       (O)  as SOL4Q; SIG and DETF zero on error           [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
+      INCLUDE 'SOLPAR.inc'
       DOUBLE PRECISION XE0(2,4), UE(2,4), VE(2,4), PE, PRM(8), SIG(4)
       DOUBLE PRECISION DETF
-      INTEGER IOPT(8), IERR
+      INTEGER IOPT(NSOPT), IERR
       DOUBLE PRECISION VRE(3,3,4)
 C
       CALL SOL4VI(VRE)

@@ -23,12 +23,13 @@ C                     reference element); 4 axisymmetric with R <= 0
 C                     at the point                                   [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
+      INCLUDE 'SOLPAR.inc'
       DOUBLE PRECISION XE0(2,4), XI, ETA, SN(4), BMAT(5,8), DV0
       INTEGER IAXI, IERR
       DOUBLE PRECISION ZERO
       PARAMETER (ZERO = 0.0D0)
-      INTEGER IAXSYM, IERAXI
-      PARAMETER (IAXSYM = 1, IERAXI = 4)
+      INTEGER IERAXI
+      PARAMETER (IERAXI = 4)
       DOUBLE PRECISION DNXI(2,4), D2NXI(3,4), DNX(2,4), D2NX(3,4)
       DOUBLE PRECISION DETJ, RAD
       INTEGER IA, K, M
@@ -54,7 +55,7 @@ C        F(1,1), F(1,2) from u_x; F(2,1), F(2,2) from u_y.
          BMAT(4,2*IA) = DNX(2,IA)
       END DO
       DV0 = DETJ
-      IF (IAXI .EQ. IAXSYM) THEN
+      IF (IAXI .EQ. IGAXI) THEN
          IF (.NOT. (RAD .GT. ZERO)) THEN
             IERR = IERAXI
             DV0 = ZERO

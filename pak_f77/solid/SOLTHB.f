@@ -14,7 +14,7 @@ C     XE0(2,4)   (I)  reference node coordinates                     [m]
 C     UE(2,4)    (I)  nodal displacements                            [m]
 C     VRE(3,3,4) (I)  reference stretch V0 at the 2x2 Gauss points
 C                     (order and conditions as SOL4QR)               [-]
-C     IMAT       (I)  material 1..3                                  [-]
+C     IMAT       (I)  material law, IMSVK .. IMLAST (SOLPAR.inc)     [-]
 C     IFORM      (I)  formulation 0..2                               [-]
 C     IAXI       (I)  0 plane strain, 1 axisymmetric                 [-]
 C     THBAR      (O)  theta_bar                                      [-]

@@ -6,6 +6,8 @@ program deck_dump
   use pakfsi_kinds, only: dp
   use model_types
   use deck_model, only: read_model
+  use deck_reader, only: lower_case
+  use material_laws, only: material_law_table, law_name_len
   use error_handling, only: fatal_error, exit_bad_input
   implicit none
   type(model) :: m
@@ -126,6 +128,8 @@ contains
               trim(formulation_name(s%formulation)), ' density=', num(s%density), ' E=', &
               num(s%young), ' nu=', num(s%poisson), ' eta='//num(s%viscosity), &
               ' gravity='//num(s%gravity(1))//' '//num(s%gravity(2))
+         if (any(s%law_constants /= 0.0_dp)) print '(a,i0,4a)', 'solid ', k, &
+              ' law_constants=', num(s%law_constants(1)), ' ', num(s%law_constants(2))
          if (s%shape == shape_disk) then
             print '(a,i0,a,i0,4a,a,i0,a,i0)', 'solid ', k, ' shape=disk line=', s%shape_line, &
                  ' center=', num(s%center(1))//' '//num(s%center(2)), ' radius=', num(s%radius), &
@@ -157,20 +161,15 @@ contains
     end do
   end subroutine dump_solids
 
-  !> Name of a solid material law.
+  !> Name of a solid material law: its deck name (material_laws) in lower case.
   function material_name(material) result(text)
     integer, intent(in) :: material  !< mat_* constant
-    character(len=12) :: text        !< its name
-    select case (material)
-    case (mat_svk)
-       text = 'svk'
-    case (mat_neohooke)
-       text = 'neohooke'
-    case (mat_viscoelastic)
-       text = 'viscoelastic'
-    case default
-       text = 'unknown'
-    end select
+    character(len=law_name_len) :: text  !< its name
+    integer :: k
+    text = 'unknown'
+    do k = 1, size(material_law_table)
+       if (material_law_table(k)%code == material) text = lower_case(material_law_table(k)%deck_name)
+    end do
   end function material_name
 
   !> Name of a solid element formulation.

@@ -1,7 +1,7 @@
 #!/bin/bash
 # pakfsi-test: timeout=60
 # Bad decks, solids (*SOLID, *DISK, *RECTANGLE, *CLAMP, *SOLID_LOAD, *TRACK, solid-only models,
-# *STEADY LOAD_STEPS, *TRANSIENT SCHEME, *CONTACT AXIS, *PASSAGE ARREST_MEASURE): one deck per error class in decks/bad/. Each must stop
+# Mooney-Rivlin C01, *STEADY LOAD_STEPS, *TRANSIENT SCHEME, *CONTACT AXIS, *PASSAGE ARREST_MEASURE): one deck per error class in decks/bad/. Each must stop
 # read_model with exit code 2, print nothing on stdout and exactly one error line naming the file,
 # the line and the card ("<file>:<line>: *CARD: <message>").
 . "$PAKFSI_ROOT/tests/deck/bad_deck_lib.sh"
@@ -14,7 +14,10 @@ expect_deck_error solid_incompressible_nu.dat "solid_incompressible_nu.dat:2: *S
 expect_deck_error solid_svk_incompressible.dat "solid_svk_incompressible.dat:2: *SOLID: MATERIAL=SVK cannot be FORMULATION=INCOMPRESSIBLE"
 expect_deck_error solid_viscoelastic_eta.dat "solid_viscoelastic_eta.dat:2: *SOLID: MATERIAL=VISCOELASTIC needs ETA > 0"
 expect_deck_error solid_eta_elastic.dat "solid_eta_elastic.dat:2: *SOLID: ETA is used only by MATERIAL=VISCOELASTIC"
-expect_deck_error solid_material.dat "solid_material.dat:2: *SOLID: MATERIAL=MOONEY is not one of SVK, NEOHOOKE, VISCOELASTIC"
+expect_deck_error solid_material.dat "solid_material.dat:2: *SOLID: MATERIAL=MOONEY is not one of SVK, NEOHOOKE, VISCOELASTIC, MOONEY_RIVLIN"
+expect_deck_error solid_c01_neohooke.dat "solid_c01_neohooke.dat:2: *SOLID: C01 is used only by MATERIAL=MOONEY_RIVLIN"
+expect_deck_error solid_c01_range.dat "solid_c01_range.dat:2: *SOLID: C01 must be in [0, mu/2]"
+expect_deck_error solid_c01_missing.dat "solid_c01_missing.dat:2: *SOLID: parameter C01 is required"
 expect_deck_error solid_duplicate.dat "solid_duplicate.dat:4: *SOLID: NAME=beam is already used by the card at line 2"
 expect_deck_error solid_no_shape.dat "solid_no_shape.dat:2: *SOLID: solid 'cell' has no shape (a *DISK or *RECTANGLE card with SOLID=cell)"
 expect_deck_error solid_two_shapes.dat "solid_two_shapes.dat:4: *DISK: solid 'beam' already has a shape (*RECTANGLE, line 3): one *DISK or *RECTANGLE per solid"

@@ -3,7 +3,8 @@
 # (tests/deck/c_bridge_standin.f90: pk_abort only) so it needs neither MPI nor the C layer.
 DECK_TEST_OBJDIR := $(BUILD)/tests/deck
 DECK_TEST_MODDIR := $(DECK_TEST_OBJDIR)/mod
-DECK_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/model_types.f90 \
+DECK_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/material_laws.f90 \
+  $(TOP)/api_f95/model/model_types.f90 \
   $(TOP)/tests/deck/c_bridge_standin.f90 $(TOP)/api_f95/base/error_handling.f90 \
   $(TOP)/api_f95/deck/deck_reader.f90 $(TOP)/api_f95/model/boundary_geometry.f90 \
   $(TOP)/api_f95/model/geometry_check.f90 \

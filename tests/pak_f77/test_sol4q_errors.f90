@@ -1,7 +1,8 @@
 !> Test: error returns of SOL4Q and SOL4ST. Reference: the IERR contract of SOL4Q:
 !> 1 inverted element (clockwise reference nodes: det J0 < 0; a displacement that folds the
 !> element: det F < 0), 2 bad IOPT, 3 bad PRM (E <= 0, nu out of range for the formulation,
-!> rho0 < 0, eta < 0), 4 axisymmetric element reaching R <= 0; every output zero on error.
+!> rho0 < 0, eta < 0, Mooney-Rivlin C01 outside [0, mu/2]), 4 axisymmetric element reaching
+!> R <= 0; every output zero on error.
 program test_sol4q_errors
   use pakf77_test_kit
   implicit none
@@ -33,8 +34,8 @@ program test_sol4q_errors
   ibad = iok
   ibad(1) = 0
   call expect('material 0', xe0, ue, prm, ibad, 2)
-  ibad(1) = 4
-  call expect('material 4', xe0, ue, prm, ibad, 2)
+  ibad(1) = 5
+  call expect('material 5 (one past Mooney-Rivlin)', xe0, ue, prm, ibad, 2)
   ibad = iok
   ibad(2) = 2
   call expect('geometry 2', xe0, ue, prm, ibad, 2)
@@ -69,6 +70,17 @@ program test_sol4q_errors
   call expect('nu = 0.49, incompressible formulation', xe0, ue, pbad, ibad, 3)
   pbad(3) = 0.5_dp
   call expect('nu = 0.5, incompressible formulation (control)', xe0, ue, pbad, ibad, 0)
+  ! Mooney-Rivlin: 0 <= C01 <= mu/2 = E/(4(1+nu)) (= 172.4 Pa here)
+  ibad = iok
+  ibad(1) = 4
+  pbad = prm
+  pbad(4) = 0.0_dp
+  pbad(7) = 100.0_dp
+  call expect('Mooney-Rivlin, C01 = 100 Pa (control)', xe0, ue, pbad, ibad, 0)
+  pbad(7) = -1.0_dp
+  call expect('Mooney-Rivlin, C01 < 0', xe0, ue, pbad, ibad, 3)
+  pbad(7) = 1.0e3_dp / (4.0_dp * 1.45_dp) * 1.001_dp
+  call expect('Mooney-Rivlin, C01 > mu/2', xe0, ue, pbad, ibad, 3)
   ! axisymmetric element crossing the axis
   ibad = iok
   ibad(2) = 1

@@ -10,7 +10,7 @@ PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_fl
                    test_flu4q_strong test_flu4q_poiseuille test_flu2tr test_flu4q_errors \
                    test_sol4q_tangent test_sol4q_patch test_sol4q_rigid test_sol4q_mass \
                    test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking \
-                   test_sol4qr_prestretch
+                   test_sol4qr_prestretch test_sol4q_mooney
 TEST_PROGRAMS   += $(addprefix $(TESTBIN)/,$(PAKF77_TESTS))
 
 $(PAKF77_TEST_OBJ)/pakf77_test_kit.o: $(PAKF77_TEST_SRC)/pakf77_test_kit.f90
@@ -21,3 +21,15 @@ $(addprefix $(TESTBIN)/,$(PAKF77_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90
 		$(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB)
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
+
+# test_solpar_mirror: SOLPAR.inc (through the helper SOLPVL) against its F95 mirror, the module
+# material_laws of libpakapi.
+$(PAKF77_TEST_OBJ)/solpar_values.o: $(PAKF77_TEST_SRC)/solpar_values.f $(TOP)/pak_f77/solid/SOLPAR.inc
+	@mkdir -p $(PAKF77_TEST_OBJ)
+	$(FC) $(F77FLAGS) -I$(TOP)/pak_f77/solid -c $< -o $@
+
+$(TESTBIN)/test_solpar_mirror: $(PAKF77_TEST_SRC)/test_solpar_mirror.f90 \
+		$(PAKF77_TEST_OBJ)/solpar_values.o $(PAKAPI_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(MODDIR) $< $(PAKF77_TEST_OBJ)/solpar_values.o $(PAKAPI_LIB) -o $@
+TEST_PROGRAMS += $(TESTBIN)/test_solpar_mirror

@@ -3,7 +3,8 @@
 # stand-in c_bridge of tests/deck (pk_abort only), so it needs neither MPI nor the C layer and
 # does not depend on the rest of libpakapi. Objects and modules go to $(BUILD)/tests/solid_mesh.
 SOLID_MESH_TEST_OBJDIR := $(BUILD)/tests/solid_mesh
-SOLID_MESH_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/model_types.f90 \
+SOLID_MESH_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/material_laws.f90 \
+  $(TOP)/api_f95/model/model_types.f90 \
   $(TOP)/api_f95/mesh/mesh_types.f90 $(TOP)/tests/deck/c_bridge_standin.f90 \
   $(TOP)/api_f95/base/error_handling.f90 $(TOP)/api_f95/solid/solid_meshes.f90 \
   $(TOP)/tests/solid_mesh/test_solid_meshes.f90

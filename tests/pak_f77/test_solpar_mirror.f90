@@ -1,0 +1,45 @@
+!> Test: the F95 mirror of the solid kernels' named slots and codes (api_f95/model/
+!> material_laws.f90) has the values of pak_f77/solid/SOLPAR.inc (read through the helper
+!> SOLPVL, which includes it), and the table of material laws holds every law code from the
+!> first to the last once (IMSVK .. IMLAST). Reference: the include file; tolerance: equality.
+program test_solpar_mirror
+  use material_laws
+  implicit none
+  interface
+    subroutine solpvl(ival)
+      integer, intent(out) :: ival(23)
+    end subroutine solpvl
+  end interface
+  character(len=8), parameter :: names(23) = [character(len=8) :: 'NSPRM', 'NSOPT', 'IPRHO', &
+       'IPYNG', 'IPNU', 'IPETA', 'IPBX', 'IPBY', 'IPLAW', 'NPLAW', 'IOMAT', 'IOGEO', 'IOFRM', &
+       'IMSVK', 'IMNH', 'IMNHKV', 'IMMR', 'IMLAST', 'IGPLAN', 'IGAXI', 'IFDISP', 'IFMEAN', 'IFINC']
+  integer :: f77(23), f95(23), k, code, nfail
+  f95 = [solid_nprm, solid_nopt, prm_density, prm_young, prm_poisson, prm_viscosity, &
+       prm_body_x, prm_body_y, prm_law, law_nconst, opt_material, opt_geometry, &
+       opt_formulation, mat_svk, mat_neohooke, mat_viscoelastic, mat_mooney_rivlin, &
+       maxval(material_law_table%code), kernel_plane_strain, kernel_axisymmetric, &
+       form_displacement, form_mean_dilatation, form_incompressible]
+  call solpvl(f77)
+  nfail = 0
+  do k = 1, size(names)
+    if (f77(k) /= f95(k)) then
+      write(*,'(a,a,a,i0,a,i0)') 'FAIL ', trim(names(k)), ': SOLPAR.inc ', f77(k), &
+           ', material_laws ', f95(k)
+      nfail = nfail + 1
+    end if
+  end do
+  write(*,'(i0,a,i0,a)') size(names) - nfail, ' of ', size(names), &
+       ' SOLPAR.inc constants equal in material_laws'
+  do code = mat_svk, f77(18)
+    if (count(material_law_table%code == code) /= 1) then
+      write(*,'(a,i0,a)') 'FAIL law code ', code, ' is not in material_law_table exactly once'
+      nfail = nfail + 1
+    end if
+  end do
+  if (size(material_law_table) /= f77(18) - mat_svk + 1) then
+    write(*,'(a)') 'FAIL material_law_table has codes beyond IMSVK .. IMLAST'
+    nfail = nfail + 1
+  end if
+  if (nfail /= 0) call exit(1)
+  write(*,'(a)') 'PASS'
+end program test_solpar_mirror
