@@ -992,12 +992,14 @@ contains
     type(model), intent(inout)   :: m      !< the model (solids read)
     character(len=:), allocatable :: context
     integer :: k, multiple
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'CONTOUR', 'LAYERS'])
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'RY', 'CONTOUR', &
+         'LAYERS'])
     call require_no_data(d, ic)
     call claim_solid_shape(d, ic, m, k)
     associate (s => m%solids(k))
       s%shape = shape_disk
       call read_circle_params(d, ic, units, s%center, s%radius)
+      call read_disk_semi_axis_y(d, ic, units, s)
       call get_integer(d, ic, 'CONTOUR', s%n_contour, default_contour)
       call get_integer(d, ic, 'LAYERS', s%n_layers, default_layers)
       call card_check(d, ic, s%n_layers >= 1, 'LAYERS must be >= 1, found '// &
@@ -1150,6 +1152,22 @@ contains
     end associate
   end subroutine read_track
 
+  !> RY of a *DISK card (the semi-axis along y of an elliptic disk; absent: a circle, radius_y
+  !> 0): in [R/4, 4 R] (the scaled O-grid's quads stay well shaped).
+  subroutine read_disk_semi_axis_y(d, ic, units, s)
+    type(deck), intent(in)          :: d      !< the deck
+    integer, intent(in)             :: ic     !< card index
+    type(deck_units), intent(in)    :: units  !< conversion factors
+    type(solid_spec), intent(inout) :: s      !< the disk solid (radius read) [m]
+    real(dp), parameter :: max_aspect = 4.0_dp
+    s%radius_y = 0.0_dp
+    if (.not. has_param(d, ic, 'RY')) return
+    call get_real(d, ic, 'RY', s%radius_y, scale=units%length)
+    call card_check(d, ic, s%radius_y * max_aspect >= s%radius .and. &
+         s%radius_y <= max_aspect * s%radius, 'RY must be in [R/4, 4 R], found RY='// &
+         real_text(s%radius_y)//' m, R='//real_text(s%radius)//' m')
+  end subroutine read_disk_semi_axis_y
+
   !> True if x lies in the closed reference shape of s (tolerance solid_relative_tolerance
   !> times its size; axisymmetric disks: the half disk y >= 0).
   logical function point_in_solid(s, axisymmetric, x) result(inside)
@@ -1158,8 +1176,12 @@ contains
     real(dp), intent(in)         :: x(2)          !< the point [m]
     real(dp) :: tol
     if (s%shape == shape_disk) then
-       tol = solid_relative_tolerance * s%radius
-       inside = norm2(x - s%center) <= s%radius + tol
+       tol = solid_relative_tolerance * max(s%radius, s%radius_y)
+       if (s%radius_y > 0.0_dp) then
+          inside = norm2((x - s%center) / [s%radius + tol, s%radius_y + tol]) <= 1.0_dp
+       else
+          inside = norm2(x - s%center) <= s%radius + tol
+       end if
        if (axisymmetric) inside = inside .and. x(2) >= -tol
     else
        tol = solid_relative_tolerance * norm2(s%corner1 - s%corner0)

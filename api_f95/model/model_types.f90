@@ -279,7 +279,8 @@ module model_types
      integer :: shape = 0                   !< shape_disk or shape_rectangle (0: no shape card yet)
      integer :: shape_line = 0              !< deck line of the shape card
      real(dp) :: center(2) = 0.0_dp         !< disk centre [m]
-     real(dp) :: radius = 0.0_dp            !< disk radius [m]
+     real(dp) :: radius = 0.0_dp            !< disk radius; an elliptic disk: its semi-axis along x [m]
+     real(dp) :: radius_y = 0.0_dp          !< disk: semi-axis along y (0: = radius, a circle) [m]
      integer :: n_contour = 0               !< disk: contour nodes (full circle; multiple of 4)
      integer :: n_layers = 0                !< disk: radial element layers outside the square core
      real(dp) :: corner0(2) = 0.0_dp        !< rectangle lower-left corner [m]

@@ -1,7 +1,8 @@
 !> Purpose: the structured reference meshes of the solids (model_types: solid_spec), built once
 !> from the deck: rectangles (nx x ny quads) and O-grid disks (a square core of n x n quads,
 !> n = CONTOUR/4, and LAYERS rings of 4n quads between the core's boundary and the circle; in
-!> an axisymmetric model the upper half of it, a half disk on the axis y = 0).
+!> an axisymmetric model the upper half of it, a half disk on the axis y = 0); an elliptic disk
+!> (semi-axes R, RY) is the disk of radius R scaled by RY/R in y.
 !>
 !> Every block of the mesh is a ruled grid x(i, j) = (1 - t_j) c0(i) + t_j c1(i) between two
 !> node rows c0 and c1 (rectangle: bottom and top sides; core: bottom and top sides of the
@@ -54,6 +55,7 @@ contains
        else
           call build_disk(s, mesh)
        end if
+       call stretch_to_ellipse(s, mesh)
     case default
        call fatal_error(module_name, 'solid '''//trim(s%name)//''' has no shape', exit_internal)
     end select
@@ -67,13 +69,24 @@ contains
     multiple = disk_contour_multiple
     if (axisymmetric) multiple = half_disk_contour_multiple
     if (s%n_contour < min_disk_contour .or. mod(s%n_contour, multiple) /= 0 .or. &
-         s%n_layers < 1 .or. s%radius <= 0.0_dp) call fatal_error(module_name, 'solid '''// &
+         s%n_layers < 1 .or. s%radius <= 0.0_dp .or. s%radius_y < 0.0_dp) call fatal_error(module_name, 'solid '''// &
          trim(s%name)//''': disk parameters not checked (CONTOUR a multiple of 4, of 8 if '// &
-         'axisymmetric, >= 8; LAYERS >= 1; R > 0)', exit_internal)
+         'axisymmetric, >= 8; LAYERS >= 1; R > 0, RY >= 0)', exit_internal)
     ! read_disk sets CY of an axisymmetric disk to exactly 0.
     if (axisymmetric .and. s%center(2) /= 0.0_dp) call fatal_error(module_name, 'solid '''// &
          trim(s%name)//''': a half disk needs its centre on the axis (CY = 0)', exit_internal)
   end subroutine check_disk_parameters
+
+  !> An elliptic disk (semi-axes R along x, RY along y): the O-grid of the circle of radius R
+  !> scaled by RY/R in y about the centre. The affine map keeps the quads counter-clockwise,
+  !> puts the contour nodes on the ellipse (angle parameters 2 pi k / CONTOUR) and the axis
+  !> nodes of a half disk at y = 0 exactly; the area becomes RY/R times the circle mesh's.
+  subroutine stretch_to_ellipse(s, mesh)
+    type(solid_spec), intent(in)    :: s     !< the disk solid (radius, radius_y [m])
+    type(solid_mesh), intent(inout) :: mesh  !< its circle mesh, then the ellipse mesh [m]
+    if (s%radius_y == 0.0_dp .or. s%radius_y == s%radius) return
+    mesh%x0(2, :) = s%center(2) + (mesh%x0(2, :) - s%center(2)) * (s%radius_y / s%radius)
+  end subroutine stretch_to_ellipse
 
   !> Index of the edge set called `name` (case as stored: lower case) in mesh%set_names, 0 if none.
   pure integer function edge_set_index(mesh, name) result(k)

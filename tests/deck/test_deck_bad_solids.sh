@@ -17,6 +17,7 @@ expect_deck_error solid_eta_elastic.dat "solid_eta_elastic.dat:2: *SOLID: ETA is
 expect_deck_error solid_material.dat "solid_material.dat:2: *SOLID: MATERIAL=MOONEY is not one of SVK, NEOHOOKE, VISCOELASTIC, MOONEY_RIVLIN"
 expect_deck_error solid_c01_neohooke.dat "solid_c01_neohooke.dat:2: *SOLID: C01 is used only by MATERIAL=MOONEY_RIVLIN"
 expect_deck_error solid_c01_range.dat "solid_c01_range.dat:2: *SOLID: C01 must be in [0, mu/2]"
+expect_deck_error disk_ry_range.dat "disk_ry_range.dat:3: *DISK: RY must be in [R/4, 4 R], found RY=4.5"
 expect_deck_error solid_c01_missing.dat "solid_c01_missing.dat:2: *SOLID: parameter C01 is required"
 expect_deck_error solid_duplicate.dat "solid_duplicate.dat:4: *SOLID: NAME=beam is already used by the card at line 2"
 expect_deck_error solid_no_shape.dat "solid_no_shape.dat:2: *SOLID: solid 'cell' has no shape (a *DISK or *RECTANGLE card with SOLID=cell)"

@@ -6,6 +6,12 @@
 !> contour nodes at distance R (1e-12) and angle 2 pi k/N (1e-12); minimum scaled Jacobian
 !> > 0.3, also over every CONTOUR 8..256 (multiples of 4) x LAYERS 1..12. Half disks: area half
 !> the full disk's (1e-12), axis nodes at y = 0 exactly, contour from angle 0 to pi.
+!> Elliptic disks (*DISK RY: semi-axes a = R along x, b = RY along y; a = 2 m, b = 1 m and 3 m;
+!> CONTOUR 64, LAYERS 4, contour spacing about 0.15-0.25 m): mesh area vs the inscribed
+!> polygon (N/2) a b sin(2 pi/N) (1e-12) and vs pi a b within 2e-3 (the polygon's defect
+!> 1 - N sin(2 pi/N)/(2 pi) = 1.6e-3 at N = 64); contour nodes on the ellipse
+!> (x/a)^2 + (y/b)^2 = 1 (1e-12); minimum scaled Jacobian > 0.3; half ellipse (axisymmetric):
+!> area half the full one's (1e-12), axis nodes at y = 0.
 !> Exit 0 if every check passes, 1 otherwise.
 program test_solid_meshes
   use pakfsi_kinds, only: dp
@@ -30,6 +36,7 @@ program test_solid_meshes
   call test_disk_convergence(failures)
   call test_half_disks(failures)
   call test_quality_sweep(failures)
+  call test_ellipses(failures)
   if (failures == 0) then
      print '(a)', 'PASS'
   else
@@ -130,6 +137,54 @@ contains
             order, 2.0_dp, order_tolerance / 2.0_dp, failures)
     end do
   end subroutine test_disk_convergence
+
+  !> Elliptic disks (RY /= R): area vs pi a b and the inscribed polygon, contour on the ellipse,
+  !> quad quality; the half ellipse of an axisymmetric model.
+  subroutine test_ellipses(failures)
+    integer, intent(inout) :: failures  !< failed checks so far
+    integer, parameter :: nc = 64, nl = 4
+    real(dp), parameter :: semi_y(2) = [1.0_dp, 3.0_dp]   !< b [m] (a = disk_radius = 2 m)
+    real(dp), parameter :: rtol_pi_ab = 2.0e-3_dp
+    type(solid_spec) :: s
+    type(solid_mesh) :: mesh, half
+    character(len=64) :: label
+    real(dp) :: a, b, on_ellipse
+    integer :: ib, k
+    do ib = 1, size(semi_y)
+       s = disk_spec(disk_center, nc, nl)
+       s%radius_y = semi_y(ib)
+       a = s%radius
+       b = s%radius_y
+       call build_solid_mesh(s, .false., mesh)
+       write (label, '(a,f3.1,a,f3.1,a,i0)') 'ellipse a=', a, ' b=', b, ' CONTOUR=', nc
+       print '(2a,es12.5)', trim(label), ': relative area defect 1 - A/(pi a b) = ', &
+            1.0_dp - mesh_area(mesh) / (pi * a * b)
+       call check_close(trim(label)//': mesh area vs pi a b [m^2]', mesh_area(mesh), &
+            pi * a * b, rtol_pi_ab, failures)
+       call check_close(trim(label)//': mesh area vs (N/2) a b sin(2 pi/N) [m^2]', &
+            mesh_area(mesh), 0.5_dp * real(nc, dp) * a * b * sin(2.0_dp * pi / real(nc, dp)), &
+            rtol_exact, failures)
+       on_ellipse = 0.0_dp
+       do k = 1, size(mesh%contour)
+          associate (x => mesh%x0(:, mesh%contour(k)) - disk_center)
+            on_ellipse = max(on_ellipse, abs((x(1) / a)**2 + (x(2) / b)**2 - 1.0_dp))
+          end associate
+       end do
+       call check_close(trim(label)//': max |(x/a)^2 + (y/b)^2 - 1| over the contour', &
+            1.0_dp + on_ellipse, 1.0_dp, rtol_exact, failures)
+       call check_boundary_edges(label, mesh, failures)
+       call check_contour_is_boundary(label, mesh, .true., failures)
+       call check_min_jacobian(label, mesh, min_jacobian_bound, failures)
+       s%center = [disk_center(1), 0.0_dp]
+       call build_solid_mesh(s, .false., mesh)
+       call build_solid_mesh(s, .true., half)
+       call check_close(trim(label)//' half: mesh area vs half the full ellipse''s [m^2]', &
+            mesh_area(half), 0.5_dp * mesh_area(mesh), rtol_exact, failures)
+       call check_true(trim(label)//' half: no node below the axis', &
+            all(half%x0(2, :) >= 0.0_dp), failures)
+       call check_min_jacobian(trim(label)//' half', half, min_jacobian_bound, failures)
+    end do
+  end subroutine test_ellipses
 
   !> Half disks (axisymmetric) centred on the axis: area half the full disk's, the axis exact.
   subroutine test_half_disks(failures)
