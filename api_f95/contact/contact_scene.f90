@@ -6,8 +6,8 @@
 module contact_scene
   use pakfsi_kinds, only: dp
   use model_types, only: model, contact_linear, contact_barrier, bc_noslip, bc_symmetry, &
-       piece_arc, obstacle_circle, obstacle_polygon, geom_axisymmetric
-  use boundary_geometry, only: arc_point
+       piece_arc, geom_axisymmetric
+  use boundary_geometry, only: arc_point, obstacle_vertices
   use ssi_search, only: ssi_contours, ssi_chain, ssi_segments, ssi_candidates, &
        ssi_build_segments, ssi_find_candidates, ssi_msg_len
   use ssi_supports, only: ssi_law, ssi_support_set, ssi_build_supports, ssi_evaluate_supports, &
@@ -160,23 +160,12 @@ contains
     end associate
   end subroutine piece_points
 
-  !> Points of obstacle i counter-clockwise, not closed: polygon vertices or circle chords.
+  !> Points of obstacle i counter-clockwise, not closed: polygon vertices or curve chords.
   subroutine obstacle_points(m, i, pts)
     type(model), intent(in)            :: m       !< the model
     integer, intent(in)                :: i       !< obstacle index
     real(dp), allocatable, intent(out) :: pts(:,:) !< (2, n) points [m]
-    integer :: j
-    associate (o => m%obstacles(i))
-      if (o%kind == obstacle_circle) then
-         allocate (pts(2, wall_arc_chords))
-         do j = 1, wall_arc_chords
-            pts(:, j) = o%center + o%radius * [cos(2.0_dp * pi * (j - 1) / wall_arc_chords), &
-                 sin(2.0_dp * pi * (j - 1) / wall_arc_chords)]
-         end do
-      else
-         pts = o%points
-      end if
-    end associate
+    pts = obstacle_vertices(m%obstacles(i), wall_arc_chords)
   end subroutine obstacle_points
 
   !> Search the supports at positions x (the start of a step): per contour node the nearest

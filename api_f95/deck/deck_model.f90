@@ -6,6 +6,7 @@
 module deck_model
   use pakfsi_kinds, only: dp
   use model_types, only: model, name_len, title_len, piece_polyline, piece_arc, obstacle_circle, &
+       obstacle_ellipse, &
        obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        profile_uniform, profile_parabolic, profile_pipe, eq_stokes, eq_navier_stokes, &
        geom_planar, geom_axisymmetric, visc_laplacian, visc_stress, hsize_diagonal, hsize_area, &
@@ -322,10 +323,13 @@ contains
     k = count(m%obstacles(:)%line > 0) + 1
     m%obstacles(k)%line = d%cards(ic)%line
     if (d%cards(ic)%keyword == 'CIRCLE') then
-       call check_params(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R'])
+       call check_params(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'RY'])
        call require_no_data(d, ic)
        m%obstacles(k)%kind = obstacle_circle
        call read_circle_params(d, ic, units, m%obstacles(k)%center, m%obstacles(k)%radius)
+       call read_ellipse_semi_axis_y(d, ic, units, m%obstacles(k)%radius, &
+            m%obstacles(k)%radius_y)
+       if (m%obstacles(k)%radius_y > 0.0_dp) m%obstacles(k)%kind = obstacle_ellipse
     else
        call check_params(d, ic, [character(len=kw) :: 'PART'])
        m%obstacles(k)%kind = obstacle_polygon
@@ -999,7 +1003,7 @@ contains
     associate (s => m%solids(k))
       s%shape = shape_disk
       call read_circle_params(d, ic, units, s%center, s%radius)
-      call read_disk_semi_axis_y(d, ic, units, s)
+      call read_ellipse_semi_axis_y(d, ic, units, s%radius, s%radius_y)
       call get_integer(d, ic, 'CONTOUR', s%n_contour, default_contour)
       call get_integer(d, ic, 'LAYERS', s%n_layers, default_layers)
       call card_check(d, ic, s%n_layers >= 1, 'LAYERS must be >= 1, found '// &
@@ -1152,21 +1156,23 @@ contains
     end associate
   end subroutine read_track
 
-  !> RY of a *DISK card (the semi-axis along y of an elliptic disk; absent: a circle, radius_y
-  !> 0): in [R/4, 4 R] (the scaled O-grid's quads stay well shaped).
-  subroutine read_disk_semi_axis_y(d, ic, units, s)
-    type(deck), intent(in)          :: d      !< the deck
-    integer, intent(in)             :: ic     !< card index
-    type(deck_units), intent(in)    :: units  !< conversion factors
-    type(solid_spec), intent(inout) :: s      !< the disk solid (radius read) [m]
+  !> RY of a *DISK or *CIRCLE card: the semi-axis along y of an ellipse whose semi-axis along x
+  !> is R; absent: a circle, radius_y = 0. In [R/4, 4 R] (a disk's scaled O-grid keeps well
+  !> shaped quads; an obstacle's outline is sampled finely enough).
+  subroutine read_ellipse_semi_axis_y(d, ic, units, radius, radius_y)
+    type(deck), intent(in)       :: d         !< the deck
+    integer, intent(in)          :: ic        !< card index
+    type(deck_units), intent(in) :: units     !< conversion factors
+    real(dp), intent(in)         :: radius    !< R [m]
+    real(dp), intent(out)        :: radius_y  !< RY, or 0 [m]
     real(dp), parameter :: max_aspect = 4.0_dp
-    s%radius_y = 0.0_dp
+    radius_y = 0.0_dp
     if (.not. has_param(d, ic, 'RY')) return
-    call get_real(d, ic, 'RY', s%radius_y, scale=units%length)
-    call card_check(d, ic, s%radius_y * max_aspect >= s%radius .and. &
-         s%radius_y <= max_aspect * s%radius, 'RY must be in [R/4, 4 R], found RY='// &
-         real_text(s%radius_y)//' m, R='//real_text(s%radius)//' m')
-  end subroutine read_disk_semi_axis_y
+    call get_real(d, ic, 'RY', radius_y, scale=units%length)
+    call card_check(d, ic, radius_y * max_aspect >= radius .and. &
+         radius_y <= max_aspect * radius, 'RY must be in [R/4, 4 R], found RY='// &
+         real_text(radius_y)//' m, R='//real_text(radius)//' m')
+  end subroutine read_ellipse_semi_axis_y
 
   !> True if x lies in the closed reference shape of s (tolerance solid_relative_tolerance
   !> times its size; axisymmetric disks: the half disk y >= 0).

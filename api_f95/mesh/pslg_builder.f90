@@ -3,9 +3,10 @@
 !> loop counter-clockwise and obstacles clockwise, so the fluid lies left of every segment.
 module pslg_builder
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_piece, obstacle, piece_arc, obstacle_circle
+  use model_types, only: model, boundary_piece, obstacle, piece_arc
   use mesh_types, only: pslg
-  use boundary_geometry, only: arc_point, mesh_size_at
+  use boundary_geometry, only: arc_point, mesh_size_at, obstacle_is_curved, obstacle_curve, &
+       obstacle_interior_point
   implicit none
   private
   public :: build_fluid_pslg
@@ -179,16 +180,9 @@ contains
     type(model), intent(in)         :: m     !< the model
     type(obstacle), intent(in)      :: o     !< the obstacle
     type(point_list), intent(inout) :: loop  !< its loop
-    type(boundary_piece) :: circle
     integer :: j, n
-    if (o%kind == obstacle_circle) then
-       circle%kind = piece_arc
-       circle%part = o%part
-       circle%center = o%center
-       circle%radius = o%radius
-       circle%angle_start = 0.0_dp
-       circle%angle_end = 8.0_dp * atan(1.0_dp)
-       call add_arc(m, circle, loop, min_circle_segments)
+    if (obstacle_is_curved(o)) then
+       call add_arc(m, obstacle_curve(o), loop, min_circle_segments)
     else
        n = size(o%points, 2)
        do j = 1, n
@@ -421,15 +415,15 @@ contains
     end subroutine add_loop
   end subroutine assemble_pslg
 
-  !> A point strictly inside an obstacle (its centre, or for a polygon a point just inside the
+  !> A point strictly inside an obstacle (a curved one's centre, or for a polygon a point just inside the
   !> midpoint of its longest edge, checked with the even-odd rule).
   function interior_point(o) result(x)
     type(obstacle), intent(in) :: o  !< the obstacle
     real(dp) :: x(2)                 !< point inside [m]
     real(dp) :: a(2), b(2), t(2), nrm(2), best, eps
     integer :: i, n, ibest, sgn
-    if (o%kind == obstacle_circle) then
-       x = o%center
+    if (obstacle_is_curved(o)) then
+       x = obstacle_interior_point(o)
        return
     end if
     n = size(o%points, 2)

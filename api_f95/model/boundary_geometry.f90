@@ -1,27 +1,111 @@
 !> Purpose: evaluate the deck's boundary geometry: points along pieces, distance from a point to
 !> a part, the mesh size field, and projection onto curved parts. Pure functions of the model.
+!> This module and the deck reader are the places that know the kinds of obstacle (circle,
+!> ellipse, polygon): the others see an obstacle as a closed curve (obstacle_curve, a full arc)
+!> or as a counter-clockwise outline (obstacle_vertices), with obstacle_is_curved between.
 module boundary_geometry
   use pakfsi_kinds, only: dp
   use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
-       obstacle_circle, obstacle_polygon
+       obstacle_circle, obstacle_polygon, obstacle_ellipse
   implicit none
   private
   public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
   public :: segment_distance, polygon_volume, orientation, segments_cross
+  public :: obstacle_is_curved, obstacle_curve, obstacle_vertices, obstacle_interior_point
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
 
 contains
 
-  !> Point of an arc piece at parameter s in [0, 1] (s = 0: start angle, s = 1: end angle).
+  !> Point of an arc piece at parameter s in [0, 1] (s = 0: start angle, s = 1: end angle); an
+  !> elliptic arc (radius_y > 0) at the parametric angle.
   pure function arc_point(p, s) result(x)
     type(boundary_piece), intent(in) :: p  !< an arc piece
     real(dp), intent(in)             :: s  !< curve parameter [-]
     real(dp) :: x(2)                       !< point [m]
     real(dp) :: a
     a = p%angle_start + s * (p%angle_end - p%angle_start)
-    x = p%center + p%radius * [cos(a), sin(a)]
+    if (p%radius_y > 0.0_dp) then
+       x = p%center + [p%radius * cos(a), p%radius_y * sin(a)]
+    else
+       x = p%center + p%radius * [cos(a), sin(a)]
+    end if
   end function arc_point
+
+  !> Whether obstacle o is bounded by a curve (circle, ellipse) rather than a polygon.
+  pure logical function obstacle_is_curved(o)
+    type(obstacle), intent(in) :: o  !< the obstacle
+    obstacle_is_curved = o%kind /= obstacle_polygon
+  end function obstacle_is_curved
+
+  !> The boundary of a curved obstacle as a full counter-clockwise arc piece from angle 0 (an
+  !> elliptic arc for an ellipse), carrying the obstacle's part.
+  pure function obstacle_curve(o) result(c)
+    type(obstacle), intent(in) :: o  !< a curved obstacle
+    type(boundary_piece) :: c        !< its boundary
+    c%kind = piece_arc
+    c%part = o%part
+    c%center = o%center
+    c%radius = o%radius
+    if (o%kind == obstacle_ellipse) c%radius_y = o%radius_y
+    c%angle_start = 0.0_dp
+    c%angle_end = 8.0_dp * atan(1.0_dp)
+  end function obstacle_curve
+
+  !> The outline of obstacle o counter-clockwise, not closed: a polygon's vertices (as stored;
+  !> geometry_check stores them counter-clockwise), or n_chords points of a curved one at equal
+  !> parameter steps from angle 0 (the inscribed polygon) [m].
+  pure function obstacle_vertices(o, n_chords) result(x)
+    type(obstacle), intent(in) :: o         !< the obstacle
+    integer, intent(in)        :: n_chords  !< points on a curved obstacle
+    real(dp), allocatable :: x(:,:)         !< (2, n) the outline [m]
+    integer :: j
+    if (.not. obstacle_is_curved(o)) then
+       x = o%points
+       return
+    end if
+    allocate (x(2, n_chords))
+    do j = 1, n_chords
+       x(:, j) = arc_point(obstacle_curve(o), real(j - 1, dp) / real(n_chords, dp))
+    end do
+  end function obstacle_vertices
+
+  !> A point strictly inside a curved obstacle: its centre [m].
+  pure function obstacle_interior_point(o) result(x)
+    type(obstacle), intent(in) :: o  !< a curved obstacle
+    real(dp) :: x(2)                 !< the point [m]
+    x = o%center
+  end function obstacle_interior_point
+
+  !> Nearest point to x on the ellipse of centre c and semi-axes a (along x), b (along y) [m]:
+  !> the stationary point of the distance in the quadrant of x (bisection on the parametric
+  !> angle; the derivative of the squared distance changes sign over [0, pi/2]), or the nearer
+  !> axis vertex when that is closer (points near the centre).
+  pure function ellipse_nearest(x, c, a, b) result(y)
+    real(dp), intent(in) :: x(2), c(2), a, b  !< point, centre [m], semi-axes [m]
+    real(dp) :: y(2)                          !< the nearest point found [m]
+    integer, parameter :: bisections = 60
+    real(dp) :: p(2), lo, hi, t, g, cand(2)
+    integer :: it
+    p = abs(x - c)
+    lo = 0.0_dp
+    hi = 2.0_dp * atan(1.0_dp)
+    do it = 1, bisections
+       t = 0.5_dp * (lo + hi)
+       g = (b**2 - a**2) * sin(t) * cos(t) + p(1) * a * sin(t) - p(2) * b * cos(t)
+       if (g < 0.0_dp) then
+          lo = t
+       else
+          hi = t
+       end if
+    end do
+    y = [a * cos(t), b * sin(t)]
+    cand = [a, 0.0_dp]
+    if (norm2(p - cand) < norm2(p - y)) y = cand
+    cand = [0.0_dp, b]
+    if (norm2(p - cand) < norm2(p - y)) y = cand
+    y = c + sign(y, x - c)
+  end function ellipse_nearest
 
   !> Distance from x to the segment a-b [m].
   pure real(dp) function segment_distance(x, a, b) result(d)
@@ -73,6 +157,8 @@ contains
     integer :: i, n
     if (o%kind == obstacle_circle) then
        d = abs(norm2(x - o%center) - o%radius)
+    else if (o%kind == obstacle_ellipse) then
+       d = norm2(x - ellipse_nearest(x, o%center, o%radius, o%radius_y))
     else
        n = size(o%points, 2)
        d = huge(1.0_dp)
@@ -146,21 +232,24 @@ contains
     end do
     if (allocated(m%obstacles)) then
        do i = 1, size(m%obstacles)
-          if (m%obstacles(i)%part == ipart .and. m%obstacles(i)%kind == obstacle_circle) &
+          if (m%obstacles(i)%part == ipart .and. obstacle_is_curved(m%obstacles(i))) &
                part_is_curved = .true.
        end do
     end if
   end function part_is_curved
 
-  !> Move x radially onto the nearest circle or arc of part `ipart` (unchanged if none).
+  !> Move x onto the nearest circle, ellipse or arc of part `ipart` (unchanged if none):
+  !> radially for circles and arcs, to the nearest point of an ellipse.
   pure function project_on_curved_part(m, ipart, x) result(y)
     type(model), intent(in) :: m      !< the model
     integer, intent(in)     :: ipart  !< part index
     real(dp), intent(in)    :: x(2)   !< point near the curve [m]
     real(dp) :: y(2)                  !< projected point [m]
-    real(dp) :: best, d, c(2), r
+    real(dp) :: best, d, c(2), r, on_ellipse(2)
     integer :: i
+    logical :: ellipse
     y = x
+    ellipse = .false.
     best = huge(1.0_dp)
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
@@ -174,16 +263,22 @@ contains
     if (allocated(m%obstacles)) then
        do i = 1, size(m%obstacles)
           associate (o => m%obstacles(i))
-            if (o%part /= ipart .or. o%kind /= obstacle_circle) cycle
-            d = abs(norm2(x - o%center) - o%radius)
+            if (o%part /= ipart .or. .not. obstacle_is_curved(o)) cycle
+            d = obstacle_distance(x, o)
             if (d < best) then
                best = d; c = o%center; r = o%radius
+               ellipse = o%kind == obstacle_ellipse
+               if (ellipse) on_ellipse = ellipse_nearest(x, o%center, o%radius, o%radius_y)
             end if
           end associate
        end do
     end if
     if (best >= straight_distance(m, ipart, x)) return
-    if (best < huge(1.0_dp) .and. norm2(x - c) > 0.0_dp) y = c + r * (x - c) / norm2(x - c)
+    if (ellipse) then
+       y = on_ellipse
+    else if (best < huge(1.0_dp) .and. norm2(x - c) > 0.0_dp) then
+       y = c + r * (x - c) / norm2(x - c)
+    end if
   end function project_on_curved_part
 
   !> Distance from x to the straight pieces (polylines, polygon obstacles) of part ipart [m];

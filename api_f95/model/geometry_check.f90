@@ -5,14 +5,16 @@
 !> model: piece junctions are snapped to be exactly equal, the outer loop and polygon obstacles are
 !> stored counter-clockwise. Errors are deck errors, reported on behalf of read_model as
 !> "<file>:<line>: *CARD: <message>" with exit code 2. Arcs and circles are tested as fine
-!> polylines (chords of at most max_chord_angle) except circle obstacles, tested exactly.
+!> polylines (chords of at most max_chord_angle) except circle obstacles, tested exactly; other
+!> curved obstacles (ellipses) as their inscribed outline of outline_chords chords
+!> (boundary_geometry.obstacle_vertices).
 module geometry_check
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_piece, piece_polyline, piece_arc, obstacle_circle, &
-       obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
+  use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
+       obstacle_circle, obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        geom_axisymmetric
   use deck_reader, only: location_error, real_text
-  use boundary_geometry, only: orientation, segments_cross
+  use boundary_geometry, only: orientation, segments_cross, obstacle_vertices, obstacle_is_curved
   implicit none
   private
   public :: check_geometry, point_in_fluid, geometry_tolerance
@@ -22,6 +24,7 @@ module geometry_check
   real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
   real(dp), parameter :: max_chord_angle = 0.5_dp * pi / 180.0_dp  !< arc discretisation [rad]
   integer, parameter :: min_arc_chords = 4              !< fewest chords of any arc
+  integer, parameter :: outline_chords = 720            !< chords of a curved obstacle's outline
 
   !> A closed loop of straight segments; segment i runs from a(:, i) to b(:, i), b(:, i) = a(:, i+1).
   type :: segment_loop
@@ -93,7 +96,7 @@ contains
        if (m%obstacles(k)%kind == obstacle_circle) then
           inside = norm2(x - m%obstacles(k)%center) >= m%obstacles(k)%radius - tol
        else
-          call build_polygon_loop(m%obstacles(k)%points, k, hole)
+          call build_polygon_loop(obstacle_vertices(m%obstacles(k), outline_chords), k, hole)
           inside = .not. point_in_loop(hole, x) .or. distance_to_loop(hole, x) <= tol
        end if
     end do
@@ -333,8 +336,8 @@ contains
     type(segment_loop) :: hole
     integer :: k, j
     do k = 1, size(m%obstacles)
-       if (m%obstacles(k)%kind == obstacle_polygon) then
-          call build_polygon_loop(m%obstacles(k)%points, k, hole)
+       if (.not. obstacle_is_curved(m%obstacles(k))) then
+          call build_polygon_loop(obstacle_vertices(m%obstacles(k), outline_chords), k, hole)
           call check_polygon_shape(m, k, hole, tol)
           if (loop_area(hole) < 0.0_dp) then
              m%obstacles(k)%points = m%obstacles(k)%points(:, size(m%obstacles(k)%points, 2):1:-1)
@@ -396,17 +399,18 @@ contains
          end do
          probe_point = o%center
       else
-         call build_polygon_loop(o%points, k, hole)
+         call build_polygon_loop(obstacle_vertices(o, outline_chords), k, hole)
          do i = 1, hole%n
             do j = 1, outer%n
                if (boxes_apart(hole, i, outer, j, tol)) cycle
                if (segment_distance(hole%a(:, i), hole%b(:, i), outer%a(:, j), outer%b(:, j), &
-                    near) <= tol) call obstacle_error(m, k, 'the polygon crosses or touches '// &
+                    near) <= tol) call obstacle_error(m, k, 'the '//outline_word(o)// &
+                    ' crosses or touches '// &
                     'the outer boundary (piece at line '//line_text(m%pieces(outer%owner(j))%line)// &
                     ', *'//piece_keyword(m%pieces(outer%owner(j))%kind)//') near '//point_text(near))
             end do
          end do
-         probe_point = o%points(:, 1)
+         probe_point = hole%a(:, 1)
       end if
       if (.not. point_in_loop(outer, probe_point)) call obstacle_error(m, k, &
            'the obstacle lies outside the outer boundary')
@@ -426,16 +430,16 @@ contains
       if (oj%kind == obstacle_circle .and. ok%kind == obstacle_circle) then
          apart = norm2(oj%center - ok%center) > oj%radius + ok%radius + tol
       else if (oj%kind == obstacle_circle) then
-         call build_polygon_loop(ok%points, k, loop_k)
+         call build_polygon_loop(obstacle_vertices(ok, outline_chords), k, loop_k)
          apart = distance_to_loop(loop_k, oj%center) > oj%radius + tol .and. &
               .not. point_in_loop(loop_k, oj%center)
       else if (ok%kind == obstacle_circle) then
-         call build_polygon_loop(oj%points, j, loop_j)
+         call build_polygon_loop(obstacle_vertices(oj, outline_chords), j, loop_j)
          apart = distance_to_loop(loop_j, ok%center) > ok%radius + tol .and. &
               .not. point_in_loop(loop_j, ok%center)
       else
-         call build_polygon_loop(oj%points, j, loop_j)
-         call build_polygon_loop(ok%points, k, loop_k)
+         call build_polygon_loop(obstacle_vertices(oj, outline_chords), j, loop_j)
+         call build_polygon_loop(obstacle_vertices(ok, outline_chords), k, loop_k)
          apart = .not. point_in_loop(loop_j, loop_k%a(:, 1)) .and. &
               .not. point_in_loop(loop_k, loop_j%a(:, 1))
          do i = 1, loop_j%n
@@ -692,6 +696,14 @@ contains
     keyword = 'POLYLINE'
     if (kind == piece_arc) keyword = 'ARC'
   end function piece_keyword
+
+  !> What the outline of obstacle o is called in messages: polygon, or curve (an ellipse).
+  pure function outline_word(o) result(word)
+    type(obstacle), intent(in) :: o      !< the obstacle
+    character(len=:), allocatable :: word
+    word = 'polygon'
+    if (obstacle_is_curved(o)) word = 'curve'
+  end function outline_word
 
   !> Deck keyword of an obstacle kind.
   pure function obstacle_keyword(kind) result(keyword)

@@ -19,6 +19,7 @@ module model_types
   ! Kinds of obstacles (holes in the fluid domain).
   integer, parameter, public :: obstacle_circle  = 1
   integer, parameter, public :: obstacle_polygon = 2
+  integer, parameter, public :: obstacle_ellipse = 3  !< *CIRCLE with RY: semi-axes radius (x), radius_y (y)
   ! Boundary-condition kinds of a part.
   integer, parameter, public :: bc_unset    = 0  !< no card named the part (an error at check)
   integer, parameter, public :: bc_velocity = 1  !< prescribed velocity (profile x components)
@@ -67,6 +68,8 @@ module model_types
      real(dp) :: radius = 0.0_dp            !< arc radius [m]
      real(dp) :: angle_start = 0.0_dp       !< arc start angle [rad]
      real(dp) :: angle_end = 0.0_dp         !< arc end angle [rad]; < start means clockwise
+     real(dp) :: radius_y = 0.0_dp          !< elliptic arc: semi-axis along y, radius the one
+                                            !< along x, angles parametric (0: a circular arc) [m]
      integer :: line = 0                    !< deck line of the card
   end type boundary_piece
 
@@ -74,8 +77,9 @@ module model_types
   type, public :: obstacle
      integer :: kind = obstacle_circle
      integer :: part = 0                    !< index into model%parts
-     real(dp) :: center(2) = 0.0_dp         !< circle centre [m]
-     real(dp) :: radius = 0.0_dp            !< circle radius [m]
+     real(dp) :: center(2) = 0.0_dp         !< circle or ellipse centre [m]
+     real(dp) :: radius = 0.0_dp            !< circle radius; ellipse semi-axis along x [m]
+     real(dp) :: radius_y = 0.0_dp          !< ellipse semi-axis along y [m]
      real(dp), allocatable :: points(:,:)   !< (2, npts) polygon vertices [m], not closed
      integer :: line = 0                    !< deck line of the card
   end type obstacle

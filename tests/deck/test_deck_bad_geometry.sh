@@ -13,6 +13,7 @@ expect_deck_error zero_length_segment.dat "zero_length_segment.dat:3: *POLYLINE:
 expect_deck_error polygon_zero_area.dat "polygon_zero_area.dat:20: *POLYGON: obstacle 'box': the polygon has zero area"
 expect_deck_error obstacle_outside.dat "obstacle_outside.dat:20: *CIRCLE: obstacle 'cyl': the obstacle lies outside the outer boundary"
 expect_deck_error obstacle_crossing_wall.dat "obstacle_crossing_wall.dat:20: *CIRCLE: obstacle 'cyl': the circle crosses or touches the outer boundary (piece at line 9, *POLYLINE)"
+expect_deck_error ellipse_crossing_wall.dat "ellipse_crossing_wall.dat:20: *CIRCLE: obstacle 'cyl': the curve crosses or touches the outer boundary (piece at line 9, *POLYLINE)"
 expect_deck_error obstacles_overlap.dat "obstacles_overlap.dat:22: *POLYGON: obstacle 'box': the obstacle overlaps, touches or contains the obstacle at line 20 (*CIRCLE)"
 expect_deck_error probe_outside.dat "probe_outside.dat:20: *PROBE: probe 'p1' at (0.5000000, 1.500000) m is not inside the fluid domain"
 expect_deck_error probe_in_obstacle.dat "probe_in_obstacle.dat:22: *PROBE: probe 'p1'"
