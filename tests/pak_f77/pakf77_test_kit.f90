@@ -5,6 +5,7 @@ module pakf77_test_kit
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
+  public :: finish_checks
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair
 
@@ -211,6 +212,16 @@ contains
       e(4) = maxval(abs((fp - fm)/(2.0_dp*dlt) - gvol))/maxval(abs(gvol))
     end if
   end subroutine fd_tangent_errors
+
+  !> End a test: print 'FAIL: n checks' and exit 1 if nfail > 0, else print 'PASS'.
+  subroutine finish_checks(nfail)
+    integer, intent(in) :: nfail  !< failed checks
+    if (nfail /= 0) then
+      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
+      call exit(1)
+    end if
+    write(*,'(a)') 'PASS'
+  end subroutine finish_checks
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

@@ -30,11 +30,7 @@ program test_sol4q_mooney
   call check_uniaxial(nfail)
   call check_neohooke_limit(nfail)
   call check_tangents(nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 
