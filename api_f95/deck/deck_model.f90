@@ -943,7 +943,7 @@ contains
        call card_check(d, ic, s%viscosity == 0.0_dp, 'ETA is used only by MATERIAL='// &
             law_names(material_law_table%viscous)//', found ETA='//real_text(s%viscosity)//' Pa s')
     end if
-    names = law_constant_names()
+    call collect_law_constant_names(names)
     do k = 1, size(names)
        call card_check(d, ic, any(law%const_names(1:law%n_const) == names(k)) .or. &
             .not. has_param(d, ic, trim(names(k))), trim(names(k))//' is used only by MATERIAL='// &
@@ -961,6 +961,13 @@ contains
   !> The deck names of every law constant in material_law_table (each once).
   function law_constant_names() result(names)
     character(len=kw), allocatable :: names(:)  !< e.g. ['C01']
+    call collect_law_constant_names(names)
+  end function law_constant_names
+
+  !> law_constant_names as a subroutine (an allocatable result assigned to an allocatable local
+  !> draws a spurious gfortran warning).
+  subroutine collect_law_constant_names(names)
+    character(len=kw), allocatable, intent(out) :: names(:)  !< e.g. ['C01']
     integer :: i, k
     allocate (names(0))
     do i = 1, size(material_law_table)
@@ -969,7 +976,7 @@ contains
                names = [character(len=kw) :: names, material_law_table(i)%const_names(k)]
        end do
     end do
-  end function law_constant_names
+  end subroutine collect_law_constant_names
 
   !> NU of a *SOLID card: 0 <= NU < 0.5 (required) unless INCOMPRESSIBLE, which sets NU = 0.5.
   subroutine read_poisson(d, ic, s)

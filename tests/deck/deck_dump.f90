@@ -62,6 +62,10 @@ contains
             print '(a,i0,a,i0,6a)', 'obstacle ', k, ' line=', o%line, ' kind=circle part=', &
                  trim(m%parts(o%part)%name), ' center=', num(o%center(1))//' '// &
                  num(o%center(2)), ' radius=', num(o%radius)
+         else if (o%kind == obstacle_ellipse) then
+            print '(a,i0,a,i0,8a)', 'obstacle ', k, ' line=', o%line, ' kind=ellipse part=', &
+                 trim(m%parts(o%part)%name), ' center=', num(o%center(1))//' '// &
+                 num(o%center(2)), ' radius=', num(o%radius), ' radius_y=', num(o%radius_y)
          else
             print '(a,i0,a,i0,2a,a,i0)', 'obstacle ', k, ' line=', o%line, ' kind=polygon part=', &
                  trim(m%parts(o%part)%name), ' npoints=', size(o%points, 2)
@@ -128,6 +132,7 @@ contains
               trim(formulation_name(s%formulation)), ' density=', num(s%density), ' E=', &
               num(s%young), ' nu=', num(s%poisson), ' eta='//num(s%viscosity), &
               ' gravity='//num(s%gravity(1))//' '//num(s%gravity(2))
+         if (s%radius_y > 0.0_dp) print '(a,i0,2a)', 'solid ', k, ' radius_y=', num(s%radius_y)
          if (any(s%law_constants /= 0.0_dp)) print '(a,i0,4a)', 'solid ', k, &
               ' law_constants=', num(s%law_constants(1)), ' ', num(s%law_constants(2))
          if (s%shape == shape_disk) then
