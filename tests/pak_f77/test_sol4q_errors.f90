@@ -87,11 +87,7 @@ program test_sol4q_errors
   xbad = xe0
   xbad(2,:) = xe0(2,:) - 1.0_dp
   call expect('axisymmetric element crossing R = 0', xbad, ue, prm, ibad, 4)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

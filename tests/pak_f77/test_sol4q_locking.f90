@@ -33,11 +33,7 @@ program test_sol4q_locking
   call check_le('mean dilatation |r(0.4999)/r(0.3) - 1| (ref 0)', abs(ratio_md - 1.0_dp), &
     tol_md, nfail)
   call check_le('displacement r(0.4999)/r(0.3) (locks: must be small)', ratio_disp, max_lock, nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

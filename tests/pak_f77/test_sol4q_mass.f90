@@ -80,11 +80,7 @@ program test_sol4q_mass
     end if
     ue = 0.0_dp
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

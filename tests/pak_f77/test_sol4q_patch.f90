@@ -51,11 +51,7 @@ program test_sol4q_patch
       end do
     end do
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

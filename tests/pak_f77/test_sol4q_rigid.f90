@@ -55,11 +55,7 @@ program test_sol4q_rigid
     write(*,'(a)') 'FAIL: the control state shows no internal force'
     nfail = nfail + 1
   end if
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

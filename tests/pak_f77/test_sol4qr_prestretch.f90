@@ -37,11 +37,7 @@ program test_sol4qr_prestretch
   call check_invariance(nfail)
   call check_fd(nfail)
   call check_bad(nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 
