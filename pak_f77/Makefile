@@ -14,12 +14,14 @@ $(PAKF77_LIB): $(OBJECTS)
 	rm -f $@
 	ar rcs $@ $^
 
-# Named PRM/IOPT slots and material codes of the solid kernels (one include, solid/SOLPAR.inc).
+# Named PRM/IOPT slots: of the solid kernels and their material codes (solid/SOLPAR.inc), of the
+# fluid kernel (fluid/FLUPAR.inc); each family's files find their include in their own folder.
 $(filter $(OBJDIR)/solid/%,$(OBJECTS)): solid/SOLPAR.inc
+$(OBJDIR)/fluid/FLU4Q.o $(OBJDIR)/fluid/FLU4CK.o: fluid/FLUPAR.inc
 
 $(OBJDIR)/%.o: %.f
 	@mkdir -p $(dir $@)
-	$(FC) $(F77FLAGS) -Isolid -c $< -o $@
+	$(FC) $(F77FLAGS) -I$(dir $<) -c $< -o $@
 
 clean:
 	rm -rf $(OBJDIR) $(PAKF77_LIB)

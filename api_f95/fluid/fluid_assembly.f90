@@ -4,6 +4,10 @@
 module fluid_assembly
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, bc_traction, eq_navier_stokes, geom_axisymmetric
+  use fluid_kernel_slots, only: fluid_nprm, fluid_nopt, fprm_density, fprm_viscosity, fprm_dt, &
+       fprm_tau_scale, fopt_convection, fopt_geometry, fopt_viscous_form, fopt_element_size, &
+       fopt_stabilization, fopt_viscous_residual, fopt_tau_dt, fopt_gauss_points, &
+       fluid_stabilized, fluid_gauss_2x2
   use mesh_types, only: quad_mesh
   use fluid_dofs, only: dof_map, ndof_node, ramp_factor
   use pak_kernels, only: flu4q, flu2tr
@@ -78,22 +82,22 @@ contains
   subroutine kernel_options(m, dt, prm, iopt)
     type(model), intent(in) :: m        !< the model
     real(dp), intent(in)    :: dt       !< time step [s], 0 = steady
-    real(dp), intent(out)   :: prm(8)   !< rho, mu, dt, tau scale, spare
-    integer, intent(out)    :: iopt(8)  !< see FLU4Q's header
+    real(dp), intent(out)   :: prm(fluid_nprm)  !< slots fprm_* (fluid_kernel_slots)
+    integer, intent(out)    :: iopt(fluid_nopt) !< slots fopt_* (see FLU4Q's header)
     prm = 0.0_dp
-    prm(1) = m%fluid%density
-    prm(2) = m%fluid%viscosity
-    prm(3) = dt
-    prm(4) = m%stab%tau_scale
+    prm(fprm_density) = m%fluid%density
+    prm(fprm_viscosity) = m%fluid%viscosity
+    prm(fprm_dt) = dt
+    prm(fprm_tau_scale) = m%stab%tau_scale
     iopt = 0
-    iopt(1) = merge(1, 0, m%fluid%equations == eq_navier_stokes)
-    iopt(2) = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
-    iopt(3) = m%fluid%viscous_form
-    iopt(4) = m%stab%element_size
-    iopt(5) = 1
-    iopt(6) = merge(1, 0, m%stab%viscous_in_residual)
-    iopt(7) = merge(1, 0, m%stab%tau_dt)
-    iopt(8) = 2
+    iopt(fopt_convection) = merge(1, 0, m%fluid%equations == eq_navier_stokes)
+    iopt(fopt_geometry) = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    iopt(fopt_viscous_form) = m%fluid%viscous_form
+    iopt(fopt_element_size) = m%stab%element_size
+    iopt(fopt_stabilization) = fluid_stabilized
+    iopt(fopt_viscous_residual) = merge(1, 0, m%stab%viscous_in_residual)
+    iopt(fopt_tau_dt) = merge(1, 0, m%stab%tau_dt)
+    iopt(fopt_gauss_points) = fluid_gauss_2x2
   end subroutine kernel_options
 
   !> Assemble residual (and tangent values) at state u. bad_elem > 0 returns the first element

@@ -10,23 +10,25 @@ C                   out of range (rho < 0, mu <= 0, dt < 0,
 C                   tau_scale < 0 or C_I < 0)                      [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
-      DOUBLE PRECISION PRM(8)
-      INTEGER IOPT(8), IERR
+      INCLUDE 'FLUPAR.inc'
+      DOUBLE PRECISION PRM(NFPRM)
+      INTEGER IOPT(NFOPT), IERR
       DOUBLE PRECISION ZERO
       PARAMETER (ZERO = 0.0D0)
 C     Allowed range of each IOPT entry.
-      INTEGER IOLO(8), IOHI(8)
+      INTEGER IOLO(NFOPT), IOHI(NFOPT)
       PARAMETER (IOLO = (/0, 0, 0, 1, 0, 0, 0, 0/))
       PARAMETER (IOHI = (/1, 1, 1, 3, 1, 1, 1, 3/))
       INTEGER I
 C
       IERR = 0
-      DO I = 1, 8
+      DO I = 1, NFOPT
          IF (IOPT(I) .LT. IOLO(I) .OR. IOPT(I) .GT. IOHI(I)) IERR = 2
       END DO
-      IF (IOPT(8) .EQ. 1) IERR = 2
+      IF (IOPT(KONG) .EQ. 1) IERR = 2
       IF (IERR .NE. 0) RETURN
-      IF (PRM(1) .LT. ZERO .OR. PRM(2) .LE. ZERO .OR. PRM(3) .LT. ZERO
-     &    .OR. PRM(4) .LT. ZERO .OR. PRM(5) .LT. ZERO) IERR = 3
+      IF (PRM(KPRHO) .LT. ZERO .OR. PRM(KPMU) .LE. ZERO
+     &    .OR. PRM(KPDT) .LT. ZERO .OR. PRM(KPTAU) .LT. ZERO
+     &    .OR. PRM(KPCI) .LT. ZERO) IERR = 3
       RETURN
       END

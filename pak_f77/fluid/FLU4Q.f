@@ -34,7 +34,8 @@ C                     3 length in the flow direction),
 C                   5 stabilisation (0 none, 1 PSPG (+SUPG if conv.)),
 C                   6 div(visc) in the strong residual (0 no, 1 yes),
 C                   7 (2 rho/dt)^2 term in tau (0 no, 1 yes),
-C                   8 Gauss points per direction (0 or 2 -> 2, 3 -> 3)
+C                   8 Gauss points per direction (0 or 2 -> 2, 3 -> 3);
+C                   slot names KPRHO .., KOCONV .. in FLUPAR.inc
 C     SKE(12,12)(O) tangent dRE/dUE                                [*]
 C     RE(12)    (O) residual: momentum rows [N/m planar, N/rad
 C                   axisymmetric], continuity rows [m^2/s, m^3/s]
@@ -44,10 +45,11 @@ C                   4 axisymmetric with r <= 0 at a Gauss point.
 C                   SKE and RE are zero when IERR /= 0.            [-]
 C-----------------------------------------------------------------------
       IMPLICIT NONE
+      INCLUDE 'FLUPAR.inc'
       DOUBLE PRECISION XE(2,4), UE(3,4), VOLD(2,4), WE(2,4), BF(2,4)
-      DOUBLE PRECISION PRM(8)
+      DOUBLE PRECISION PRM(NFPRM)
       DOUBLE PRECISION SKE(12,12), RE(12)
-      INTEGER IOPT(8), IERR
+      INTEGER IOPT(NFOPT), IERR
 C     Defaults for PRM entries given as 0, and option values.
       DOUBLE PRECISION ZERO, ONE, TSDEF, CIDEF
       PARAMETER (ZERO = 0.0D0, ONE = 1.0D0, TSDEF = 1.0D0, CIDEF = 4.D0)
@@ -72,21 +74,21 @@ C
       END DO
       CALL FLU4CK(PRM, IOPT, IERR)
       IF (IERR .NE. 0) RETURN
-      RHO = PRM(1)
-      AMU = PRM(2)
-      DT = PRM(3)
-      TSCAL = PRM(4)
+      RHO = PRM(KPRHO)
+      AMU = PRM(KPMU)
+      DT = PRM(KPDT)
+      TSCAL = PRM(KPTAU)
       IF (TSCAL .EQ. ZERO) TSCAL = TSDEF
-      CI = PRM(5)
+      CI = PRM(KPCI)
       IF (CI .EQ. ZERO) CI = CIDEF
-      ICONV = IOPT(1)
-      IAXI = IOPT(2)
-      IVISC = IOPT(3)
-      IHOPT = IOPT(4)
-      ISTAB = IOPT(5)
-      IVSTR = IOPT(6)
-      IDT = IOPT(7)
-      NG = IOPT(8)
+      ICONV = IOPT(KOCONV)
+      IAXI = IOPT(KOGEO)
+      IVISC = IOPT(KOVISC)
+      IHOPT = IOPT(KOHSIZ)
+      ISTAB = IOPT(KOSTAB)
+      IVSTR = IOPT(KOVRES)
+      IDT = IOPT(KOTDT)
+      NG = IOPT(KONG)
       IF (NG .EQ. 0) NG = NGDEF
 C
       CALL GAUSS1(NG, XGP, WGP, IERR)

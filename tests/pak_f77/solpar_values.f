@@ -37,3 +37,33 @@ C-----------------------------------------------------------------------
       IVAL(23) = IFINC
       RETURN
       END
+      SUBROUTINE FLUPVL(IVAL)
+C-----------------------------------------------------------------------
+C     Purpose: the values of the named constants of FLUPAR.inc, in a
+C     fixed order, for tests/pak_f77/test_solpar_mirror (compared with
+C     api_f95/model/fluid_kernel_slots.f90). Test helper only.
+C
+C     IVAL(15)   (O)  NFPRM, NFOPT, KPRHO, KPMU, KPDT, KPTAU, KPCI,
+C                     KOCONV, KOGEO, KOVISC, KOHSIZ, KOSTAB, KOVRES,
+C                     KOTDT, KONG                                    [-]
+C-----------------------------------------------------------------------
+      IMPLICIT NONE
+      INCLUDE 'FLUPAR.inc'
+      INTEGER IVAL(15)
+      IVAL(1) = NFPRM
+      IVAL(2) = NFOPT
+      IVAL(3) = KPRHO
+      IVAL(4) = KPMU
+      IVAL(5) = KPDT
+      IVAL(6) = KPTAU
+      IVAL(7) = KPCI
+      IVAL(8) = KOCONV
+      IVAL(9) = KOGEO
+      IVAL(10) = KOVISC
+      IVAL(11) = KOHSIZ
+      IVAL(12) = KOSTAB
+      IVAL(13) = KOVRES
+      IVAL(14) = KOTDT
+      IVAL(15) = KONG
+      RETURN
+      END

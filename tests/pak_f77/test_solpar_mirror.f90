@@ -1,15 +1,25 @@
 !> Test: the F95 mirror of the solid kernels' named slots and codes (api_f95/model/
 !> material_laws.f90) has the values of pak_f77/solid/SOLPAR.inc (read through the helper
 !> SOLPVL, which includes it), and the table of material laws holds every law code from the
-!> first to the last once (IMSVK .. IMLAST). Reference: the include file; tolerance: equality.
+!> first to the last once (IMSVK .. IMLAST); the fluid kernel's slots (api_f95/model/
+!> fluid_kernel_slots.f90) have the values of pak_f77/fluid/FLUPAR.inc (helper FLUPVL).
+!> Reference: the include files; tolerance: equality.
 program test_solpar_mirror
   use material_laws
+  use fluid_kernel_slots
   implicit none
   interface
     subroutine solpvl(ival)
       integer, intent(out) :: ival(23)
     end subroutine solpvl
+    subroutine flupvl(ival)
+      integer, intent(out) :: ival(15)
+    end subroutine flupvl
   end interface
+  character(len=8), parameter :: fluid_names(15) = [character(len=8) :: 'NFPRM', 'NFOPT', &
+       'KPRHO', 'KPMU', 'KPDT', 'KPTAU', 'KPCI', 'KOCONV', 'KOGEO', 'KOVISC', 'KOHSIZ', 'KOSTAB', &
+       'KOVRES', 'KOTDT', 'KONG']
+  integer :: f77_fluid(15), f95_fluid(15)
   character(len=8), parameter :: names(23) = [character(len=8) :: 'NSPRM', 'NSOPT', 'IPRHO', &
        'IPYNG', 'IPNU', 'IPETA', 'IPBX', 'IPBY', 'IPLAW', 'NPLAW', 'IOMAT', 'IOGEO', 'IOFRM', &
        'IMSVK', 'IMNH', 'IMNHKV', 'IMMR', 'IMLAST', 'IGPLAN', 'IGAXI', 'IFDISP', 'IFMEAN', 'IFINC']
@@ -30,6 +40,18 @@ program test_solpar_mirror
   end do
   write(*,'(i0,a,i0,a)') size(names) - nfail, ' of ', size(names), &
        ' SOLPAR.inc constants equal in material_laws'
+  f95_fluid = [fluid_nprm, fluid_nopt, fprm_density, fprm_viscosity, fprm_dt, fprm_tau_scale, &
+       fprm_ci, fopt_convection, fopt_geometry, fopt_viscous_form, fopt_element_size, &
+       fopt_stabilization, fopt_viscous_residual, fopt_tau_dt, fopt_gauss_points]
+  call flupvl(f77_fluid)
+  do k = 1, size(fluid_names)
+    if (f77_fluid(k) /= f95_fluid(k)) then
+      write(*,'(a,a,a,i0,a,i0)') 'FAIL ', trim(fluid_names(k)), ': FLUPAR.inc ', f77_fluid(k), &
+           ', fluid_kernel_slots ', f95_fluid(k)
+      nfail = nfail + 1
+    end if
+  end do
+  write(*,'(a,i0,a)') 'FLUPAR.inc: ', size(fluid_names), ' constants compared with fluid_kernel_slots'
   do code = mat_svk, f77(18)
     if (count(material_law_table%code == code) /= 1) then
       write(*,'(a,i0,a)') 'FAIL law code ', code, ' is not in material_law_table exactly once'

@@ -22,11 +22,12 @@ $(addprefix $(TESTBIN)/,$(PAKF77_TESTS)): $(TESTBIN)/%: $(PAKF77_TEST_SRC)/%.f90
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) -o $@
 
-# test_solpar_mirror: SOLPAR.inc (through the helper SOLPVL) against its F95 mirror, the module
-# material_laws of libpakapi.
-$(PAKF77_TEST_OBJ)/solpar_values.o: $(PAKF77_TEST_SRC)/solpar_values.f $(TOP)/pak_f77/solid/SOLPAR.inc
+# test_solpar_mirror: SOLPAR.inc and FLUPAR.inc (through the helpers SOLPVL, FLUPVL) against
+# their F95 mirrors, the modules material_laws and fluid_kernel_slots of libpakapi.
+$(PAKF77_TEST_OBJ)/solpar_values.o: $(PAKF77_TEST_SRC)/solpar_values.f \
+		$(TOP)/pak_f77/solid/SOLPAR.inc $(TOP)/pak_f77/fluid/FLUPAR.inc
 	@mkdir -p $(PAKF77_TEST_OBJ)
-	$(FC) $(F77FLAGS) -I$(TOP)/pak_f77/solid -c $< -o $@
+	$(FC) $(F77FLAGS) -I$(TOP)/pak_f77/solid -I$(TOP)/pak_f77/fluid -c $< -o $@
 
 $(TESTBIN)/test_solpar_mirror: $(PAKF77_TEST_SRC)/test_solpar_mirror.f90 \
 		$(PAKF77_TEST_OBJ)/solpar_values.o $(PAKAPI_LIB)
