@@ -40,6 +40,7 @@ expect_deck_error load_on_clamped.dat "load_on_clamped.dat:4: *SOLID_LOAD: edge 
 expect_deck_error load_ramp.dat "load_ramp.dat:4: *SOLID_LOAD: RAMP must be >= 0"
 expect_deck_error load_no_edge.dat "load_no_edge.dat:4: *SOLID_LOAD: parameter EDGE is required (LEFT, RIGHT, BOTTOM, TOP, CONTOUR)"
 expect_deck_error track_outside.dat "track_outside.dat:4: *TRACK: track 'p' at (0.8000000, 0.8000000) m is not inside solid 'cell' (*DISK, line 3)"
+expect_deck_error track_outside_ellipse.dat "track_outside_ellipse.dat:4: *TRACK: track 'p' at (0.000000, 0.6000000) m is not inside solid 'cell' (*DISK, line 3)"
 expect_deck_error track_axi_below.dat "track_axi_below.dat:5: *TRACK: track 'p' at (0.000000, -0.5000000) m is not inside solid 'cell' (*DISK, line 4)"
 expect_deck_error track_duplicate.dat "track_duplicate.dat:5: *TRACK: NAME=tip is already used by the card at line 4"
 expect_deck_error solid_only_mesh.dat "solid_only_mesh.dat:4: *MESH: the deck has no outer boundary (*POLYLINE / *ARC): a solid-only model takes no fluid cards"

@@ -7,11 +7,13 @@
 #  decks/solid_cell_axi.dat (axisymmetric solid only, cards in reverse order): INCOMPRESSIBLE sets
 #    NU = 0.5, NEOHOOKE defaults to MEAN_DILATATION, SCHEME=TRAPEZOIDAL, a track on the contour;
 #  decks/solid_fsi.dat (fluid + solid): the fluid model is read as before, the disk takes the
-#    defaults CONTOUR=32, LAYERS=4.
+#    defaults CONTOUR=32, LAYERS=4;
+#  decks/solid_mooney_ellipse.dat (LENGTH=UM, PRESSURE=CMH2O): MOONEY_RIVLIN with C01 x 98.0665
+#    Pa, defaults to MEAN_DILATATION, an elliptic *DISK with RY x 1e-6 m, a track inside it.
 # Relative tolerance 1e-12 (the only error is the rounding of the unit conversion).
 DUMP="${PAKFSI_BUILD:?}/tests/deck_dump"
 DECKS="${PAKFSI_ROOT:?}/tests/deck/decks"
-for deck in solid_beam_um solid_cell_axi solid_fsi; do
+for deck in solid_beam_um solid_cell_axi solid_fsi solid_mooney_ellipse; do
     "$DUMP" "$DECKS/$deck.dat" > "$deck.txt" || { echo "FAIL: $deck.dat exit $?"; exit 1; }
 done
 exec /usr/bin/python3 - <<'PYEOF'
@@ -21,7 +23,7 @@ CMH2O = 98.0665      # Pa per cmH2O (conventional)
 UM = 1e-6            # m per micrometre
 failures = 0
 dumps = {name: open(name + ".txt").read().splitlines()
-         for name in ("solid_beam_um", "solid_cell_axi", "solid_fsi")}
+         for name in ("solid_beam_um", "solid_cell_axi", "solid_fsi", "solid_mooney_ellipse")}
 
 def line(deck, start):
     """The first line of a dump that starts with `start`."""
@@ -103,6 +105,15 @@ check("fsi: default CONTOUR=32, LAYERS=4", (word(f, "solid 1 shape", "contour"),
       word(f, "solid 1 shape", "layers")), ("32", "4"))
 check_number("fsi: fluid viscosity [Pa s]", number(f, "fluid", "viscosity"), 1e-3)
 check_number("fsi: disk R [m]", number(f, "solid 1 shape=disk", "radius"), 0.2)
+e = "solid_mooney_ellipse"
+check("ellipse: Mooney-Rivlin, default MEAN_DILATATION", (word(e, "solid 1 cell", "material"),
+      word(e, "solid 1 cell", "formulation")), ("mooney_rivlin", "mean_dilatation"))
+check_number("ellipse: E [Pa] = 10 cmH2O", number(e, "solid 1 cell", "E"), 10 * CMH2O)
+check_number("ellipse: C01 [Pa] = 1 cmH2O", number(e, "solid 1 law_constants", "law_constants"), 1 * CMH2O)
+check_number("ellipse: R [m] = 8 um", number(e, "solid 1 shape=disk", "radius"), 8 * UM)
+check_number("ellipse: RY [m] = 5 um", number(e, "solid 1 radius_y", "radius_y"), 5 * UM)
+check_number("ellipse: track inside the ellipse, y [m] = 4.9 um",
+             float(line(e, "track 1 top").split()[5]), 4.9 * UM)
 print("PASS" if failures == 0 else f"FAIL: {failures} checks failed")
 sys.exit(1 if failures else 0)
 PYEOF
