@@ -4,6 +4,8 @@
 !> Coordinates: planar (x, y); axisymmetric (x axial, y = r radial, axis at y = 0).
 module model_types
   use pakfsi_kinds, only: dp
+  use material_laws, only: mat_svk, mat_neohooke, mat_viscoelastic, mat_mooney_rivlin, &
+       form_displacement, form_mean_dilatation, form_incompressible, law_nconst
   implicit none
   private
 
@@ -17,6 +19,7 @@ module model_types
   ! Kinds of obstacles (holes in the fluid domain).
   integer, parameter, public :: obstacle_circle  = 1
   integer, parameter, public :: obstacle_polygon = 2
+  integer, parameter, public :: obstacle_ellipse = 3  !< *CIRCLE with RY: semi-axes radius (x), radius_y (y)
   ! Boundary-condition kinds of a part.
   integer, parameter, public :: bc_unset    = 0  !< no card named the part (an error at check)
   integer, parameter, public :: bc_velocity = 1  !< prescribed velocity (profile x components)
@@ -40,14 +43,9 @@ module model_types
   integer, parameter, public :: hsize_flow     = 3  !< element length in the local flow direction (Tezduyar)
   ! Linear solvers.
   integer, parameter, public :: solver_mumps = 1, solver_umfpack = 2
-  ! Solid materials (pak_f77/solid, docs/theory.md).
-  integer, parameter, public :: mat_svk = 1           !< St. Venant-Kirchhoff
-  integer, parameter, public :: mat_neohooke = 2      !< compressible neo-Hookean
-  integer, parameter, public :: mat_viscoelastic = 3  !< neo-Hookean + Kelvin-Voigt viscous stress
-  ! Solid element formulations.
-  integer, parameter, public :: form_displacement = 0     !< plain 2x2 displacement (locks as nu -> 0.5)
-  integer, parameter, public :: form_mean_dilatation = 1  !< Q1/P0 mean dilatation, pressure condensed
-  integer, parameter, public :: form_incompressible = 2   !< Q1/P0 with a pressure unknown, nu = 0.5
+  ! Solid material laws and element formulations: defined in material_laws (the table of laws).
+  public :: mat_svk, mat_neohooke, mat_viscoelastic, mat_mooney_rivlin
+  public :: form_displacement, form_mean_dilatation, form_incompressible
   ! Solid shapes (structured meshes built once from the deck).
   integer, parameter, public :: shape_disk = 1       !< O-grid disk (half disk on the axis if axisymmetric)
   integer, parameter, public :: shape_rectangle = 2  !< nx x ny elements
@@ -70,6 +68,8 @@ module model_types
      real(dp) :: radius = 0.0_dp            !< arc radius [m]
      real(dp) :: angle_start = 0.0_dp       !< arc start angle [rad]
      real(dp) :: angle_end = 0.0_dp         !< arc end angle [rad]; < start means clockwise
+     real(dp) :: radius_y = 0.0_dp          !< elliptic arc: semi-axis along y, radius the one
+                                            !< along x, angles parametric (0: a circular arc) [m]
      integer :: line = 0                    !< deck line of the card
   end type boundary_piece
 
@@ -77,8 +77,9 @@ module model_types
   type, public :: obstacle
      integer :: kind = obstacle_circle
      integer :: part = 0                    !< index into model%parts
-     real(dp) :: center(2) = 0.0_dp         !< circle centre [m]
-     real(dp) :: radius = 0.0_dp            !< circle radius [m]
+     real(dp) :: center(2) = 0.0_dp         !< circle or ellipse centre [m]
+     real(dp) :: radius = 0.0_dp            !< circle radius; ellipse semi-axis along x [m]
+     real(dp) :: radius_y = 0.0_dp          !< ellipse semi-axis along y [m]
      real(dp), allocatable :: points(:,:)   !< (2, npts) polygon vertices [m], not closed
      integer :: line = 0                    !< deck line of the card
   end type obstacle
@@ -268,6 +269,8 @@ module model_types
      real(dp) :: young = 0.0_dp             !< Young's modulus [Pa]
      real(dp) :: poisson = 0.0_dp           !< Poisson's ratio [-] (0.5 with form_incompressible)
      real(dp) :: viscosity = 0.0_dp         !< Kelvin-Voigt viscosity [Pa s]
+     real(dp) :: law_constants(law_nconst) = 0.0_dp  !< the law's constants beyond E and nu
+                                            !< (material_law_table; Mooney-Rivlin: C01) [Pa]
      integer :: formulation = form_mean_dilatation
      real(dp) :: gravity(2) = 0.0_dp        !< body force per unit mass [m/s^2]
      real(dp) :: rezone = 0.0_dp            !< FSI: rezone the mesh when the longest contour segment
@@ -280,7 +283,8 @@ module model_types
      integer :: shape = 0                   !< shape_disk or shape_rectangle (0: no shape card yet)
      integer :: shape_line = 0              !< deck line of the shape card
      real(dp) :: center(2) = 0.0_dp         !< disk centre [m]
-     real(dp) :: radius = 0.0_dp            !< disk radius [m]
+     real(dp) :: radius = 0.0_dp            !< disk radius; an elliptic disk: its semi-axis along x [m]
+     real(dp) :: radius_y = 0.0_dp          !< disk: semi-axis along y (0: = radius, a circle) [m]
      integer :: n_contour = 0               !< disk: contour nodes (full circle; multiple of 4)
      integer :: n_layers = 0                !< disk: radial element layers outside the square core
      real(dp) :: corner0(2) = 0.0_dp        !< rectangle lower-left corner [m]

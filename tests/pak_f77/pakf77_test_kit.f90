@@ -5,9 +5,10 @@ module pakf77_test_kit
   private
   public :: shp4q, gauss1, jac4q, fldvis, flu4q, flu2tr, flu4gp
   public :: sol4q, sol4st, sol4vl, sol4qr, sol4sr
+  public :: finish_checks
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
-       finish_test, dense_solve, quad9_outflow, scatter_element, newton_update, &
+       dense_solve, quad9_outflow, scatter_element, newton_update, &
        quad9_grid_nodes, quad9_grid_element
 
   integer, parameter :: dp = kind(1.0d0)
@@ -428,15 +429,15 @@ contains
              (j+1)*m+i+1, (j+1)*m+i+2]
   end function quad9_grid_element
 
-  !> End a test program: exit 1 with a FAIL line if any check failed, else print PASS.
-  subroutine finish_test(nfail)
-    integer, intent(in) :: nfail           !< number of failed checks
+  !> End a test: print 'FAIL: n checks' and exit 1 if nfail > 0, else print 'PASS'.
+  subroutine finish_checks(nfail)
+    integer, intent(in) :: nfail  !< failed checks
     if (nfail /= 0) then
-      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
+      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
       call exit(1)
     end if
     write(*,'(a)') 'PASS'
-  end subroutine finish_test
+  end subroutine finish_checks
 
   !> Print one check line (what, measured, tolerance, PASS/FAIL) and count a failure.
   subroutine check_le(what, measured, tol, nfail)

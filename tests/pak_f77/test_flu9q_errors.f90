@@ -10,7 +10,7 @@
 !> velocity and linear pressure exact at the Gauss points (round-off, tol 1e-13 relative); IERR = 1
 !> for the inverted and 4 for the axis-crossing element.
 program test_flu9q_errors
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, finish_test
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, finish_checks
   use pak_kernels, only: flu9q, flu9gp
   implicit none
   real(dp) :: xe(2,9), xbad(2,9), ve(2,9), pe(3), z(2,9), prm(8), pok(8), ske(21,21), re(21)
@@ -69,7 +69,7 @@ program test_flu9q_errors
   xbad(1,:) = -xe(1,:)
   call flu9gp(xbad, ve, pe, 0, xg, wg, ug, ierr)
   call check_le('FLU9GP, clockwise element: |IERR - 1|', real(abs(ierr - 1), dp), 0.0_dp, nfail)
-  call finish_test(nfail)
+  call finish_checks(nfail)
 
 contains
 

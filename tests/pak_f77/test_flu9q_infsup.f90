@@ -10,7 +10,7 @@
 !> eigenvalues) or beta_h -> 0 like h (a factor 4 from n = 2 to n = 8). Pass: one eigenvalue
 !> below 1e-10 lambda_max on every mesh, and beta_h(n = 8) >= 0.5 beta_h(n = 2).
 program test_flu9q_infsup
-  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_grid_nodes, &
+  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_checks, quad9_grid_nodes, &
                              quad9_grid_element
   use pak_kernels, only: flu9q, flu9gp
   implicit none
@@ -31,7 +31,7 @@ program test_flu9q_infsup
                 0.0_dp, nfail)
   call check_le('1 - beta_h(n=8)/beta_h(n=2) (pass: ratio >= 0.5)', 1.0_dp - beta(nlev)/beta(1), &
                 1.0_dp - min_ratio, nfail)
-  call finish_test(nfail)
+  call finish_checks(nfail)
 
 contains
 

@@ -25,7 +25,7 @@
 !> finest mesh); and at the solution of every mesh the mass balance of every element, |R_19| (its
 !> net outflow) <= 1e-12 of its boundary flux int |v.n| (r) ds.
 program test_flu9q_mms
-  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_test, quad9_outflow, scatter_element, &
+  use pakf77_test_kit, only: dp, check_le, stop_on_ierr, finish_checks, quad9_outflow, scatter_element, &
                              newton_update, quad9_grid_nodes, quad9_grid_element
   use pak_kernels, only: flu9q, flu9gp
   implicit none
@@ -73,7 +73,7 @@ program test_flu9q_mms
     call check_le('  Newton steps to max|du| <= 1e-12 max|u|, worst mesh (pass: <= 8)', &
                   real(maxval(nit), dp), real(max_newton, dp), nfail)
   end do
-  call finish_test(nfail)
+  call finish_checks(nfail)
 
 contains
 

@@ -10,7 +10,7 @@
 !> Also: the Stokes tangent (steady, fixed mesh) has the saddle-point structure [A -B^T; B 0] with A
 !> symmetric and a zero pressure-pressure block (pass: asymmetry <= 1e-14 max|K|).
 program test_flu9q_tangent
-  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_test, &
+  use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_checks, &
                              central_pair
   use pak_kernels, only: flu9q
   implicit none
@@ -82,7 +82,7 @@ program test_flu9q_tangent
                   ' Stokes: |A - A^T|, |B12 + B21^T|, |K_pp| / max|K| (ref 0)', sym/maxval(abs(ske)), &
                   tol_sym, nfail)
   end do
-  call finish_test(nfail)
+  call finish_checks(nfail)
 
 contains
 

@@ -10,7 +10,7 @@ PAKF77_TESTS    := test_pakf77_shape test_flu4q_tangent test_flu4q_patch test_fl
                    test_flu4q_strong test_flu4q_poiseuille test_flu2tr test_flu4q_errors \
                    test_sol4q_tangent test_sol4q_patch test_sol4q_rigid test_sol4q_mass \
                    test_sol4q_errors test_sol4q_smallstrain test_sol4q_locking \
-                   test_sol4qr_prestretch
+                   test_sol4qr_prestretch test_sol4q_mooney
 # Tests of the 9-node Q2/P1disc kernels: they take the kernels' interfaces from api_f95's
 # pak_kernels (compiled here on its own: it is interfaces only).
 PAKF77_Q2_TESTS := test_pakf77_shape9 test_flu9q_tangent test_flu9q_poiseuille test_flu9q_mass \
@@ -42,3 +42,16 @@ $(TESTBIN)/test_flu9q_infsup: $(PAKF77_TEST_SRC)/test_flu9q_infsup.f90 \
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) -I$(PAKF77_TEST_OBJ) $< $(PAKF77_TEST_OBJ)/pakf77_test_kit.o $(PAKF77_LIB) \
 		$(BLAS_LIBS) -o $@
+
+# test_solpar_mirror: SOLPAR.inc and FLUPAR.inc (through the helpers SOLPVL, FLUPVL) against
+# their F95 mirrors, the modules material_laws and fluid_kernel_slots of libpakapi.
+$(PAKF77_TEST_OBJ)/solpar_values.o: $(PAKF77_TEST_SRC)/solpar_values.f \
+		$(TOP)/pak_f77/solid/SOLPAR.inc $(TOP)/pak_f77/fluid/FLUPAR.inc
+	@mkdir -p $(PAKF77_TEST_OBJ)
+	$(FC) $(F77FLAGS) -I$(TOP)/pak_f77/solid -I$(TOP)/pak_f77/fluid -c $< -o $@
+
+$(TESTBIN)/test_solpar_mirror: $(PAKF77_TEST_SRC)/test_solpar_mirror.f90 \
+		$(PAKF77_TEST_OBJ)/solpar_values.o $(PAKAPI_LIB)
+	@mkdir -p $(TESTBIN)
+	$(FC) $(F95FLAGS) -I$(MODDIR) $< $(PAKF77_TEST_OBJ)/solpar_values.o $(PAKAPI_LIB) -o $@
+TEST_PROGRAMS += $(TESTBIN)/test_solpar_mirror
