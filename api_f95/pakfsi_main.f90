@@ -13,6 +13,7 @@ program pakfsi_main
   use run_control, only: run_options, setting_len
   use deck_reader, only: is_valid_name, int_text
   use fsi_run, only: run_fsi_model
+  use quasi_static_run, only: run_quasi_static
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_worker_loop, pk_abort
   use error_handling, only: fatal_error, exit_bad_input, exit_ok
@@ -63,7 +64,9 @@ contains
     if (has_fluid) has_fluid = size(m%pieces) > 0
     has_solids = allocated(m%solids)
     if (has_solids) has_solids = size(m%solids) > 0
-    if (has_fluid .and. has_solids) then
+    if (m%quasi_static%active) then
+       call run_quasi_static(m, outdir, opts, times)
+    else if (has_fluid .and. has_solids) then
        call run_fsi_model(m, outdir, opts, times)
     else
        if (has_solids) then

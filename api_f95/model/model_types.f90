@@ -300,6 +300,30 @@ module model_types
      real(dp) :: x(2) = 0.0_dp              !< reference position [m]
   end type track_point
 
+  !> *QUASI_STATIC: a sequence of steady states (Stokes flow, the elastic part of the solids'
+  !> law, the elastic supports) along a path on which one solid's axial centroid is prescribed
+  !> in increments, the drive P (the traction pressure of the DRIVE part is -P) an unknown
+  !> (mode qs_centroid); or one steady state at a prescribed P (mode qs_drive).
+  integer, parameter, public :: qs_centroid = 1  !< x_c prescribed, P unknown
+  integer, parameter, public :: qs_drive = 2     !< P prescribed, no constraint
+  type, public :: quasi_static_spec
+     logical :: active = .false.
+     integer :: mode = qs_centroid
+     integer :: solid = 0                   !< the constrained solid (index into model%solids)
+     integer :: drive = 0                   !< the traction part whose pressure is -P
+     real(dp) :: x_start = 0.0_dp           !< the solid's initial centroid x [m] (from its shape)
+     real(dp) :: x_end = 0.0_dp             !< last centroid x of the path [m]
+     real(dp) :: pass_x = huge(1.0_dp)      !< the path ends when the rear passes this x [m]
+     real(dp) :: dx = 0.0_dp                !< first centroid increment [m]
+     real(dp) :: dx_min = 0.0_dp            !< smallest increment after halvings [m]
+     real(dp) :: dx_max = 0.0_dp            !< largest increment [m]
+     real(dp) :: p_drive = 0.0_dp           !< MODE=DRIVE: the prescribed P [Pa]
+     real(dp) :: p_ask = -1.0_dp            !< P asked about (arrest_position or passed) [Pa], < 0: none
+     real(dp) :: geometry_tol = 0.01_dp     !< contour motion between remeshes / contour spacing [-]
+     integer :: geometry_iter = 8           !< remeshes per state at most
+     integer :: easy_iterations = 6         !< Newton iterations at or below which dx grows
+     integer :: line = 0                    !< deck line of the card
+  end type quasi_static_spec
   !> Everything a deck says.
   type, public :: model
      character(len=path_len) :: deck_file = ' '
@@ -327,5 +351,6 @@ module model_types
      real(dp) :: initial_velocity(2) = 0.0_dp  !< initial velocity of fluid and solids [m/s]
      character(len=title_len), allocatable :: parameters(:,:)  !< (2, n) deck parameters in force
                                             !< (*PARAMETER, --set): name as written, value text
+     type(quasi_static_spec) :: quasi_static !< *QUASI_STATIC analysis (inactive without the card)
   end type model
 end module model_types

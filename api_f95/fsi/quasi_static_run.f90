@@ -1,0 +1,316 @@
+!> Purpose: the *QUASI_STATIC analysis (docs/theory.md, "Quasi-static passage"): a sequence of
+!> steady states along a path on which one solid's mass centroid x_c is prescribed in adaptive
+!> increments; each state is a fixed point on the geometry: the fluid is meshed around the
+!> current contours (the dynamic runs' PSLG -> meshgen -> tri2quad), the bordered system of
+!> quasi_static_system is solved by Newton on that mesh, and the fluid is meshed again until
+!> the contour moves less than GEOMETRY_TOL contour spacings between two meshes. With
+!> MODE=DRIVE one steady state at the prescribed P.
+module quasi_static_run
+  use pakfsi_kinds, only: dp
+  use model_types, only: model, qs_drive, geom_axisymmetric
+  use mesh_types, only: pslg, quad_mesh
+  use fluid_mesh_builder, only: mesh_pslg
+  use shell_commands, only: make_directory
+  use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
+  use fsi_problem, only: fsi_combine_pattern
+  use interface_pressure, only: bind_interface_edges
+  use fluid_problem, only: fluid_setup
+  use fluid_dofs, only: apply_dirichlet
+  use solid_problem, only: solid_setup, solid_share_equations, body_ids, mode_static, solid_body
+  use quasi_static_system, only: qs_system, qs_bind_border, mass_centroid_x, mass_weights
+  use quasi_static_report, only: qs_record, qs_path, qs_history_columns, qs_history_row, &
+       qs_measure_state, qs_update_path, qs_write_summary, qs_path_done
+  use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
+  use newton_solver, only: newton_report, newton_solve
+  use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
+       end_output_step, write_fluid_fields, start_run_outputs
+  use solid_output, only: write_solid_fields
+  use run_timers, only: phase_times, wall_time
+  use run_control, only: run_options
+  use error_handling, only: info_message, warning_message, fatal_error, exit_numerical, &
+       exit_bad_input
+  implicit none
+  private
+  public :: run_quasi_static
+
+  !> Solid displacements and element pressures of an accepted state (to go back to).
+  type :: solid_snapshot
+     real(dp), allocatable :: u(:,:), p(:)
+  end type solid_snapshot
+
+contains
+
+  !> Run the *QUASI_STATIC analysis of model m_in into folder dir.
+  subroutine run_quasi_static(m_in, dir, opts, times)
+    type(model), intent(in)          :: m_in   !< the model
+    character(len=*), intent(in)     :: dir    !< output folder
+    type(run_options), intent(in)    :: opts   !< quiet, restart, steps
+    type(phase_times), intent(inout) :: times  !< phase timers
+    type(model) :: m
+    type(qs_system) :: qs
+    type(interface_map) :: map
+    type(quad_mesh) :: q
+    type(sparse_solver) :: solver
+    type(run_files) :: rf
+    type(qs_path) :: path
+    type(qs_record) :: rec
+    type(solid_snapshot), allocatable :: kept(:)
+    character(len=col_len), allocatable :: cols(:)
+    character(len=200) :: failure, context
+    real(dp) :: t_start, dx, x_done, p_done
+    integer :: state
+    logical :: ok
+    t_start = wall_time()
+    if (opts%restart .or. opts%max_steps > 0) call fatal_error('run_quasi_static', &
+         trim(m_in%deck_file)//': --restart and --steps are not available for *QUASI_STATIC', &
+         exit_bad_input)
+    m = m_in
+    call add_interface_parts(m, map)
+    call make_directory(trim(dir)//'/mesh')
+    call warn_ignored_rezone(m)
+    call setup_static_solids(qs, m)
+    call qs_history_columns(cols)
+    call start_run_outputs(rf, dir, cols, .false., 0)
+    call solver_open(solver, m%solver%kind)
+    x_done = qs%x_target
+    p_done = qs%p
+    dx = m%quasi_static%dx
+    state = 0
+    do
+       write (context, '(a,i0,a,es12.5,a)') 'state ', state + 1, ' (x_c = ', qs%x_target, ' m)'
+       call keep_solids(qs, kept)
+       call solve_state(m, qs, map, q, solver, trim(dir)//'/mesh', trim(context), times, rec, &
+            ok, failure)
+       if (.not. ok) then
+          call restore_solids(qs, kept)
+          qs%p = p_done
+          call halve_increment(m, trim(context), trim(failure), dx)
+          qs%x_target = x_done + dx
+          cycle
+       end if
+       state = state + 1
+       call qs_measure_state(m, qs, map, q, state, rec)
+       call qs_update_path(m, rec, path)
+       call append_history(rf, qs_history_row(rec))
+       call write_state_fields(rf, m, qs, q, state, rec%xc)
+       if (.not. opts%quiet) call state_progress(rec, wall_time() - t_start)
+       if (m%quasi_static%mode == qs_drive .or. qs_path_done(path)) exit
+       x_done = qs%x_target
+       p_done = qs%p
+       if (rec%newton_iterations <= m%quasi_static%easy_iterations .and. rec%geometry_iterations <= 2) &
+            dx = min(2.0_dp * dx, m%quasi_static%dx_max)
+       qs%x_target = min(x_done + dx, m%quasi_static%x_end)
+    end do
+    call close_outputs(rf)
+    times%total = times%startup + times%deck + wall_time() - t_start
+    call qs_write_summary(m, dir, path, rec, solver_stats(solver), times)
+    call solver_close(solver)
+  end subroutine run_quasi_static
+
+  !> The solids built static (unknown u, at rest), the constrained solid's centroid as the
+  !> path's start, P = 0 (MODE=CENTROID) or the prescribed one (MODE=DRIVE).
+  subroutine setup_static_solids(qs, m)
+    type(qs_system), intent(inout) :: qs  !< the system
+    type(model), intent(in)        :: m   !< the model (with interface parts)
+    integer :: b
+    call solid_setup(qs%c%s, m, mode_static)
+    do b = 1, size(qs%c%s%bodies)
+       qs%c%s%bodies(b)%v = 0.0_dp
+    end do
+    qs%solid = m%quasi_static%solid
+    qs%drive = m%quasi_static%drive
+    qs%constrained = m%quasi_static%mode /= qs_drive
+    qs%p = merge(m%quasi_static%p_drive, 0.0_dp, m%quasi_static%mode == qs_drive)
+    qs%row_weight = m%solids(qs%solid)%young
+    if (m%fluid%geometry == geom_axisymmetric) qs%row_weight = qs%row_weight * &
+         m%solids(qs%solid)%radius
+    call mass_weights(m, qs%c%s%bodies(qs%solid), qs%mass_x)
+    qs%x_target = mass_centroid_x(qs%c%s%bodies(qs%solid), qs%mass_x)
+  end subroutine setup_static_solids
+
+  !> *SOLID REZONE is not applied along a quasi-static path: say so once per solid.
+  subroutine warn_ignored_rezone(m)
+    type(model), intent(in) :: m  !< the model
+    integer :: b
+    do b = 1, size(m%solids)
+       if (m%solids(b)%rezone > 0.0_dp) call warning_message('run_quasi_static', &
+            trim(m%deck_file)//': *SOLID '//trim(m%solids(b)%name)//' REZONE is not applied '// &
+            'by *QUASI_STATIC (the cell keeps its mesh along the path)')
+    end do
+  end subroutine warn_ignored_rezone
+
+  !> One steady state at qs%x_target: mesh the fluid around the current contours, solve, and
+  !> again until the contour moved less than GEOMETRY_TOL x its mean spacing since the mesh was
+  !> made. ok = .false. with the reason when Newton failed or the geometry did not settle.
+  subroutine solve_state(m, qs, map, q, solver, workdir, context, times, rec, ok, failure)
+    type(model), intent(in)            :: m        !< the model (with interface parts)
+    type(qs_system), intent(inout)     :: qs       !< the system; state updated
+    type(interface_map), intent(inout) :: map      !< the interface of the current mesh
+    type(quad_mesh), intent(inout)     :: q        !< the fluid mesh of the state
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: workdir  !< folder of the mesh files
+    character(len=*), intent(in)       :: context  !< the state, for messages
+    type(phase_times), intent(inout)   :: times    !< timers
+    type(qs_record), intent(out)       :: rec      !< iterations and contour motion
+    logical, intent(out)               :: ok       !< converged
+    character(len=*), intent(out)      :: failure  !< why not ('' if ok)
+    type(newton_report) :: rep
+    real(dp), allocatable :: x_mesh(:,:)
+    integer :: k
+    ok = .false.
+    failure = ''
+    rec%newton_iterations = 0
+    do k = 1, m%quasi_static%geometry_iter
+       call mesh_around_solids(m, qs, map, q, workdir, context, times)
+       x_mesh = contour_position(qs%c%s%bodies(qs%solid))
+       call solver_set_pattern(solver, qs%n, qs%irow, qs%jcol)
+       call newton_solve(qs, solver, m%newton, context, times, rep, failure)
+       rec%newton_iterations = rec%newton_iterations + rep%iterations
+       rec%resid = rep%resid
+       if (len_trim(failure) > 0) return
+       rec%geometry_iterations = k
+       rec%contour_motion = maxval(norm2(contour_position(qs%c%s%bodies(qs%solid)) - x_mesh, &
+            dim=1)) / mean_spacing(x_mesh)
+       if (rec%contour_motion <= m%quasi_static%geometry_tol) then
+          ok = .true.
+          return
+       end if
+    end do
+    write (failure, '(a,i0,a,es9.2,a)') 'the geometry did not settle in ', &
+         m%quasi_static%geometry_iter, ' fluid meshes (contour still moving ', rec%contour_motion, &
+         ' contour spacings)'
+  end subroutine solve_state
+
+  !> A new fluid mesh around the solids' current contours, numbered with the contour nodes'
+  !> velocity equations shared with the solids, the fluid at rest on them (v = 0 there, the
+  !> walls' values elsewhere, p = 0), and the bordered pattern.
+  subroutine mesh_around_solids(m, qs, map, q, workdir, context, times)
+    type(model), intent(in)            :: m        !< the model (with interface parts)
+    type(qs_system), intent(inout)     :: qs       !< the system, renumbered
+    type(interface_map), intent(inout) :: map      !< rebuilt
+    type(quad_mesh), intent(inout)     :: q        !< the new mesh
+    character(len=*), intent(in)       :: workdir  !< folder of the mesh files
+    character(len=*), intent(in)       :: context  !< the state, for messages
+    type(phase_times), intent(inout)   :: times    !< timers
+    type(pslg) :: g
+    real(dp) :: t0
+    t0 = wall_time()
+    call build_fsi_pslg(m, qs%c%s, map, g)
+    times%pslg = times%pslg + wall_time() - t0
+    call mesh_pslg(m, g, workdir, context, q, times)
+    call match_interface(qs%c%s, map, q, g%nseg, context)
+    t0 = wall_time()
+    call fluid_setup(qs%c%f, m, q)
+    qs%c%f%steady = .true.
+    qs%c%f%dt = 0.0_dp
+    call apply_dirichlet(m, q, qs%c%f%d, 0.0_dp, .true., qs%c%f%u)
+    qs%rest_nodes = pack(map%fluid_node, map%fluid_node > 0)
+    qs%c%f%u(1:2, qs%rest_nodes) = 0.0_dp
+    call share_contour_ids(qs, map)
+    call bind_interface_edges(qs%c%s, qs%c%f%d, map, q, .false., &
+         m%fluid%geometry == geom_axisymmetric, qs%c%edges)
+    call fsi_combine_pattern(qs%c)
+    call qs_bind_border(qs, m, q)
+    times%numbering = times%numbering + wall_time() - t0
+  end subroutine mesh_around_solids
+
+  !> Give the solid contour nodes the fluid's velocity equation ids there and renumber the
+  !> solids after the fluid.
+  subroutine share_contour_ids(qs, map)
+    type(qs_system), intent(inout)  :: qs   !< the system
+    type(interface_map), intent(in) :: map  !< the interface
+    type(body_ids), allocatable :: shared(:)
+    integer :: b, k
+    allocate (shared(size(qs%c%s%bodies)))
+    do b = 1, size(qs%c%s%bodies)
+       associate (body => qs%c%s%bodies(b))
+         allocate (shared(b)%id(2, body%mesh%nnode))
+         shared(b)%id = 0
+         do k = 1, map%ncontour(b)
+            if (map%fluid_node(k, b) > 0) shared(b)%id(:, body%mesh%contour(k)) = &
+                 qs%c%f%d%id(1:2, map%fluid_node(k, b))
+         end do
+       end associate
+    end do
+    call solid_share_equations(qs%c%s, qs%c%f%d%neq, shared)
+  end subroutine share_contour_ids
+
+  !> Current positions of a body's contour nodes [m].
+  function contour_position(body) result(x)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp), allocatable :: x(:,:)       !< (2, contour nodes)
+    x = body%mesh%x0(:, body%mesh%contour) + body%u(:, body%mesh%contour)
+  end function contour_position
+
+  !> Mean distance between consecutive points of a contour chain [m].
+  pure real(dp) function mean_spacing(x)
+    real(dp), intent(in) :: x(:,:)  !< (2, n) contour points in order
+    mean_spacing = sum(norm2(x(:, 2:) - x(:, :size(x, 2) - 1), dim=1)) / (size(x, 2) - 1)
+  end function mean_spacing
+
+  !> Keep every solid's displacements and pressures of the last accepted state.
+  subroutine keep_solids(qs, kept)
+    type(qs_system), intent(in) :: qs  !< the system
+    type(solid_snapshot), allocatable, intent(inout) :: kept(:)  !< the copies
+    integer :: b
+    if (.not. allocated(kept)) allocate (kept(size(qs%c%s%bodies)))
+    do b = 1, size(qs%c%s%bodies)
+       kept(b)%u = qs%c%s%bodies(b)%u
+       kept(b)%p = qs%c%s%bodies(b)%p
+    end do
+  end subroutine keep_solids
+
+  !> Back to the kept state.
+  subroutine restore_solids(qs, kept)
+    type(qs_system), intent(inout)    :: qs       !< the system
+    type(solid_snapshot), intent(in)  :: kept(:)  !< the copies
+    integer :: b
+    do b = 1, size(qs%c%s%bodies)
+       qs%c%s%bodies(b)%u = kept(b)%u
+       qs%c%s%bodies(b)%p = kept(b)%p
+    end do
+  end subroutine restore_solids
+
+  !> After a failed state: halve the increment; below DX_MIN the run stops (exit 3, the
+  !> states so far kept in history.csv).
+  subroutine halve_increment(m, context, failure, dx)
+    type(model), intent(in)      :: m        !< the model
+    character(len=*), intent(in) :: context  !< the failed state
+    character(len=*), intent(in) :: failure  !< why it failed
+    real(dp), intent(inout)      :: dx       !< increment, halved [m]
+    character(len=32) :: num
+    dx = 0.5_dp * dx
+    if (dx < m%quasi_static%dx_min) call fatal_error('run_quasi_static', context//': '// &
+         failure//'; no smaller increment allowed (DX_MIN), run stopped', exit_numerical)
+    write (num, '(es10.3)') dx
+    call warning_message('run_quasi_static', context//': '//failure//'; retrying with dx = '// &
+         trim(adjustl(num))//' m')
+  end subroutine halve_increment
+
+  !> The state's fluid and solid fields into results.h5 (its "time" is the state's x_c [m]).
+  subroutine write_state_fields(rf, m, qs, q, state, xc)
+    type(run_files), intent(inout) :: rf     !< the run's files
+    type(model), intent(in)        :: m      !< the model
+    type(qs_system), intent(in)    :: qs     !< the system at the state
+    type(quad_mesh), intent(in)    :: q      !< its fluid mesh
+    integer, intent(in)            :: state  !< state number
+    real(dp), intent(in)           :: xc     !< its centroid x [m]
+    character(len=32) :: mesh_name
+    write (mesh_name, '(a,i6.6)') 'fluid_', state
+    call begin_output_step(rf, state, xc)
+    call write_fluid_fields(rf, q, trim(mesh_name), .true., qs%c%f%u)
+    call write_solid_fields(rf, m, qs%c%s)
+    call end_output_step(rf)
+  end subroutine write_state_fields
+
+  !> Progress line of a state.
+  subroutine state_progress(rec, elapsed)
+    type(qs_record), intent(in) :: rec      !< the state
+    real(dp), intent(in)        :: elapsed  !< wall time so far [s]
+    character(len=200) :: line
+    write (line, '(a,i0,a,es11.4,a,es11.4,a,i0,a,i0,a,f9.1,a)') 'state ', rec%state, '  x_c = ', &
+         rec%xc, ' m  P = ', rec%p, ' Pa  newton ', rec%newton_iterations, '  meshes ', &
+         rec%geometry_iterations, '  elapsed ', elapsed, ' s'
+    call info_message(trim(line))
+  end subroutine state_progress
+end module quasi_static_run

@@ -1,0 +1,251 @@
+!> Purpose: the steady state of a quasi-static passage (docs/theory.md, "Quasi-static passage")
+!> as a system Newton can solve: the monolithic fluid-solid system of fsi_problem on a fixed
+!> fluid mesh, with
+!>  * the solids static (unknown u, elastic law only: the solids' velocities are zero),
+!>  * the fluid at rest on the solid contours: the contour nodes' velocity equations are the
+!>    fluid momentum rows there (the fluid's reaction, the load on the solid) added to the
+!>    solid's rows; their unknowns are the solid displacements, on which the fluid does not
+!>    depend (its tangent columns of those ids are removed, its contour velocities kept 0),
+!>  * the drive P as one more unknown (the DRIVE part's traction pressure is -P), bordered by
+!>    its exact column dR/dP (the traction load of a unit P) and the centroid constraint row
+!>    w (x_c(u) - x_target) = 0, x_c = sum_a c_a (x0_a + u_a) / sum_a c_a, c_a = int rho0 N_a dV0
+!>    (r-weighted in axisymmetry): linear in u, so its row w c_a / sum c is exact.
+!> Without the constraint (MODE=DRIVE) P is given and the system is the plain steady FSI + SSI
+!> state.
+module quasi_static_system
+  use pakfsi_kinds, only: dp, ik
+  use model_types, only: model, geom_axisymmetric
+  use mesh_types, only: quad_mesh
+  use fsi_problem, only: fsi_state
+  use linear_solver, only: sparse_solver, solver_factorize
+  use newton_solver, only: nonlinear_system
+  use pak_kernels, only: flu2tr, sol4qr
+  use solid_problem, only: solid_body, solid_kernel_options
+  implicit none
+  private
+  public :: qs_bind_border, mass_centroid_x, mass_weights
+
+  !> The bordered system of one steady state on one fluid mesh.
+  type, extends(nonlinear_system), public :: qs_system
+     type(fsi_state) :: c                         !< fluid + solids (static), shared interface
+     integer :: drive = 0                         !< traction part carrying -P
+     integer :: solid = 0                         !< constrained solid
+     logical :: constrained = .true.              !< P unknown, centroid row present
+     real(dp) :: p = 0.0_dp                       !< the drive P [Pa]
+     real(dp) :: x_target = 0.0_dp                !< prescribed centroid x [m]
+     real(dp) :: row_weight = 1.0_dp              !< w of the constraint row [N/m or N/(m rad)]
+     integer(ik) :: n = 0                         !< equations (c%neq, + 1 if constrained)
+     integer(ik), allocatable :: irow(:), jcol(:) !< fsi pattern, then the border
+     real(dp), allocatable :: vals(:)
+     real(dp), allocatable :: drive_col(:)        !< (c%neq) dR/dP [N/(m Pa) or N/(rad Pa)]
+     real(dp), allocatable :: mass_x(:)           !< (solid nnode) c_a of the solid [kg/m or kg/rad]
+     logical, allocatable :: rest_col(:)          !< (fluid nnz) entry in a contour-velocity column
+     integer, allocatable :: rest_nodes(:)        !< fluid nodes on solid contours (v = 0)
+     integer(ik), allocatable :: border_rows(:)   !< rows of the nonzero drive_col entries
+     integer(ik), allocatable :: border_cols(:)   !< x ids of the solid's nodes (constraint row)
+     integer, allocatable :: border_nodes(:)      !< their nodes
+   contains
+     procedure :: equation_count => qs_equation_count
+     procedure :: assemble => qs_assemble
+     procedure :: factorize => qs_factorize
+     procedure :: apply_increment => qs_apply_increment
+     procedure :: state_norms => qs_state_norms
+     procedure :: is_linear => qs_is_linear
+     procedure :: residual_scale => qs_residual_scale
+  end type qs_system
+
+contains
+
+  !> After the fsi pattern of the mesh is built (fsi_combine_pattern) and rest_nodes set: the
+  !> drive column, the contour-velocity columns of the fluid block, the solid's mass row and
+  !> the bordered COO pattern.
+  subroutine qs_bind_border(qs, m, q)
+    type(qs_system), intent(inout) :: qs  !< the system (c numbered and combined)
+    type(model), intent(in)        :: m   !< the model
+    type(quad_mesh), intent(in)    :: q   !< the fluid mesh
+    integer :: node
+    call drive_column(m, q, qs)
+    call mark_rest_columns(qs)
+    call mass_weights(m, qs%c%s%bodies(qs%solid), qs%mass_x)
+    qs%n = qs%c%neq
+    qs%irow = qs%c%irow
+    qs%jcol = qs%c%jcol
+    if (qs%constrained) then
+       qs%n = qs%c%neq + 1
+       qs%border_rows = pack([(int(node, ik), node = 1, int(qs%c%neq))], qs%drive_col /= 0.0_dp)
+       associate (body => qs%c%s%bodies(qs%solid))
+         qs%border_nodes = pack([(node, node = 1, body%mesh%nnode)], body%id(1, :) > 0)
+         qs%border_cols = body%id(1, qs%border_nodes)
+       end associate
+       qs%irow = [qs%irow, qs%border_rows, spread(qs%n, 1, size(qs%border_cols))]
+       qs%jcol = [qs%jcol, spread(qs%n, 1, size(qs%border_rows)), qs%border_cols]
+    end if
+    if (allocated(qs%vals)) deallocate (qs%vals)
+    allocate (qs%vals(size(qs%irow)))
+  end subroutine qs_bind_border
+
+  !> dR/dP: the DRIVE part's traction pressure is -P, so its load t = P n enters R as -f(n).
+  subroutine drive_column(m, q, qs)
+    type(model), intent(in)        :: m   !< the model
+    type(quad_mesh), intent(in)    :: q   !< the fluid mesh
+    type(qs_system), intent(inout) :: qs  !< drive_col set
+    real(dp) :: xe(2, 2), tr(2, 2), fe(4)
+    integer :: e, k, iaxi
+    integer(ik) :: i
+    iaxi = merge(1, 0, m%fluid%geometry == geom_axisymmetric)
+    if (allocated(qs%drive_col)) deallocate (qs%drive_col)
+    allocate (qs%drive_col(qs%c%neq))
+    qs%drive_col = 0.0_dp
+    do e = 1, q%nedge
+       if (q%edge_marker(e) /= qs%drive) cycle
+       xe(:, 1) = q%x(:, q%edge(1, e))
+       xe(:, 2) = q%x(:, q%edge(2, e))
+       tr(:, 1) = qs%c%f%sys%normal(:, e)
+       tr(:, 2) = tr(:, 1)
+       call flu2tr(xe, tr, iaxi, fe)
+       do k = 1, 2
+          i = qs%c%f%d%id(k, q%edge(1, e))
+          if (i > 0) qs%drive_col(i) = qs%drive_col(i) - fe(k)
+          i = qs%c%f%d%id(k, q%edge(2, e))
+          if (i > 0) qs%drive_col(i) = qs%drive_col(i) - fe(2 + k)
+       end do
+    end do
+  end subroutine drive_column
+
+  !> The fluid block's entries whose column is the velocity id of a contour node (the unknown
+  !> there is a solid displacement, not a fluid velocity).
+  subroutine mark_rest_columns(qs)
+    type(qs_system), intent(inout) :: qs  !< rest_col set (rest_nodes given)
+    logical, allocatable :: is_rest(:)
+    integer :: k, j
+    integer(ik) :: i
+    allocate (is_rest(qs%c%neq))
+    is_rest = .false.
+    do k = 1, size(qs%rest_nodes)
+       do j = 1, 2
+          i = qs%c%f%d%id(j, qs%rest_nodes(k))
+          if (i > 0) is_rest(i) = .true.
+       end do
+    end do
+    qs%rest_col = is_rest(qs%c%f%sys%jcol)
+  end subroutine mark_rest_columns
+
+  !> c_a = int rho0 N_a dV0 of every node of a body (the x-x row sums of its consistent mass
+  !> matrix, SOL4QR) [kg/m planar, kg/rad axisymmetric].
+  subroutine mass_weights(m, body, c)
+    type(model), intent(in)            :: m     !< the model
+    type(solid_body), intent(in)       :: body  !< the body
+    real(dp), allocatable, intent(out) :: c(:)  !< (nnode) weights
+    real(dp) :: prm(8), fint(8), sku(8, 8), skv(8, 8), sm(8, 8), fb(8), gvol(8), cvol
+    integer :: iopt(8), e, a, ierr
+    call solid_kernel_options(m, m%solids(body%spec), prm, iopt)
+    allocate (c(body%mesh%nnode))
+    c = 0.0_dp
+    do e = 1, body%mesh%nelem
+       associate (nodes => body%mesh%conn(:, e))
+         call sol4qr(body%mesh%x0(:, nodes), 0.0_dp * body%u(:, nodes), 0.0_dp * body%v(:, nodes), &
+              0.0_dp, prm, iopt, body%vre(:, :, :, e), fint, sku, skv, sm, fb, gvol, cvol, ierr)
+         do a = 1, 4
+            c(nodes(a)) = c(nodes(a)) + sum(sm(2 * a - 1, 1:7:2))
+         end do
+       end associate
+    end do
+  end subroutine mass_weights
+
+  !> The mass centroid's axial coordinate sum c_a (x0_a + u_a) / sum c_a of a body [m].
+  pure real(dp) function mass_centroid_x(body, c) result(xc)
+    type(solid_body), intent(in) :: body  !< the body
+    real(dp), intent(in)         :: c(:)  !< (nnode) mass weights (mass_weights)
+    xc = sum(c * (body%mesh%x0(1, :) + body%u(1, :))) / sum(c)
+  end function mass_centroid_x
+
+  !> Number of equations.
+  function qs_equation_count(self) result(n)
+    class(qs_system), intent(in) :: self  !< the system
+    integer(ik) :: n
+    n = self%n
+  end function qs_equation_count
+
+  !> Assemble the fsi system at the current P, drop the fluid's contour-velocity columns, then
+  !> the border: column dR/dP and the row w (x_c - x_target).
+  subroutine qs_assemble(self, r, bad)
+    class(qs_system), intent(inout) :: self  !< the system
+    real(dp), intent(out)           :: r(:)  !< (n) residual
+    character(len=*), intent(out)   :: bad   !< failure text, '' if none
+    integer(ik) :: nc, nf
+    nc = self%c%neq
+    nf = size(self%c%f%sys%vals, kind=ik)
+    self%c%f%m%parts(self%drive)%pressure = -self%p
+    call self%c%assemble(r(1:nc), bad)
+    if (len_trim(bad) > 0) return
+    where (self%rest_col) self%c%vals(1:nf) = 0.0_dp
+    self%vals(1:size(self%c%vals)) = self%c%vals
+    if (.not. self%constrained) return
+    associate (body => self%c%s%bodies(self%solid))
+      r(self%n) = self%row_weight * (mass_centroid_x(body, self%mass_x) - self%x_target)
+      self%vals(size(self%c%vals) + 1:size(self%c%vals) + size(self%border_rows)) = &
+           self%drive_col(self%border_rows)
+      self%vals(size(self%c%vals) + size(self%border_rows) + 1:) = self%row_weight * &
+           self%mass_x(self%border_nodes) / sum(self%mass_x)
+    end associate
+  end subroutine qs_assemble
+
+  !> Factorise the bordered tangent.
+  subroutine qs_factorize(self, solver, context)
+    class(qs_system), intent(inout)    :: self     !< the system
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: context  !< for messages
+    call solver_factorize(solver, self%vals, context)
+  end subroutine qs_factorize
+
+  !> Apply the increment: fluid and solids (the contour velocities stay 0), then P. dvmax is
+  !> the largest increment relative to its field's size (fluid velocity, solid displacement),
+  !> dpmax the largest pressure-like one (fluid and solid pressures, P) [Pa].
+  subroutine qs_apply_increment(self, du, dvmax, dpmax)
+    class(qs_system), intent(inout) :: self          !< the system
+    real(dp), intent(in)            :: du(:)         !< (n) increment
+    real(dp), intent(out)           :: dvmax, dpmax  !< relative [-], absolute [Pa]
+    real(dp) :: dvf, dpf, dus, dps, vf, pf, us, ps
+    call self%c%f%apply_increment(du(1:self%c%f%d%neq), dvf, dpf)
+    self%c%f%u(1:2, self%rest_nodes) = 0.0_dp
+    call self%c%s%apply_increment(du, dus, dps)
+    call self%c%f%state_norms(vf, pf)
+    call self%c%s%state_norms(us, ps)
+    dvmax = max(relative(dvf, vf), relative(dus, us))
+    dpmax = max(dpf, dps)
+    if (self%constrained) then
+       self%p = self%p + du(self%n)
+       dpmax = max(dpmax, abs(du(self%n)))
+    end if
+  contains
+    !> d / size, 0 when both vanish.
+    pure real(dp) function relative(d, size_)
+      real(dp), intent(in) :: d, size_  !< increment and field size
+      relative = 0.0_dp
+      if (d > 0.0_dp) relative = d / max(size_, tiny(1.0_dp))
+    end function relative
+  end subroutine qs_apply_increment
+
+  !> vmax = 1 (the increments are relative), pmax the largest pressure-like value [Pa].
+  subroutine qs_state_norms(self, vmax, pmax)
+    class(qs_system), intent(in) :: self        !< the system
+    real(dp), intent(out)        :: vmax, pmax  !< [-], [Pa]
+    real(dp) :: v1, v2
+    call self%c%f%state_norms(v1, pmax)
+    call self%c%s%state_norms(v2, v1)
+    vmax = 1.0_dp
+    pmax = max(pmax, v1, abs(self%p))
+  end subroutine qs_state_norms
+
+  !> Nonlinear (large deformation, supports).
+  logical function qs_is_linear(self)
+    class(qs_system), intent(in) :: self  !< the system
+    qs_is_linear = self%n == 0
+  end function qs_is_linear
+
+  !> Residual scale of the fsi system.
+  real(dp) function qs_residual_scale(self)
+    class(qs_system), intent(in) :: self  !< the system
+    qs_residual_scale = self%c%residual_scale()
+  end function qs_residual_scale
+end module quasi_static_system
