@@ -860,8 +860,7 @@ contains
     call get_real(d, ic, 'ARREST_FRACTION', ps%arrest_fraction, default_arrest_fraction)
     call card_check(d, ic, ps%arrest_fraction > 0.0_dp .and. ps%arrest_fraction < 1.0_dp, &
          'ARREST_FRACTION must be in (0, 1)')
-    call card_check(d, ic, .not. m%time%steady .or. count_cards(d, 'QUASI_STATIC') > 0, &
-         'needs a *TRANSIENT or a *QUASI_STATIC run')
+    call card_check(d, ic, .not. m%time%steady, 'needs a *TRANSIENT run')
     call get_real(d, ic, 'ARREST_TIME', ps%arrest_time, default_arrest_steps * m%time%dt)
     call card_check(d, ic, ps%arrest_time > 0.0_dp, 'ARREST_TIME must be > 0 [s]')
     call get_choice(d, ic, 'ARREST_MEASURE', [character(len=kw) :: 'NODES', 'CENTROID'], &

@@ -25,6 +25,7 @@ module quasi_static_run
   use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
        end_output_step, write_fluid_fields, start_run_outputs
   use solid_output, only: write_solid_fields
+  use passage_watch, only: contact_measures
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
   use error_handling, only: info_message, warning_message, fatal_error, exit_numerical, &
@@ -79,6 +80,7 @@ contains
     do
        write (context, '(a,i0,a,es12.5,a)') 'state ', state + 1, ' (x_c = ', qs%x_target, ' m)'
        call keep_solids(qs, kept)
+       call predict_translation(qs)
        call solve_state(m, qs, map, q, solver, trim(dir)//'/mesh', trim(context), times, rec, &
             ok, failure)
        if (.not. ok) then
@@ -247,6 +249,20 @@ contains
     real(dp), intent(in) :: x(:,:)  !< (2, n) contour points in order
     mean_spacing = sum(norm2(x(:, 2:) - x(:, :size(x, 2) - 1), dim=1)) / (size(x, 2) - 1)
   end function mean_spacing
+
+  !> Predictor of a state: the constrained solid translated axially towards the new centroid
+  !> (its shape kept), by at most its smallest support gap (so that it does not enter a wall),
+  !> so that the fluid mesh and the support search start near the solution.
+  subroutine predict_translation(qs)
+    type(qs_system), intent(inout) :: qs  !< the system
+    real(dp) :: gap, force(2), shift
+    call contact_measures(qs%c%s, qs%solid, gap, force)
+    associate (body => qs%c%s%bodies(qs%solid))
+      shift = qs%x_target - mass_centroid_x(body, qs%mass_x)
+      if (qs%c%s%contact%active) shift = sign(min(abs(shift), gap), shift)
+      body%u(1, :) = body%u(1, :) + shift
+    end associate
+  end subroutine predict_translation
 
   !> Keep every solid's displacements and pressures of the last accepted state.
   subroutine keep_solids(qs, kept)

@@ -243,9 +243,12 @@ contains
     qs_is_linear = self%n == 0
   end function qs_is_linear
 
-  !> Residual scale of the fsi system.
+  !> Residual scale: the fsi system's, and the constraint row's w |x_target| (its round-off is
+  !> eps times that: a cell moved rigidly with the fluid at rest has no other scale).
   real(dp) function qs_residual_scale(self)
     class(qs_system), intent(in) :: self  !< the system
     qs_residual_scale = self%c%residual_scale()
+    if (self%constrained) qs_residual_scale = hypot(qs_residual_scale, self%row_weight * &
+         abs(self%x_target))
   end function qs_residual_scale
 end module quasi_static_system
