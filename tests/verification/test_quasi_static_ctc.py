@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+# pakfsi-test: timeout=180
+"""*QUASI_STATIC: the holding-pressure path of an 8 um CTC through the taper (coarse mesh).
+
+Deck: inputs/ctc_quasi_static.dat with D = 8 um, N_CONTOUR = 32, DX = 1 um (E = 100 Pa,
+incompressible neo-Hookean, supports d = 0.75 um, P_c = 100 E; taper 14 deg from R_IN = 15 um to
+R_CAP = 3.5 um). Every state is a steady Stokes flow around the cell at rest with its mass
+centroid prescribed; P_hold is the inlet-outlet pressure difference that holds it there.
+References (hand checks of every state, docs/theory.md "Quasi-static passage"):
+- cell at rest: the fluid's axial force on the cell balances the supports' one,
+  |fluid_fx + contact_fx| <= 1e-7 max|contact_fx| (the identity is exact at the solution;
+  Newton stops at ||R|| <= 1e-10 S, S ~ 2.4e-8 N/rad the residual scale, i.e. 1.5e-17 N over
+  the circumference against contact forces ~1e-10 N: 1.5e-7 at worst, 1.4e-9 measured);
+- the drive over the cross-section: in Stokes flow the fluid's momentum balance gives the axial
+  force of the walls and of the cell together as the outlet traction's, P pi R_CAP^2:
+  |wall_fx + fluid_fx - P pi R_CAP^2| <= 1e-9 max(P pi R_CAP^2);
+- upstream (no support within d = 0.75 um) a free cell is held only by P = 0: |P| <= 1e-9 E;
+- p_crit > 0.05 E (the cell resists in the taper) and, per issue 22, not above the dynamic
+  critical-pressure bracket's upper end at 8 um, E = 100 Pa: (0.310, 0.333] cmH2O
+  (docs/validation.md, Figure 16 table);
+- the path ends 'released' (P back to <= 0 once the cell is in the capillary) and every state's
+  geometry settled (contour motion on the last fluid mesh <= GEOMETRY_TOL = 0.01 spacings).
+Run time: about 15 s (contended: up to 60 s).
+"""
+import math
+import os
+import sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pakfsi_run as pr  # noqa: E402
+
+DECK = "inputs/ctc_quasi_static.dat"
+SETTINGS = ["--set", "D=8", "--set", "N_CONTOUR=32", "--set", "DX=1"]
+E, R_CAP, D_CONTACT = 100.0, 3.5e-6, 0.75e-6
+CMH2O = 98.0665
+DYNAMIC_UPPER_CMH2O = 0.333
+CELL_RTOL, BALANCE_RTOL, UPSTREAM_PTOL, GEOMETRY_TOL = 1e-7, 1e-9, 1e-9, 0.01
+
+
+def main():
+    checks = pr.Checks()
+    summary, elapsed = pr.run_deck(pr.repo_path(DECK), "qs8", SETTINGS)
+    header, rows = pr.load_history("qs8")
+    col = {name: pr.history_column(header, rows, name) for name in header}
+    p, cfx, ffx, wfx = col["p_drive"], col["contact_fx"], col["fluid_fx"], col["wall_fx"]
+    drive = p * math.pi * R_CAP ** 2
+    cell = abs(ffx + cfx).max() / max(abs(cfx).max(), 1e-300)
+    checks.check("cell at rest: fluid + contact axial force = 0 within %.0e" % CELL_RTOL,
+                 cell <= CELL_RTOL, "worst %.2e of max|contact_fx| over %d states"
+                 % (cell, len(p)))
+    total = abs(wfx + ffx - drive).max() / max(abs(drive).max(), 1e-300)
+    checks.check("walls + cell carry the drive P pi R_CAP^2 within %.0e" % BALANCE_RTOL,
+                 total <= BALANCE_RTOL, "worst %.2e of max(P pi R_CAP^2)" % total)
+    free = col["gap_min"] >= D_CONTACT
+    checks.check("P_hold ~ 0 upstream (no support within d)",
+                 free.any() and abs(p[free]).max() <= UPSTREAM_PTOL * E,
+                 "%d free states, max|P| %.2e Pa" % (free.sum(), abs(p[free]).max()))
+    p_crit = summary["p_crit"]
+    checks.check("p_crit > 0.05 E and <= the dynamic bracket's upper end %.3f cmH2O"
+                 % DYNAMIC_UPPER_CMH2O, 0.05 * E < p_crit <= DYNAMIC_UPPER_CMH2O * CMH2O,
+                 "p_crit %.4g Pa = %.4g cmH2O at x_c = %.2f um, deformation %.3f"
+                 % (p_crit, p_crit / CMH2O, summary["p_crit_x"] * 1e6,
+                    summary["p_crit_deformation"]))
+    checks.check("the path ends released, every state's geometry settled",
+                 summary["end_reason"] == "released"
+                 and col["contour_motion"].max() <= GEOMETRY_TOL,
+                 "end %s after %d states, worst contour motion %.2e spacings, %d Newton "
+                 "iterations, %.1f s" % (summary["end_reason"], summary["steps"],
+                                         col["contour_motion"].max(),
+                                         summary["newton_iterations"], elapsed))
+    return checks.finish()
+
+
+if __name__ == "__main__":
+    pr.main_guard(main)
