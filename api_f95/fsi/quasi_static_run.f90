@@ -99,8 +99,8 @@ contains
        if (m%quasi_static%mode == qs_drive .or. qs_path_done(path)) exit
        x_done = qs%x_target
        p_done = qs%p
-       if (rec%newton_iterations <= m%quasi_static%easy_iterations .and. rec%geometry_iterations <= 2) &
-            dx = min(2.0_dp * dx, m%quasi_static%dx_max)
+       if (rec%newton_iterations <= m%quasi_static%easy_iterations * rec%geometry_iterations &
+            .and. rec%geometry_iterations <= 2) dx = min(2.0_dp * dx, m%quasi_static%dx_max)
        qs%x_target = min(x_done + dx, m%quasi_static%x_end)
     end do
     call close_outputs(rf)

@@ -321,7 +321,7 @@ module model_types
      real(dp) :: p_ask = -1.0_dp            !< P asked about (arrest_position or passed) [Pa], < 0: none
      real(dp) :: geometry_tol = 0.01_dp     !< contour motion between remeshes / contour spacing [-]
      integer :: geometry_iter = 8           !< remeshes per state at most
-     integer :: easy_iterations = 6         !< Newton iterations at or below which dx grows
+     integer :: easy_iterations = 6         !< Newton iterations per fluid mesh at or below which dx grows
      integer :: line = 0                    !< deck line of the card
   end type quasi_static_spec
   !> Everything a deck says.
