@@ -25,7 +25,6 @@ module quasi_static_run
   use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
        end_output_step, write_fluid_fields, start_run_outputs
   use solid_output, only: write_solid_fields
-  use passage_watch, only: contact_measures
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
   use error_handling, only: info_message, warning_message, fatal_error, exit_numerical, &
@@ -58,7 +57,7 @@ contains
     type(solid_snapshot), allocatable :: kept(:)
     character(len=col_len), allocatable :: cols(:)
     character(len=200) :: failure, context
-    real(dp) :: t_start, dx, x_done, p_done
+    real(dp) :: t_start, dx, x_done, p_done, gap_done
     integer :: state
     logical :: ok
     t_start = wall_time()
@@ -75,12 +74,13 @@ contains
     call solver_open(solver, m%solver%kind)
     x_done = qs%x_target
     p_done = qs%p
+    gap_done = 0.0_dp
     dx = m%quasi_static%dx
     state = 0
     do
        write (context, '(a,i0,a,es12.5,a)') 'state ', state + 1, ' (x_c = ', qs%x_target, ' m)'
        call keep_solids(qs, kept)
-       call predict_translation(qs)
+       call predict_translation(qs, gap_done)
        call solve_state(m, qs, map, q, solver, trim(dir)//'/mesh', trim(context), times, rec, &
             ok, failure)
        if (.not. ok) then
@@ -99,6 +99,7 @@ contains
        if (m%quasi_static%mode == qs_drive .or. qs_path_done(path)) exit
        x_done = qs%x_target
        p_done = qs%p
+       gap_done = rec%gap
        if (rec%newton_iterations <= m%quasi_static%easy_iterations * rec%geometry_iterations &
             .and. rec%geometry_iterations <= 2) dx = min(2.0_dp * dx, m%quasi_static%dx_max)
        qs%x_target = min(x_done + dx, m%quasi_static%x_end)
@@ -251,15 +252,16 @@ contains
   end function mean_spacing
 
   !> Predictor of a state: the constrained solid translated axially towards the new centroid
-  !> (its shape kept), by at most its smallest support gap (so that it does not enter a wall),
-  !> so that the fluid mesh and the support search start near the solution.
-  subroutine predict_translation(qs)
-    type(qs_system), intent(inout) :: qs  !< the system
-    real(dp) :: gap, force(2), shift
-    call contact_measures(qs%c%s, qs%solid, gap, force)
+  !> (its shape kept) by at most half the smallest support gap of the last accepted state (so
+  !> that it does not enter a wall), so that the fluid mesh and the support search start near
+  !> the solution.
+  subroutine predict_translation(qs, gap)
+    type(qs_system), intent(inout) :: qs   !< the system (at the last accepted state)
+    real(dp), intent(in)           :: gap  !< that state's smallest support gap [m]
+    real(dp) :: shift
     associate (body => qs%c%s%bodies(qs%solid))
       shift = qs%x_target - mass_centroid_x(body, qs%mass_x)
-      if (qs%c%s%contact%active) shift = sign(min(abs(shift), gap), shift)
+      if (qs%c%s%contact%active) shift = sign(min(abs(shift), 0.5_dp * gap), shift)
       body%u(1, :) = body%u(1, :) + shift
     end associate
   end subroutine predict_translation
