@@ -252,7 +252,7 @@ contains
   end function mean_spacing
 
   !> Predictor of a state: the constrained solid translated axially towards the new centroid
-  !> (its shape kept) by at most half the smallest support gap of the last accepted state (so
+  !> (its shape kept) by at most the smallest support gap of the last accepted state (so
   !> that it does not enter a wall), so that the fluid mesh and the support search start near
   !> the solution.
   subroutine predict_translation(qs, gap)
@@ -261,7 +261,7 @@ contains
     real(dp) :: shift
     associate (body => qs%c%s%bodies(qs%solid))
       shift = qs%x_target - mass_centroid_x(body, qs%mass_x)
-      if (qs%c%s%contact%active) shift = sign(min(abs(shift), 0.5_dp * gap), shift)
+      if (qs%c%s%contact%active) shift = sign(min(abs(shift), gap), shift)
       body%u(1, :) = body%u(1, :) + shift
     end associate
   end subroutine predict_translation

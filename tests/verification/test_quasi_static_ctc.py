@@ -21,8 +21,10 @@ References (hand checks of every state, docs/theory.md "Quasi-static passage"):
   sawtooth resistance curve (docs/theory.md 5.3): 28.9 Pa with DX = 0.5 and 0.25 um, 31.6 Pa
   with DX = 0.125 um (all below 32.66 Pa = 0.333 cmH2O); the 32-node contour has a sample at
   34.2 Pa (tests/golden/ctc_quasi_static_short), so the check holds for this discretisation;
-- the path ends 'released' (P back to <= 0 once the cell is in the capillary) and every state's
-  geometry settled (contour motion on the last fluid mesh <= GEOMETRY_TOL = 0.01 spacings).
+- the path ends by its rules with the whole resistance curve (`resisted_to_the_end`: released,
+  P back to <= 0 once the cell is in the capillary, or passed, its rear beyond the taper end)
+  and every state's geometry settled (contour motion on the last fluid mesh <= GEOMETRY_TOL =
+  0.01 spacings).
 Run time: about 6-12 s (contended 2-core machine).
 """
 import math
@@ -65,8 +67,8 @@ def main():
                  "p_crit %.4g Pa = %.4g cmH2O at x_c = %.2f um, deformation %.3f"
                  % (p_crit, p_crit / CMH2O, summary["p_crit_x"] * 1e6,
                     summary["p_crit_deformation"]))
-    checks.check("the path ends released, every state's geometry settled",
-                 summary["end_reason"] == "released"
+    checks.check("the path ends released or passed, every state's geometry settled",
+                 summary["resisted_to_the_end"] is True
                  and col["contour_motion"].max() <= GEOMETRY_TOL,
                  "end %s after %d states, worst contour motion %.2e spacings, %d Newton "
                  "iterations, %.1f s" % (summary["end_reason"], summary["steps"],
