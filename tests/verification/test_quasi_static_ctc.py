@@ -21,11 +21,15 @@ References (hand checks of every state, docs/theory.md "Quasi-static passage"):
   sawtooth resistance curve (docs/theory.md 5.3): 28.9 Pa with DX = 0.5 and 0.25 um, 31.6 Pa
   with DX = 0.125 um (all below 32.66 Pa = 0.333 cmH2O); the 32-node contour has a sample at
   34.2 Pa (tests/golden/ctc_quasi_static_short), so the check holds for this discretisation;
+- MODE=DRIVE at the first state's P_hold above 0.1 E (the cell started 0.6 um from the taper
+  instead of 1.5 um, so that the supports hold it from the first iterate) comes to rest at that
+  state's x_c within 0.01 um (the states are converged on the geometry to 0.01 contour spacings,
+  about 0.004 um; measured 0.0007 um);
 - the path ends by its rules with the whole resistance curve (`resisted_to_the_end`: released,
   P back to <= 0 once the cell is in the capillary, or passed, its rear beyond the taper end)
   and every state's geometry settled (contour motion on the last fluid mesh <= GEOMETRY_TOL =
   0.01 spacings).
-Run time: about 6-12 s (contended 2-core machine).
+Run time: about 15-35 s for both runs (contended 2-core machine).
 """
 import math
 import os
@@ -40,6 +44,11 @@ SETTINGS = ["--set", "D=8", "--set", "DX=0.5"]
 E, R_CAP, D_CONTACT = 100.0, 3.5e-6, 0.75e-6
 CMH2O = 98.0665
 DYNAMIC_UPPER_CMH2O = 0.333
+START = "CX={L_IN+4*R_IN-4.1231056256176606*(D/2+1.5)}"
+NEAR_TAPER = "CX={L_IN+4*R_IN-4.1231056256176606*(D/2+0.6)}"
+CARD = ("*QUASI_STATIC, SOLID=cell, DRIVE=outlet, DX={DX}, X_END={L_IN+4*(R_IN-R_CAP)+D}, "
+        "PASS_X={L_IN+4*(R_IN-R_CAP)}, P_ASK={98.0665*P_CMH2O}")
+DRIVE_XTOL = 0.01e-6
 CELL_RTOL, BALANCE_RTOL, UPSTREAM_PTOL, GEOMETRY_TOL = 1e-7, 1e-9, 1e-9, 0.01
 
 
@@ -67,6 +76,15 @@ def main():
                  "p_crit %.4g Pa = %.4g cmH2O at x_c = %.2f um, deformation %.3f"
                  % (p_crit, p_crit / CMH2O, summary["p_crit_x"] * 1e6,
                     summary["p_crit_deformation"]))
+    k = int((p > 0.1 * E).argmax())
+    pr.derive_deck(DECK, "drive.dat", [(START, NEAR_TAPER),
+                                       (CARD, "*QUASI_STATIC, SOLID=cell, DRIVE=outlet, "
+                                        "MODE=DRIVE, P=%.17g" % p[k])])
+    held, _ = pr.run_deck("drive.dat", "drive", ["--set", "D=8"])
+    checks.check("MODE=DRIVE at P_hold(x_c) rests at x_c within %.2g um" % (DRIVE_XTOL * 1e6),
+                 held["end_reason"] == "drive" and abs(held["x_c"] - col["x_c"][k]) <= DRIVE_XTOL,
+                 "P = %.4f Pa: x_c %.5f um against the path's %.5f um"
+                 % (p[k], held["x_c"] * 1e6, col["x_c"][k] * 1e6))
     checks.check("the path ends released or passed, every state's geometry settled",
                  summary["resisted_to_the_end"] is True
                  and col["contour_motion"].max() <= GEOMETRY_TOL,
