@@ -83,6 +83,9 @@ contains
        call predict_translation(qs, gap_done)
        call solve_state(m, qs, map, q, solver, trim(dir)//'/mesh', trim(context), times, rec, &
             ok, failure)
+       if (.not. ok .and. m%quasi_static%mode == qs_drive) call fatal_error('run_quasi_static', &
+            trim(context)//': '//trim(failure)//' (MODE=DRIVE: one state, no smaller increment)', &
+            exit_numerical)
        if (.not. ok) then
           call restore_solids(qs, kept)
           qs%p = p_done
