@@ -21,6 +21,9 @@ References (hand checks of every state, docs/theory.md "Quasi-static passage"):
   sawtooth resistance curve (docs/theory.md 5.3): 28.9 Pa with DX = 0.5 and 0.25 um, 31.6 Pa
   with DX = 0.125 um (all below 32.66 Pa = 0.333 cmH2O); the 32-node contour has a sample at
   34.2 Pa (tests/golden/ctc_quasi_static_short), so the check holds for this discretisation;
+- P_ASK = 0.2 cmH2O (19.6 Pa, below p_crit): summary `passed` false and `arrest_position` the
+  first x_c where the history's P_hold reaches P_ASK, linearly interpolated between the two
+  states around it, to 1e-12 um (the same formula, from the history's numbers);
 - MODE=DRIVE at the first state's P_hold above 0.1 E (the cell started 0.6 um from the taper
   instead of 1.5 um, so that the supports hold it from the first iterate) comes to rest at that
   state's x_c within 0.01 um (the states are converged on the geometry to 0.01 contour spacings,
@@ -40,7 +43,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_quasi_static.dat"
-SETTINGS = ["--set", "D=8", "--set", "DX=0.5"]
+SETTINGS = ["--set", "D=8", "--set", "DX=0.5", "--set", "P_CMH2O=0.2"]
 E, R_CAP, D_CONTACT = 100.0, 3.5e-6, 0.75e-6
 CMH2O = 98.0665
 DYNAMIC_UPPER_CMH2O = 0.333
@@ -76,6 +79,15 @@ def main():
                  "p_crit %.4g Pa = %.4g cmH2O at x_c = %.2f um, deformation %.3f"
                  % (p_crit, p_crit / CMH2O, summary["p_crit_x"] * 1e6,
                     summary["p_crit_deformation"]))
+    p_ask = 0.2 * CMH2O
+    j = int((p >= p_ask).argmax())
+    x = col["x_c"]
+    expected = x[j - 1] + (p_ask - p[j - 1]) / (p[j] - p[j - 1]) * (x[j] - x[j - 1])
+    checks.check("P_ASK = 0.2 cmH2O: not passed, arrest_position interpolated at the crossing",
+                 summary["passed"] is False
+                 and abs(summary.get("arrest_position", 0.0) - expected) <= 1e-18,
+                 "arrest_position %.6f um, expected %.6f um (between states %d and %d)"
+                 % (summary.get("arrest_position", float("nan")) * 1e6, expected * 1e6, j, j + 1))
     k = int((p > 0.1 * E).argmax())
     pr.derive_deck(DECK, "drive.dat", [(START, NEAR_TAPER),
                                        (CARD, "*QUASI_STATIC, SOLID=cell, DRIVE=outlet, "
