@@ -8,8 +8,9 @@ module fsi_run
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, scheme_trapezoidal, coupling_partitioned, bc_noslip
   use model_types, only: remesh_on_demand, geom_axisymmetric
-  use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, worst_quality, &
+  use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, &
        interface_motion_ratio, mesh_velocity
+  use quad_quality, only: worst_quality
   use mesh_types, only: pslg, quad_mesh
   use fluid_mesh_builder, only: mesh_pslg
   use shell_commands, only: make_directory

@@ -4,9 +4,8 @@ module fluid_mesh_builder
   use pakfsi_kinds, only: dp
   use model_types, only: model
   use mesh_types, only: pslg, quad_mesh
-  use mesh_io, only: write_pslg, read_quad_mesh
-  use mesh_tools, only: run_tool
-  use shell_commands, only: shell_quoted
+  use mesh_pipeline, only: quads_of_pslg
+  use mesh_tools, only: stop_on_tool_failure
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
   use run_timers, only: phase_times, wall_time
@@ -32,8 +31,8 @@ contains
     call mesh_pslg(m, g, workdir, context, q, times)
   end subroutine make_fluid_mesh
 
-  !> Mesh the PSLG g: write it, run meshgen and tri2quad in workdir, read the quads and snap
-  !> the nodes of curved parts of m onto their curves.
+  !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir; a failing tool is
+  !> fatal, stop_on_tool_failure) and snap the nodes of curved parts of m onto their curves.
   subroutine mesh_pslg(m, g, workdir, context, q, times)
     type(model), intent(in)          :: m        !< the model (curved parts)
     type(pslg), intent(in)           :: g        !< the graph to mesh
@@ -41,22 +40,15 @@ contains
     character(len=*), intent(in)     :: context  !< e.g. 'step 3', for messages
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< times added
-    character(len=:), allocatable :: base, log
+    character(len=:), allocatable :: log
+    character(len=512) :: why
+    logical :: ok
+    integer :: estat
     real(dp) :: t0
-    base = trim(workdir)//'/fluid'
     log = trim(workdir)//'/mesh.log'
+    call quads_of_pslg(g, trim(workdir)//'/fluid', log, context, q, ok, why, estat, times)
+    if (.not. ok) call stop_on_tool_failure(why, estat, log)
     t0 = wall_time()
-    call write_pslg(base//'.pslg', g)
-    times%pslg = times%pslg + wall_time() - t0
-    t0 = wall_time()
-    call run_tool('meshgen', shell_quoted(base//'.pslg')//' '//shell_quoted(base//'.tri'), log, context)
-    times%meshgen = times%meshgen + wall_time() - t0
-    t0 = wall_time()
-    call run_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad'), log, &
-         context)
-    times%tri2quad = times%tri2quad + wall_time() - t0
-    t0 = wall_time()
-    call read_quad_mesh(base//'.quad', q)
     if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
     times%numbering = times%numbering + wall_time() - t0
   end subroutine mesh_pslg

@@ -3,15 +3,15 @@
 !> its interface nodes are put on the solids' current contour nodes, the other boundary nodes
 !> stay, and every interior node moves by the inverse-distance weighted (IDW) mean of the
 !> boundary displacements (interface: solid displacement since the remesh; walls: 0). The
-!> element quality is the smallest scaled Jacobian of the four corners, and the remesh criterion
-!> compares the interface motion with the local element size and the worst quality with a bound.
+!> remesh criterion compares the interface motion with the local element size (and, in fsi_run,
+!> the worst element quality of quad_quality with a bound).
 module mesh_motion
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
   implicit none
   private
-  public :: motion_reference, start_motion_reference, move_mesh, element_quality, &
-       worst_quality, interface_motion_ratio, mesh_velocity
+  public :: motion_reference, start_motion_reference, move_mesh, interface_motion_ratio, &
+       mesh_velocity
 
   integer, parameter :: nen = 4                !< nodes per quad
   ! The IDW weights are 1/r^3 (idw_weight): power 3 keeps the motion of a solid rigid close to
@@ -140,44 +140,6 @@ contains
     r2 = dx(1) * dx(1) + dx(2) * dx(2)
     w = 1.0_dp / (r2 * sqrt(r2))
   end function idw_weight
-
-  !> Quality of a quad: the smallest scaled Jacobian of its corners, min_a sin(angle_a) with the
-  !> sign of the corner's orientation (1 for a rectangle, <= 0 for an inverted or non-convex
-  !> corner; the Knupp scaled-Jacobian measure) [-].
-  pure real(dp) function element_quality(xe) result(qual)
-    real(dp), intent(in) :: xe(2, nen)   !< counter-clockwise corner positions [m]
-    real(dp) :: e1(2), e2(2), len_prod
-    integer :: a
-    qual = 1.0_dp
-    do a = 1, nen
-       e1 = xe(:, modulo(a, nen) + 1) - xe(:, a)
-       e2 = xe(:, modulo(a + nen - 2, nen) + 1) - xe(:, a)
-       len_prod = norm2(e1) * norm2(e2)
-       if (len_prod <= 0.0_dp) then
-          qual = -1.0_dp
-          return
-       end if
-       qual = min(qual, (e1(1) * e2(2) - e1(2) * e2(1)) / len_prod)
-    end do
-  end function element_quality
-
-  !> The worst element quality of mesh q and the element that has it.
-  subroutine worst_quality(q, qual, elem)
-    type(quad_mesh), intent(in) :: q     !< the mesh
-    real(dp), intent(out)       :: qual  !< min over the elements of element_quality [-]
-    integer, intent(out)        :: elem  !< an element with that quality
-    real(dp) :: qe
-    integer :: e
-    qual = huge(1.0_dp)
-    elem = 0
-    do e = 1, q%nelem
-       qe = element_quality(q%x(:, q%conn(:, e)))
-       if (qe < qual) then
-          qual = qe
-          elem = e
-       end if
-    end do
-  end subroutine worst_quality
 
   !> Nodal mesh velocity w = (x_new - x_old) / dt of a mesh moved from x_old to x_new [m/s].
   subroutine mesh_velocity(x_old, x_new, dt, w)

@@ -8,6 +8,7 @@
 module mesh_repair
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
+  use quad_quality, only: corner_cross
   implicit none
   private
   public :: repair_inverted_elements, count_inverted_elements, first_bad_element
@@ -64,17 +65,6 @@ contains
        if (.not. any(bad)) exit
     end do
   end subroutine sweep_until_valid
-
-  !> Cross product of the two edges at corner a of a counter-clockwise quad x (next edge x
-  !> previous edge): > 0 for a convex corner [m^2].
-  pure real(dp) function corner_cross(x, a) result(c)
-    real(dp), intent(in) :: x(2, 4)  !< corner coordinates [m]
-    integer, intent(in)  :: a        !< the corner
-    real(dp) :: e1(2), e2(2)
-    e1 = x(:, modulo(a, 4) + 1) - x(:, a)
-    e2 = x(:, modulo(a + 2, 4) + 1) - x(:, a)
-    c = e1(1) * e2(2) - e1(2) * e2(1)
-  end function corner_cross
 
   !> The first inverted or degenerate element of q (0 if none).
   integer function first_bad_element(q) result(e)

@@ -5,7 +5,7 @@ module mesh_tools
   use shell_commands, only: shell_quoted
   implicit none
   private
-  public :: tool_path, run_tool, try_tool
+  public :: tool_path, try_tool, stop_on_tool_failure
 
   integer, parameter :: cmd_len = 4096
 
@@ -36,23 +36,18 @@ contains
     end if
   end function tool_path
 
-  !> Run `tool args`, its output appended to `log`; a non-zero exit is fatal: exit code 2 of a
-  !> tool (bad input, e.g. an impossible geometry) becomes pakfsi's exit 2, anything else exit 1.
-  !> `context` names the step (e.g. 'step 12') for the message.
-  subroutine run_tool(tool, args, log, context)
-    character(len=*), intent(in) :: tool     !< tool name ('meshgen', 'tri2quad')
-    character(len=*), intent(in) :: args     !< its arguments, each quoted (shell_quoted)
-    character(len=*), intent(in) :: log      !< file that receives its stdout and stderr
-    character(len=*), intent(in) :: context  !< where in the run, for messages
-    logical :: ok
-    integer :: estat
-    character(len=512) :: why
-    call try_tool(tool, args, log, context, ok, why, estat)
-    if (ok) return
+  !> Stop after a failed try_tool: exit code 2 of a tool (bad input, e.g. an impossible
+  !> geometry) becomes pakfsi's exit 2, anything else exit 1. The message line starts
+  !> "*ERROR in run_tool:", the name under which tool failures are reported, and ends with the
+  !> log's last error line.
+  subroutine stop_on_tool_failure(why, estat, log)
+    character(len=*), intent(in) :: why    !< try_tool's reason
+    integer, intent(in)          :: estat  !< try_tool's exit code (-1: not started)
+    character(len=*), intent(in) :: log    !< the tool's log file
     if (estat < 0) call fatal_error('run_tool', trim(why), exit_internal)
     call fatal_error('run_tool', trim(why)//': '//last_error_line(log), &
          merge(exit_bad_input, exit_internal, estat == exit_bad_input))
-  end subroutine run_tool
+  end subroutine stop_on_tool_failure
 
   !> Run `tool args`, its output appended to `log`, and report instead of stopping: ok = .false.
   !> with the reason in why when it cannot be started (estat = -1) or exits non-zero (estat =

@@ -2,8 +2,8 @@
 !> material state onto it (docs/theory.md 3.8, 2.9 SOL4QR); called between steps by
 !> solid_remesh_step (*SOLID REZONE_MODE=REMESH).
 !>
-!> remesh_solid_interior meshes the body's current shape afresh (meshgen + tri2quad, as the
-!> fluid every step): the PSLG goes through every other current contour node (for a half disk
+!> remesh_solid_interior meshes the body's current shape afresh (mesh_pipeline, as the fluid
+!> every step): the PSLG goes through every other current contour node (for a half disk
 !> on the axis closed along the axis between the two poles), a size field per contour segment
 !> gives interior quads about the local contour spacing near the contour that grow inwards, and
 !> the tri2quad midpoints of the contour segments are put exactly on the contour nodes in
@@ -29,9 +29,8 @@
 module solid_remesh
   use pakfsi_kinds, only: dp
   use mesh_types, only: pslg, quad_mesh, solid_mesh
-  use mesh_io, only: write_pslg, read_quad_mesh
-  use mesh_tools, only: try_tool
-  use shell_commands, only: shell_quoted
+  use mesh_pipeline, only: quads_of_pslg
+  use quad_quality, only: first_folded_corner
   use solid_meshes, only: contour_closed, edge_set_index
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
   use pak_kernels, only: shp4q, jac4q
@@ -107,14 +106,8 @@ contains
     base = trim(workdir)//'/'//work_stem
     log = base//'.log'
     call delete_file(log)
-    call write_pslg(base//'.pslg', g)
-    call try_tool('meshgen', shell_quoted(base//'.pslg')//' '//shell_quoted(base//'.tri'), &
-         log, context, ok, why, estat)
+    call quads_of_pslg(g, base, log, context, q, ok, why, estat)
     if (.not. ok) return
-    call try_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad'), &
-         log, context, ok, why, estat)
-    if (.not. ok) return
-    call read_quad_mesh(base//'.quad', q)
     call place_contour_nodes(q, g, xc, nseg_contour, context, ok, why)
     if (ok) call check_orientation(q, context, ok, why)
     if (.not. ok) then
@@ -300,30 +293,23 @@ contains
     end do
   end subroutine place_contour_nodes
 
-  !> Every corner of every quad must turn counter-clockwise (positive cross product of its two
-  !> edges) after the contour nodes were placed.
+  !> Every corner of every quad must turn counter-clockwise (positive corner cross product,
+  !> quad_quality) after the contour nodes were placed.
   subroutine check_orientation(q, context, ok, why)
     type(quad_mesh), intent(in)   :: q        !< the mesh
     character(len=*), intent(in)  :: context  !< for messages
     logical, intent(out)          :: ok       !< no inverted or degenerate corner
     character(len=*), intent(out) :: why      !< names the first bad element
-    real(dp) :: a(2), b(2), c(2)
+    real(dp) :: c(2)
     integer :: e, k
-    ok = .true.
     why = ' '
-    do e = 1, q%nelem
-       do k = 1, 4
-          a = q%x(:, q%conn(modulo(k, 4) + 1, e)) - q%x(:, q%conn(k, e))
-          b = q%x(:, q%conn(modulo(k + 2, 4) + 1, e)) - q%x(:, q%conn(k, e))
-          if (a(1) * b(2) - a(2) * b(1) > 0.0_dp) cycle
-          ok = .false.
-          c = sum(q%x(:, q%conn(:, e)), dim=2) / 4.0_dp
-          write (why, '(a,i0,a,i0,a,es12.5,a,es12.5,a)') context//': new solid element ', e, &
-               ' inverted at its corner ', k, ' after placing the contour midpoints, centre (', &
-               c(1), ', ', c(2), ') m'
-          return
-       end do
-    end do
+    call first_folded_corner(q, e, k)
+    ok = e == 0
+    if (ok) return
+    c = sum(q%x(:, q%conn(:, e)), dim=2) / 4.0_dp
+    write (why, '(a,i0,a,i0,a,es12.5,a,es12.5,a)') context//': new solid element ', e, &
+         ' inverted at its corner ', k, ' after placing the contour midpoints, centre (', &
+         c(1), ', ', c(2), ') m'
   end subroutine check_orientation
 
   !> The solid_mesh of the quads: nodes, elements, contour (PSLG node j is contour node 2j - 1,

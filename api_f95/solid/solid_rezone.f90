@@ -20,10 +20,11 @@ module solid_rezone
   use solid_problem, only: solid_body
   use solid_meshes, only: contour_closed
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
+  use quad_quality, only: worst_corner
   implicit none
   private
   public :: contour_stretch, worst_corner_now, rezone_body, redistribute_contour, target_smooth, &
-       rectangle_targets, worst_corner, resampled_contour
+       rectangle_targets, resampled_contour
 
   !> Jacobi sweeps of the Laplace smoothing, tried in turn until no element folds.
   integer, parameter :: smoothing_sweeps(4) = [300, 60, 12, 3]
@@ -722,23 +723,6 @@ contains
        h(m, m) = h(m, m) + w * npp / hh
     end do
   end subroutine corner_energy
-
-  !> Smallest sine of a corner angle over all quads (negative: a corner folded) [-].
-  pure real(dp) function worst_corner(conn, x)
-    integer, intent(in)  :: conn(:,:)  !< (4, nelem)
-    real(dp), intent(in) :: x(:,:)     !< (2, nnode) [m]
-    real(dp) :: a(2), b(2)
-    integer :: e, k
-    worst_corner = 1.0_dp
-    do e = 1, size(conn, 2)
-       do k = 1, 4
-          a = x(:, conn(modulo(k, 4) + 1, e)) - x(:, conn(k, e))
-          b = x(:, conn(modulo(k + 2, 4) + 1, e)) - x(:, conn(k, e))
-          worst_corner = min(worst_corner, (a(1) * b(2) - a(2) * b(1)) / &
-               max(norm2(a) * norm2(b), tiny(1.0_dp)))
-       end do
-    end do
-  end function worst_corner
 
   !> Material coordinates and velocities of the interior nodes at their new positions, by
   !> bilinear interpolation in the old current mesh; ok = .false. if a node lies outside it.

@@ -45,7 +45,7 @@ program test_solid_remesh
   use mesh_types, only: solid_mesh
   use solid_meshes, only: build_solid_mesh, edge_set_index
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
-  use solid_rezone, only: worst_corner
+  use quad_quality, only: worst_corner
   use pak_kernels, only: sol4st, sol4sr, sol4vl
   implicit none
   real(dp), parameter :: radius = 5.0e-6_dp, cx = 2.0e-5_dp, s = 0.6_dp, shear = 0.4_dp

@@ -14,7 +14,8 @@
 program test_target_smooth
   use pakfsi_kinds, only: dp
   use api_test_kit, only: check_report, finish_checks
-  use solid_rezone, only: target_smooth, rectangle_targets, worst_corner
+  use solid_rezone, only: target_smooth, rectangle_targets
+  use quad_quality, only: worst_corner
   implicit none
   integer, parameter :: nx = 8, ny = 6
   real(dp), parameter :: h = 1.0e-6_dp, pi = 3.14159265358979323846_dp
