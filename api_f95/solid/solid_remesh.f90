@@ -19,6 +19,9 @@
 !> element and stored as the left stretch V0_new = sqrt(b) of the new reference (SOL4QR's VRE): isotropic materials need no
 !> rotation, and with zero displacement on the new mesh SOL4QR sees the old total stretch.
 !> For an incompressible body V0_new is scaled to det V0_new = 1 (the isochoric part of b kept).
+!> The continuum mechanics of the transfer are F77 kernels in pak_f77/solid: SOL4GX (Gauss points),
+!> SOL4BX (b at a point of an old element), SOLISF and SOLISE (isochoric factor and strain),
+!> SOLBER (the element mean's energy put back), SOLVSQ (V0 = sqrt(b)).
 !>
 !> Work files (remesh_solid_interior): <workdir>/solid_remesh.pslg, .tri, .quad and the tools'
 !> log solid_remesh.log; each call overwrites them (the log is removed first), so bodies are
@@ -33,7 +36,7 @@ module solid_remesh
   use quad_quality, only: first_folded_corner
   use solid_meshes, only: contour_closed, edge_set_index
   use point_location, only: bucket_grid, build_bucket_grid, locate_point, interpolate_nodal
-  use pak_kernels, only: shp4q, jac4q
+  use pak_kernels, only: sol4gx, sol4bx, solisf, solise, solber, solvsq
   use boundary_geometry, only: segment_distance
   implicit none
   private
@@ -54,10 +57,6 @@ module solid_remesh
      real(dp) :: strain_after = 0.0_dp
   end type transfer_stats
 
-  !> Largest factor on the logarithm of an element's mean isochoric stretch (energy_restored):
-  !> a mean that needs more (its Gauss points nearly cancel) keeps what this gives [-].
-  real(dp), parameter :: max_log_factor = 2.0_dp
-
   character(len=*), parameter :: work_stem = 'solid_remesh'
   !> Growth of the triangle size away from the contour [m/m] (the fluid's SOLID_GROWTH default).
   real(dp), parameter :: interior_growth = 0.2_dp
@@ -72,9 +71,6 @@ module solid_remesh
   !> A new node or Gauss point outside the old mesh by more than this fraction of the nearest old
   !> element's diameter is a failure; closer ones are clamped onto that element [-].
   real(dp), parameter :: outside_tol = 0.1_dp
-  real(dp), parameter :: sqrt3 = 1.73205080756887729352744634150587237_dp
-  !> Gauss abscissae of SOL4QR (2x2 rule, point I = 2 (IG - 1) + JG at (xg(IG), xg(JG))).
-  real(dp), parameter :: xg(2) = [-1.0_dp / sqrt3, 1.0_dp / sqrt3]
 
 contains
 
@@ -516,76 +512,64 @@ contains
     type(transfer_stats), intent(inout)  :: stats             !< counts and corrections
     logical, intent(out)                 :: ok                !< every point found
     character(len=*), intent(out)        :: why               !< reason when not
-    real(dp) :: xe(2, 4), xgp(2), w, wsum, xi(2), b(3, 3), b_mean(3, 3), root_det, c
-    real(dp) :: strain_e
-    integer :: e, ig, jg, igp, eo
+    real(dp) :: xgp(2, 4), wgp(4), wsum, xi(2), b(3, 3), b_mean(3, 3), root_det, c
+    real(dp) :: strain_e, strain
+    integer :: e, igp, eo, iaxi, ierr
     allocate (p_new(new%nelem), vre_new(3, 3, 4, new%nelem))
     ok = .true.
     why = ' '
+    iaxi = merge(1, 0, axisymmetric)
     do e = 1, new%nelem
-       xe = new%x0(:, new%conn(:, e))
+       call sol4gx(new%x0(:, new%conn(:, e)), iaxi, xgp, wgp, ierr)
+       ok = ierr == 0
+       if (.not. ok) then
+          write (why, '(a,i0,a,i0,a)') 'new element ', e, ' degenerate at a Gauss point (SOL4GX ', &
+               ierr, ')'
+          return
+       end if
        p_new(e) = 0.0_dp
        wsum = 0.0_dp
        b_mean = 0.0_dp
        strain_e = 0.0_dp
-       do ig = 1, 2
-          do jg = 1, 2
-             igp = 2 * (ig - 1) + jg
-             call gauss_point(xe, xg(ig), xg(jg), axisymmetric, xgp, w)
-             call locate_clamped(q, grid, xgp, 'Gauss point of element', e, slack, stats, eo, &
-                  xi, ok, why)
-             if (.not. ok) return
-             call old_left_cauchy_green(old%x0(:, old%conn(:, eo)), q%x(:, q%conn(:, eo)), &
-                  vre_old(:, :, :, eo), xi, axisymmetric, b, root_det)
-             ok = root_det > 0.0_dp .and. b(3, 3) > 0.0_dp
-             if (.not. ok) then
-                write (why, '(a,i0,a,i0,a)') 'singular stretch at Gauss point ', igp, &
-                     ' of new element ', e, ' (old element inverted or a singular V0 there)'
-                return
+       do igp = 1, 4
+          call locate_clamped(q, grid, xgp(:, igp), 'Gauss point of element', e, slack, stats, &
+               eo, xi, ok, why)
+          if (.not. ok) return
+          call sol4bx(old%x0(:, old%conn(:, eo)), q%x(:, q%conn(:, eo)), vre_old(:, :, :, eo), &
+               xi(1), xi(2), iaxi, b, root_det, ierr)
+          ok = root_det > 0.0_dp .and. b(3, 3) > 0.0_dp
+          if (.not. ok) then
+             write (why, '(a,i0,a,i0,a)') 'singular stretch at Gauss point ', igp, &
+                  ' of new element ', e, ' (old element inverted or a singular V0 there)'
+             return
+          end if
+          if (incompressible) then
+             call solisf(b, root_det, iaxi, c)
+             stats%max_det_correction = max(stats%max_det_correction, abs(c - 1.0_dp))
+             if (axisymmetric) then
+                b = c * b
+             else
+                b(1:2, 1:2) = c * b(1:2, 1:2)
              end if
-             if (incompressible) then
-                c = isochoric_factor(b, root_det, axisymmetric)
-                stats%max_det_correction = max(stats%max_det_correction, abs(c - 1.0_dp))
-                if (axisymmetric) then
-                   b = c * b
-                else
-                   b(1:2, 1:2) = c * b(1:2, 1:2)
-                end if
-             end if
-             strain_e = strain_e + w * isochoric_strain(b, axisymmetric)
-             b_mean = b_mean + w * b
-             p_new(e) = p_new(e) + w * p_old(eo)
-             wsum = wsum + w
-          end do
+          end if
+          call solise(b, iaxi, strain)
+          strain_e = strain_e + wgp(igp) * strain
+          b_mean = b_mean + wgp(igp) * b
+          p_new(e) = p_new(e) + wgp(igp) * p_old(eo)
+          wsum = wsum + wgp(igp)
        end do
        p_new(e) = p_new(e) / wsum
-       b_mean = energy_restored(b_mean / wsum, strain_e / wsum, axisymmetric)
+       call solber(b_mean / wsum, strain_e / wsum, iaxi, b)
        stats%strain_before = stats%strain_before + strain_e
-       root_det = sqrt(b_mean(1, 1) * b_mean(2, 2) - b_mean(1, 2) * b_mean(2, 1))
-       vre_new(:, :, 1, e) = stretch_of(b_mean, root_det, incompressible, axisymmetric, c)
+       root_det = sqrt(b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1))
+       call solvsq(b, root_det, merge(1, 0, incompressible), iaxi, vre_new(:, :, 1, e), c)
        do igp = 2, 4
           vre_new(:, :, igp, e) = vre_new(:, :, 1, e)
        end do
-       stats%strain_after = stats%strain_after + wsum * isochoric_strain(matmul(vre_new(:, :, 1, &
-            e), vre_new(:, :, 1, e)), axisymmetric)
+       call solise(matmul(vre_new(:, :, 1, e), vre_new(:, :, 1, e)), iaxi, strain)
+       stats%strain_after = stats%strain_after + wsum * strain
     end do
   end subroutine transfer_gauss_points
-
-  !> Position of the reference point (xi, eta) of an element and its volume weight det J (times
-  !> the radius in axisymmetry).
-  subroutine gauss_point(xe, xi, eta, axisymmetric, x, w)
-    real(dp), intent(in)  :: xe(2, 4)      !< node coordinates [m]
-    real(dp), intent(in)  :: xi, eta       !< reference coordinates [-]
-    logical, intent(in)   :: axisymmetric  !< weight with the radius y
-    real(dp), intent(out) :: x(2)          !< the point [m]
-    real(dp), intent(out) :: w             !< det J [m^2] (times r [m^3])
-    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), dnx(2, 4), d2nx(3, 4)
-    integer :: ierr
-    call shp4q(xi, eta, sn, dnxi, d2nxi)
-    x = matmul(xe, sn)
-    call jac4q(xe, dnxi, d2nxi, dnx, d2nx, w, ierr)
-    if (axisymmetric) w = w * x(2)
-  end subroutine gauss_point
 
   !> Old element and reference coordinates of point x of the new mesh (in q's current
   !> positions): located, or else the nearest boundary point of the nearest element when x lies
@@ -662,177 +646,4 @@ contains
     d = max(norm2(q%x(:, q%conn(3, e)) - q%x(:, q%conn(1, e))), &
          norm2(q%x(:, q%conn(4, e)) - q%x(:, q%conn(2, e))))
   end function element_diameter
-
-  !> Total left Cauchy-Green tensor b = F_r V0 V0^T F_r^T at reference point xi of an old
-  !> element (F_r = dx/dX_r, hoop r/R in axisymmetry; V0 interpolated from its Gauss points);
-  !> the couplings of the third component are zero. Also sqrt(det) of its in-plane block, from
-  !> the factors |det F_r det V0| (no cancellation for a strongly stretched b).
-  subroutine old_left_cauchy_green(xe0, xe, vre, xi, axisymmetric, b, root_det)
-    real(dp), intent(in)  :: xe0(2, 4)     !< reference node coordinates [m]
-    real(dp), intent(in)  :: xe(2, 4)      !< current node coordinates [m]
-    real(dp), intent(in)  :: vre(3, 3, 4)  !< stretches at its Gauss points [-]
-    real(dp), intent(in)  :: xi(2)         !< the point [-]
-    logical, intent(in)   :: axisymmetric  !< hoop term
-    real(dp), intent(out) :: b(3, 3)       !< b [-]
-    real(dp), intent(out) :: root_det      !< sqrt(b11 b22 - b12 b21) [-]
-    real(dp) :: fr(3, 3), v0(3, 3), a(3, 3)
-    fr = deformation_gradient(xe0, xe, xi, axisymmetric)
-    v0 = interpolated_stretch(vre, xi)
-    a = matmul(fr, v0)
-    b = matmul(a, transpose(a))
-    root_det = abs((fr(1, 1) * fr(2, 2) - fr(1, 2) * fr(2, 1)) * &
-         (v0(1, 1) * v0(2, 2) - v0(1, 2) * v0(2, 1)))
-  end subroutine old_left_cauchy_green
-
-  !> F_r = dx/dX_r at reference point xi of a quad (3x3; F(3,3) = r/R in axisymmetry, the
-  !> radial derivative on the axis itself; 1 in plane strain); zero if the reference element is
-  !> degenerate there (the caller then reports a singular stretch).
-  function deformation_gradient(xe0, xe, xi, axisymmetric) result(f)
-    real(dp), intent(in) :: xe0(2, 4)     !< reference node coordinates [m]
-    real(dp), intent(in) :: xe(2, 4)      !< current node coordinates [m]
-    real(dp), intent(in) :: xi(2)         !< the point [-]
-    logical, intent(in)  :: axisymmetric  !< hoop term
-    real(dp) :: f(3, 3)                   !< F_r [-]
-    real(dp) :: sn(4), dnxi(2, 4), d2nxi(3, 4), dnx(2, 4), d2nx(3, 4), det0, r0
-    integer :: ierr
-    call shp4q(xi(1), xi(2), sn, dnxi, d2nxi)
-    call jac4q(xe0, dnxi, d2nxi, dnx, d2nx, det0, ierr)
-    f = 0.0_dp
-    if (ierr /= 0) return
-    f(1:2, 1:2) = matmul(xe, transpose(dnx))
-    f(3, 3) = 1.0_dp
-    if (axisymmetric) then
-       r0 = dot_product(sn, xe0(2, :))
-       if (r0 > 0.0_dp) then
-          f(3, 3) = dot_product(sn, xe(2, :)) / r0
-       else
-          f(3, 3) = f(2, 2)
-       end if
-    end if
-  end function deformation_gradient
-
-  !> Bilinear inter-/extrapolation of the four Gauss-point stretches to reference point xi
-  !> (SOL4QR's order: point 2 (IG - 1) + JG at (xg(IG), xg(JG))).
-  pure function interpolated_stretch(vre, xi) result(v)
-    real(dp), intent(in) :: vre(3, 3, 4)  !< stretches at the Gauss points [-]
-    real(dp), intent(in) :: xi(2)         !< the point [-]
-    real(dp) :: v(3, 3)                   !< the stretch there [-]
-    real(dp) :: s(2)
-    integer :: ig, jg
-    s = sqrt3 * xi
-    v = 0.0_dp
-    do ig = 1, 2
-       do jg = 1, 2
-          v = v + 0.25_dp * (1.0_dp + sign(1.0_dp, xg(ig)) * s(1)) * &
-               (1.0_dp + sign(1.0_dp, xg(jg)) * s(2)) * vre(:, :, 2 * (ig - 1) + jg)
-       end do
-    end do
-  end function interpolated_stretch
-
-  !> Factor c that scales b to the det of an isochoric one (axisymmetric: det b = 1 in 3D;
-  !> plane strain: the in-plane block's det 1, the out-of-plane stretch 1), so the element mean
-  !> of transfer_gauss_points averages shapes, not volume changes [-].
-  pure real(dp) function isochoric_factor(b, root_det, axisymmetric) result(c)
-    real(dp), intent(in) :: b(3, 3)       !< left Cauchy-Green tensor [-]
-    real(dp), intent(in) :: root_det      !< sqrt of the det of its in-plane block [-]
-    logical, intent(in)  :: axisymmetric  !< the hoop component counts
-    if (axisymmetric) then
-       c = (root_det**2 * b(3, 3))**(-1.0_dp / 3.0_dp)
-    else
-       c = 1.0_dp / root_det
-    end if
-  end function isochoric_factor
-
-  !> b with the logarithm of its isochoric part scaled by alpha >= 1 so that tr b_iso - 3 =
-  !> target, the volumetric part and the principal directions kept. The element mean of the
-  !> transferred b loses shear strain energy (a mean of det-1 tensors has det >= 1, and scaling
-  !> it back to det 1 shrinks its trace): 1-2 % per remesh at the capillary entrance, 20 um cell;
-  !> this puts the element's neo-Hookean energy back. alpha = 1 (b unchanged) when b already
-  !> holds target or b_iso is the identity; at most max_log_factor.
-  function energy_restored(b, target, axisymmetric) result(b_new)
-    real(dp), intent(in)  :: b(3, 3)       !< mean left Cauchy-Green tensor [-]
-    real(dp), intent(in)  :: target        !< wanted tr b_iso - 3 (the mean of its samples) [-]
-    logical, intent(in)   :: axisymmetric  !< the hoop component counts
-    real(dp) :: b_new(3, 3)
-    real(dp) :: mid, rad, theta, q(2, 2), lam(3), c, l(3), f, df, alpha
-    integer :: n, it
-    b_new = b
-    alpha = 1.0_dp
-    mid = 0.5_dp * (b(1, 1) + b(2, 2))
-    rad = sqrt((0.5_dp * (b(1, 1) - b(2, 2)))**2 + b(1, 2)**2)
-    theta = 0.5_dp * atan2(2.0_dp * b(1, 2), b(1, 1) - b(2, 2))
-    q = reshape([cos(theta), sin(theta), -sin(theta), cos(theta)], [2, 2])
-    lam = [mid + rad, mid - rad, b(3, 3)]
-    n = merge(3, 2, axisymmetric)             ! principal values in the isochoric part
-    c = product(lam(1:n))**(-1.0_dp / n)
-    l = 0.0_dp
-    l(1:n) = log(c * lam(1:n))
-    if (maxval(abs(l)) < 1.0e-12_dp .or. strain_of(1.0_dp) >= target) return
-    do it = 1, 60                             ! Newton: f convex and increasing for alpha > 0
-       f = strain_of(alpha) - target
-       df = sum(l(1:n) * exp(alpha * l(1:n)))
-       if (abs(f) <= 1.0e-14_dp * (1.0_dp + target) .or. df <= 0.0_dp) exit
-       alpha = min(max_log_factor, max(1.0_dp, alpha - f / df))
-       if (alpha == max_log_factor .and. strain_of(alpha) <= target) exit
-    end do
-    lam(1:n) = exp(alpha * l(1:n)) / c
-    b_new(1:2, 1:2) = matmul(q, matmul(reshape([lam(1), 0.0_dp, 0.0_dp, lam(2)], [2, 2]), &
-         transpose(q)))
-    b_new(1, 2) = 0.5_dp * (b_new(1, 2) + b_new(2, 1))
-    b_new(2, 1) = b_new(1, 2)
-    b_new(3, 3) = lam(3)
-  contains
-    !> tr b_iso - 3 with the logarithms scaled by a.
-    real(dp) function strain_of(a)
-      real(dp), intent(in) :: a
-      strain_of = sum(exp(a * l(1:n))) - n
-    end function strain_of
-  end function energy_restored
-
-  !> tr b_iso - 3 of a left Cauchy-Green tensor, b_iso = b scaled to det 1 as isochoric_factor
-  !> scales it (axisymmetric: all of b; plane strain: its in-plane block) [-]; >= 0.
-  pure real(dp) function isochoric_strain(b, axisymmetric) result(strain)
-    real(dp), intent(in) :: b(3, 3)       !< left Cauchy-Green tensor [-]
-    logical, intent(in)  :: axisymmetric  !< the hoop component counts
-    real(dp) :: c
-    c = isochoric_factor(b, sqrt(b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1)), axisymmetric)
-    if (axisymmetric) then
-       strain = c * (b(1, 1) + b(2, 2) + b(3, 3)) - 3.0_dp
-    else
-       strain = c * (b(1, 1) + b(2, 2)) + b(3, 3) - 3.0_dp
-    end if
-  end function isochoric_strain
-
-  !> V = sqrt(b) (in-plane block: the closed-form root (b + d I) / sqrt(tr b + 2 d), d =
-  !> sqrt(det b), made exactly symmetric; the third component: sqrt(b33)). Incompressible: V
-  !> scaled by c to det V = 1 (axisymmetric: all of V, c = det^(-1/3), which keeps the isochoric
-  !> part of b; plane strain: the in-plane block, c = det^(-1/2), the out-of-plane stretch stays
-  !> 1). c = 1 otherwise.
-  function stretch_of(b, root_det, incompressible, axisymmetric, c) result(v)
-    real(dp), intent(in)  :: b(3, 3)         !< left Cauchy-Green tensor [-]
-    real(dp), intent(in)  :: root_det        !< sqrt of the det of its in-plane block [-]
-    logical, intent(in)   :: incompressible  !< set det V = 1
-    logical, intent(in)   :: axisymmetric    !< scale the hoop stretch too
-    real(dp), intent(out) :: c               !< the factor applied [-]
-    real(dp) :: v(3, 3)                      !< V [-]
-    real(dp) :: s, off, det2
-    s = sqrt(b(1, 1) + b(2, 2) + 2.0_dp * root_det)
-    off = 0.5_dp * (b(1, 2) + b(2, 1)) / s
-    v = 0.0_dp
-    v(1, 1) = (b(1, 1) + root_det) / s
-    v(2, 2) = (b(2, 2) + root_det) / s
-    v(1, 2) = off
-    v(2, 1) = off
-    v(3, 3) = sqrt(b(3, 3))
-    c = 1.0_dp
-    if (.not. incompressible) return
-    det2 = v(1, 1) * v(2, 2) - v(1, 2) * v(2, 1)
-    if (axisymmetric) then
-       c = (det2 * v(3, 3))**(-1.0_dp / 3.0_dp)
-       v = c * v
-    else
-       c = 1.0_dp / sqrt(det2)
-       v(1:2, 1:2) = c * v(1:2, 1:2)
-    end if
-  end function stretch_of
 end module solid_remesh

@@ -4,7 +4,7 @@ module pak_kernels
   implicit none
   private
   public :: flu4q, flu2tr, flu4gp, shp4q, jac4q, sol4q, sol4st, sol4qr, sol4sr, sol4vl, edg2pr, &
-            sup2sg
+            sup2sg, sol4gx, sol4bx, solisf, solise, solber, solvsq
 
   interface
      !> Stabilised 4-node fluid element: residual RE and tangent SKE = dRE/dUE; we = nodal
@@ -87,5 +87,45 @@ module pak_kernels
        double precision, intent(out) :: fe(6), ske(6,6), gs(2)
        integer, intent(out)          :: ierr
      end subroutine sup2sg
+     !> Positions and volume weights (w det J, times R if axisymmetric) of the solid quad's
+     !> 2x2 Gauss points in SOL4QR's order.
+     subroutine sol4gx(xe0, iaxi, xgp, wgp, ierr)
+       double precision, intent(in)  :: xe0(2,4)
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: xgp(2,4), wgp(4)
+       integer, intent(out)          :: ierr
+     end subroutine sol4gx
+     !> Total left Cauchy-Green tensor b = F_r V0 V0^T F_r^T of a solid quad at reference point
+     !> (xi, eta), V0 interpolated from its Gauss points; rdet = sqrt det of b's in-plane block.
+     subroutine sol4bx(xe0, xe, vre, xi, eta, iaxi, b, rdet, ierr)
+       double precision, intent(in)  :: xe0(2,4), xe(2,4), vre(3,3,4), xi, eta
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: b(3,3), rdet
+       integer, intent(out)          :: ierr
+     end subroutine sol4bx
+     !> Factor c that scales b to an isochoric one (axisymmetric det 1; plane strain in-plane).
+     subroutine solisf(b, rdet, iaxi, c)
+       double precision, intent(in)  :: b(3,3), rdet
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: c
+     end subroutine solisf
+     !> Isochoric strain tr b_iso - 3 (2 W / mu of the neo-Hookean energy).
+     subroutine solise(b, iaxi, strain)
+       double precision, intent(in)  :: b(3,3)
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: strain
+     end subroutine solise
+     !> b with the logarithms of its isochoric part scaled so that tr b_iso - 3 = target.
+     subroutine solber(b, target, iaxi, bnew)
+       double precision, intent(in)  :: b(3,3), target
+       integer, intent(in)           :: iaxi
+       double precision, intent(out) :: bnew(3,3)
+     end subroutine solber
+     !> Left stretch V = sqrt(b), scaled to det V = 1 by c if incomp = 1.
+     subroutine solvsq(b, rdet, incomp, iaxi, vr, c)
+       double precision, intent(in)  :: b(3,3), rdet
+       integer, intent(in)           :: incomp, iaxi
+       double precision, intent(out) :: vr(3,3), c
+     end subroutine solvsq
   end interface
 end module pak_kernels

@@ -26,7 +26,7 @@
 !>     required observed order >= 0.8. The largest error and its order are printed too (on
 !>     these unstructured meshes it is noisier: from 48 to 96 it fell by 11 % only, from 96 to
 !>     192 and to 384 at order 1.2 and 1.0). The stored shear strain energy int (tr b_iso - 3)
-!>     dV (transfer_stats) kept by the two transfers: |loss| <= 1e-6 (energy_restored puts back
+!>     dV (transfer_stats) kept by the two transfers: |loss| <= 1e-6 (SOLBER puts back
 !>     what the element means lose; without it they lost 3.0e-3 and 9.6e-4, order 2.07;
 !>     measured now -1.9e-7 and -4.4e-8, a gain at the level of the stretch roots' rounding).
 !>  5. A new mesh node far outside the old mesh gives ok = .false. and a message; an axis node
