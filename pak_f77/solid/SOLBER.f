@@ -13,8 +13,9 @@ C     alpha is at most AMXLOG (a mean whose samples nearly cancel keeps
 C     what that gives). alpha by Newton's method (the strain is convex
 C     and increasing in alpha > 0).
 C
-C     B(3,3)     (I)  b: symmetric in-plane block, b33 the hoop or
-C                     out-of-plane component, couplings zero         [-]
+C     B(3,3)     (I)  b: symmetric in-plane block, b33 the hoop
+C                     component (axisymmetric) or 1 (plane strain),
+C                     couplings zero                                 [-]
 C     TARGET     (I)  the wanted tr b_iso - 3 (>= 0)                 [-]
 C     IAXI       (I)  0 plane strain (in-plane block only), 1
 C                     axisymmetric (all three components)            [-]
