@@ -25,6 +25,11 @@ module fsi_interface
      integer, allocatable :: ncontour(:)      !< (nsolid) contour nodes of each solid
      integer, allocatable :: fluid_node(:,:)  !< (max contour, nsolid) fluid node of contour node
                                               !< k of solid b; 0 where the node is hidden (clamped)
+     !> (PSLG nodes) the solid whose contour node PSLG node i is (0: a wall or obstacle node),
+     !> and that contour index; the fluid mesh's nodes 1..PSLG nodes are the PSLG's nodes in
+     !> order (docs/mesh_formats.md), so this also names its interface nodes' contour nodes
+     integer, allocatable :: pslg_body(:)
+     integer, allocatable :: pslg_contour(:)
   end type interface_map
 
   !> Relative tolerance for "a point lies on the obstacle's circle".
@@ -50,41 +55,57 @@ contains
 
   !> The fluid PSLG of the step: walls and obstacles of the model, attached solids spliced into
   !> their obstacle, free solids as holes (through their odd-numbered contour nodes), and a
-  !> refine entry per solid keeping the fluid size near it at its contour spacing.
+  !> refine entry per solid keeping the fluid size near it at its contour spacing; and the
+  !> table PSLG node -> (solid, contour index) in map.
   subroutine build_fsi_pslg(m, s, map, g)
     type(model), intent(in)            :: m    !< the model (with interface parts)
     type(solid_state), intent(in)      :: s    !< the solids (current positions x0 + u)
-    type(interface_map), intent(inout) :: map  !< ncontour set
+    type(interface_map), intent(inout) :: map  !< ncontour, pslg_body, pslg_contour set
     type(pslg), intent(out)            :: g    !< the graph
     type(obstacle_splice), allocatable :: splices(:)
     type(loop_splice), allocatable :: on_axis(:)
-    integer, allocatable :: free(:)
-    integer :: b, ob
+    integer, allocatable :: free(:), node_tag(:)
+    integer :: b, ob, maxc
     logical, allocatable :: attached(:)
     type(model) :: m_near
     allocate (splices(0), on_axis(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
        map%ncontour(b) = size(s%bodies(b)%mesh%contour)
+    end do
+    maxc = maxval(map%ncontour)
+    do b = 1, size(s%bodies)
        call free_contour(s, b, free)
        attached(b) = size(free) < map%ncontour(b) + 1
        if (.not. attached(b)) cycle
        if (sits_on_axis(s%bodies(b)%mesh)) then
           on_axis = [on_axis, loop_splice(chain_points(s, b, free), &
-               spread(map%part(b), 1, (size(free) - 1) / 2))]
+               spread(map%part(b), 1, (size(free) - 1) / 2), chain_tags(b, free, maxc))]
        else
           ob = attaching_obstacle(m, s, b, free)
           splices = [splices, obstacle_splice(ob, chain_points(s, b, free), &
-               spread(map%part(b), 1, (size(free) - 1) / 2))]
+               spread(map%part(b), 1, (size(free) - 1) / 2), chain_tags(b, free, maxc))]
        end if
     end do
     m_near = m
     call add_contour_size_sources(s, m_near)
-    call build_fluid_pslg(m_near, g, splices, on_axis)
+    call build_fluid_pslg(m_near, g, splices, on_axis, node_tag)
+    map%pslg_body = merge((node_tag - 1) / maxc + 1, 0, node_tag > 0)
+    map%pslg_contour = merge(node_tag - (map%pslg_body - 1) * maxc, 0, node_tag > 0)
     do b = 1, size(s%bodies)
-       if (.not. attached(b)) call add_solid_hole(s, b, map%part(b), g)
+       if (.not. attached(b)) call add_solid_hole(s, b, map%part(b), g, map)
        call add_solid_refine(s, b, map%part(b), g)
     end do
   end subroutine build_fsi_pslg
+
+  !> Splice tags of the chain points of solid b (its free run's 1st, 3rd, ..., last node):
+  !> (b - 1) maxc + contour index, decoded by build_fsi_pslg.
+  pure function chain_tags(b, free, maxc) result(tag)
+    integer, intent(in)  :: b        !< the solid
+    integer, intent(in)  :: free(:)  !< its free contour run (odd length)
+    integer, intent(in)  :: maxc     !< the largest contour node count of the solids
+    integer, allocatable :: tag(:)
+    tag = (b - 1) * maxc + free(1:size(free):2)
+  end function chain_tags
 
   !> Contour indices of the nodes of solid b that face the fluid, in counter-clockwise order:
   !> the whole contour closed (first repeated at the end) for a free solid; for a solid with a
@@ -197,13 +218,15 @@ contains
     end do
   end function chain_points
 
-  !> Append solid b as a hole: contour nodes 1, n-1, n-3, ..., 3 (clockwise) and a point inside.
-  subroutine add_solid_hole(s, b, part, g)
-    type(solid_state), intent(in) :: s     !< the solids
-    integer, intent(in)           :: b     !< the solid
-    integer, intent(in)           :: part  !< its interface part
-    type(pslg), intent(inout)     :: g     !< the PSLG, extended
-    integer :: n, j, node0, nseg_b
+  !> Append solid b as a hole: contour nodes 1, n-1, n-3, ..., 3 (clockwise) and a point inside;
+  !> their solid and contour index appended to map's PSLG node table.
+  subroutine add_solid_hole(s, b, part, g, map)
+    type(solid_state), intent(in)      :: s     !< the solids
+    integer, intent(in)                :: b     !< the solid
+    integer, intent(in)                :: part  !< its interface part
+    type(pslg), intent(inout)          :: g     !< the PSLG, extended
+    type(interface_map), intent(inout) :: map   !< pslg_body, pslg_contour extended
+    integer :: n, j, node0, nseg_b, k
     n = size(s%bodies(b)%mesh%contour)
     if (modulo(n, 2) /= 0) call fatal_error('add_solid_hole', 'solid contour with an odd '// &
          'number of nodes cannot be matched by the fluid mesh', exit_bad_input)
@@ -211,7 +234,10 @@ contains
     node0 = g%nnode
     call grow_pslg(g, nseg_b)
     do j = 1, nseg_b
-       g%x(:, node0 + j) = contour_point(s, b, modulo(1 - 2 * (j - 1) - 1, n) + 1)
+       k = modulo(1 - 2 * (j - 1) - 1, n) + 1
+       g%x(:, node0 + j) = contour_point(s, b, k)
+       map%pslg_body = [map%pslg_body, b]
+       map%pslg_contour = [map%pslg_contour, k]
        g%seg(:, g%nseg + j) = [node0 + j, node0 + modulo(j, nseg_b) + 1]
        g%seg_marker(g%nseg + j) = part
     end do
@@ -289,10 +315,10 @@ contains
     end associate
   end function interior_point
 
-  !> After meshing: for every interface segment (two quad edges start-mid, mid-end) find the
-  !> contour nodes of its ends (by position), put the midpoint exactly on the contour node in
-  !> between, and record the fluid node of every contour node; then check the conformity both
-  !> ways (a failure is fatal).
+  !> After meshing: for every interface segment (two quad edges start-mid, mid-end) take the
+  !> contour nodes of its ends from map's PSLG node table (the segment's end nodes are PSLG
+  !> nodes), put the midpoint exactly on the contour node in between, and record the fluid node
+  !> of every contour node; then check the conformity both ways (a failure is fatal).
   subroutine match_interface(s, map, q, nseg, context)
     type(solid_state), intent(in)      :: s        !< the solids
     type(interface_map), intent(inout) :: map      !< fluid_node set
@@ -311,8 +337,8 @@ contains
        mid = q%edge(2, 2 * i - 1)
        bb = q%edge(2, 2 * i)
        n = map%ncontour(b)
-       ka = contour_index_at(s, b, q%x(:, a))
-       kb = contour_index_at(s, b, q%x(:, bb))
+       ka = contour_index_of(map, b, a)
+       kb = contour_index_of(map, b, bb)
        if (ka == 0 .or. kb == 0) call fatal_error('match_interface', context//': an interface '// &
             'node of solid '//trim(s%m%solids(b)%name)//' is not at a contour node', exit_internal)
        if (abs(ka - kb) == 2) then
@@ -355,22 +381,13 @@ contains
     call warning_message('match_interface', context//': '//trim(line))
   end subroutine repair_after_snapping
 
-  !> Contour index of solid b whose current position equals x (0 if none).
-  integer function contour_index_at(s, b, x) result(k)
-    type(solid_state), intent(in) :: s     !< the solids
-    integer, intent(in)           :: b     !< the solid
-    real(dp), intent(in)          :: x(2)  !< a fluid node position [m]
-    real(dp) :: tol
-    integer :: j
-    associate (mesh => s%bodies(b)%mesh)
-      tol = 1.0e-12_dp * maxval(abs(mesh%x0))
-      do j = 1, size(mesh%contour)
-         if (all(abs(contour_point(s, b, j) - x) <= tol)) then
-            k = j
-            return
-         end if
-      end do
-    end associate
+  !> Contour index of solid b at fluid node `node`, a node of the PSLG (0 if it is none of b's).
+  pure integer function contour_index_of(map, b, node) result(k)
+    type(interface_map), intent(in) :: map   !< the interface (PSLG node table)
+    integer, intent(in)             :: b     !< the solid
+    integer, intent(in)             :: node  !< the fluid node
     k = 0
-  end function contour_index_at
+    if (node < 1 .or. node > size(map%pslg_body)) return
+    if (map%pslg_body(node) == b) k = map%pslg_contour(node)
+  end function contour_index_of
 end module fsi_interface

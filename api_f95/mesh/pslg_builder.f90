@@ -16,6 +16,8 @@ module pslg_builder
   type, public :: loop_splice
      real(dp), allocatable :: chain(:,:)     !< (2, n) chain points [m], either direction
      integer, allocatable :: chain_marker(:) !< (n-1) part of each chain segment
+     integer, allocatable :: chain_tag(:)    !< (n) the caller's tag of each chain point (> 0),
+                                             !< returned in build_fluid_pslg's node_tag
   end type loop_splice
 
   !> Part of an obstacle's boundary replaced by an open chain of points (a solid attached to
@@ -26,6 +28,8 @@ module pslg_builder
      integer :: obstacle = 0                 !< index into model%obstacles (a circle)
      real(dp), allocatable :: chain(:,:)     !< (2, n) chain points [m], counter-clockwise around the body
      integer, allocatable :: chain_marker(:) !< (n-1) part of each chain segment
+     integer, allocatable :: chain_tag(:)    !< (n) the caller's tag of each chain point (> 0),
+                                             !< returned in build_fluid_pslg's node_tag
   end type obstacle_splice
 
   !> Samples per smallest size along a curve when integrating ds / h.
@@ -38,16 +42,19 @@ module pslg_builder
      integer :: n = 0
      real(dp), allocatable :: x(:,:)
      integer, allocatable :: marker(:)   !< marker of the segment that starts at the point
+     integer, allocatable :: tag(:)      !< a splice chain's tag of the point; 0 for the others
   end type point_list
 
 contains
 
   !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field).
-  subroutine build_fluid_pslg(m, g, splices, loop_splices)
+  subroutine build_fluid_pslg(m, g, splices, loop_splices, node_tag)
     type(model), intent(in) :: m  !< the model (SI units)
     type(pslg), intent(out) :: g  !< the graph for meshgen
     type(obstacle_splice), intent(in), optional :: splices(:)  !< obstacles with attached chains
     type(loop_splice), intent(in), optional :: loop_splices(:) !< chains on the outer boundary
+    !> (g%nnode) the chain tag of each PSLG node that is a splice chain point, else 0
+    integer, allocatable, intent(out), optional :: node_tag(:)
     type(point_list) :: outer
     type(point_list), allocatable :: holes(:)
     integer :: i, nobs, k, j
@@ -71,6 +78,7 @@ contains
        if (signed_area(holes(i)) > 0.0_dp) call reverse_loop(holes(i))
     end do
     call assemble_pslg(outer, holes, g)
+    if (present(node_tag)) call assemble_tags(outer, holes, node_tag)
     g%nhole = nobs
     allocate (g%hole(2, nobs))
     do i = 1, nobs
@@ -120,7 +128,7 @@ contains
     type(loop_splice), intent(in)   :: splices(:)  !< candidate chains
     type(point_list), intent(inout) :: loop        !< the loop being built
     real(dp) :: t0(size(splices)), t1(size(splices)), cur(2), tol
-    integer :: k, j, n, order(size(splices)), nk, kk
+    integer :: k, j, n, order(size(splices)), nk, kk, cur_tag
     logical :: on(size(splices))
     tol = 1.0e-9_dp * norm2(b - a)
     do k = 1, size(splices)
@@ -143,25 +151,39 @@ contains
        end do
     end do
     cur = a
+    cur_tag = 0
     do kk = 1, nk
        k = order(kk)
        n = size(splices(k)%chain, 2)
        if (t0(k) < t1(k)) then
-          call add_straight(m, cur, splices(k)%chain(:, 1), part, loop)
+          call straight_from_cur(splices(k)%chain(:, 1))
           do j = 1, n - 1
-             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j))
+             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j), &
+                  splices(k)%chain_tag(j))
           end do
           cur = splices(k)%chain(:, n)
+          cur_tag = splices(k)%chain_tag(n)
        else
-          call add_straight(m, cur, splices(k)%chain(:, n), part, loop)
+          call straight_from_cur(splices(k)%chain(:, n))
           do j = n, 2, -1
-             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j - 1))
+             call push_point(loop, splices(k)%chain(:, j), splices(k)%chain_marker(j - 1), &
+                  splices(k)%chain_tag(j))
           end do
           cur = splices(k)%chain(:, 1)
+          cur_tag = splices(k)%chain_tag(1)
        end if
     end do
-    call add_straight(m, cur, b, part, loop)
+    call straight_from_cur(b)
   contains
+    !> The straight stretch from cur (included; it carries cur_tag, the tag of the chain end it
+    !> is) to x (excluded).
+    subroutine straight_from_cur(x)
+      real(dp), intent(in) :: x(2)  !< the stretch's end [m]
+      integer :: first
+      first = loop%n + 1
+      call add_straight(m, cur, x, part, loop)
+      loop%tag(first) = cur_tag
+    end subroutine straight_from_cur
     !> Parameter of the projection of x on a-b.
     pure real(dp) function along(x)
       real(dp), intent(in) :: x(2)
@@ -209,7 +231,7 @@ contains
     integer :: j, n
     n = size(sp%chain, 2)
     do j = 1, n - 1
-       call push_point(loop, sp%chain(:, j), sp%chain_marker(j))
+       call push_point(loop, sp%chain(:, j), sp%chain_marker(j), sp%chain_tag(j))
     end do
     a_first = atan2(sp%chain(2, 1) - o%center(2), sp%chain(1, 1) - o%center(1))
     a_last = atan2(sp%chain(2, n) - o%center(2), sp%chain(1, n) - o%center(1))
@@ -220,7 +242,7 @@ contains
     arc%radius = o%radius
     arc%angle_start = a_last
     arc%angle_end = a_first
-    call push_point(loop, sp%chain(:, n), o%part)
+    call push_point(loop, sp%chain(:, n), o%part, sp%chain_tag(n))
     call add_curve_interior(m, arc, loop, min_circle_segments)
   end subroutine discretise_spliced_obstacle
 
@@ -343,24 +365,29 @@ contains
     end if
   end function smallest_size
 
-  !> Append one point with the marker of the segment that starts there.
-  subroutine push_point(loop, x, marker)
+  !> Append one point with the marker of the segment that starts there (and a chain's tag).
+  subroutine push_point(loop, x, marker, tag)
     type(point_list), intent(inout) :: loop    !< the list
     real(dp), intent(in)            :: x(2)    !< the point [m]
     integer, intent(in)             :: marker  !< part index of the following segment
+    integer, intent(in), optional   :: tag     !< a splice chain's tag of the point (default 0)
     real(dp), allocatable :: xt(:,:)
-    integer, allocatable :: mt(:)
-    if (.not. allocated(loop%x)) allocate (loop%x(2, 64), loop%marker(64))
+    integer, allocatable :: mt(:), tt(:)
+    if (.not. allocated(loop%x)) allocate (loop%x(2, 64), loop%marker(64), loop%tag(64))
     if (loop%n == size(loop%x, 2)) then
-       allocate (xt(2, 2 * loop%n), mt(2 * loop%n))
+       allocate (xt(2, 2 * loop%n), mt(2 * loop%n), tt(2 * loop%n))
        xt(:, 1:loop%n) = loop%x(:, 1:loop%n)
        mt(1:loop%n) = loop%marker(1:loop%n)
+       tt(1:loop%n) = loop%tag(1:loop%n)
        call move_alloc(xt, loop%x)
        call move_alloc(mt, loop%marker)
+       call move_alloc(tt, loop%tag)
     end if
     loop%n = loop%n + 1
     loop%x(:, loop%n) = x
     loop%marker(loop%n) = marker
+    loop%tag(loop%n) = 0
+    if (present(tag)) loop%tag(loop%n) = tag
   end subroutine push_point
 
   !> The signed area of the closed loop (> 0 counter-clockwise) [m^2].
@@ -379,17 +406,19 @@ contains
   subroutine reverse_loop(loop)
     type(point_list), intent(inout) :: loop  !< the loop
     real(dp) :: x(2, loop%n)
-    integer :: mk(loop%n), i
+    integer :: mk(loop%n), tg(loop%n), i
     ! Segment i runs from point i to point i+1 with marker(i); reversed, the point order is
     ! n, n-1, ..., 1 and the segment from point i+1 to point i keeps marker(i).
     do i = 1, loop%n
        x(:, i) = loop%x(:, loop%n + 1 - i)
+       tg(i) = loop%tag(loop%n + 1 - i)
     end do
     do i = 1, loop%n
        mk(i) = loop%marker(modulo(loop%n - 1 - i, loop%n) + 1)
     end do
     loop%x(:, 1:loop%n) = x
     loop%marker(1:loop%n) = mk
+    loop%tag(1:loop%n) = tg
   end subroutine reverse_loop
 
   !> Concatenate the outer loop and hole loops into nodes and segments.
@@ -420,6 +449,18 @@ contains
       base = base + loop%n
     end subroutine add_loop
   end subroutine assemble_pslg
+
+  !> The tags of the points of the outer loop and the hole loops in assemble_pslg's node order.
+  subroutine assemble_tags(outer, holes, node_tag)
+    type(point_list), intent(in)      :: outer        !< outer loop
+    type(point_list), intent(in)      :: holes(:)     !< hole loops
+    integer, allocatable, intent(out) :: node_tag(:)  !< (points) their tags
+    integer :: i
+    node_tag = outer%tag(1:outer%n)
+    do i = 1, size(holes)
+       if (holes(i)%n > 0) node_tag = [node_tag, holes(i)%tag(1:holes(i)%n)]
+    end do
+  end subroutine assemble_tags
 
   !> A point strictly inside an obstacle (its centre, or for a polygon a point just inside the
   !> midpoint of its longest edge, checked with the even-odd rule).
