@@ -314,7 +314,8 @@ contains
   !> the solid on the left of each), reference = current.
   subroutine assemble_new_mesh(mesh, q, g, nseg_contour, nc, new, ok, why)
     type(solid_mesh), intent(in)    :: mesh          !< the old mesh (edge sets)
-    type(quad_mesh), intent(in)     :: q             !< the quads, contour nodes placed
+    type(quad_mesh), intent(inout)  :: q             !< the quads, contour nodes placed
+                                                     !< (x, conn, edge moved into new)
     type(pslg), intent(in)          :: g             !< the PSLG
     integer, intent(in)             :: nseg_contour  !< contour segments (the first in g)
     integer, intent(in)             :: nc            !< new contour nodes
@@ -338,10 +339,8 @@ contains
        set_after = spread(set_after(1), 1, 2 * nseg_contour)
     end if
     new%nnode = q%nnode
-    new%x0 = q%x
-    new%x_built = q%x
     new%nelem = q%nelem
-    new%conn = q%conn
+    new%nedge = q%nedge
     new%set_names = mesh%set_names
     allocate (new%contour(nc))
     do j = 1, nseg_contour
@@ -349,18 +348,18 @@ contains
        new%contour(2 * j) = q%edge(2, 2 * j - 1)
     end do
     if (.not. contour_closed(mesh)) new%contour(nc) = g%seg(2, nseg_contour)
-    new%nedge = q%nedge
-    allocate (new%edge(2, new%nedge), new%edge_set(new%nedge))
-    do j = 1, 2 * nseg_contour
-       new%edge(:, j) = q%edge(:, j)
-       new%edge_set(j) = set_after(j)
-    end do
     ne = 2 * nseg_contour
+    allocate (new%edge_set(new%nedge))
+    new%edge_set(1:ne) = set_after(1:ne)
     if (ne < q%nedge) then
        iaxis = edge_set_index(mesh, 'axis')
-       new%edge(:, ne + 1:) = q%edge(:, ne + 1:)
        new%edge_set(ne + 1:) = iaxis
     end if
+    ! The quads' arrays become the new mesh's (held once).
+    new%x0 = q%x
+    call move_alloc(q%x, new%x_built)
+    call move_alloc(q%conn, new%conn)
+    call move_alloc(q%edge, new%edge)
   end subroutine assemble_new_mesh
 
   !> The edge set of the old boundary edge from contour node k to contour node k + 1 (to node 1
