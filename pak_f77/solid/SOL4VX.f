@@ -16,7 +16,7 @@ C-----------------------------------------------------------------------
       PARAMETER (QUART = 0.25D0)
       INTEGER NGK
       PARAMETER (NGK = 2)
-      DOUBLE PRECISION XG(3), WG(3), S, T, W
+      DOUBLE PRECISION XG(3), WG(3), S, T, W(4)
       INTEGER IG, JG, IGP, I, J, IERR
 C
       CALL GAUSS1(NGK, XG, WG, IERR)
@@ -25,20 +25,18 @@ C     1/sqrt(3) (multiplied by sqrt(3), not divided by XG(2): equal up
 C     to rounding, and this form repeats remeshed runs bit for bit).
       S = XI*SQRT(THREE)
       T = ETA*SQRT(THREE)
+C     Weight of each Gauss point's value (bilinear Lagrange basis).
+      DO IG = 1, NGK
+         DO JG = 1, NGK
+            W(NGK*(IG - 1) + JG) = QUART*(ONE + SIGN(ONE, XG(IG))*S)
+     &                                  *(ONE + SIGN(ONE, XG(JG))*T)
+         END DO
+      END DO
       DO J = 1, 3
          DO I = 1, 3
             VR(I,J) = ZERO
-         END DO
-      END DO
-      DO IG = 1, NGK
-         DO JG = 1, NGK
-            IGP = NGK*(IG - 1) + JG
-            W = QUART*(ONE + SIGN(ONE, XG(IG))*S)
-     &               *(ONE + SIGN(ONE, XG(JG))*T)
-            DO J = 1, 3
-               DO I = 1, 3
-                  VR(I,J) = VR(I,J) + W*VRE(I,J,IGP)
-               END DO
+            DO IGP = 1, NGK*NGK
+               VR(I,J) = VR(I,J) + W(IGP)*VRE(I,J,IGP)
             END DO
          END DO
       END DO
