@@ -5,8 +5,8 @@ module fsi_fluid_mesh
   use pakfsi_kinds, only: dp
   use model_types, only: model, remesh_on_demand
   use mesh_types, only: pslg, quad_mesh
-  use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, worst_quality, &
-       interface_motion_ratio
+  use mesh_motion, only: motion_reference, start_motion_reference, move_mesh, interface_motion_ratio
+  use quad_quality, only: worst_quality
   use fluid_mesh_builder, only: mesh_pslg
   use fsi_interface, only: interface_map, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_state

@@ -26,7 +26,7 @@
 !>     required observed order >= 0.8. The largest error and its order are printed too (on
 !>     these unstructured meshes it is noisier: from 48 to 96 it fell by 11 % only, from 96 to
 !>     192 and to 384 at order 1.2 and 1.0). The stored shear strain energy int (tr b_iso - 3)
-!>     dV (transfer_stats) kept by the two transfers: |loss| <= 1e-6 (energy_restored puts back
+!>     dV (transfer_stats) kept by the two transfers: |loss| <= 1e-6 (SOLBER puts back
 !>     what the element means lose; without it they lose 3.0e-3 and 9.6e-4, order 2.07;
 !>     with it -1.9e-7 and -4.4e-8, a gain at the level of the stretch roots' rounding).
 !>  5. A new mesh node far outside the old mesh gives ok = .false. and a message; an axis node
@@ -45,7 +45,7 @@ program test_solid_remesh
   use mesh_types, only: solid_mesh
   use solid_meshes, only: build_solid_mesh, edge_set_index
   use solid_remesh, only: remesh_solid_interior, transfer_solid_state, transfer_stats
-  use solid_rezone, only: worst_corner
+  use quad_quality, only: worst_corner
   use pak_kernels, only: sol4st, sol4sr, sol4vl
   implicit none
   real(dp), parameter :: radius = 5.0e-6_dp, cx = 2.0e-5_dp, s = 0.6_dp, shear = 0.4_dp
