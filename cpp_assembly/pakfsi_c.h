@@ -2,7 +2,8 @@
  *
  * Every function here is declared once more, with bind(C) and iso_c_binding kinds, in
  * api_f95/solver/c_bridge.f90, and nowhere else. Fortran passes 1-based indices; the conversion to
- * 0-based happens inside pk_solver_set_pattern and nowhere else.
+ * 0-based happens inside pk_solver_set_pattern / pk_solver_set_csr (and back in pk_solver_get_csr)
+ * and nowhere else.
  *
  * Return codes: 0 = success; any other value is an error whose text pk_last_error() gives.
  *
@@ -54,6 +55,7 @@ typedef struct {
   int32_t n_analysis;   /* how many analyses ran                                   */
   int32_t n_factor;     /* how many factorisations ran                             */
   int32_t n_solve;      /* how many solves ran                                     */
+  int32_t n_pattern_kept; /* patterns set that equalled the previous one (analysis kept) */
   int32_t ordering;     /* PK_ORDER_* actually used (from INFOG(7) for MUMPS)      */
   int64_t n;            /* order of the matrix                                     */
   int64_t nnz;          /* nonzeros of the assembled CSR matrix (duplicates summed) */
@@ -85,7 +87,13 @@ int  pk_solver_new(int32_t kind, int32_t verbosity, pk_solver **h);
  * when the pattern differs from the previous one; an identical pattern keeps the analysis. */
 int  pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow,
                            const pk_idx *jcol);
-/* Set the values, in the COO order given to pk_solver_set_pattern (length nnz). */
+/* Set the sparsity pattern as CSR (row_ptr (n+1) and col_idx (nnz), 1-based, columns strictly
+ * ascending within each row: no duplicates). Like pk_solver_set_pattern, an identical pattern
+ * keeps the analysis; the values are then given in CSR order. */
+int  pk_solver_set_csr(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *row_ptr,
+                       const pk_idx *col_idx);
+/* Set the values: in the COO order given to pk_solver_set_pattern (length nnz of the triplets,
+ * duplicates summed), or in the CSR order given to pk_solver_set_csr (length nnz). */
 int  pk_solver_set_values(pk_solver *h, const double *vals);
 /* Analysis (with METIS nested-dissection ordering, handed to MUMPS as ICNTL(7)=1 / PERM_IN)
  * when stale, then numeric factorisation. Workspace errors are retried with a larger ICNTL(14). */
@@ -95,6 +103,9 @@ int  pk_solver_solve(pk_solver *h, double *rhs_x);
 /* y = A x with the current CSR values (for residual checks in tests). */
 int  pk_solver_matvec(const pk_solver *h, const double *x, double *y);
 int  pk_solver_get_stats(const pk_solver *h, pk_solver_stats *s);
+/* Copy the current matrix out as 1-based CSR: row_ptr (n+1), col_idx and val (nnz of the stats),
+ * duplicates summed (for tests that compare assembly routes). */
+int  pk_solver_get_csr(const pk_solver *h, pk_idx *row_ptr, pk_idx *col_idx, double *val);
 void pk_solver_free(pk_solver *h);
 
 /* (added) Test hook: the MUMPS workspace relaxation ICNTL(14), percent, used by the next

@@ -1,5 +1,6 @@
-/* pk_csr.c -- COO triplets -> CSR (duplicates summed) with a COO->CSR slot map, value update
- * through the map, pattern comparison and the CSR matrix-vector product. */
+/* pk_csr.c -- the matrix of a solver handle: built from COO triplets (duplicates summed, with a
+ * COO->CSR slot map) or taken as CSR directly; value update, pattern comparison, read-back and
+ * the CSR matrix-vector product. */
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,6 +109,65 @@ int pk_csr_build_pattern(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *irow, co
   return PK_OK;
 }
 
+/* Check a 1-based CSR structure: n >= 1, nnz >= 1, row_ptr[0] = 1, row_ptr[n] = nnz + 1, rows
+ * not shrinking, columns in 1..n strictly ascending within each row.
+ *   n, nnz           (in) order and number of entries
+ *   row_ptr, col_idx (in) (n+1), (nnz) 1-based structure */
+static int check_csr(pk_idx n, pk_idx nnz, const pk_idx *row_ptr, const pk_idx *col_idx)
+{
+  const char *me = "pk_solver_set_csr";
+  if (n < 1) return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld, must be >= 1", (long long)n);
+  if (n > INT32_MAX)
+    return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld exceeds the 32-bit solver index",
+                   (long long)n);
+  if (nnz < 1) return pk_fail(PK_ERR_INPUT, me, "nnz = %lld, must be >= 1", (long long)nnz);
+  if (row_ptr == NULL || col_idx == NULL) return pk_fail(PK_ERR_INPUT, me, "row_ptr or col_idx is NULL");
+  if (row_ptr[0] != 1 || row_ptr[n] != nnz + 1)
+    return pk_fail(PK_ERR_INPUT, me, "row_ptr(1) = %lld and row_ptr(n+1) = %lld, must be 1 and "
+                   "nnz+1 = %lld", (long long)row_ptr[0], (long long)row_ptr[n], (long long)nnz + 1);
+  for (pk_idx r = 0; r < n; ++r) {
+    if (row_ptr[r + 1] < row_ptr[r])
+      return pk_fail(PK_ERR_INPUT, me, "row_ptr decreases at row %lld (1-based)", (long long)r + 1);
+    for (pk_idx q = row_ptr[r] - 1; q < row_ptr[r + 1] - 1; ++q) {
+      if (col_idx[q] < 1 || col_idx[q] > n)
+        return pk_fail(PK_ERR_INPUT, me, "entry %lld (1-based) of row %lld has column %lld outside "
+                       "1..%lld", (long long)q + 1, (long long)r + 1, (long long)col_idx[q],
+                       (long long)n);
+      if (q > row_ptr[r] - 1 && col_idx[q] <= col_idx[q - 1])
+        return pk_fail(PK_ERR_INPUT, me, "row %lld (1-based): columns not strictly ascending at "
+                       "entry %lld", (long long)r + 1, (long long)q + 1);
+    }
+  }
+  return PK_OK;
+}
+
+/* Take a 1-based CSR structure as the matrix's pattern (0-based copy, no COO map); values are
+ * zeroed.
+ *   a                (out) CSR matrix (freed first if it held something)
+ *   n, nnz           (in)  order and number of entries
+ *   row_ptr, col_idx (in)  (n+1), (nnz) 1-based structure, sorted unique columns per row
+ * Returns PK_OK, PK_ERR_INPUT (see check_csr) or PK_ERR_INTERNAL (out of memory). */
+int pk_csr_from_csr(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *row_ptr, const pk_idx *col_idx)
+{
+  int rc = check_csr(n, nnz, row_ptr, col_idx);
+  if (rc != PK_OK) return rc;
+  pk_csr_free(a);
+  a->row_ptr = malloc((size_t)(n + 1) * sizeof *a->row_ptr);
+  a->col_idx = malloc((size_t)nnz * sizeof *a->col_idx);
+  a->val = calloc((size_t)nnz, sizeof *a->val);
+  if (!a->row_ptr || !a->col_idx || !a->val) {
+    pk_csr_free(a);
+    return pk_fail(PK_ERR_INTERNAL, "pk_solver_set_csr", "out of memory (nnz = %lld)",
+                   (long long)nnz);
+  }
+  for (pk_idx r = 0; r <= n; ++r) a->row_ptr[r] = row_ptr[r] - 1;
+  for (pk_idx q = 0; q < nnz; ++q) a->col_idx[q] = (int32_t)(col_idx[q] - 1);
+  a->n = n;
+  a->nnz = nnz;
+  a->nnz_coo = 0;
+  return PK_OK;
+}
+
 /* 1 when a and b have the same order and the same CSR structure, else 0.
  *   a, b (in) CSR matrices (either may be empty) */
 int pk_csr_same_pattern(const pk_csr *a, const pk_csr *b)
@@ -118,11 +178,17 @@ int pk_csr_same_pattern(const pk_csr *a, const pk_csr *b)
   return memcmp(a->col_idx, b->col_idx, (size_t)a->nnz * sizeof *a->col_idx) == 0;
 }
 
-/* Sum COO values into the CSR slots through the map: one pass, no sorting.
+/* Set the values: COO values summed into the CSR slots through the map (one pass, no sorting),
+ * or, for a pattern taken as CSR (no map), copied.
  *   a        (inout) CSR matrix whose pattern is built; val is overwritten
- *   coo_vals (in)    (nnz_coo) value of each triplet, in the COO order of the pattern */
+ *   coo_vals (in)    (nnz_coo) value of each triplet in the COO order of the pattern, or (nnz)
+ *                    value of each CSR entry */
 void pk_csr_sum_values(pk_csr *a, const double *coo_vals)
 {
+  if (a->coo_to_csr == NULL) {
+    memcpy(a->val, coo_vals, (size_t)a->nnz * sizeof *a->val);
+    return;
+  }
   memset(a->val, 0, (size_t)a->nnz * sizeof *a->val);
   for (int64_t k = 0; k < a->nnz_coo; ++k) a->val[a->coo_to_csr[k]] += coo_vals[k];
 }
@@ -138,6 +204,18 @@ void pk_csr_matvec(const pk_csr *a, const double *x, double *y)
     for (int64_t q = a->row_ptr[r]; q < a->row_ptr[r + 1]; ++q) sum += a->val[q] * x[a->col_idx[q]];
     y[r] = sum;
   }
+}
+
+/* Copy the matrix out as 1-based CSR.
+ *   a       (in)  CSR matrix with values
+ *   row_ptr (out) (n+1) first entry of each row, 1-based
+ *   col_idx (out) (nnz) column of each entry, 1-based
+ *   val     (out) (nnz) values */
+void pk_csr_copy_out(const pk_csr *a, pk_idx *row_ptr, pk_idx *col_idx, double *val)
+{
+  for (int64_t r = 0; r <= a->n; ++r) row_ptr[r] = (pk_idx)(a->row_ptr[r] + 1);
+  for (int64_t q = 0; q < a->nnz; ++q) col_idx[q] = (pk_idx)a->col_idx[q] + 1;
+  memcpy(val, a->val, (size_t)a->nnz * sizeof *val);
 }
 
 /* Release the arrays of a and leave it empty (safe on an empty matrix).

@@ -16,15 +16,16 @@
 #define INFOG(I) infog[(I) - 1]
 #define INFO(I)  info[(I) - 1]
 
-/* Assembled sparse matrix in CSR form (0-based) plus the map from the COO triplets it was built
- * from to its slots, so that new COO values are summed in one pass without sorting. */
+/* Assembled sparse matrix in CSR form (0-based) plus, when it was built from COO triplets, the
+ * map from the triplets to its slots, so that new COO values are summed in one pass without
+ * sorting (coo_to_csr is NULL and nnz_coo 0 for a pattern given as CSR). */
 typedef struct {
   int64_t  n;          /* order                                                         */
   int64_t  nnz_coo;    /* number of COO triplets given                                  */
   int64_t  nnz;        /* number of distinct entries (duplicates summed)                */
   int64_t *row_ptr;    /* (n+1) start of each row in col_idx / val                      */
   int32_t *col_idx;    /* (nnz) column of each entry, ascending within a row            */
-  int64_t *coo_to_csr; /* (nnz_coo) CSR slot of each COO triplet                        */
+  int64_t *coo_to_csr; /* (nnz_coo) CSR slot of each COO triplet, NULL for a CSR input  */
   double  *val;        /* (nnz) values                                                  */
 } pk_csr;
 
@@ -60,6 +61,9 @@ double pk_wall_time(void);
 /* ---- CSR (pk_csr.c) ---- */
 int  pk_csr_build_pattern(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *irow,
                           const pk_idx *jcol);
+int  pk_csr_from_csr(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *row_ptr,
+                     const pk_idx *col_idx);
+void pk_csr_copy_out(const pk_csr *a, pk_idx *row_ptr, pk_idx *col_idx, double *val);
 int  pk_csr_same_pattern(const pk_csr *a, const pk_csr *b);
 void pk_csr_sum_values(pk_csr *a, const double *coo_vals);
 void pk_csr_matvec(const pk_csr *a, const double *x, double *y);

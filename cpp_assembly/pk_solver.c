@@ -1,5 +1,5 @@
-/* pk_solver.c -- the public pk_solver_* functions of pakfsi_c.h: argument checks, the COO->CSR
- * pattern and values, analysis reuse while the pattern is unchanged, and dispatch to the MUMPS
+/* pk_solver.c -- the public pk_solver_* functions of pakfsi_c.h: argument checks, the pattern
+ * (from COO triplets or CSR) and values, analysis reuse while the pattern is unchanged, and dispatch to the MUMPS
  * (pk_solver_mumps.c) or UMFPACK (pk_solver_umfpack.c) driver. */
 #include <stdlib.h>
 #include <string.h>
@@ -48,27 +48,26 @@ static int check_handle(const pk_solver *h, const char *routine, int need_values
   return PK_OK;
 }
 
-/* Set the pattern from 1-based COO triplets; the analysis is kept when the CSR structure equals
- * the previous one. Arguments as in pakfsi_c.h. */
-int pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow,
-                          const pk_idx *jcol)
+/* Make `fresh` the handle's matrix; the analysis is kept when its CSR structure equals the
+ * previous one (same n, row pointers and column indices, compared in full), else marked stale.
+ *   h     (inout) handle
+ *   fresh (inout) newly built matrix, moved into h (left empty)
+ *   t0    (in)    wall time at the start of the caller, for stats.t_pattern */
+static int adopt_pattern(pk_solver *h, pk_csr *fresh, double t0)
 {
-  const char *me = "pk_solver_set_pattern";
-  if (h == NULL) return pk_fail(PK_ERR_INPUT, me, "solver handle is NULL");
-  double t0 = pk_wall_time();
-  pk_csr fresh;
-  memset(&fresh, 0, sizeof fresh);
-  int rc = pk_csr_build_pattern(&fresh, n, nnz, irow, jcol);
-  if (rc != PK_OK) return rc;
-  int same = pk_csr_same_pattern(&fresh, &h->a);
+  int rc = PK_OK;
+  int same = pk_csr_same_pattern(fresh, &h->a);
   pk_csr_free(&h->a);
-  h->a = fresh;
+  h->a = *fresh;
+  memset(fresh, 0, sizeof *fresh);
   h->values_set = 0;
   h->factor_valid = 0;
   if (!same) {
     h->analysis_valid = 0;
     if (h->kind == PK_SOLVER_MUMPS) rc = pk_mumps_host_pattern_changed(h);
     else pk_umfpack_pattern_changed(h);
+  } else {
+    h->stats.n_pattern_kept += 1;
   }
   h->stats.n = h->a.n;
   h->stats.nnz = h->a.nnz;
@@ -76,7 +75,47 @@ int pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow
   return rc;
 }
 
-/* Sum the COO values into the CSR matrix (one pass through the map). Arguments as in
+/* Set the pattern from 1-based COO triplets; the analysis is kept when the CSR structure equals
+ * the previous one. Arguments as in pakfsi_c.h. */
+int pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow,
+                          const pk_idx *jcol)
+{
+  if (h == NULL) return pk_fail(PK_ERR_INPUT, "pk_solver_set_pattern", "solver handle is NULL");
+  double t0 = pk_wall_time();
+  pk_csr fresh;
+  memset(&fresh, 0, sizeof fresh);
+  int rc = pk_csr_build_pattern(&fresh, n, nnz, irow, jcol);
+  if (rc != PK_OK) return rc;
+  return adopt_pattern(h, &fresh, t0);
+}
+
+/* Set the pattern from a 1-based CSR structure; the analysis is kept when it equals the
+ * previous one. Arguments as in pakfsi_c.h. */
+int pk_solver_set_csr(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *row_ptr,
+                      const pk_idx *col_idx)
+{
+  if (h == NULL) return pk_fail(PK_ERR_INPUT, "pk_solver_set_csr", "solver handle is NULL");
+  double t0 = pk_wall_time();
+  pk_csr fresh;
+  memset(&fresh, 0, sizeof fresh);
+  int rc = pk_csr_from_csr(&fresh, n, nnz, row_ptr, col_idx);
+  if (rc != PK_OK) return rc;
+  return adopt_pattern(h, &fresh, t0);
+}
+
+/* Copy the current matrix out as 1-based CSR. Arguments as in pakfsi_c.h. */
+int pk_solver_get_csr(const pk_solver *h, pk_idx *row_ptr, pk_idx *col_idx, double *val)
+{
+  const char *me = "pk_solver_get_csr";
+  int rc = check_handle(h, me, 1);
+  if (rc != PK_OK) return rc;
+  if (row_ptr == NULL || col_idx == NULL || val == NULL)
+    return pk_fail(PK_ERR_INPUT, me, "row_ptr, col_idx or val is NULL");
+  pk_csr_copy_out(&h->a, row_ptr, col_idx, val);
+  return PK_OK;
+}
+
+/* Set the values: COO values summed through the map, or CSR values copied. Arguments as in
  * pakfsi_c.h. */
 int pk_solver_set_values(pk_solver *h, const double *vals)
 {

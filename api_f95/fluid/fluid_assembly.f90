@@ -1,12 +1,15 @@
-!> Purpose: assembly of the fluid system on a quad mesh: the COO pattern of the free dofs (once
-!> per mesh), and per Newton iterate the element tangents (COO values) and the full nodal
-!> residual R(3, nnode), prescribed dofs included (their entries are the reactions).
+!> Purpose: assembly of the fluid system on a quad mesh: the sparsity pattern of the free dofs
+!> and each element entry's slot in it (once per mesh, block_pattern), and per Newton iterate
+!> the element tangents added in place and the full nodal residual R(3, nnode), prescribed dofs
+!> included (their entries are the reactions).
 module fluid_assembly
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, bc_traction, eq_navier_stokes, geom_axisymmetric
   use mesh_types, only: quad_mesh
   use fluid_dofs, only: dof_map, ndof_node, ramp_factor
   use pak_kernels, only: flu4q, flu2tr
+  use block_pattern, only: sparse_pattern, pattern_begin, pattern_add_block, pattern_begin_fill, &
+       pattern_end, pattern_block_slots
   implicit none
   private
   public :: fluid_system, build_fluid_pattern, assemble_fluid, kernel_options, boundary_normals
@@ -16,10 +19,9 @@ module fluid_assembly
 
   !> The assembled system of one mesh.
   type, public :: fluid_system
-     integer(ik) :: nnz = 0                      !< COO entries
-     integer(ik), allocatable :: irow(:), jcol(:) !< (nnz) 1-based equation numbers
-     integer(ik), allocatable :: slot(:,:)       !< (nee*nee, nelem) COO index of each element entry, 0 = skipped
-     real(dp), allocatable :: vals(:)            !< (nnz) tangent values
+     type(sparse_pattern) :: pat                 !< the pattern of the free dofs
+     integer(ik), allocatable :: slot(:,:)       !< (nee*nee, nelem) slot of each element entry, 0 = skipped
+     real(dp), allocatable :: vals(:)            !< (pat%nnz) tangent values
      real(dp), allocatable :: resid(:,:)         !< (3, nnode) residual (forces [N/m], continuity [m^2/s])
      real(dp), allocatable :: resid_abs(:,:)     !< (3, nnode) sums of |element contributions| (scale)
      real(dp), allocatable :: normal(:,:)        !< (2, nedge) outward unit normal of each boundary edge
@@ -27,39 +29,36 @@ module fluid_assembly
 
 contains
 
-  !> Build the COO pattern of the free-free couplings of every element.
-  subroutine build_fluid_pattern(q, d, sys)
+  !> Build the pattern of the free-free couplings of every element and the slots of their
+  !> entries; allocate values and residuals.
+  subroutine build_fluid_pattern(q, d, coo, sys)
     type(quad_mesh), intent(in)       :: q    !< the mesh
     type(dof_map), intent(in)         :: d    !< the numbering
-    type(fluid_system), intent(inout) :: sys  !< receives irow, jcol, slot, vals, resid
-    integer(ik) :: eq(nee), k
-    integer :: e, i, j
-    if (allocated(sys%slot)) deallocate (sys%slot, sys%irow, sys%jcol, sys%vals, sys%resid, sys%resid_abs)
-    allocate (sys%slot(nee * nee, q%nelem))
-    sys%nnz = 0
-    do e = 1, q%nelem
-       call element_equations(q, d, e, eq)
-       sys%nnz = sys%nnz + int(count(eq > 0), ik)**2
-    end do
-    allocate (sys%irow(sys%nnz), sys%jcol(sys%nnz), sys%vals(sys%nnz), sys%resid(ndof_node, q%nnode), &
+    logical, intent(in)               :: coo  !< the COO reference route (else direct CSR)
+    type(fluid_system), intent(inout) :: sys  !< receives pat, slot, vals, resid
+    integer(ik) :: eq(nee)
+    integer :: e
+    if (allocated(sys%slot)) deallocate (sys%slot, sys%vals, sys%resid, sys%resid_abs)
+    call pattern_begin(sys%pat, d%neq, coo)
+    call add_element_blocks()
+    call pattern_begin_fill(sys%pat)
+    call add_element_blocks()
+    call pattern_end(sys%pat)
+    allocate (sys%slot(nee * nee, q%nelem), sys%vals(sys%pat%nnz), sys%resid(ndof_node, q%nnode), &
          sys%resid_abs(ndof_node, q%nnode))
-    k = 0
     do e = 1, q%nelem
        call element_equations(q, d, e, eq)
-       do j = 1, nee
-          do i = 1, nee
-             if (eq(i) > 0 .and. eq(j) > 0) then
-                k = k + 1
-                sys%irow(k) = eq(i)
-                sys%jcol(k) = eq(j)
-                sys%slot(i + (j - 1) * nee, e) = k
-             else
-                sys%slot(i + (j - 1) * nee, e) = 0
-             end if
-          end do
-       end do
+       call pattern_block_slots(sys%pat, eq, eq, sys%slot(:, e))
     end do
     call boundary_normals(q, sys%normal)
+  contains
+    !> One pass of the pattern over the elements.
+    subroutine add_element_blocks()
+      do e = 1, q%nelem
+         call element_equations(q, d, e, eq)
+         call pattern_add_block(sys%pat, eq, eq)
+      end do
+    end subroutine add_element_blocks
   end subroutine build_fluid_pattern
 
   !> Equation numbers of element e's 12 dofs (node-major: vx, vy, p per node).
@@ -108,7 +107,7 @@ contains
     real(dp), intent(in)              :: dt        !< time step [s], 0 = steady
     real(dp), intent(in)              :: t         !< time at the end of the step [s]
     logical, intent(in)               :: steady    !< steady run (no ramps)
-    type(fluid_system), intent(inout) :: sys       !< receives vals and resid
+    type(fluid_system), intent(inout) :: sys       !< receives vals (in place) and resid
     integer, intent(out)              :: bad_elem  !< 0 ok, else an inverted element
     real(dp), intent(in), optional    :: bforce(:,:) !< (2, nnode) body force per volume [N/m^3]
     real(dp), intent(in), optional    :: wmesh(:,:)  !< (2, nnode) mesh velocity [m/s]

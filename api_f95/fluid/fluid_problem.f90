@@ -45,7 +45,7 @@ contains
     f%m = m
     f%q = q
     call number_fluid_equations(m, f%q, f%d)
-    call build_fluid_pattern(f%q, f%d, f%sys)
+    call build_fluid_pattern(f%q, f%d, m%solver%coo_route, f%sys)
     allocate (f%u(ndof_node, q%nnode), f%uold(ndof_node, q%nnode))
     f%u = 0.0_dp
     f%uold = 0.0_dp

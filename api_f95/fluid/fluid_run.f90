@@ -54,7 +54,7 @@ contains
     call build_bucket_grid(q, grid)
     times%numbering = times%numbering + wall_time() - t0
     call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
+    call solver_set_pattern(solver, f%sys%pat)
     write (line, '(a,i0,a,i0,a,i0,a)') 'pakfsi: mesh ', q%nnode, ' nodes, ', q%nelem, &
          ' quads, ', f%d%neq, ' equations'
     call info_message(trim(line))

@@ -7,7 +7,10 @@ module fsi_problem
   use solid_problem, only: solid_state
   use linear_solver, only: sparse_solver, solver_factorize
   use newton_solver, only: nonlinear_system
-  use interface_pressure, only: interface_edges, interface_edge_pattern, add_interface_pressure
+  use interface_pressure, only: interface_edges, interface_edge_blocks, interface_edge_slots, &
+       add_interface_pressure
+  use block_pattern, only: sparse_pattern, pattern_begin, pattern_add_pattern, pattern_begin_fill, &
+       pattern_end, pattern_pattern_slots
   implicit none
   private
   public :: fsi_combine_pattern
@@ -17,8 +20,10 @@ module fsi_problem
      type(fluid_state) :: f
      type(solid_state) :: s
      integer(ik) :: neq = 0
-     integer(ik), allocatable :: irow(:), jcol(:)   !< fluid, solid, then interface-edge entries
-     real(dp), allocatable :: vals(:)
+     type(sparse_pattern) :: pat                    !< fluid, solid and interface-edge entries together
+     integer(ik), allocatable :: fluid_slot(:)      !< (f%sys%pat%nnz) slot of each fluid entry in pat
+     integer(ik), allocatable :: solid_slot(:)      !< (s%pat%nnz) slot of each solid entry in pat
+     real(dp), allocatable :: vals(:)               !< (pat%nnz) coupled tangent values
      type(interface_edges) :: edges                 !< pressure follower correction (interface_pressure)
    contains
      procedure :: equation_count => fsi_equation_count
@@ -32,18 +37,30 @@ module fsi_problem
 
 contains
 
-  !> Concatenate the fluid, solid and interface-edge COO patterns (after both domains are
-  !> numbered and c%edges is bound).
+  !> The coupled pattern: the fluid's and the solids' patterns and the interface edges' blocks
+  !> merged (after both domains are numbered and c%edges is bound), with the slot of every
+  !> fluid, solid and edge entry in it. The COO route (the fluid's) keeps them apart, in that
+  !> order.
   subroutine fsi_combine_pattern(c)
     type(fsi_state), intent(inout) :: c  !< the coupled system
-    integer(ik), allocatable :: irow_e(:), jcol_e(:)
     c%neq = c%s%neq
-    if (allocated(c%irow)) deallocate (c%irow, c%jcol, c%vals)
-    call interface_edge_pattern(c%edges, size(c%f%sys%irow, kind=ik) + size(c%s%irow, kind=ik), &
-         irow_e, jcol_e)
-    c%irow = [c%f%sys%irow, c%s%irow, irow_e]
-    c%jcol = [c%f%sys%jcol, c%s%jcol, jcol_e]
-    allocate (c%vals(size(c%irow)))
+    if (allocated(c%vals)) deallocate (c%vals, c%fluid_slot, c%solid_slot)
+    call pattern_begin(c%pat, c%neq, c%f%sys%pat%coo)
+    call add_parts()
+    call pattern_begin_fill(c%pat)
+    call add_parts()
+    call pattern_end(c%pat)
+    allocate (c%fluid_slot(c%f%sys%pat%nnz), c%solid_slot(c%s%pat%nnz), c%vals(c%pat%nnz))
+    call pattern_pattern_slots(c%pat, c%f%sys%pat, c%fluid_slot)
+    call pattern_pattern_slots(c%pat, c%s%pat, c%solid_slot)
+    call interface_edge_slots(c%edges, c%pat)
+  contains
+    !> One pass of the coupled pattern: fluid, solids, interface edges.
+    subroutine add_parts()
+      call pattern_add_pattern(c%pat, c%f%sys%pat)
+      call pattern_add_pattern(c%pat, c%s%pat)
+      call interface_edge_blocks(c%edges, c%pat)
+    end subroutine add_parts
   end subroutine fsi_combine_pattern
 
   !> Number of equations (fluid + solid).
@@ -63,15 +80,27 @@ contains
     nf = self%f%d%neq
     allocate (rs(self%neq))
     r = 0.0_dp
+    self%vals = 0.0_dp
     call self%f%assemble(r(1:nf), bad)
     if (len_trim(bad) > 0) return
     call self%s%assemble(rs, bad)
     if (len_trim(bad) > 0) return
     r = r + rs
-    self%vals(1:size(self%f%sys%vals)) = self%f%sys%vals
-    self%vals(size(self%f%sys%vals) + 1:size(self%f%sys%vals) + size(self%s%vals)) = self%s%vals
+    call add_part_values(self%f%sys%vals, self%fluid_slot, self%vals)
+    call add_part_values(self%s%vals, self%solid_slot, self%vals)
     call add_interface_pressure(self%edges, self%s, self%f%u(3, :), r, self%vals)
   end subroutine fsi_assemble
+
+  !> Add one domain's tangent values into the coupled ones, entry k into slot(k).
+  pure subroutine add_part_values(part, slot, vals)
+    real(dp), intent(in)    :: part(:)  !< the domain's values
+    integer(ik), intent(in) :: slot(:)  !< (size(part)) their slots in the coupled pattern
+    real(dp), intent(inout) :: vals(:)  !< coupled values
+    integer(ik) :: k
+    do k = 1, size(part, kind=ik)
+       vals(slot(k)) = vals(slot(k)) + part(k)
+    end do
+  end subroutine add_part_values
 
   !> Factorise the combined tangent.
   subroutine fsi_factorize(self, solver, context)

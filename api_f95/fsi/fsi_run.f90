@@ -33,7 +33,7 @@ module fsi_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
-       end_output_step, write_fluid_fields, add_timing_block, begin_run_summary, &
+       end_output_step, write_fluid_fields, add_timing_block, add_solver_counts, begin_run_summary, &
        start_run_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
@@ -140,7 +140,7 @@ contains
        m_walls = m
        m_walls%parts(map%part)%bc = bc_noslip
        call solver_open(solver_s, m%solver%kind)
-       call solver_set_pattern(solver_s, c%s%neq, c%s%irow, c%s%jcol)
+       call solver_set_pattern(solver_s, c%s%pat)
     end if
     dt = m%time%dt
     total_iter = 0
@@ -171,7 +171,7 @@ contains
                m%fluid%geometry == geom_axisymmetric, c%edges)
           call fsi_combine_pattern(c)
           times%numbering = times%numbering + wall_time() - t0
-          call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
+          call solver_set_pattern(solver, c%pat)
           call newton_solve(c, solver, m%newton, trim(line), times, rep, failure)
           if (len_trim(failure) == 0) failure = excess_solid_motion(m, c)
           if (len_trim(failure) == 0) exit
@@ -589,7 +589,7 @@ contains
     call start_fluid_step(m_walls, c, q, t, dt)
     call set_interface_velocity(c, map)
     times%numbering = times%numbering + wall_time() - t0
-    call solver_set_pattern(solver, c%f%d%neq, c%f%sys%irow, c%f%sys%jcol)
+    call solver_set_pattern(solver, c%f%sys%pat)
     call newton_solve(c%f, solver, m%newton, context//' (fluid)', times, rep)
     do b = 1, size(c%s%bodies)
        c%s%bodies(b)%f_ext = 0.0_dp
@@ -940,6 +940,9 @@ contains
     do k = 1, size(m%forces)
        call json_add(doc, trim(m%forces(k)%name), fforce(:, k), stat, msg); call check()
     end do
+    call json_end_object(doc, stat, msg); call check()
+    call json_begin_object(doc, 'solver', stat, msg); call check()
+    call add_solver_counts(doc, st)
     call json_end_object(doc, stat, msg); call check()
     call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()

@@ -18,19 +18,20 @@ module interface_pressure
   use pakfsi_kinds, only: dp, ik
   use mesh_types, only: quad_mesh
   use solid_problem, only: solid_state
+  use block_pattern, only: sparse_pattern, pattern_add_block, pattern_block_slots
   use solid_meshes, only: contour_closed
   use fluid_dofs, only: dof_map
   use fsi_interface, only: interface_map
   implicit none
   private
-  public :: edge_pressure_load, bind_interface_edges, interface_edge_pattern, &
+  public :: edge_pressure_load, bind_interface_edges, interface_edge_blocks, interface_edge_slots, &
        add_interface_pressure, interface_pressure_force
 
   integer, parameter :: nrow = 4              !< velocity rows of an edge (2 nodes x 2 comps)
   integer, parameter :: ncol = 6              !< columns: 4 velocities, 2 pressures
   integer, parameter :: nentry = nrow * ncol  !< tangent entries of an edge
 
-  !> The solid contour edges on the fluid interface of one step and their COO slots.
+  !> The solid contour edges on the fluid interface of one step and their slots.
   type, public :: interface_edges
      logical :: active = .false.                !< .false.: no correction (frozen geometry)
      logical :: axisymmetric = .false.          !< weight r = y
@@ -40,7 +41,7 @@ module interface_pressure
      integer, allocatable :: fluid_node(:,:)    !< (2, nedge) their fluid nodes
      real(dp), allocatable :: x_start(:,:,:)    !< (2, 2, nedge) fluid-mesh positions [m]
      integer(ik), allocatable :: eq(:,:)        !< (ncol, nedge) equations: vx,vy a, vx,vy b, p a, p b
-     integer(ik), allocatable :: slot(:,:)      !< (nentry, nedge) index in the appended COO, 0 = none
+     integer(ik), allocatable :: slot(:,:)      !< (nentry, nedge) slot in the coupled pattern, 0 = none
   end type interface_edges
 
 contains
@@ -148,40 +149,29 @@ contains
     edges%nedge = ne
   end subroutine bind_interface_edges
 
-  !> COO pattern of the edges' tangent entries (free rows and columns), appended after `offset`
-  !> existing entries; edges%slot records where each entry went.
-  subroutine interface_edge_pattern(edges, offset, irow, jcol)
-    type(interface_edges), intent(inout)  :: edges       !< slot set
-    integer(ik), intent(in)               :: offset      !< entries before these
-    integer(ik), allocatable, intent(out) :: irow(:), jcol(:)  !< the new entries
-    integer :: e, i, j
-    integer(ik) :: k
-    allocate (edges%slot(nentry, edges%nedge))
-    allocate (irow(count_entries(edges)), jcol(count_entries(edges)))
-    k = 0
-    do e = 1, edges%nedge
-       do j = 1, ncol
-          do i = 1, nrow
-             edges%slot(i + (j - 1) * nrow, e) = 0
-             if (edges%eq(i, e) <= 0 .or. edges%eq(j, e) <= 0) cycle
-             k = k + 1
-             irow(k) = edges%eq(i, e)
-             jcol(k) = edges%eq(j, e)
-             edges%slot(i + (j - 1) * nrow, e) = offset + k
-          end do
-       end do
-    end do
-  end subroutine interface_edge_pattern
-
-  !> Number of free tangent entries of the edges.
-  pure integer function count_entries(edges) result(n)
-    type(interface_edges), intent(in) :: edges  !< the edges
+  !> Count or store the edges' tangent blocks (free rows and columns) in pattern p (a pass of
+  !> block_pattern's build).
+  subroutine interface_edge_blocks(edges, p)
+    type(interface_edges), intent(in)   :: edges  !< the bound edges
+    type(sparse_pattern), intent(inout) :: p      !< the coupled pattern being built
     integer :: e
-    n = 0
     do e = 1, edges%nedge
-       n = n + count(edges%eq(1:nrow, e) > 0) * count(edges%eq(:, e) > 0)
+       call pattern_add_block(p, edges%eq(1:nrow, e), edges%eq(:, e))
     end do
-  end function count_entries
+  end subroutine interface_edge_blocks
+
+  !> edges%slot: where each tangent entry of the edges sits in the built pattern p (the edges'
+  !> blocks asked for in the order interface_edge_blocks added them).
+  subroutine interface_edge_slots(edges, p)
+    type(interface_edges), intent(inout) :: edges  !< slot set
+    type(sparse_pattern), intent(inout)  :: p      !< the built coupled pattern
+    integer :: e
+    if (allocated(edges%slot)) deallocate (edges%slot)
+    allocate (edges%slot(nentry, edges%nedge))
+    do e = 1, edges%nedge
+       call pattern_block_slots(p, edges%eq(1:nrow, e), edges%eq(:, e), edges%slot(:, e))
+    end do
+  end subroutine interface_edge_slots
 
   !> Add -[f(x_now, p) - f(x_start, p)] of every edge to the residual r and its tangent to vals
   !> (velocity columns: dt df/dx, since x = x0 + u_t + dt v).
@@ -190,7 +180,7 @@ contains
     type(solid_state), intent(in)     :: s            !< the solids at the iterate (u, dt)
     real(dp), intent(in)              :: pressure(:)  !< (nnode) fluid nodal pressures [Pa]
     real(dp), intent(inout)           :: r(:)         !< coupled residual
-    real(dp), intent(inout)           :: vals(:)      !< coupled COO values (entries set here)
+    real(dp), intent(inout)           :: vals(:)      !< coupled tangent values (entries added here)
     real(dp) :: resid(nrow), tangent(nrow, ncol)
     integer :: e, i, j
     do e = 1, edges%nedge
@@ -201,7 +191,8 @@ contains
        do j = 1, ncol
           do i = 1, nrow
              if (edges%slot(i + (j - 1) * nrow, e) > 0) &
-                  vals(edges%slot(i + (j - 1) * nrow, e)) = tangent(i, j)
+                  vals(edges%slot(i + (j - 1) * nrow, e)) = &
+                  vals(edges%slot(i + (j - 1) * nrow, e)) + tangent(i, j)
           end do
        end do
     end do

@@ -168,6 +168,9 @@ module model_types
 
   type, public :: solver_spec
      integer :: kind = solver_mumps
+     !> Test hook (no deck card): assemble by the COO reference route, one slot per element
+     !> entry summed by the C layer, instead of the direct CSR (block_pattern).
+     logical :: coo_route = .false.
   end type solver_spec
 
   !> Solid-solid and solid-wall interaction by elastic supports (*CONTACT): a contour node within

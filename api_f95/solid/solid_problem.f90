@@ -16,6 +16,8 @@ module solid_problem
   use pak_kernels, only: sol4qr, flu2tr, edg2pr
   use fluid_dofs, only: ramp_factor
   use linear_solver, only: sparse_solver, solver_factorize
+  use block_pattern, only: sparse_pattern, pattern_begin, pattern_add_block, pattern_begin_fill, &
+       pattern_end, pattern_block_slots
   use newton_solver, only: nonlinear_system
   use error_handling, only: fatal_error, exit_bad_input
   use ssi_supports, only: ssi_support
@@ -32,7 +34,7 @@ module solid_problem
   integer, parameter :: nen = 4, ndim = 2
   integer, parameter :: nsd = 6   !< dofs of a support: node P, segment ends A and B (x, y each)
 
-  !> One body: mesh, numbering, state and its COO slots.
+  !> One body: mesh, numbering, state and its element entries' slots.
   type, public :: solid_body
      integer :: spec = 0                    !< index into model%solids
      type(solid_mesh) :: mesh
@@ -57,7 +59,7 @@ module solid_problem
                                                   !< FSI: the fluid's), constant over the step [N/m or N/rad]
      integer(ik), allocatable :: id(:,:)          !< (2, nnode) equation ids, 0 = prescribed
      integer(ik), allocatable :: pid(:)           !< (nelem) pressure equation ids, 0 = none
-     integer(ik), allocatable :: slot(:,:)        !< (nee*nee, nelem) COO slots, 0 = skipped
+     integer(ik), allocatable :: slot(:,:)        !< (nee*nee, nelem) slots in the pattern, 0 = skipped
      integer, allocatable :: edge_elem(:)         !< (nedge) element owning each boundary edge
      integer, allocatable :: edge_local(:,:)      !< (2, nedge) local node numbers of its ends there
   end type solid_body
@@ -72,16 +74,15 @@ module solid_problem
      type(model) :: m
      type(solid_body), allocatable :: bodies(:)
      integer(ik) :: neq = 0
-     integer(ik) :: nnz = 0
-     integer(ik), allocatable :: irow(:), jcol(:)
-     real(dp), allocatable :: vals(:)
+     type(sparse_pattern) :: pat             !< the pattern of the free dofs
+     real(dp), allocatable :: vals(:)        !< (pat%nnz) tangent values
      real(dp), allocatable :: rfree(:)       !< (neq) last assembled free residual
      integer :: mode = mode_static
      real(dp) :: dt = 0.0_dp                 !< time step [s]
      real(dp) :: t = 0.0_dp                  !< time at the end of the step [s]
      real(dp) :: load_factor = 1.0_dp        !< static load factor [-]
      type(contact_set) :: contact            !< elastic supports (*CONTACT), searched per step
-     integer(ik), allocatable :: sup_slot(:,:)  !< (36, nsup) COO slots of the supports, 0 = skipped
+     integer(ik), allocatable :: sup_slot(:,:)  !< (36, nsup) slots of the supports, 0 = skipped
    contains
      procedure :: equation_count => solid_equation_count
      procedure :: assemble => solid_assemble
@@ -178,7 +179,7 @@ contains
     call rebuild_pattern(s)
   end subroutine solid_replace_body
 
-  !> The COO pattern and the free residual built anew for the current numbering.
+  !> The pattern and the free residual built anew for the current numbering.
   subroutine rebuild_pattern(s)
     type(solid_state), intent(inout) :: s  !< the solid system (numbered)
     call release_pattern(s)
@@ -187,11 +188,11 @@ contains
     allocate (s%rfree(s%neq))
   end subroutine rebuild_pattern
 
-  !> Free the COO pattern and the bodies' slots (before it is built anew).
+  !> Free the values and the bodies' slots (before the pattern is built anew).
   subroutine release_pattern(s)
     type(solid_state), intent(inout) :: s  !< the solid system
     integer :: b
-    if (allocated(s%irow)) deallocate (s%irow, s%jcol, s%vals)
+    if (allocated(s%vals)) deallocate (s%vals)
     do b = 1, size(s%bodies)
        if (allocated(s%bodies(b)%slot)) deallocate (s%bodies(b)%slot)
     end do
@@ -345,79 +346,49 @@ contains
     end if
   end subroutine fixed_dofs
 
-  !> COO pattern of the free-free couplings of every element of every body.
+  !> Pattern of the free-free couplings of every element of every body and of every support,
+  !> the slots of their entries, and the values (direct CSR, or the COO reference route when
+  !> the model asks for it).
   subroutine build_solid_pattern(s)
-    type(solid_state), intent(inout) :: s  !< the solid system
-    integer(ik), allocatable :: eq(:)
-    integer(ik) :: k
-    integer :: b, e, i, nee
-    s%nnz = 0
-    do b = 1, size(s%bodies)
-       nee = s%bodies(b)%nee
-       allocate (eq(nee))
-       do e = 1, s%bodies(b)%mesh%nelem
-          call element_equations(s%bodies(b), e, eq)
-          s%nnz = s%nnz + int(count(eq > 0), ik)**2
-       end do
-       deallocate (eq)
-    end do
-    allocate (eq(nsd))
-    do i = 1, s%contact%sup%n
-       call support_equations(s, i, eq)
-       s%nnz = s%nnz + int(count(eq > 0), ik)**2
-    end do
-    deallocate (eq)
-    allocate (s%irow(s%nnz), s%jcol(s%nnz), s%vals(s%nnz))
-    k = 0
+    type(solid_state), intent(inout) :: s  !< the solid system (numbered)
+    integer(ik) :: eq(nsd + 3)
+    integer :: b, e, n
+    call pattern_begin(s%pat, s%neq, s%m%solver%coo_route)
+    call add_blocks()
+    call pattern_begin_fill(s%pat)
+    call add_blocks()
+    call pattern_end(s%pat)
+    allocate (s%vals(s%pat%nnz))
     do b = 1, size(s%bodies)
        associate (body => s%bodies(b))
-         nee = body%nee
-         allocate (eq(nee), body%slot(nee * nee, body%mesh%nelem))
+         allocate (body%slot(body%nee * body%nee, body%mesh%nelem))
          do e = 1, body%mesh%nelem
-            call element_equations(body, e, eq)
-            call append_block(eq, k, s%irow, s%jcol, body%slot(:, e))
+            call element_equations(body, e, eq(1:body%nee))
+            call pattern_block_slots(s%pat, eq(1:body%nee), eq(1:body%nee), body%slot(:, e))
          end do
-         deallocate (eq)
        end associate
     end do
-    call add_support_pattern(s, k)
-  end subroutine build_solid_pattern
-
-  !> Append the couplings of every support (node P and the segment ends) to the COO pattern.
-  subroutine add_support_pattern(s, k)
-    type(solid_state), intent(inout) :: s  !< the solid system (irow, jcol allocated)
-    integer(ik), intent(inout)       :: k  !< entries filled so far
-    integer(ik) :: eq(nsd)
-    integer :: n
     if (allocated(s%sup_slot)) deallocate (s%sup_slot)
     allocate (s%sup_slot(nsd * nsd, s%contact%sup%n))
     do n = 1, s%contact%sup%n
-       call support_equations(s, n, eq)
-       call append_block(eq, k, s%irow, s%jcol, s%sup_slot(:, n))
+       call support_equations(s, n, eq(1:nsd))
+       call pattern_block_slots(s%pat, eq(1:nsd), eq(1:nsd), s%sup_slot(:, n))
     end do
-  end subroutine add_support_pattern
-
-  !> Append the couplings of the free dofs eq of one block (element or support) to the COO
-  !> pattern; slot(i + (j-1) n) is the entry of (eq(i), eq(j)), 0 where one of them is fixed.
-  pure subroutine append_block(eq, k, irow, jcol, slot)
-    integer(ik), intent(in)    :: eq(:)    !< (n) equation numbers, 0 = prescribed
-    integer(ik), intent(inout) :: k        !< entries filled so far
-    integer(ik), intent(inout) :: irow(:), jcol(:)  !< the COO pattern
-    integer(ik), intent(out)   :: slot(:)  !< (n*n) entries of the block
-    integer :: i, j, n
-    n = size(eq)
-    do j = 1, n
-       do i = 1, n
-          slot(i + (j - 1) * n) = 0
-          if (eq(i) > 0 .and. eq(j) > 0) then
-             k = k + 1
-             irow(k) = eq(i)
-             jcol(k) = eq(j)
-             slot(i + (j - 1) * n) = k
-          end if
-       end do
-    end do
-  end subroutine append_block
+  contains
+    !> One pass of the pattern over the elements, then the supports.
+    subroutine add_blocks()
+      do b = 1, size(s%bodies)
+         do e = 1, s%bodies(b)%mesh%nelem
+            call element_equations(s%bodies(b), e, eq(1:s%bodies(b)%nee))
+            call pattern_add_block(s%pat, eq(1:s%bodies(b)%nee), eq(1:s%bodies(b)%nee))
+         end do
+      end do
+      do n = 1, s%contact%sup%n
+         call support_equations(s, n, eq(1:nsd))
+         call pattern_add_block(s%pat, eq(1:nsd), eq(1:nsd))
+      end do
+    end subroutine add_blocks
+  end subroutine build_solid_pattern
 
   !> Node j of a support: 1 the node P, 2 and 3 the segment ends A and B (scene ids).
   pure integer function support_node(r, j) result(g)

@@ -11,7 +11,7 @@ module solid_run
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, append_history, close_outputs, col_len, ordering_name, &
-       begin_output_step, end_output_step, add_timing_block, begin_run_summary, &
+       begin_output_step, end_output_step, add_timing_block, add_solver_counts, begin_run_summary, &
        start_run_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
@@ -54,7 +54,7 @@ contains
     if (mode == mode_static) call warn_unsupported_bodies(m)
     call solid_setup(s, m, mode)
     call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, s%neq, s%irow, s%jcol)
+    call solver_set_pattern(solver, s%pat)
     call track_nodes(m, s, tracks)
     allocate (vol0(size(s%bodies)))
     do b = 1, size(s%bodies)
@@ -89,7 +89,7 @@ contains
        lam = 1.0_dp
        if (mode == mode_static) lam = real(step + 1, dp) / nsteps
        call solid_prepare_step(s, t + dt_try, dt_try, lam)
-       if (solid_refresh_contacts(s)) call solver_set_pattern(solver, s%neq, s%irow, s%jcol)
+       if (solid_refresh_contacts(s)) call solver_set_pattern(solver, s%pat)
        write (line, '(a,i0,a,es12.5,a,f6.3,a)') 'step ', step + 1, ' (t = ', t + dt_try, &
             ' s, load ', lam, ')'
        call newton_solve(s, solver, m%newton, trim(line), times, rep, failure)
@@ -234,7 +234,7 @@ contains
     call json_begin_object(doc, 'solver', stat, msg); call check()
     call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
     call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
-    call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
+    call add_solver_counts(doc, st)
     call json_end_object(doc, stat, msg); call check()
     call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()

@@ -1,13 +1,15 @@
 !> Purpose: the one place where Fortran meets C. Every function of cpp_assembly/pakfsi_c.h is
 !> declared here once with bind(C) and iso_c_binding kinds; the integer width of equation
 !> numbers and nonzero counts is `ik` from pakfsi_kinds (the same PK_INDEX_BITS switch sizes
-!> pk_idx in C). Indices passed to pk_solver_set_pattern are 1-based; C converts them once.
+!> pk_idx in C). Indices passed to pk_solver_set_pattern / pk_solver_set_csr are 1-based; C
+!> converts them once.
 !>
 !> Typical use (rank 0 runs the program, ranks > 0 serve MUMPS):
 !>   rc = pk_parallel_init(rank, nprocs)
 !>   if (rank > 0) then; rc = pk_worker_loop(); call pk_parallel_finalize(); return; end if
 !>   rc = pk_solver_new(PK_SOLVER_MUMPS, 0_c_int32_t, h)
-!>   rc = pk_solver_set_pattern(h, n, nnz, irow, jcol)     ! once per mesh
+!>   rc = pk_solver_set_csr(h, n, nnz, row_ptr, col)       ! once per mesh (or COO triplets:
+!>                                                         !  pk_solver_set_pattern)
 !>   rc = pk_solver_set_values(h, vals)                    ! every Newton iteration
 !>   rc = pk_solver_factorize(h); rc = pk_solver_solve(h, rhs_x)
 !>   if (rc /= PK_OK) call fatal_error('newton', pk_error_text(), rc)
@@ -25,8 +27,9 @@ module c_bridge
   public :: PK_OK, PK_ERR_INTERNAL, PK_ERR_INPUT, PK_ERR_NUMERICAL
   public :: pk_solver_stats_t
   public :: pk_parallel_init, pk_parallel_finalize, pk_abort, pk_worker_loop
-  public :: pk_solver_new, pk_solver_set_pattern, pk_solver_set_values, pk_solver_factorize
-  public :: pk_solver_solve, pk_solver_matvec, pk_solver_get_stats, pk_solver_free
+  public :: pk_solver_new, pk_solver_set_pattern, pk_solver_set_csr, pk_solver_set_values
+  public :: pk_solver_factorize, pk_solver_solve, pk_solver_matvec, pk_solver_get_stats
+  public :: pk_solver_get_csr, pk_solver_free
   public :: pk_solver_set_workspace_percent, pk_solver_workspace_percent, pk_solver_stats_size
   public :: pk_last_error, pk_peak_memory
   public :: pk_error_text
@@ -63,6 +66,7 @@ module c_bridge
     integer(c_int32_t) :: n_analysis  !< number of analyses
     integer(c_int32_t) :: n_factor    !< number of factorisations
     integer(c_int32_t) :: n_solve     !< number of solves
+    integer(c_int32_t) :: n_pattern_kept !< patterns set equal to the previous one (analysis kept)
     integer(c_int32_t) :: ordering    !< PK_ORDER_* actually used
     integer(c_int64_t) :: n           !< order of the matrix
     integer(c_int64_t) :: nnz         !< nonzeros of the CSR matrix (duplicates summed)
@@ -117,11 +121,23 @@ module c_bridge
       integer(c_int) :: rc
     end function pk_solver_set_pattern
 
-    !> Set the matrix values, in the COO order of pk_solver_set_pattern.
+    !> Set the sparsity pattern as CSR (1-based, sorted unique columns per row).
+    function pk_solver_set_csr(h, n, nnz, row_ptr, col) bind(C, name='pk_solver_set_csr') &
+        result(rc)
+      import :: c_int, c_ptr, ik
+      type(c_ptr), value, intent(in)   :: h          !< solver handle
+      integer(ik), value, intent(in)   :: n          !< order of the matrix (equations)
+      integer(ik), value, intent(in)   :: nnz        !< number of entries
+      integer(ik), intent(in)          :: row_ptr(*) !< (n+1) first entry of each row, 1-based
+      integer(ik), intent(in)          :: col(*)     !< (nnz) column of each entry, 1..n
+      integer(c_int) :: rc
+    end function pk_solver_set_csr
+
+    !> Set the matrix values, in the order of the pattern (COO triplets or CSR entries).
     function pk_solver_set_values(h, vals) bind(C, name='pk_solver_set_values') result(rc)
       import :: c_int, c_ptr, c_double
       type(c_ptr), value, intent(in) :: h       !< solver handle
-      real(c_double), intent(in)     :: vals(*) !< (nnz) value of each triplet (units of A)
+      real(c_double), intent(in)     :: vals(*) !< (nnz) value of each triplet or entry (units of A)
       integer(c_int) :: rc
     end function pk_solver_set_values
 
@@ -156,6 +172,16 @@ module c_bridge
       type(pk_solver_stats_t), intent(out) :: s !< timings and sizes
       integer(c_int) :: rc
     end function pk_solver_get_stats
+
+    !> Copy the current matrix out as 1-based CSR (duplicates summed).
+    function pk_solver_get_csr(h, row_ptr, col, val) bind(C, name='pk_solver_get_csr') result(rc)
+      import :: c_int, c_ptr, c_double, ik
+      type(c_ptr), value, intent(in) :: h          !< solver handle
+      integer(ik), intent(out)       :: row_ptr(*) !< (n+1) first entry of each row, 1-based
+      integer(ik), intent(out)       :: col(*)     !< (nnz) column of each entry, 1-based
+      real(c_double), intent(out)    :: val(*)     !< (nnz) values (units of A)
+      integer(c_int) :: rc
+    end function pk_solver_get_csr
 
     !> Release the handle (and its MUMPS instances on every rank).
     subroutine pk_solver_free(h) bind(C, name='pk_solver_free')

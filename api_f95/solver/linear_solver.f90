@@ -1,17 +1,24 @@
-!> Purpose: the solver handle as the Fortran side uses it: create, set the pattern once per mesh,
-!> factorise and solve, with every return code checked (a failure is fatal and names the call).
+!> Purpose: the solver handle as the Fortran side uses it: create, set the pattern once per mesh
+!> (a block_pattern, direct CSR or the COO reference route; or COO triplets), factorise and
+!> solve, with every return code checked (a failure is fatal and names the call).
 module linear_solver
   use, intrinsic :: iso_c_binding, only: c_ptr, c_int32_t, c_associated, c_null_ptr
   use pakfsi_kinds, only: dp, ik
   use model_types, only: solver_mumps, solver_umfpack
+  use block_pattern, only: sparse_pattern
   use c_bridge, only: PK_SOLVER_MUMPS, PK_SOLVER_UMFPACK, PK_OK, PK_ERR_NUMERICAL, &
-       pk_solver_stats_t, pk_solver_new, pk_solver_set_pattern, pk_solver_set_values, &
+       pk_solver_stats_t, pk_solver_new, pk_solver_set_pattern, pk_solver_set_csr, pk_solver_set_values, &
        pk_solver_factorize, pk_solver_solve, pk_solver_get_stats, pk_solver_free, pk_error_text
   use error_handling, only: fatal_error, exit_internal, exit_numerical
   implicit none
   private
   public :: sparse_solver, solver_open, solver_set_pattern, solver_factorize, solver_solve, &
        solver_stats, solver_close
+
+  !> The pattern of the system: a block_pattern (CSR or COO route), or bare COO triplets.
+  interface solver_set_pattern
+     module procedure solver_set_block_pattern, solver_set_coo_pattern
+  end interface solver_set_pattern
 
   type, public :: sparse_solver
      type(c_ptr) :: h = c_null_ptr
@@ -32,20 +39,34 @@ contains
     call check(pk_solver_new(ckind, 0_c_int32_t, s%h), 'pk_solver_new')
   end subroutine solver_open
 
+  !> Hand a built block pattern to the solver: CSR as it is, the COO route as triplets. The
+  !> analysis is kept when the resulting CSR structure equals the previous one (the C layer
+  !> compares n, row pointers and columns in full).
+  subroutine solver_set_block_pattern(s, p)
+    type(sparse_solver), intent(inout) :: s  !< the handle
+    type(sparse_pattern), intent(in)   :: p  !< the built pattern
+    if (p%coo) then
+       call solver_set_coo_pattern(s, p%n, p%row, p%col)
+    else
+       s%n = p%n
+       call check(pk_solver_set_csr(s%h, p%n, p%nnz, p%row_ptr, p%col), 'pk_solver_set_csr')
+    end if
+  end subroutine solver_set_block_pattern
+
   !> Hand the COO pattern (1-based, duplicates summed) of an n x n system to the solver.
-  subroutine solver_set_pattern(s, n, irow, jcol)
+  subroutine solver_set_coo_pattern(s, n, irow, jcol)
     type(sparse_solver), intent(inout) :: s        !< the handle
     integer(ik), intent(in)            :: n        !< number of equations
     integer(ik), intent(in)            :: irow(:)  !< rows of the COO entries
     integer(ik), intent(in)            :: jcol(:)  !< columns of the COO entries
     s%n = n
     call check(pk_solver_set_pattern(s%h, n, int(size(irow), ik), irow, jcol), 'pk_solver_set_pattern')
-  end subroutine solver_set_pattern
+  end subroutine solver_set_coo_pattern
 
-  !> Set the values (COO order) and factorise; analysis is redone only if the pattern changed.
+  !> Set the values (in the order of the pattern) and factorise; analysis is redone only if the pattern changed.
   subroutine solver_factorize(s, vals, context)
     type(sparse_solver), intent(inout) :: s        !< the handle
-    real(dp), intent(in)               :: vals(:)  !< COO values
+    real(dp), intent(in)               :: vals(:)  !< values, one per slot of the pattern
     character(len=*), intent(in)       :: context  !< where in the run, for messages
     call check(pk_solver_set_values(s%h, vals), 'pk_solver_set_values', context)
     call check(pk_solver_factorize(s%h), 'pk_solver_factorize', context)

@@ -99,7 +99,7 @@ contains
     call make_fluid_mesh(m, trim(dir), 'mms level', q, times)
     call fluid_setup(f, m, q)
     call solver_open(solver, m%solver%kind)
-    call solver_set_pattern(solver, f%d%neq, f%sys%irow, f%sys%jcol)
+    call solver_set_pattern(solver, f%sys%pat)
     allocate (f%bforce(2, q%nnode))
     do node = 1, q%nnode
        f%bforce(:, node) = body_force(q%x(:, node), m%fluid%density, mu, &

@@ -1,0 +1,261 @@
+!> Purpose: the sparsity pattern of an assembled system, built once per mesh from its blocks
+!> (an element, a support or an interface edge couples a list of row equations with a list of
+!> column equations), and the slot of every block entry in it. The direct route (production)
+!> is CSR with sorted, unique columns per row: an entry shared by several blocks has one slot
+!> and the blocks' values are added into it in place. The COO route (coo = .true.) gives every
+!> block entry a slot of its own, in block order, and leaves the summing to the C layer
+!> (pk_solver_set_pattern); it is kept as the reference the direct route is tested against.
+!>
+!> Building takes two passes over the same blocks, in the same order:
+!>   call pattern_begin(p, n, coo)      ! counting pass
+!>   ... call pattern_add_block(p, rows, cols) for every block
+!>   call pattern_begin_fill(p)         ! filling pass
+!>   ... call pattern_add_block(p, rows, cols) for every block, as above
+!>   call pattern_end(p)                ! CSR: rows sorted, duplicates merged
+!>   ... call pattern_block_slots(p, rows, cols, slot) for every block, as above
+!> Equation numbers are 1-based; a number <= 0 (a prescribed dof) is skipped.
+module block_pattern
+  use pakfsi_kinds, only: ik
+  use error_handling, only: fatal_error, exit_internal
+  implicit none
+  private
+  public :: sparse_pattern, pattern_begin, pattern_add_block, pattern_begin_fill, pattern_end, &
+       pattern_block_slots, pattern_add_pattern, pattern_pattern_slots, pattern_slot
+
+  integer, parameter :: stage_counting = 1  !< counting the entries of each row
+  integer, parameter :: stage_filling = 2   !< storing the columns
+  integer, parameter :: stage_done = 3      !< built: slots can be asked for
+
+  !> A built (or building) pattern of an n x n system.
+  type, public :: sparse_pattern
+     logical :: coo = .false.                 !< COO route: one slot per block entry
+     integer(ik) :: n = 0                     !< equations
+     integer(ik) :: nnz = 0                   !< slots (CSR entries, or COO triplets)
+     integer(ik), allocatable :: row_ptr(:)   !< CSR: (n+1) first slot of each row, 1-based
+     integer(ik), allocatable :: col(:)       !< (nnz) column of each slot
+     integer(ik), allocatable :: row(:)       !< COO: (nnz) row of each slot
+     integer(ik), allocatable :: next(:)      !< while filling (CSR): next free place of each row
+     integer :: stage = 0                     !< stage_* of the build
+     integer(ik) :: cursor = 0                !< COO: slots handed out (filling, slots)
+  end type sparse_pattern
+
+contains
+
+  !> Start the counting pass of a pattern of n equations.
+  subroutine pattern_begin(p, n, coo)
+    type(sparse_pattern), intent(out) :: p    !< the pattern (emptied)
+    integer(ik), intent(in)           :: n    !< number of equations
+    logical, intent(in)               :: coo  !< .true.: the COO route (reference)
+    p%coo = coo
+    p%n = n
+    p%nnz = 0
+    if (.not. coo) then
+       allocate (p%row_ptr(n + 1))
+       p%row_ptr = 0
+    end if
+    p%stage = stage_counting
+  end subroutine pattern_begin
+
+  !> Count (first pass) or store (second pass) the couplings of rows(i) with cols(j) for every
+  !> i, j whose equations are both free.
+  subroutine pattern_add_block(p, rows, cols)
+    type(sparse_pattern), intent(inout) :: p        !< the pattern being built
+    integer(ik), intent(in)             :: rows(:)  !< row equations (<= 0: skipped)
+    integer(ik), intent(in)             :: cols(:)  !< column equations (<= 0: skipped)
+    integer(ik) :: ncol
+    integer :: i, j
+    select case (p%stage)
+    case (stage_counting)
+       ncol = count(cols > 0)
+       if (p%coo) then
+          p%nnz = p%nnz + ncol * count(rows > 0)
+       else
+          do i = 1, size(rows)
+             if (rows(i) > 0) p%row_ptr(rows(i) + 1) = p%row_ptr(rows(i) + 1) + ncol
+          end do
+       end if
+    case (stage_filling)
+       do j = 1, size(cols)
+          if (cols(j) <= 0) cycle
+          do i = 1, size(rows)
+             if (rows(i) <= 0) cycle
+             if (p%coo) then
+                p%cursor = p%cursor + 1
+                p%row(p%cursor) = rows(i)
+                p%col(p%cursor) = cols(j)
+             else
+                p%col(p%next(rows(i))) = cols(j)
+                p%next(rows(i)) = p%next(rows(i)) + 1
+             end if
+          end do
+       end do
+    case default
+       call stage_error('pattern_add_block')
+    end select
+  end subroutine pattern_add_block
+
+  !> End the counting pass, start the filling pass.
+  subroutine pattern_begin_fill(p)
+    type(sparse_pattern), intent(inout) :: p  !< the pattern being built
+    integer(ik) :: r
+    if (p%stage /= stage_counting) call stage_error('pattern_begin_fill')
+    if (p%coo) then
+       allocate (p%row(p%nnz), p%col(p%nnz))
+    else
+       p%row_ptr(1) = 1
+       do r = 1, p%n
+          p%row_ptr(r + 1) = p%row_ptr(r + 1) + p%row_ptr(r)
+       end do
+       p%nnz = p%row_ptr(p%n + 1) - 1
+       allocate (p%col(p%nnz))
+       p%next = p%row_ptr(1:p%n)
+    end if
+    p%cursor = 0
+    p%stage = stage_filling
+  end subroutine pattern_begin_fill
+
+  !> End the filling pass: CSR rows sorted by column with duplicates merged (COO: as stored).
+  subroutine pattern_end(p)
+    type(sparse_pattern), intent(inout) :: p  !< the pattern being built
+    integer(ik), allocatable :: last_row(:), merged(:)
+    integer(ik) :: r, q, out, first
+    if (p%stage /= stage_filling) call stage_error('pattern_end')
+    p%stage = stage_done
+    p%cursor = 0
+    if (p%coo) return
+    deallocate (p%next)
+    ! last_row(c) = the last row in which column c was kept (drops repeats within a row)
+    allocate (last_row(p%n))
+    last_row = 0
+    out = 0
+    do r = 1, p%n
+       first = out + 1
+       do q = p%row_ptr(r), p%row_ptr(r + 1) - 1
+          if (last_row(p%col(q)) == r) cycle
+          last_row(p%col(q)) = r
+          out = out + 1
+          p%col(out) = p%col(q)
+       end do
+       call insertion_sort(p%col(first:out))
+       p%row_ptr(r) = first
+    end do
+    p%row_ptr(p%n + 1) = out + 1
+    p%nnz = out
+    merged = p%col(1:out)
+    call move_alloc(merged, p%col)
+  end subroutine pattern_end
+
+  !> Slots of a block's entries: slot(i + (j-1) size(rows)) for rows(i), cols(j); 0 where one
+  !> of them is prescribed. Blocks are asked for in the order they were added.
+  subroutine pattern_block_slots(p, rows, cols, slot)
+    type(sparse_pattern), intent(inout) :: p        !< the built pattern (COO: cursor moves)
+    integer(ik), intent(in)             :: rows(:)  !< row equations (<= 0: prescribed)
+    integer(ik), intent(in)             :: cols(:)  !< column equations (<= 0: prescribed)
+    integer(ik), intent(out)            :: slot(:)  !< (size(rows) size(cols)) slots
+    integer :: i, j, nr
+    if (p%stage /= stage_done) call stage_error('pattern_block_slots')
+    nr = size(rows)
+    do j = 1, size(cols)
+       do i = 1, nr
+          if (rows(i) <= 0 .or. cols(j) <= 0) then
+             slot(i + (j - 1) * nr) = 0
+          else if (p%coo) then
+             p%cursor = p%cursor + 1
+             slot(i + (j - 1) * nr) = p%cursor
+          else
+             slot(i + (j - 1) * nr) = pattern_slot(p, rows(i), cols(j))
+          end if
+       end do
+    end do
+  end subroutine pattern_block_slots
+
+  !> Count or store every entry of the built pattern sub (one block per entry, in slot order),
+  !> as pattern_add_block does for a block.
+  subroutine pattern_add_pattern(p, sub)
+    type(sparse_pattern), intent(inout) :: p    !< the pattern being built
+    type(sparse_pattern), intent(in)    :: sub  !< a built pattern of at most p%n equations
+    integer(ik) :: k
+    do k = 1, sub%nnz
+       call pattern_add_block(p, [row_of(sub, k)], [sub%col(k)])
+    end do
+  end subroutine pattern_add_pattern
+
+  !> map(k) = slot in p of entry k of sub, for sub added to p by pattern_add_pattern.
+  subroutine pattern_pattern_slots(p, sub, map)
+    type(sparse_pattern), intent(inout) :: p       !< the built pattern (COO: cursor moves)
+    type(sparse_pattern), intent(in)    :: sub     !< the built pattern added to it
+    integer(ik), intent(out)            :: map(:)  !< (sub%nnz) slots in p
+    integer(ik) :: k, one(1)
+    do k = 1, sub%nnz
+       call pattern_block_slots(p, [row_of(sub, k)], [sub%col(k)], one)
+       map(k) = one(1)
+    end do
+  end subroutine pattern_pattern_slots
+
+  !> Row of slot k of a built pattern (CSR: by bisection of row_ptr).
+  pure integer(ik) function row_of(p, k) result(r)
+    type(sparse_pattern), intent(in) :: p  !< built pattern
+    integer(ik), intent(in)          :: k  !< slot
+    integer(ik) :: lo, hi, mid
+    if (p%coo) then
+       r = p%row(k)
+       return
+    end if
+    lo = 1
+    hi = p%n
+    do while (lo < hi)          ! the last row whose first slot is <= k
+       mid = (lo + hi + 1) / 2
+       if (p%row_ptr(mid) <= k) then
+          lo = mid
+       else
+          hi = mid - 1
+       end if
+    end do
+    r = lo
+  end function row_of
+
+  !> Slot of entry (i, j) of a built CSR pattern by bisection of row i; 0 when absent.
+  pure integer(ik) function pattern_slot(p, i, j) result(k)
+    type(sparse_pattern), intent(in) :: p     !< built CSR pattern
+    integer(ik), intent(in)          :: i, j  !< row and column equations
+    integer(ik) :: lo, hi, mid
+    lo = p%row_ptr(i)
+    hi = p%row_ptr(i + 1) - 1
+    k = 0
+    do while (lo <= hi)
+       mid = (lo + hi) / 2
+       if (p%col(mid) == j) then
+          k = mid
+          return
+       else if (p%col(mid) < j) then
+          lo = mid + 1
+       else
+          hi = mid - 1
+       end if
+    end do
+  end function pattern_slot
+
+  !> Sort a short list ascending (the columns of one row, a few dozen).
+  pure subroutine insertion_sort(a)
+    integer(ik), intent(inout) :: a(:)  !< the list
+    integer(ik) :: v
+    integer :: i, j
+    do i = 2, size(a)
+       v = a(i)
+       j = i - 1
+       do while (j >= 1)
+          if (a(j) <= v) exit
+          a(j + 1) = a(j)
+          j = j - 1
+       end do
+       a(j + 1) = v
+    end do
+  end subroutine insertion_sort
+
+  !> Fatal: a pattern routine called out of its order (a programming error).
+  subroutine stage_error(routine)
+    character(len=*), intent(in) :: routine  !< the routine called out of order
+    call fatal_error('block_pattern', routine//' called out of order (see the module header)', &
+         exit_internal)
+  end subroutine stage_error
+end module block_pattern
