@@ -40,7 +40,9 @@ contains
   !> The coupled pattern: the fluid's and the solids' patterns and the interface edges' blocks
   !> merged (after both domains are numbered and c%edges is bound), with the slot of every
   !> fluid, solid and edge entry in it. The COO route (the fluid's) keeps them apart, in that
-  !> order.
+  !> order. Assembly adds into each slot the fluid's sum, then the solid entries (one per
+  !> element entry, solid_problem) and the edges' entries in this order: the order in which the
+  !> C layer sums the COO route's duplicates, so both routes give the same values bit for bit.
   subroutine fsi_combine_pattern(c)
     type(fsi_state), intent(inout) :: c  !< the coupled system
     c%neq = c%s%neq

@@ -168,8 +168,9 @@ module model_types
 
   type, public :: solver_spec
      integer :: kind = solver_mumps
-     !> Test hook (no deck card): assemble by the COO reference route, one slot per element
-     !> entry summed by the C layer, instead of the direct CSR (block_pattern).
+     !> Test hook (no deck card): assemble the fluid, and so the coupled FSI system, by the COO
+     !> reference route (one slot per element entry, summed by the C layer) instead of the
+     !> direct CSR (block_pattern). The solids always keep one slot per element entry.
      logical :: coo_route = .false.
   end type solver_spec
 

@@ -347,13 +347,15 @@ contains
   end subroutine fixed_dofs
 
   !> Pattern of the free-free couplings of every element of every body and of every support,
-  !> the slots of their entries, and the values (direct CSR, or the COO reference route when
-  !> the model asks for it).
+  !> the slots of their entries, and the values. The solids keep one slot per element entry
+  !> (block_pattern's COO form; their systems are small): an element's edge loads then add into
+  !> its own entries, and the coupled FSI system (fsi_problem) sums these entries into its CSR
+  !> in the order of the COO route, so coupled answers do not depend on the route.
   subroutine build_solid_pattern(s)
     type(solid_state), intent(inout) :: s  !< the solid system (numbered)
     integer(ik) :: eq(nsd + 3)
     integer :: b, e, n
-    call pattern_begin(s%pat, s%neq, s%m%solver%coo_route)
+    call pattern_begin(s%pat, s%neq, .true.)
     call add_blocks()
     call pattern_begin_fill(s%pat)
     call add_blocks()

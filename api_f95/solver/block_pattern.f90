@@ -169,50 +169,76 @@ contains
     end do
   end subroutine pattern_block_slots
 
-  !> Count or store every entry of the built pattern sub (one block per entry, in slot order),
-  !> as pattern_add_block does for a block.
+  !> Count or store every entry of the built pattern sub (in slot order), as pattern_add_block
+  !> does for a block.
   subroutine pattern_add_pattern(p, sub)
     type(sparse_pattern), intent(inout) :: p    !< the pattern being built
     type(sparse_pattern), intent(in)    :: sub  !< a built pattern of at most p%n equations
-    integer(ik) :: k
-    do k = 1, sub%nnz
-       call pattern_add_block(p, [row_of(sub, k)], [sub%col(k)])
-    end do
+    integer(ik) :: r, k
+    if (p%stage /= stage_counting .and. p%stage /= stage_filling) call stage_error('pattern_add_pattern')
+    if (sub%coo) then
+       do k = 1, sub%nnz
+          call add_entry(p, sub%row(k), sub%col(k))
+       end do
+    else
+       do r = 1, sub%n
+          do k = sub%row_ptr(r), sub%row_ptr(r + 1) - 1
+             call add_entry(p, r, sub%col(k))
+          end do
+       end do
+    end if
   end subroutine pattern_add_pattern
 
-  !> map(k) = slot in p of entry k of sub, for sub added to p by pattern_add_pattern.
+  !> Count or store one entry (i, j) of free equations (pattern_add_pattern's step).
+  subroutine add_entry(p, i, j)
+    type(sparse_pattern), intent(inout) :: p     !< the pattern being built
+    integer(ik), intent(in)             :: i, j  !< row and column equations (> 0)
+    if (p%stage == stage_counting) then
+       if (p%coo) then
+          p%nnz = p%nnz + 1
+       else
+          p%row_ptr(i + 1) = p%row_ptr(i + 1) + 1
+       end if
+    else if (p%coo) then
+       p%cursor = p%cursor + 1
+       p%row(p%cursor) = i
+       p%col(p%cursor) = j
+    else
+       p%col(p%next(i)) = j
+       p%next(i) = p%next(i) + 1
+    end if
+  end subroutine add_entry
+
+  !> map(k) = slot in p of entry k of sub, for sub added to p by pattern_add_pattern (and asked
+  !> for in the same order among p's blocks).
   subroutine pattern_pattern_slots(p, sub, map)
     type(sparse_pattern), intent(inout) :: p       !< the built pattern (COO: cursor moves)
     type(sparse_pattern), intent(in)    :: sub     !< the built pattern added to it
     integer(ik), intent(out)            :: map(:)  !< (sub%nnz) slots in p
-    integer(ik) :: k, one(1)
-    do k = 1, sub%nnz
-       call pattern_block_slots(p, [row_of(sub, k)], [sub%col(k)], one)
-       map(k) = one(1)
-    end do
-  end subroutine pattern_pattern_slots
-
-  !> Row of slot k of a built pattern (CSR: by bisection of row_ptr).
-  pure integer(ik) function row_of(p, k) result(r)
-    type(sparse_pattern), intent(in) :: p  !< built pattern
-    integer(ik), intent(in)          :: k  !< slot
-    integer(ik) :: lo, hi, mid
+    integer(ik) :: r, k, q
+    if (p%stage /= stage_done) call stage_error('pattern_pattern_slots')
     if (p%coo) then
-       r = p%row(k)
-       return
+       do k = 1, sub%nnz
+          map(k) = p%cursor + k
+       end do
+       p%cursor = p%cursor + sub%nnz
+    else if (sub%coo) then
+       do k = 1, sub%nnz
+          map(k) = pattern_slot(p, sub%row(k), sub%col(k))
+       end do
+    else
+       ! both CSR with sorted rows, p's row a superset of sub's: one merge walk per row
+       do r = 1, sub%n
+          q = p%row_ptr(r)
+          do k = sub%row_ptr(r), sub%row_ptr(r + 1) - 1
+             do while (p%col(q) /= sub%col(k))
+                q = q + 1
+             end do
+             map(k) = q
+          end do
+       end do
     end if
-    lo = 1
-    hi = p%n
-    do while (lo < hi)          ! the last row whose first slot is <= k
-       mid = (lo + hi + 1) / 2
-       if (p%row_ptr(mid) <= k) then
-          lo = mid
-       else
-          hi = mid - 1
-       end if
-    end do
-    r = lo
-  end function row_of
+  end subroutine pattern_pattern_slots
 
   !> Slot of entry (i, j) of a built CSR pattern by bisection of row i; 0 when absent.
   pure integer(ik) function pattern_slot(p, i, j) result(k)

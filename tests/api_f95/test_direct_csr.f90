@@ -13,11 +13,12 @@
 !> and .false.; the COO values go through the C layer (pk_solver_set_pattern, set_values,
 !> get_csr).
 !> Checks (reference: the COO route's CSR):
-!>  1. the system is mixed: supports > 0, interface edges > 0, and slots shared by fluid and
-!>     solid entries > 0 (else the comparison would not cover the merging);
+!>  1. the system is mixed: supports > 0, interface edges > 0, and solid entries in slots of
+!>     fluid entries > 0 (else the comparison would not cover the merging);
 !>  2. same order n, same nnz, row pointers and column indices equal exactly;
-!>  3. values: max over entries of |a_direct - a_coo| / max |a_coo| of the entry's row
-!>     <= 1e-14 (only the order in which an entry's contributions are summed differs);
+!>  3. values equal exactly: max over entries of |a_direct - a_coo| / max |a_coo| of the
+!>     entry's row = 0 (the direct route adds each slot's contributions in the order in which
+!>     the C layer sums the COO route's duplicates: fluid elements, solid entries, edges);
 !>  4. the residuals of the two routes are equal exactly (the route does not touch them).
 program test_direct_csr
   use, intrinsic :: iso_c_binding, only: c_ptr, c_int32_t
@@ -38,7 +39,7 @@ program test_direct_csr
        pk_solver_stats_t, PK_SOLVER_UMFPACK, PK_OK, pk_error_text
   use api_test_kit, only: check_report, finish_checks
   implicit none
-  real(dp), parameter :: value_tol = 1.0e-14_dp   !< check 3, relative to the row's largest entry
+  real(dp), parameter :: value_tol = 0.0_dp       !< check 3, relative to the row's largest entry
   real(dp), parameter :: fluid_size = 0.1_dp      !< triangle size of the fluid mesh [m]
   real(dp), parameter :: dt = 0.01_dp             !< time step [s]
   integer :: rc, nfail
@@ -140,7 +141,7 @@ contains
     end if
   end subroutine build_system
 
-  !> Check 1: supports, interface edges and fluid-solid shared slots are all present.
+  !> Check 1: supports, interface edges and solid entries in fluid slots are all present.
   subroutine check_mixed(c, nfail)
     type(fsi_state), intent(in) :: c      !< the direct system
     integer, intent(inout)      :: nfail  !< failed checks
@@ -152,7 +153,7 @@ contains
     nshared = count(fluid_hit(c%solid_slot))
     print '(a,i0,a,i0,a,i0,a,i0,a,i0,a)', 'system: ', c%neq, ' equations (', c%f%d%neq, &
          ' fluid), ', c%s%contact%sup%n, ' supports, ', c%edges%nedge, ' interface edges, ', &
-         nshared, ' slots shared by fluid and solid entries'
+         nshared, ' solid entries in slots of fluid entries'
     if (c%s%contact%sup%n < 1 .or. c%edges%nedge < 1 .or. nshared < 1) then
        print '(a)', 'FAIL  the system is not mixed (no supports, edges or shared slots)'
        nfail = nfail + 1
