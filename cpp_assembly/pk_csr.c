@@ -6,18 +6,30 @@
 #include <string.h>
 #include "pk_internal.h"
 
+/* Check the sizes of a pattern: 1 <= n <= INT32_MAX, nnz >= 1, both index arrays given.
+ *   me     (in) routine for the error text
+ *   n, nnz (in) order and number of entries
+ *   a, b   (in) the two index arrays; names (in) their names for the error text */
+static int check_sizes(const char *me, pk_idx n, pk_idx nnz, const pk_idx *a, const pk_idx *b,
+                       const char *names)
+{
+  if (n < 1) return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld, must be >= 1", (long long)n);
+  if (n > INT32_MAX)
+    return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld exceeds the 32-bit solver index",
+                   (long long)n);
+  if (nnz < 1) return pk_fail(PK_ERR_INPUT, me, "nnz = %lld, must be >= 1", (long long)nnz);
+  if (a == NULL || b == NULL) return pk_fail(PK_ERR_INPUT, me, "%s is NULL", names);
+  return PK_OK;
+}
+
 /* Check n >= 1, nnz >= 1 and every index in 1..n; the error text names the first bad entry.
  *   n, nnz     (in) order and number of triplets
  *   irow, jcol (in) (nnz) 1-based row and column of each triplet */
 static int check_triplets(pk_idx n, pk_idx nnz, const pk_idx *irow, const pk_idx *jcol)
 {
   const char *me = "pk_solver_set_pattern";
-  if (n < 1) return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld, must be >= 1", (long long)n);
-  if (n > INT32_MAX)
-    return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld exceeds the 32-bit solver index",
-                   (long long)n);
-  if (nnz < 1) return pk_fail(PK_ERR_INPUT, me, "nnz = %lld, must be >= 1", (long long)nnz);
-  if (irow == NULL || jcol == NULL) return pk_fail(PK_ERR_INPUT, me, "irow or jcol is NULL");
+  int rc = check_sizes(me, n, nnz, irow, jcol, "irow or jcol");
+  if (rc != PK_OK) return rc;
   for (pk_idx k = 0; k < nnz; ++k) {
     if (irow[k] < 1 || irow[k] > n || jcol[k] < 1 || jcol[k] > n)
       return pk_fail(PK_ERR_INPUT, me,
@@ -116,12 +128,8 @@ int pk_csr_build_pattern(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *irow, co
 static int check_csr(pk_idx n, pk_idx nnz, const pk_idx *row_ptr, const pk_idx *col_idx)
 {
   const char *me = "pk_solver_set_csr";
-  if (n < 1) return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld, must be >= 1", (long long)n);
-  if (n > INT32_MAX)
-    return pk_fail(PK_ERR_INPUT, me, "matrix order n = %lld exceeds the 32-bit solver index",
-                   (long long)n);
-  if (nnz < 1) return pk_fail(PK_ERR_INPUT, me, "nnz = %lld, must be >= 1", (long long)nnz);
-  if (row_ptr == NULL || col_idx == NULL) return pk_fail(PK_ERR_INPUT, me, "row_ptr or col_idx is NULL");
+  int rc = check_sizes(me, n, nnz, row_ptr, col_idx, "row_ptr or col_idx");
+  if (rc != PK_OK) return rc;
   if (row_ptr[0] != 1 || row_ptr[n] != nnz + 1)
     return pk_fail(PK_ERR_INPUT, me, "row_ptr(1) = %lld and row_ptr(n+1) = %lld, must be 1 and "
                    "nnz+1 = %lld", (long long)row_ptr[0], (long long)row_ptr[n], (long long)nnz + 1);

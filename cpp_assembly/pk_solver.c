@@ -75,18 +75,32 @@ static int adopt_pattern(pk_solver *h, pk_csr *fresh, double t0)
   return rc;
 }
 
+/* Builds a matrix's pattern from two 1-based index arrays (pk_csr_build_pattern for COO
+ * triplets, pk_csr_from_csr for CSR). */
+typedef int (*pattern_builder)(pk_csr *a, pk_idx n, pk_idx nnz, const pk_idx *first,
+                               const pk_idx *second);
+
+/* Build a pattern with `build` and adopt it (analysis kept when unchanged).
+ *   h (inout) handle; me (in) routine for the error text; build (in) the builder;
+ *   n, nnz, first, second (in) its arguments */
+static int set_structure(pk_solver *h, const char *me, pattern_builder build, pk_idx n,
+                         pk_idx nnz, const pk_idx *first, const pk_idx *second)
+{
+  if (h == NULL) return pk_fail(PK_ERR_INPUT, me, "solver handle is NULL");
+  double t0 = pk_wall_time();
+  pk_csr fresh;
+  memset(&fresh, 0, sizeof fresh);
+  int rc = build(&fresh, n, nnz, first, second);
+  if (rc != PK_OK) return rc;
+  return adopt_pattern(h, &fresh, t0);
+}
+
 /* Set the pattern from 1-based COO triplets; the analysis is kept when the CSR structure equals
  * the previous one. Arguments as in pakfsi_c.h. */
 int pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow,
                           const pk_idx *jcol)
 {
-  if (h == NULL) return pk_fail(PK_ERR_INPUT, "pk_solver_set_pattern", "solver handle is NULL");
-  double t0 = pk_wall_time();
-  pk_csr fresh;
-  memset(&fresh, 0, sizeof fresh);
-  int rc = pk_csr_build_pattern(&fresh, n, nnz, irow, jcol);
-  if (rc != PK_OK) return rc;
-  return adopt_pattern(h, &fresh, t0);
+  return set_structure(h, "pk_solver_set_pattern", pk_csr_build_pattern, n, nnz, irow, jcol);
 }
 
 /* Set the pattern from a 1-based CSR structure; the analysis is kept when it equals the
@@ -94,13 +108,7 @@ int pk_solver_set_pattern(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *irow
 int pk_solver_set_csr(pk_solver *h, pk_idx n, pk_idx nnz, const pk_idx *row_ptr,
                       const pk_idx *col_idx)
 {
-  if (h == NULL) return pk_fail(PK_ERR_INPUT, "pk_solver_set_csr", "solver handle is NULL");
-  double t0 = pk_wall_time();
-  pk_csr fresh;
-  memset(&fresh, 0, sizeof fresh);
-  int rc = pk_csr_from_csr(&fresh, n, nnz, row_ptr, col_idx);
-  if (rc != PK_OK) return rc;
-  return adopt_pattern(h, &fresh, t0);
+  return set_structure(h, "pk_solver_set_csr", pk_csr_from_csr, n, nnz, row_ptr, col_idx);
 }
 
 /* Copy the current matrix out as 1-based CSR. Arguments as in pakfsi_c.h. */
