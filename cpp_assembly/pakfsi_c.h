@@ -46,8 +46,8 @@ enum { PK_ORDER_METIS = 1, PK_ORDER_AMD = 2, PK_ORDER_PORD = 3, PK_ORDER_OTHER =
 /* Timings and sizes of one solver handle, accumulated since pk_solver_new. Times in seconds
  * (wall clock), memory in bytes. */
 typedef struct {
-  double t_pattern;     /* COO pattern -> CSR structure and COO->CSR map            */
-  double t_values;      /* summing COO values into CSR                             */
+  double t_pattern;     /* pattern (COO or CSR) -> CSR structure, compared with the last */
+  double t_values;      /* values summed (COO) or copied (CSR) into the CSR        */
   double t_ordering;    /* METIS nested dissection (or the solver's own ordering)  */
   double t_analysis;    /* symbolic analysis (MUMPS JOB=1 / umfpack_di_symbolic)  */
   double t_factor;      /* numeric factorisation                                   */

@@ -57,8 +57,8 @@ module c_bridge
   !> Mirror of the C struct pk_solver_stats: timings (s, wall clock) and sizes (bytes) of one
   !> solver handle, accumulated since pk_solver_new. Field order and kinds must match C.
   type, bind(C) :: pk_solver_stats_t
-    real(c_double)     :: t_pattern   !< COO pattern -> CSR structure and map, s
-    real(c_double)     :: t_values    !< COO values summed into CSR, s
+    real(c_double)     :: t_pattern   !< pattern (COO or CSR) -> CSR structure, compare, s
+    real(c_double)     :: t_values    !< values summed (COO) or copied (CSR) into CSR, s
     real(c_double)     :: t_ordering  !< METIS nested dissection, s
     real(c_double)     :: t_analysis  !< symbolic analysis, s
     real(c_double)     :: t_factor    !< numeric factorisation, s
