@@ -33,7 +33,7 @@ contains
     call start_fluid_on_step_mesh(m, m_walls, c, st, times)
     call set_interface_velocity(c, st%map)
     times%numbering = times%numbering + wall_time() - t0
-    call solver_set_pattern(solver, c%f%d%neq, c%f%sys%irow, c%f%sys%jcol)
+    call solver_set_pattern(solver, c%f%sys%pat)
     call newton_solve(c%f, solver, m%newton, context//' (fluid)', times, st%rep)
     call load_solids_with_fluid_forces(c, st)
     call newton_solve(c%s, solver_s, m%newton, context//' (solid)', times, rep_s)

@@ -65,7 +65,7 @@ contains
        m_walls = m
        m_walls%parts(st%map%part)%bc = bc_noslip
        call solver_open(solver_s, m%solver%kind)
-       call solver_set_pattern(solver_s, c%s%neq, c%s%irow, c%s%jcol)
+       call solver_set_pattern(solver_s, c%s%pat)
     end if
     t_loop = wall_time()
     do while (.not. end_reached(st%clock, m))
@@ -166,7 +166,7 @@ contains
     end if
     do
        call set_up_coupled_system(m, c, st, times)
-       call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
+       call solver_set_pattern(solver, c%pat)
        call newton_solve(c, solver, m%newton, step_label(st%clock), times, st%rep, failure)
        if (len_trim(failure) == 0) failure = excess_solid_motion(m, c)
        if (len_trim(failure) == 0) return

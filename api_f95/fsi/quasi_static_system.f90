@@ -16,9 +16,10 @@ module quasi_static_system
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, geom_axisymmetric
   use mesh_types, only: quad_mesh
-  use fsi_problem, only: fsi_state
+  use fsi_problem, only: fsi_state, fsi_assemble_parts, fsi_combine_values
   use linear_solver, only: sparse_solver, solver_factorize
   use newton_solver, only: nonlinear_system
+  use block_pattern, only: sparse_pattern
   use pak_kernels, only: flu2tr, sol4qr
   use solid_problem, only: solid_body, solid_kernel_options
   implicit none
@@ -68,8 +69,7 @@ contains
     call mark_rest_columns(qs)
     call mass_weights(m, qs%c%s%bodies(qs%solid), qs%mass_x)
     qs%n = qs%c%neq
-    qs%irow = qs%c%irow
-    qs%jcol = qs%c%jcol
+    call pattern_triplets(qs%c%pat, qs%irow, qs%jcol)
     if (qs%constrained) then
        qs%n = qs%c%neq + 1
        qs%border_rows = pack([(int(node, ik), node = 1, int(qs%c%neq))], qs%drive_col /= 0.0_dp)
@@ -127,8 +127,25 @@ contains
           if (i > 0) is_rest(i) = .true.
        end do
     end do
-    qs%rest_col = is_rest(qs%c%f%sys%jcol)
+    qs%rest_col = is_rest(qs%c%f%sys%pat%col)
   end subroutine mark_rest_columns
+
+  !> The (row, column) of every slot of a pattern, in slot order (COO triplets of its values).
+  subroutine pattern_triplets(p, irow, jcol)
+    type(sparse_pattern), intent(in)      :: p        !< a built pattern (CSR or COO route)
+    integer(ik), allocatable, intent(out) :: irow(:)  !< (nnz) row of each slot
+    integer(ik), allocatable, intent(out) :: jcol(:)  !< (nnz) column of each slot
+    integer(ik) :: i
+    jcol = p%col(1:p%nnz)
+    if (p%coo) then
+       irow = p%row(1:p%nnz)
+       return
+    end if
+    allocate (irow(p%nnz))
+    do i = 1, p%n
+       irow(p%row_ptr(i):p%row_ptr(i + 1) - 1) = i
+    end do
+  end subroutine pattern_triplets
 
   !> c_a = int rho0 N_a dV0 of every node of a body (the x-x row sums of its consistent mass
   !> matrix, SOL4QR) [kg/m planar, kg/rad axisymmetric].
@@ -166,19 +183,19 @@ contains
     n = self%n
   end function qs_equation_count
 
-  !> Assemble the fsi system at the current P, drop the fluid's contour-velocity columns, then
+  !> Assemble the fsi system at the current P without the fluid's contour-velocity columns, then
   !> the border: column dR/dP and the row w (x_c - x_target).
   subroutine qs_assemble(self, r, bad)
     class(qs_system), intent(inout) :: self  !< the system
     real(dp), intent(out)           :: r(:)  !< (n) residual
     character(len=*), intent(out)   :: bad   !< failure text, '' if none
-    integer(ik) :: nc, nf
+    integer(ik) :: nc
     nc = self%c%neq
-    nf = size(self%c%f%sys%vals, kind=ik)
     self%c%f%m%parts(self%drive)%pressure = -self%p
-    call self%c%assemble(r(1:nc), bad)
+    call fsi_assemble_parts(self%c, r(1:nc), bad)
     if (len_trim(bad) > 0) return
-    where (self%rest_col) self%c%vals(1:nf) = 0.0_dp
+    where (self%rest_col) self%c%f%sys%vals = 0.0_dp
+    call fsi_combine_values(self%c, r(1:nc))
     self%vals(1:size(self%c%vals)) = self%c%vals
     if (.not. self%constrained) return
     associate (body => self%c%s%bodies(self%solid))
