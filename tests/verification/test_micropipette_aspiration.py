@@ -2,29 +2,31 @@
 # pakfsi-test: timeout=400
 """Micropipette aspiration of a large incompressible elastic cell, through the dynamic FSI + SSI
 path run to rest (deck inputs/examples/micropipette_aspiration.dat: pipette of inner radius
-a = 1 um, wall parameter eta_w = (b - a)/a = 0.2, mouth face concentric with the cell; sphere
-R = 5 a, neo-Hookean + Kelvin-Voigt, E = 100 Pa, incompressible; suction by the fluid pressure,
-held at the mouth by the *CONTACT supports).
-Reference (Theret, Levesque, Sato, Nerem & Schneider 1988, J. Biomech. Eng. 110:190, elastic
-incompressible half-space at small dP/E): L = 3 Phi dP a / (2 pi E) with the wall function
-Phi = 2.1 for eta_w = 0.2 (2.0-2.1 over the wall thicknesses of that paper). dP is the suction
-that acts on the tongue: p(bath) - p(pipette), p(pipette) the mean fluid pressure in the pipette
-between 0.5 a and 1.5 a behind the mouth (the leak through the contact film drops about 1 % of
-the applied suction along the pipette; the error against the applied suction is printed too).
-L = ux(rim) - ux(tip): how far the tip has moved into the pipette beyond the cell surface held
-under the pipette wall (history columns of the deck's *TRACK points).
+a = 1 um and wall parameter eta_w = (b - a)/a = 1, its end face concentric with the cell; sphere
+R = 5 a, neo-Hookean + Kelvin-Voigt, E = 100 Pa, exactly incompressible; suction by the fluid
+pressure; the cell held at the mouth by the *CONTACT supports).
+References, both for an incompressible elastic half-space at small dP/E, L = 3 Phi dP a/(2 pi E):
+  - Theret, Levesque, Sato, Nerem & Schneider 1988, J. Biomech. Eng. 110:190: Phi = 2.0 for a
+    thick wall (2.0-2.1 over the walls of that paper);
+  - the same half-space problem (frictionless surface, rigid annular punch in full contact)
+    solved by tests/verification/halfspace_aspiration.py: Phi(eta_w = 1) = 2.0514.
+dP is the suction that acts on the tongue, p(bath) - p(pipette), p(pipette) the mean fluid
+pressure in the pipette between 0.5 a and 1.5 a behind the mouth (the leak through the contact
+film drops up to 0.3 % of the applied suction along the pipette; the error against the applied
+suction is printed too). L = ux(rim) - ux(tip): how far the tip has moved into the pipette
+beyond the cell surface held under the pipette wall (the deck's *TRACK points).
 Pass, at dP/E = 0.05 and 0.025 (two runs):
-  - |L / L_ref - 1| <= 5 %;
+  - |L / L_ref - 1| <= 5 % against either reference;
   - linearity: L / dP at the two suctions agree within 2 % (the neo-Hookean law departs from
     the linear one by O(dP/E));
-  - at rest: the least-squares slope of L over the last 5 creep times t_r = eta / G = 3 eta/E,
-    times t_r, is below 0.1 % of L (the contact supports leave a step-to-step jitter of a few
-    0.1 % in L; its standard deviation over the window is printed);
+  - at rest: the least-squares slope of L over the last 6 creep times t_r = eta / G = 3 eta/E,
+    times t_r, is below 0.1 % of L (the contact supports leave a step-to-step jitter of about
+    0.2 % in L; its standard deviation over the window is printed);
   - the wall holds the cell: the contact force's axial component balances the fluid force on
     the cell within 1 % (Newton's law at rest), and the gap to the wall stays positive.
-Mesh refinement, the cell-size check (R = 7.5 a, 10 a) and wall times: docs/validation.md,
+Mesh refinement, the cell-size check (R = 10 a) and wall times: docs/validation.md,
 "Micropipette aspiration".
-Run time: about 2 x 30 s (release build, unloaded machine).
+Run time: about 2 x 30-80 s (release build; 30 s on a lightly loaded machine).
 """
 import math
 import os
@@ -34,24 +36,26 @@ import numpy as np
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import halfspace_aspiration as hs  # noqa: E402
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/examples/micropipette_aspiration.dat"
 A = 1.0e-6                  # pipette inner radius [m] (deck: A = 1 um)
 E = 100.0                   # Young's modulus [Pa] (deck: E)
 ETA = 0.01                  # Kelvin-Voigt viscosity [Pa s] (deck: ETA)
-PHI = 2.1                   # Theret's wall function for eta_w = 0.2 [-]
+ETA_W = 1.0                 # pipette wall parameter (deck: ETA_W)
+PHI_THERET = 2.0            # Theret's wall function for a thick wall [-]
 SUCTIONS = (5.0, 2.5)       # applied suction dP [Pa]: dP/E = 0.05 and 0.025
 L_RTOL = 0.05               # against Theret
 LINEARITY_RTOL = 0.02       # L/dP between the two suctions
 REST_RTOL = 1e-3            # change of L per creep time at the end of the run
-REST_WINDOW = 5             # creep times in the slope fit (DT = one creep time)
+REST_WINDOW = 6             # creep times in the slope fit (DT = two creep times)
 BALANCE_RTOL = 0.01         # contact force against fluid force at rest
 
 
-def theret_length(suction):
-    """Aspirated length of the half-space model [m] for a suction [Pa] (Theret et al. 1988)."""
-    return 3.0 * PHI * suction * A / (2.0 * math.pi * E)
+def halfspace_length(phi, suction):
+    """Aspirated length of the half-space model [m] for wall function phi and suction [Pa]."""
+    return 3.0 * phi * suction * A / (2.0 * math.pi * E)
 
 
 def pipette_pressure(out):
@@ -78,24 +82,30 @@ def rest_drift(time, length, creep_time):
             float(np.std(length[window]) / abs(length[-1])))
 
 
-def run_case(checks, suction):
-    """Run the deck at one suction, check L against Theret and rest; return L / dP [m/Pa]."""
+def check_length(checks, length, acting, applied, phi, source):
+    """Check the aspirated length [m] against the half-space model with wall function phi."""
+    ref = halfspace_length(phi, acting)
+    err = length / ref - 1.0
+    print("   L = %.5f a, %s: Phi = %.4f, L_ref = %.5f a: error %+.2f %% (tolerance %.0f %%);"
+          " against the applied dP: %+.2f %%"
+          % (length / A, source, phi, ref / A, 100 * err, 100 * L_RTOL,
+             100 * (length / halfspace_length(phi, applied) - 1.0)))
+    checks.check("L within %.0f %% of %s at dP/E = %.3f" % (100 * L_RTOL, source, applied / E),
+                 abs(err) <= L_RTOL, "%+.2f %%" % (100 * err))
+
+
+def run_case(checks, suction, phi_halfspace):
+    """Run the deck at one suction, check L against both references and rest; return L / dP."""
     tag = "aspiration_dp%g" % suction
     summary, wall = pr.run_deck(pr.repo_path(DECK), tag, extra=["--set", "DP=%g" % suction])
     header, rows = pr.load_history(tag)
     time = pr.history_column(header, rows, "time")
     length = aspirated_lengths(header, rows)
     acting = 0.0 - pipette_pressure(tag)     # the bath is at p = 0
-    ref = theret_length(acting)
-    err = length[-1] / ref - 1.0
     print("   dP = %g Pa (dP/E = %.3f), acting on the tongue %.4f Pa; %d unknowns, %.1f s"
           % (suction, suction / E, acting, summary["dofs"], wall))
-    print("   L = %.5f a, Theret L_ref = %.5f a (Phi = %.1f): error %+.2f %% (tolerance %.0f %%);"
-          " against the applied dP: %+.2f %%"
-          % (length[-1] / A, ref / A, PHI, 100 * err, 100 * L_RTOL,
-             100 * (length[-1] / theret_length(suction) - 1.0)))
-    checks.check("L within %.0f %% of Theret at dP/E = %.3f" % (100 * L_RTOL, suction / E),
-                 abs(err) <= L_RTOL, "%+.2f %%" % (100 * err))
+    check_length(checks, length[-1], acting, suction, PHI_THERET, "Theret 1988")
+    check_length(checks, length[-1], acting, suction, phi_halfspace, "the half-space solution")
     creep_time = 3.0 * ETA / E
     drift, jitter = rest_drift(time, length, creep_time)
     checks.check("at rest: L changes by < %.1f %% per creep time over the last %d"
@@ -115,7 +125,8 @@ def run_case(checks, suction):
 
 def main():
     checks = pr.Checks()
-    compliance = [run_case(checks, suction) for suction in SUCTIONS]
+    phi_halfspace, _ = hs.wall_function(ETA_W)
+    compliance = [run_case(checks, suction, phi_halfspace) for suction in SUCTIONS]
     spread = compliance[1] / compliance[0] - 1.0
     checks.check("linear: L/dP at dP/E = %.3f and %.3f agree within %.0f %%"
                  % (SUCTIONS[0] / E, SUCTIONS[1] / E, 100 * LINEARITY_RTOL),
