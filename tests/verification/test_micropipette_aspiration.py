@@ -19,7 +19,7 @@ Pass, at dP/E = 0.05 and 0.025 (two runs):
   - |L / L_ref - 1| <= 5 % against either reference;
   - linearity: L / dP at the two suctions agree within 2 % (the neo-Hookean law departs from
     the linear one by O(dP/E));
-  - at rest: the least-squares slope of L over the last 6 creep times t_r = eta / G = 3 eta/E,
+  - at rest: the least-squares slope of L over the last 10 creep times t_r = eta / G = 3 eta/E,
     times t_r, is below 0.1 % of L (the contact supports leave a step-to-step jitter of about
     0.2 % in L; its standard deviation over the window is printed);
   - the wall holds the cell: the contact force's axial component balances the fluid force on
@@ -49,7 +49,7 @@ SUCTIONS = (5.0, 2.5)       # applied suction dP [Pa]: dP/E = 0.05 and 0.025
 L_RTOL = 0.05               # against Theret
 LINEARITY_RTOL = 0.02       # L/dP between the two suctions
 REST_RTOL = 1e-3            # change of L per creep time at the end of the run
-REST_WINDOW = 6             # creep times in the slope fit (DT = two creep times)
+REST_WINDOW = 10            # creep times in the slope fit (DT = two creep times)
 BALANCE_RTOL = 0.01         # contact force against fluid force at rest
 
 
