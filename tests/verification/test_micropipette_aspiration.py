@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-# pakfsi-test: timeout=400
+# pakfsi-test: timeout=600
 """Micropipette aspiration of a large incompressible elastic cell, through the dynamic FSI + SSI
 path run to rest (deck inputs/examples/micropipette_aspiration.dat: pipette of inner radius
 a = 1 um and wall parameter eta_w = (b - a)/a = 1, its end face concentric with the cell; sphere
@@ -12,13 +12,14 @@ References, both for an incompressible elastic half-space at small dP/E, L = 3 P
     solved by tests/verification/halfspace_aspiration.py: Phi(eta_w = 1) = 2.0514.
 dP is the suction that acts on the tongue, p(bath) - p(pipette), p(pipette) the mean fluid
 pressure in the pipette between 0.5 a and 1.5 a behind the mouth (the leak through the contact
-film drops up to 0.3 % of the applied suction along the pipette; the error against the applied
+film drops up to 0.4 % of the applied suction along the pipette; the error against the applied
 suction is printed too). L = ux(rim) - ux(tip): how far the tip has moved into the pipette
 beyond the cell surface held under the pipette wall (the deck's *TRACK points).
 Pass, at dP/E = 0.05 and 0.025 (two runs):
   - |L / L_ref - 1| <= 5 % against either reference;
-  - linearity: L / dP at the two suctions agree within 2 % (the neo-Hookean law departs from
-    the linear one by O(dP/E));
+  - linearity: L / dP at the two suctions agree within 3 % (the neo-Hookean response departs
+    from the linear one by O(dP/E): Phi_FE = 2.032, 1.999, 1.956 at dP/E = 0.025, 0.05, 0.1,
+    about -4 % per 0.1 of dP/E; and the contact jitter moves L by up to +-0.5 % at 0.025);
   - at rest: the least-squares slope of L over the last 10 creep times t_r = eta / G = 3 eta/E,
     times t_r, is below 0.1 % of L (the contact supports leave a step-to-step jitter of about
     0.2 % in L; its standard deviation over the window is printed);
@@ -26,7 +27,8 @@ Pass, at dP/E = 0.05 and 0.025 (two runs):
     the cell within 1 % (Newton's law at rest), and the gap to the wall stays positive.
 Mesh refinement, the cell-size check (R = 10 a) and wall times: docs/validation.md,
 "Micropipette aspiration".
-Run time: about 2 x 30-80 s (release build; 30 s on a lightly loaded machine).
+Run time: 2 runs of 30 s each on a lightly loaded machine, 140-150 s each at load average 7
+(release build).
 """
 import math
 import os
@@ -47,7 +49,7 @@ ETA_W = 1.0                 # pipette wall parameter (deck: ETA_W)
 PHI_THERET = 2.0            # Theret's wall function for a thick wall [-]
 SUCTIONS = (5.0, 2.5)       # applied suction dP [Pa]: dP/E = 0.05 and 0.025
 L_RTOL = 0.05               # against Theret
-LINEARITY_RTOL = 0.02       # L/dP between the two suctions
+LINEARITY_RTOL = 0.03       # L/dP between the two suctions (softening + contact jitter)
 REST_RTOL = 1e-3            # change of L per creep time at the end of the run
 REST_WINDOW = 10            # creep times in the slope fit (DT = two creep times)
 BALANCE_RTOL = 0.01         # contact force against fluid force at rest
