@@ -18,7 +18,7 @@ beyond the cell surface held under the pipette wall (the deck's *TRACK points).
 Pass, at dP/E = 0.05 and 0.025 (two runs):
   - |L / L_ref - 1| <= 5 % against either reference;
   - linearity: L / dP at the two suctions agree within 3 % (the neo-Hookean response departs
-    from the linear one by O(dP/E): Phi_FE = 2.032, 1.999, 1.956 at dP/E = 0.025, 0.05, 0.1,
+    from the linear one by O(dP/E): Phi_FE = 2.01-2.03, 2.00, 1.96 at dP/E = 0.025, 0.05, 0.1,
     about -4 % per 0.1 of dP/E; and the contact jitter moves L by up to +-0.5 % at 0.025);
   - at rest: the least-squares slope of L over the last 10 creep times t_r = eta / G = 3 eta/E,
     times t_r, is below 0.1 % of L (the contact supports leave a step-to-step jitter of about
@@ -48,7 +48,7 @@ ETA = 0.01                  # Kelvin-Voigt viscosity [Pa s] (deck: ETA)
 ETA_W = 1.0                 # pipette wall parameter (deck: ETA_W)
 PHI_THERET = 2.0            # Theret's wall function for a thick wall [-]
 SUCTIONS = (5.0, 2.5)       # applied suction dP [Pa]: dP/E = 0.05 and 0.025
-L_RTOL = 0.05               # against Theret
+L_RTOL = 0.05               # against either reference
 LINEARITY_RTOL = 0.03       # L/dP between the two suctions (softening + contact jitter)
 REST_RTOL = 1e-3            # change of L per creep time at the end of the run
 REST_WINDOW = 10            # creep times in the slope fit (DT = two creep times)
@@ -100,6 +100,10 @@ def run_case(checks, suction, phi_halfspace):
     """Run the deck at one suction, check L against both references and rest; return L / dP."""
     tag = "aspiration_dp%g" % suction
     summary, wall = pr.run_deck(pr.repo_path(DECK), tag, extra=["--set", "DP=%g" % suction])
+    deck_values = [summary["parameters"][k] for k in ("A", "E", "ETA", "ETA_W")]
+    if not all(math.isclose(v, w) for v, w in zip(deck_values, (A * 1e6, E, ETA, ETA_W))):
+        raise pr.TestFailure("the deck's A [um], E, ETA, ETA_W = %s differ from the test's "
+                             "%s" % (deck_values, (A * 1e6, E, ETA, ETA_W)))
     header, rows = pr.load_history(tag)
     time = pr.history_column(header, rows, "time")
     length = aspirated_lengths(header, rows)
