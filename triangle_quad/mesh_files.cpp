@@ -14,6 +14,7 @@ namespace {
 
 constexpr int kTrimeshVersion = 1;
 constexpr int kQuadmeshVersion = 1;
+constexpr int kQuadmesh9Version = 2;
 
 /// Appends printf-formatted text to out.
 ///   out [inout] text;  fmt [in] printf format;  ... [in] values
@@ -182,6 +183,25 @@ void write_quadmesh(const QuadMesh& mesh, const std::string& path) {
     append_record(out, {static_cast<long long>(i) + 1, mesh.quads[i][0] + 1LL, mesh.quads[i][1] + 1LL,
                         mesh.quads[i][2] + 1LL, mesh.quads[i][3] + 1LL});
   append_edges(out, mesh.edges);
+  write_atomically(out, path);
+}
+
+void write_quadmesh9(const QuadMesh9& mesh, const std::string& path) {
+  std::string out;
+  out.reserve(64 * mesh.nodes.size() + 96 * mesh.quads.size() + 64 * mesh.edges.size() + 64);
+  append(out, "pakfsi-quadmesh %d\n", kQuadmesh9Version);
+  append_nodes(out, mesh.nodes);
+  append(out, "quads %zu\n", mesh.quads.size());
+  for (std::size_t i = 0; i < mesh.quads.size(); ++i) {
+    append_integer(out, static_cast<long long>(i) + 1, true);
+    for (int v : mesh.quads[i]) append_integer(out, v + 1LL);
+    out.push_back('\n');
+  }
+  append(out, "edges %zu\n", mesh.edges.size());
+  for (std::size_t i = 0; i < mesh.edges.size(); ++i) {
+    const QuadraticEdge& e = mesh.edges[i];
+    append_record(out, {static_cast<long long>(i) + 1, e.a + 1LL, e.b + 1LL, e.mid + 1LL, e.marker});
+  }
   write_atomically(out, path);
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "tool_error.hpp"
@@ -89,6 +90,40 @@ QuadMesh convert_to_quads(const TriMesh& tri, const std::string& file) {
     for (int k = 0; k < 3; ++k) quad.quads.push_back({v[k], mids[t][k], c, mids[t][(k + 2) % 3]});
   }
   return quad;
+}
+
+QuadMesh9 add_nine_nodes(const QuadMesh& quad) {
+  const std::size_t n_quad = quad.quads.size();
+  QuadMesh9 out;
+  out.nodes = quad.nodes;
+  std::unordered_map<std::uint64_t, int> mid_of_edge;
+  mid_of_edge.reserve(2 * n_quad + quad.edges.size());
+  out.quads.resize(n_quad);
+  for (std::size_t q = 0; q < n_quad; ++q) {
+    const auto& v = quad.quads[q];
+    for (int k = 0; k < 4; ++k) {
+      out.quads[q][k] = v[k];
+      const int a = v[k], b = v[(k + 1) % 4];
+      const auto [it, added] = mid_of_edge.try_emplace(edge_key(a, b), -1);
+      if (added)
+        it->second = out.nodes.add(0.5 * (quad.nodes.x[a] + quad.nodes.x[b]), 0.5 * (quad.nodes.y[a] + quad.nodes.y[b]), 0);
+      out.quads[q][4 + k] = it->second;
+    }
+  }
+  for (std::size_t q = 0; q < n_quad; ++q) {
+    const auto& v = quad.quads[q];
+    const double cx = 0.25 * (quad.nodes.x[v[0]] + quad.nodes.x[v[1]] + quad.nodes.x[v[2]] + quad.nodes.x[v[3]]);
+    const double cy = 0.25 * (quad.nodes.y[v[0]] + quad.nodes.y[v[1]] + quad.nodes.y[v[2]] + quad.nodes.y[v[3]]);
+    out.quads[q][8] = out.nodes.add(cx, cy, 0);
+  }
+  out.edges.reserve(quad.edges.size());
+  for (const MarkedEdge& be : quad.edges) {
+    const auto it = mid_of_edge.find(edge_key(be.a, be.b));
+    if (it == mid_of_edge.end()) throw std::logic_error("add_nine_nodes: a boundary edge is no quad edge");
+    out.nodes.marker[it->second] = be.marker;
+    out.edges.push_back({be.a, be.b, it->second, be.marker});
+  }
+  return out;
 }
 
 QuadQuality quad_quality(const QuadMesh& mesh) {

@@ -29,6 +29,17 @@ struct QuadQuality {
 ///   tri  [in] triangle mesh;  file [in] its file name (for messages)
 QuadMesh convert_to_quads(const TriMesh& tri, const std::string& file);
 
+/// Adds a midside node on every edge and a centre node in every quad of a 4-node mesh. Output
+/// nodes: the 4-node mesh's nodes (same ids, markers), then one midpoint per quad edge (numbered
+/// in order of first use, quad by quad, edges n1n2, n2n3, n3n4, n4n1; shared by the two quads of
+/// the edge; exactly 0.5 (a + b); marker of its boundary edge or 0), then one centre per quad
+/// (exactly 0.25 (n1 + n2 + n3 + n4), the bilinear map's centre; marker 0). Quad q keeps its
+/// corners n1..n4 and gets midsides 5-8 on n1n2, n2n3, n3n4, n4n1 and its centre as node 9; each
+/// boundary edge (a, b, m) becomes (a, b, mid, m). Straight-sided: every 9-node quad is the
+/// bilinear image of the reference square.
+///   quad [in] 4-node mesh (from convert_to_quads)
+QuadMesh9 add_nine_nodes(const QuadMesh& quad);
+
 /// Computes the angle and scaled-Jacobian ranges of a quad mesh.
 ///   quads [in] quad mesh
 QuadQuality quad_quality(const QuadMesh& quads);

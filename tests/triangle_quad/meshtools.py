@@ -54,9 +54,9 @@ def rectangle(x0, y0, x1, y1, spacing):
     return pts
 
 
-def read_mesh(path, cell_word, cell_size):
+def read_mesh(path, cell_word, cell_size, edge_nodes=2):
     """Read a pakfsi-trimesh/quadmesh file: returns (header, xy (N,2), markers (N,),
-    cells (C,cell_size) 0-based, edges (E,3) with 0-based nodes and marker)."""
+    cells (C,cell_size) 0-based, edges (E,edge_nodes+1) with 0-based nodes and marker)."""
     with open(path) as f:
         rows = [l.split("#")[0].split() for l in f]
     rows = [r for r in rows if r]
@@ -74,7 +74,8 @@ def read_mesh(path, cell_word, cell_size):
     i += 1 + c
     assert rows[i][0] == "edges"
     e = int(rows[i][1])
-    edges = np.array([[int(r[1]) - 1, int(r[2]) - 1, int(r[3])] for r in rows[i + 1:i + 1 + e]], dtype=int).reshape(e, 3)
+    edges = np.array([[int(v) - 1 for v in r[1:1 + edge_nodes]] + [int(r[1 + edge_nodes])] for r in rows[i + 1:i + 1 + e]],
+                     dtype=int).reshape(e, edge_nodes + 1)
     return header, xy, markers, cells, edges
 
 
@@ -84,6 +85,11 @@ def read_trimesh(path):
 
 def read_quadmesh(path):
     return read_mesh(path, "quads", 4)
+
+
+def read_quadmesh9(path):
+    """Read a pakfsi-quadmesh 2 file (9-node quads; edges (E,4): a, b, mid 0-based, marker)."""
+    return read_mesh(path, "quads", 9, edge_nodes=3)
 
 
 def run(args, expect_code=0):
