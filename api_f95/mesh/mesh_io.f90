@@ -1,5 +1,6 @@
 !> Purpose: write the PSLG file meshgen reads and read the quad mesh tri2quad writes
-!> (formats pakfsi-pslg 1 and pakfsi-quadmesh 1, docs/mesh_formats.md).
+!> (formats pakfsi-pslg 1, pakfsi-quadmesh 1 with 4-node and 2 with 9-node quads,
+!> docs/mesh_formats.md).
 module mesh_io
   use pakfsi_kinds, only: dp
   use mesh_types, only: pslg, quad_mesh
@@ -41,17 +42,18 @@ contains
     close (u)
   end subroutine write_pslg
 
-  !> Read a pakfsi-quadmesh 1 file into `q`; a malformed file is a fatal error naming the line.
+  !> Read a pakfsi-quadmesh 1 (4-node) or 2 (9-node) file into `q`; a malformed file is a fatal
+  !> error naming the line.
   subroutine read_quad_mesh(path, q)
     character(len=*), intent(in)  :: path  !< file written by tri2quad
-    type(quad_mesh), intent(out)  :: q     !< the mesh
+    type(quad_mesh), intent(out)  :: q     !< the mesh (q%nen, q%nen_edge from the version)
     integer :: u, ios, i, id, lineno
     character(len=line_len) :: line
     open (newunit=u, file=path, status='old', action='read', iostat=ios)
     if (ios /= 0) call fatal_error('read_quad_mesh', 'cannot open '//trim(path), exit_internal)
     lineno = 0
     call next_line(u, path, lineno, line)
-    if (line(1:17) /= 'pakfsi-quadmesh 1') call bad_line(path, lineno, 'expected "pakfsi-quadmesh 1"')
+    call read_quad_header(path, lineno, line, q%nen, q%nen_edge)
     q%nnode = read_count(u, path, lineno, 'nodes')
     allocate (q%x(2, q%nnode), q%node_marker(q%nnode))
     do i = 1, q%nnode
@@ -60,25 +62,63 @@ contains
        if (ios /= 0 .or. id /= i) call bad_line(path, lineno, 'expected "id x y marker"')
     end do
     q%nelem = read_count(u, path, lineno, 'quads')
-    allocate (q%conn(4, q%nelem))
+    allocate (q%conn(q%nen, q%nelem))
     do i = 1, q%nelem
        call next_line(u, path, lineno, line)
        read (line, *, iostat=ios) id, q%conn(:, i)
-       if (ios /= 0 .or. id /= i) call bad_line(path, lineno, 'expected "id n1 n2 n3 n4"')
-       if (any(q%conn(:, i) < 1) .or. any(q%conn(:, i) > q%nnode)) &
-            call bad_line(path, lineno, 'node index out of range')
+       if (ios /= 0 .or. id /= i) call bad_line(path, lineno, 'expected "id" and '//count_text(q%nen)//' node ids')
+       call check_node_ids(path, lineno, q%conn(:, i), q%nnode)
     end do
     q%nedge = read_count(u, path, lineno, 'edges')
-    allocate (q%edge(2, q%nedge), q%edge_marker(q%nedge))
+    allocate (q%edge(q%nen_edge, q%nedge), q%edge_marker(q%nedge))
     do i = 1, q%nedge
        call next_line(u, path, lineno, line)
        read (line, *, iostat=ios) id, q%edge(:, i), q%edge_marker(i)
-       if (ios /= 0 .or. id /= i) call bad_line(path, lineno, 'expected "id n1 n2 marker"')
-       if (any(q%edge(:, i) < 1) .or. any(q%edge(:, i) > q%nnode)) &
-            call bad_line(path, lineno, 'node index out of range')
+       if (ios /= 0 .or. id /= i) &
+            call bad_line(path, lineno, 'expected "id", '//count_text(q%nen_edge)//' node ids and "marker"')
+       call check_node_ids(path, lineno, q%edge(:, i), q%nnode)
     end do
     close (u)
   end subroutine read_quad_mesh
+
+  !> Nodes per element and per boundary edge from the header line of a quad-mesh file.
+  subroutine read_quad_header(path, lineno, line, nen, nen_edge)
+    character(len=*), intent(in) :: path      !< file name, for messages
+    integer, intent(in)          :: lineno    !< line number of `line`
+    character(len=*), intent(in) :: line      !< the header line
+    integer, intent(out)         :: nen       !< nodes per element (4 or 9)
+    integer, intent(out)         :: nen_edge  !< nodes per boundary edge (2 or 3)
+    select case (trim(line))
+    case ('pakfsi-quadmesh 1')
+       nen = 4
+       nen_edge = 2
+    case ('pakfsi-quadmesh 2')
+       nen = 9
+       nen_edge = 3
+    case default
+       nen = 0
+       nen_edge = 0
+       call bad_line(path, lineno, 'expected "pakfsi-quadmesh 1" or "pakfsi-quadmesh 2"')
+    end select
+  end subroutine read_quad_header
+
+  !> Stop (naming the line) unless every id in `ids` lies in 1..nnode.
+  subroutine check_node_ids(path, lineno, ids, nnode)
+    character(len=*), intent(in) :: path    !< file name, for messages
+    integer, intent(in)          :: lineno  !< line number
+    integer, intent(in)          :: ids(:)  !< node ids of one record
+    integer, intent(in)          :: nnode   !< number of nodes
+    if (any(ids < 1) .or. any(ids > nnode)) call bad_line(path, lineno, 'node index out of range')
+  end subroutine check_node_ids
+
+  !> The integer n as text (for messages).
+  function count_text(n) result(text)
+    integer, intent(in) :: n     !< the number
+    character(len=:), allocatable :: text
+    character(len=16) :: buf
+    write (buf, '(i0)') n
+    text = trim(buf)
+  end function count_text
 
   !> Read the next line that is not blank and not a '#' comment.
   subroutine next_line(u, path, lineno, line)

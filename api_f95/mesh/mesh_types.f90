@@ -1,4 +1,4 @@
-!> Purpose: the fluid mesh as the solver holds it (4-node quads from tri2quad) and the PSLG
+!> Purpose: the fluid mesh as the solver holds it (4- or 9-node quads from tri2quad) and the PSLG
 !> handed to meshgen. Plain data; the routines that fill them live in mesh_io and pslg_builder.
 module mesh_types
   use pakfsi_kinds, only: dp
@@ -21,15 +21,19 @@ module mesh_types
      real(dp), allocatable :: refine(:,:)      !< (3, nrefine) size [m], distance [m], growth [-]
   end type pslg
 
-  !> A 4-node quad mesh (format pakfsi-quadmesh 1).
+  !> A quad mesh: 4-node quads (format pakfsi-quadmesh 1) or 9-node quads (pakfsi-quadmesh 2;
+  !> local order of SHP9Q: corners 1-4, midsides 5-8 on 12, 23, 34, 41, centre 9).
   type, public :: quad_mesh
      integer :: nnode = 0
      real(dp), allocatable :: x(:,:)           !< (2, nnode) node coordinates [m]
      integer, allocatable :: node_marker(:)    !< (nnode) 0 interior, else a part index
+     integer :: nen = 4                        !< nodes per element: 4 or 9
+     integer :: nen_edge = 2                   !< nodes per boundary edge: 2 (nen 4) or 3 (nen 9)
      integer :: nelem = 0
-     integer, allocatable :: conn(:,:)         !< (4, nelem) counter-clockwise node ids
+     integer, allocatable :: conn(:,:)         !< (nen, nelem) node ids, corners counter-clockwise
      integer :: nedge = 0
-     integer, allocatable :: edge(:,:)         !< (2, nedge) boundary edges, fluid domain on the left
+     integer, allocatable :: edge(:,:)         !< (nen_edge, nedge) boundary edges: end nodes 1, 2
+                                               !< (fluid domain on the left), midside 3 (nen 9)
      integer, allocatable :: edge_marker(:)    !< (nedge) part index of each boundary edge
   end type quad_mesh
 
