@@ -8,6 +8,7 @@ module fluid_mesh_builder
   use mesh_tools, only: stop_on_tool_failure
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
+  use nine_node_geometry, only: snap_curved_nine_node
   use run_timers, only: phase_times, wall_time
   implicit none
   private
@@ -17,36 +18,38 @@ contains
 
   !> Build the fluid mesh of m in folder workdir (files fluid.pslg, fluid.tri, fluid.quad,
   !> mesh.log); context names the step for error messages.
-  subroutine make_fluid_mesh(m, workdir, context, q, times)
+  subroutine make_fluid_mesh(m, workdir, context, q, times, nen)
     type(model), intent(in)          :: m        !< the model
     character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
     character(len=*), intent(in)     :: context  !< e.g. 'initial mesh', for messages
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< pslg, meshgen, tri2quad times added
+    integer, intent(in), optional    :: nen      !< nodes per quad, 4 (default) or 9
     type(pslg) :: g
     real(dp) :: t0
     t0 = wall_time()
     call build_fluid_pslg(m, g)
     times%pslg = times%pslg + wall_time() - t0
-    call mesh_pslg(m, g, workdir, context, q, times)
+    call mesh_pslg(m, g, workdir, context, q, times, nen)
   end subroutine make_fluid_mesh
 
   !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir; a failing tool is
   !> fatal, stop_on_tool_failure) and snap the nodes of curved parts of m onto their curves.
-  subroutine mesh_pslg(m, g, workdir, context, q, times)
+  subroutine mesh_pslg(m, g, workdir, context, q, times, nen)
     type(model), intent(in)          :: m        !< the model (curved parts)
     type(pslg), intent(in)           :: g        !< the graph to mesh
     character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
     character(len=*), intent(in)     :: context  !< e.g. 'step 3', for messages
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< times added
+    integer, intent(in), optional    :: nen      !< nodes per quad, 4 (default) or 9
     character(len=:), allocatable :: log
     character(len=512) :: why
     logical :: ok
     integer :: estat
     real(dp) :: t0
     log = trim(workdir)//'/mesh.log'
-    call quads_of_pslg(g, trim(workdir)//'/fluid', log, context, q, ok, why, estat, times)
+    call quads_of_pslg(g, trim(workdir)//'/fluid', log, context, q, ok, why, estat, times, nen)
     if (.not. ok) call stop_on_tool_failure(why, estat, log)
     t0 = wall_time()
     if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
@@ -54,7 +57,8 @@ contains
   end subroutine mesh_pslg
 
   !> Move the nodes of boundary edges on arcs and circles onto the exact curve (the PSLG
-  !> nodes are on it already; this places the edge midpoints tri2quad added).
+  !> nodes are on it already; this places the edge midpoints tri2quad added; 9-node meshes:
+  !> snap_curved_nine_node).
   subroutine snap_curved_boundaries(m, q)
     type(model), intent(in)        :: m  !< the model
     type(quad_mesh), intent(inout) :: q  !< the mesh
@@ -63,6 +67,10 @@ contains
     do ipart = 1, size(m%parts)
        curved(ipart) = part_is_curved(m, ipart)
     end do
+    if (q%nen == 9) then
+       call snap_curved_nine_node(m, curved, q)
+       return
+    end if
     do e = 1, q%nedge
        ipart = q%edge_marker(e)
        if (.not. curved(ipart)) cycle

@@ -18,7 +18,7 @@ contains
   !> output appended to log. ok = .false. (q then unset) with the reason in why and the tool's
   !> exit code in estat (-1: it could not be started) when meshgen or tri2quad fails; a
   !> malformed tri2quad file is fatal (read_quad_mesh, exit 1).
-  subroutine quads_of_pslg(g, base, log, context, q, ok, why, estat, times)
+  subroutine quads_of_pslg(g, base, log, context, q, ok, why, estat, times, nen)
     type(pslg), intent(in)                     :: g        !< the graph to mesh
     character(len=*), intent(in)               :: base     !< path of the work files, no suffix
     character(len=*), intent(in)               :: log      !< file for the tools' output
@@ -29,7 +29,13 @@ contains
     integer, intent(out)                       :: estat    !< the failing tool's exit code
     type(phase_times), intent(inout), optional :: times    !< pslg (writing), meshgen,
                                                            !< tri2quad, numbering (reading) [s]
+    integer, intent(in), optional              :: nen      !< nodes per quad: 4 (default) or 9
+    character(len=:), allocatable :: nodes_option
     real(dp) :: t0
+    nodes_option = ''
+    if (present(nen)) then
+       if (nen == 9) nodes_option = ' --nodes 9'
+    end if
     t0 = wall_time()
     call write_pslg(base//'.pslg', g)
     if (present(times)) times%pslg = times%pslg + wall_time() - t0
@@ -39,7 +45,7 @@ contains
     if (present(times)) times%meshgen = times%meshgen + wall_time() - t0
     if (.not. ok) return
     t0 = wall_time()
-    call try_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad'), &
+    call try_tool('tri2quad', shell_quoted(base//'.tri')//' '//shell_quoted(base//'.quad')//nodes_option, &
          log, context, ok, why, estat)
     if (present(times)) times%tri2quad = times%tri2quad + wall_time() - t0
     if (.not. ok) return
