@@ -9,7 +9,8 @@ module deck_model
        obstacle_ellipse, &
        obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        profile_uniform, profile_parabolic, profile_pipe, eq_stokes, eq_navier_stokes, &
-       geom_planar, geom_axisymmetric, visc_laplacian, visc_stress, hsize_diagonal, hsize_area, &
+       geom_planar, geom_axisymmetric, visc_laplacian, visc_stress, element_q1q1, element_q2p1, &
+       hsize_diagonal, hsize_area, &
        hsize_flow, solver_mumps, solver_umfpack, coupling_monolithic, coupling_partitioned, &
        solid_spec, solid_load, form_displacement, form_mean_dilatation, form_incompressible, &
        shape_disk, shape_rectangle, scheme_euler, scheme_trapezoidal, contact_linear, &
@@ -480,7 +481,7 @@ contains
     integer, parameter :: codes_geometry(2) = [geom_planar, geom_axisymmetric]
     integer, parameter :: codes_viscous(2) = [visc_laplacian, visc_stress]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'EQUATIONS', 'GEOMETRY', 'VISCOUS'])
+    call check_params(d, ic, [character(len=kw) :: 'EQUATIONS', 'GEOMETRY', 'VISCOUS', 'ELEMENT'])
     call require_no_data(d, ic)
     call get_choice(d, ic, 'EQUATIONS', [character(len=kw) :: 'STOKES', 'NAVIER_STOKES'], &
          choice, 2)
@@ -490,7 +491,26 @@ contains
     m%fluid%geometry = codes_geometry(choice)
     call get_choice(d, ic, 'VISCOUS', [character(len=kw) :: 'LAPLACIAN', 'STRESS'], choice, 1)
     m%fluid%viscous_form = codes_viscous(choice)
+    call read_flow_element(d, ic, m)
   end subroutine read_flow
+
+  !> *FLOW, ELEMENT=Q1Q1|Q2P1 (Q1Q1). Q2P1 is refused (exit 2, naming the card): with solids
+  !> because the fluid-solid coupling knows only the 4-node element, without because the solver
+  !> does not yet assemble the 9-node element (only its mesh exists, tri2quad --nodes 9).
+  subroutine read_flow_element(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< index of the *FLOW card
+    type(model), intent(inout) :: m   !< the model (m%fluid%element set)
+    integer, parameter :: codes_element(2) = [element_q1q1, element_q2p1]
+    integer :: choice
+    call get_choice(d, ic, 'ELEMENT', [character(len=kw) :: 'Q1Q1', 'Q2P1'], choice, 1)
+    m%fluid%element = codes_element(choice)
+    if (m%fluid%element /= element_q2p1) return
+    if (count_cards(d, 'SOLID') > 0) call card_error(d, ic, 'ELEMENT=Q2P1 is not available '// &
+         'with solids (the fluid-solid coupling uses ELEMENT=Q1Q1 only)')
+    call card_error(d, ic, 'ELEMENT=Q2P1 is not available yet: the solver does not assemble '// &
+         'the 9-node element; use ELEMENT=Q1Q1')
+  end subroutine read_flow_element
 
   !> *MESH: global size, minimum angle, snapping of curved boundaries.
   subroutine read_mesh(d, ic, units, m)

@@ -37,6 +37,9 @@ module model_types
   integer, parameter, public :: geom_planar = 0, geom_axisymmetric = 1
   integer, parameter, public :: visc_laplacian = 0  !< mu grad v : grad w (do-nothing outflow = mu dv/dn - p n = 0)
   integer, parameter, public :: visc_stress    = 1  !< 2 mu eps(v) : eps(w) (natural BC = Cauchy traction)
+  ! Fluid elements (*FLOW, ELEMENT=).
+  integer, parameter, public :: element_q1q1 = 0  !< 4-node equal-order PSPG/SUPG quad (FLU4Q)
+  integer, parameter, public :: element_q2p1 = 1  !< 9-node Q2 velocity, P1disc pressure (FLU9Q)
   ! Element-size definitions for the stabilisation parameter tau.
   integer, parameter, public :: hsize_diagonal = 1  !< longest diagonal of the quad
   integer, parameter, public :: hsize_area     = 2  !< diameter of the circle of the quad's area: sqrt(4 A / pi)
@@ -132,6 +135,7 @@ module model_types
      integer :: equations = eq_stokes
      integer :: geometry = geom_planar
      integer :: viscous_form = visc_laplacian
+     integer :: element = element_q1q1      !< element_q1q1 or element_q2p1
      integer :: line = 0
   end type fluid_spec
 
