@@ -8,7 +8,7 @@ module fluid_mesh_builder
   use mesh_tools, only: stop_on_tool_failure
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
-  use nine_node_geometry, only: snap_curved_nine_node
+  use nine_node_geometry, only: snap_curved_midsides
   use run_timers, only: phase_times, wall_time
   implicit none
   private
@@ -58,7 +58,7 @@ contains
 
   !> Move the nodes of boundary edges on arcs and circles onto the exact curve (the PSLG
   !> nodes are on it already; this places the edge midpoints tri2quad added; 9-node meshes:
-  !> snap_curved_nine_node).
+  !> then snap_curved_midsides).
   subroutine snap_curved_boundaries(m, q)
     type(model), intent(in)        :: m  !< the model
     type(quad_mesh), intent(inout) :: q  !< the mesh
@@ -67,10 +67,6 @@ contains
     do ipart = 1, size(m%parts)
        curved(ipart) = part_is_curved(m, ipart)
     end do
-    if (q%nen == 9) then
-       call snap_curved_nine_node(m, curved, q)
-       return
-    end if
     do e = 1, q%nedge
        ipart = q%edge_marker(e)
        if (.not. curved(ipart)) cycle
@@ -78,5 +74,6 @@ contains
           q%x(:, q%edge(k, e)) = project_on_curved_part(m, ipart, q%x(:, q%edge(k, e)))
        end do
     end do
+    if (q%nen == 9) call snap_curved_midsides(m, curved, q)
   end subroutine snap_curved_boundaries
 end module fluid_mesh_builder

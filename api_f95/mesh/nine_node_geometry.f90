@@ -9,32 +9,29 @@ module nine_node_geometry
   use boundary_geometry, only: project_on_curved_part
   implicit none
   private
-  public :: snap_curved_nine_node, place_inner_nodes
+  public :: snap_curved_midsides, place_inner_nodes
 
 contains
 
-  !> Move the boundary edges of curved parts onto their curves: the end nodes by projection,
-  !> the midside node to the projection of the midpoint of the moved end nodes (radially on
-  !> circles and arcs: half-way in angle); then place_inner_nodes.
-  subroutine snap_curved_nine_node(m, curved, q)
+  !> Put the midside node of every boundary edge of a curved part at the projection of the
+  !> midpoint of its end nodes (already on the curve; radially on circles and arcs: half-way in
+  !> angle); then place_inner_nodes.
+  subroutine snap_curved_midsides(m, curved, q)
     type(model), intent(in)        :: m          !< the model (its curves)
     logical, intent(in)            :: curved(:)  !< (number of parts) the part has a curve
-    type(quad_mesh), intent(inout) :: q          !< 9-node mesh (q%nen = 9)
+    type(quad_mesh), intent(inout) :: q          !< 9-node mesh (q%nen = 9), end nodes snapped
     logical :: on_curve(q%nnode)
-    integer :: e, k, ipart
+    integer :: e, ipart
     on_curve = .false.
     do e = 1, q%nedge
        ipart = q%edge_marker(e)
        if (.not. curved(ipart)) cycle
-       do k = 1, 2
-          q%x(:, q%edge(k, e)) = project_on_curved_part(m, ipart, q%x(:, q%edge(k, e)))
-       end do
        q%x(:, q%edge(3, e)) = project_on_curved_part(m, ipart, &
             0.5_dp * (q%x(:, q%edge(1, e)) + q%x(:, q%edge(2, e))))
        on_curve(q%edge(3, e)) = .true.
     end do
     call place_inner_nodes(on_curve, q)
-  end subroutine snap_curved_nine_node
+  end subroutine snap_curved_midsides
 
   !> Put every midside node not flagged in on_curve at the midpoint of its edge's corners and
   !> every centre node at x9 = (x5 + x6 + x7 + x8) / 2 - (x1 + x2 + x3 + x4) / 4, the centre of

@@ -43,31 +43,36 @@ contains
   !> Write the pakfsi-quadmesh 1 example of docs/mesh_formats.md to `path`.
   subroutine write_four_node_example(path)
     character(len=*), intent(in) :: path  !< file to (over)write
-    integer :: u
-    open (newunit=u, file=path, status='replace', action='write')
-    write (u, '(a)') 'pakfsi-quadmesh 1'
-    call write_square_nodes(u, 11)
-    write (u, '(a)') 'quads 6', '1 1 5 10 7', '2 2 6 10 5', '3 3 7 10 6', '4 1 7 11 9', '5 3 8 11 7', &
-         '6 4 9 11 8'
-    write (u, '(a)') 'edges 8', '1 1 5 1', '2 5 2 1', '3 2 6 1', '4 6 3 1', '5 3 8 1', '6 8 4 1', &
-         '7 4 9 1', '8 9 1 1'
-    close (u)
+    call write_example(path, 'pakfsi-quadmesh 1', 11, [character(len=40) :: 'quads 6', &
+         '1 1 5 10 7', '2 2 6 10 5', '3 3 7 10 6', '4 1 7 11 9', '5 3 8 11 7', '6 4 9 11 8', &
+         'edges 8', '1 1 5 1', '2 5 2 1', '3 2 6 1', '4 6 3 1', '5 3 8 1', '6 8 4 1', '7 4 9 1', '8 9 1 1'])
   end subroutine write_four_node_example
 
   !> Write the pakfsi-quadmesh 2 example of docs/mesh_formats.md (all 33 nodes) to `path`.
   subroutine write_nine_node_example(path)
     character(len=*), intent(in) :: path  !< file to (over)write
-    integer :: u
-    open (newunit=u, file=path, status='replace', action='write')
-    write (u, '(a)') 'pakfsi-quadmesh 2'
-    call write_square_nodes(u, 33)
-    write (u, '(a)') 'quads 6', '1 1 5 10 7 12 13 14 15 28', '2 2 6 10 5 16 17 13 18 29', &
-         '3 3 7 10 6 19 14 17 20 30', '4 1 7 11 9 15 21 22 23 31', '5 3 8 11 7 24 25 21 19 32', &
-         '6 4 9 11 8 26 22 25 27 33'
-    write (u, '(a)') 'edges 8', '1 1 5 12 1', '2 5 2 18 1', '3 2 6 16 1', '4 6 3 20 1', '5 3 8 24 1', &
-         '6 8 4 27 1', '7 4 9 26 1', '8 9 1 23 1'
-    close (u)
+    call write_example(path, 'pakfsi-quadmesh 2', 33, [character(len=40) :: 'quads 6', &
+         '1 1 5 10 7 12 13 14 15 28', '2 2 6 10 5 16 17 13 18 29', '3 3 7 10 6 19 14 17 20 30', &
+         '4 1 7 11 9 15 21 22 23 31', '5 3 8 11 7 24 25 21 19 32', '6 4 9 11 8 26 22 25 27 33', &
+         'edges 8', '1 1 5 12 1', '2 5 2 18 1', '3 2 6 16 1', '4 6 3 20 1', '5 3 8 24 1', &
+         '6 8 4 27 1', '7 4 9 26 1', '8 9 1 23 1'])
   end subroutine write_nine_node_example
+
+  !> Write a header line, the first n nodes of the examples and the given quads/edges lines.
+  subroutine write_example(path, header, n, tail)
+    character(len=*), intent(in) :: path     !< file to (over)write
+    character(len=*), intent(in) :: header   !< format line
+    integer, intent(in)          :: n        !< nodes to write (11 or 33)
+    character(len=*), intent(in) :: tail(:)  !< the quads and edges sections, line by line
+    integer :: u, i
+    open (newunit=u, file=path, status='replace', action='write')
+    write (u, '(a)') header
+    call write_square_nodes(u, n)
+    do i = 1, size(tail)
+       write (u, '(a)') trim(tail(i))
+    end do
+    close (u)
+  end subroutine write_example
 
   !> Write the "nodes" section of the examples: their first n nodes (n = 11 or 33).
   subroutine write_square_nodes(u, n)
