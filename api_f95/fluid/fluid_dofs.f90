@@ -1,6 +1,8 @@
 !> Purpose: equation numbering of the fluid mesh (ids per node and dof, 0 for prescribed) and
 !> the prescribed (Dirichlet) values from the model's boundary conditions.
-!> Dofs per node: 1 vx [m/s], 2 vy [m/s], 3 p [Pa].
+!> Dofs per node: 1 vx [m/s], 2 vy [m/s], 3 p [Pa]. On a 9-node mesh (the Q2P1 element) the
+!> pressure is not nodal: id(3, :) = 0 and each element has 3 pressure dofs, p0 [Pa] and the
+!> gradients p1, p2 [Pa/m] of p0 + p1 (x - x9) + p2 (y - y9) (FLU9Q), numbered in pid.
 module fluid_dofs
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, bc_velocity, bc_noslip, bc_symmetry, bc_traction, bc_outflow, &
@@ -19,6 +21,9 @@ module fluid_dofs
      integer(ik), allocatable :: id(:,:)   !< (3, nnode) equation number, 0 = prescribed
      integer, allocatable :: vel_part(:)   !< (nnode) part whose BC prescribes the velocity (0: none)
      integer :: pinned_node = 0            !< node whose pressure is fixed to 0 (0: none needed)
+     integer(ik), allocatable :: pid(:,:)  !< (3, nelem) 9-node mesh: equation numbers of p0, p1,
+                                           !< p2 per element, 0 = prescribed (4-node: unallocated)
+     integer :: pinned_element = 0         !< 9-node mesh: element whose p0 is fixed to 0 (0: none)
   end type dof_map
 
   ! Priority of velocity conditions where parts meet (higher wins at shared nodes).
@@ -44,7 +49,7 @@ contains
        ipart = q%edge_marker(e)
        p = bc_priority(m%parts(ipart)%bc)
        if (m%parts(ipart)%bc == bc_traction .or. m%parts(ipart)%bc == bc_outflow) natural = .true.
-       do k = 1, 2
+       do k = 1, q%nen_edge
           node = q%edge(k, e)
           if (p > prio(node)) then
              prio(node) = p
@@ -61,7 +66,9 @@ contains
        end if
     end do
     d%pinned_node = 0
-    if (.not. natural) then
+    if (q%nen == 9) then
+       fixed(3, :) = .true.
+    else if (.not. natural) then
        d%pinned_node = 1
        fixed(3, 1) = .true.
        call info_message('pakfsi: no traction or outflow boundary: pressure fixed to 0 at node 1')
@@ -77,7 +84,33 @@ contains
           end if
        end do
     end do
+    if (q%nen == 9) call number_element_pressures(q%nelem, natural, d)
   end subroutine number_fluid_equations
+
+  !> Number the 3 pressure dofs of every element after the velocities (d%neq grows); without a
+  !> traction or outflow boundary p0 of element 1 is fixed to 0 (d%pinned_element = 1).
+  subroutine number_element_pressures(nelem, natural, d)
+    integer, intent(in)            :: nelem    !< number of elements
+    logical, intent(in)            :: natural  !< the model has a traction or outflow boundary
+    type(dof_map), intent(inout)   :: d        !< the numbering (velocities numbered)
+    integer :: e, k
+    allocate (d%pid(3, nelem))
+    d%pinned_element = 0
+    if (.not. natural) then
+       d%pinned_element = 1
+       call info_message('pakfsi: no traction or outflow boundary: pressure p0 fixed to 0 in element 1')
+    end if
+    do e = 1, nelem
+       do k = 1, 3
+          if (e == d%pinned_element .and. k == 1) then
+             d%pid(k, e) = 0
+          else
+             d%neq = d%neq + 1
+             d%pid(k, e) = d%neq
+          end if
+       end do
+    end do
+  end subroutine number_element_pressures
 
   !> Priority of a boundary-condition kind for the velocity at shared nodes.
   pure integer function bc_priority(bc)
