@@ -38,7 +38,7 @@ contains
     type(dof_map), intent(out)   :: d  !< the numbering
     logical, allocatable :: fixed(:,:)
     integer, allocatable :: prio(:)
-    integer :: e, k, node, ipart, idof, p
+    integer :: e, k, node, ipart, p
     logical :: natural
     allocate (fixed(ndof_node, q%nnode), prio(q%nnode), d%vel_part(q%nnode), d%id(ndof_node, q%nnode))
     fixed = .false.
@@ -74,16 +74,7 @@ contains
        call info_message('pakfsi: no traction or outflow boundary: pressure fixed to 0 at node 1')
     end if
     d%neq = 0
-    do node = 1, q%nnode
-       do idof = 1, ndof_node
-          if (fixed(idof, node)) then
-             d%id(idof, node) = 0
-          else
-             d%neq = d%neq + 1
-             d%id(idof, node) = d%neq
-          end if
-       end do
-    end do
+    call number_free_dofs(fixed, d%neq, d%id)
     if (q%nen == 9) call number_element_pressures(q%nelem, natural, d)
   end subroutine number_fluid_equations
 
@@ -93,24 +84,36 @@ contains
     integer, intent(in)            :: nelem    !< number of elements
     logical, intent(in)            :: natural  !< the model has a traction or outflow boundary
     type(dof_map), intent(inout)   :: d        !< the numbering (velocities numbered)
-    integer :: e, k
+    logical :: fixed(3, nelem)
     allocate (d%pid(3, nelem))
+    fixed = .false.
     d%pinned_element = 0
     if (.not. natural) then
        d%pinned_element = 1
+       fixed(1, 1) = .true.
        call info_message('pakfsi: no traction or outflow boundary: pressure p0 fixed to 0 in element 1')
     end if
-    do e = 1, nelem
-       do k = 1, 3
-          if (e == d%pinned_element .and. k == 1) then
-             d%pid(k, e) = 0
+    call number_free_dofs(fixed, d%neq, d%pid)
+  end subroutine number_element_pressures
+
+  !> Give the free entries of `fixed`, column by column, the equation numbers neq + 1, ...
+  !> (neq grows) and the fixed ones 0.
+  subroutine number_free_dofs(fixed, neq, id)
+    logical, intent(in)        :: fixed(:,:)  !< (ndof, n) the dof is prescribed
+    integer(ik), intent(inout) :: neq         !< equations numbered so far
+    integer(ik), intent(out)   :: id(:,:)     !< (ndof, n) equation numbers, 0 = prescribed
+    integer :: i, j
+    do j = 1, size(fixed, 2)
+       do i = 1, size(fixed, 1)
+          if (fixed(i, j)) then
+             id(i, j) = 0
           else
-             d%neq = d%neq + 1
-             d%pid(k, e) = d%neq
+             neq = neq + 1
+             id(i, j) = neq
           end if
        end do
     end do
-  end subroutine number_element_pressures
+  end subroutine number_free_dofs
 
   !> Priority of a boundary-condition kind for the velocity at shared nodes.
   pure integer function bc_priority(bc)
