@@ -83,12 +83,12 @@ contains
   !> Equation numbers 1..neq not used exactly once by d%id and d%pid, plus numbers out of range.
   integer function numbering_defects(d) result(ndef)
     type(dof_map), intent(in) :: d  !< a 9-node numbering
-    integer(ik), allocatable :: all_numbers(:)
+    integer(ik) :: all_numbers(size(d%id) + size(d%pid))
     integer :: uses(d%neq)
     integer :: i
-    all_numbers = [reshape(d%id, [size(d%id)]), reshape(d%pid, [size(d%pid)])]
-    all_numbers = pack(all_numbers, all_numbers /= 0)
-    ndef = count(all_numbers < 1 .or. all_numbers > d%neq)
+    all_numbers(1:size(d%id)) = reshape(d%id, [size(d%id)])
+    all_numbers(size(d%id) + 1:) = reshape(d%pid, [size(d%pid)])
+    ndef = count(all_numbers < 0 .or. all_numbers > d%neq)
     uses = 0
     do i = 1, size(all_numbers)
        if (all_numbers(i) >= 1 .and. all_numbers(i) <= d%neq) uses(all_numbers(i)) = uses(all_numbers(i)) + 1
