@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+# pakfsi-test: timeout=180
+"""*QUASI_STATIC: p_crit / E is independent of E, and of the fluid's viscosity and density.
+
+Deck: inputs/ctc_quasi_static.dat with D = 8 um, 32 contour nodes, DX = 1 um (the whole path to
+its end rule; E = 100 Pa, incompressible neo-Hookean, supports d = 0.75 um).
+Reference (exact similarity, docs/theory.md "Quasi-static passage", E-scaling): a state is a
+steady Stokes flow around a cell at rest, its elastic law (neo-Hookean, stresses proportional to
+E at a given strain; NU dimensionless), and the supports' pressure P_c (d - g)/d. If every
+stress-like parameter scales with E -- the drive P, P_c (the *CONTACT default, 100 x the largest
+E, does so; an explicit PRESSURE= would have to be scaled by hand) and the asked pressure P_ASK --
+the states at E and k E have the same geometry and k times the stresses: P_hold(x_c) / E,
+p_crit / E, the deformation, the gap and the contact force / E agree. The Kelvin-Voigt
+viscosity ETA and the solid density do not enter a state (elastic part only; the mass centroid
+of a uniform body does not depend on its density). The fluid's viscosity mu drops out of a
+state at rest: Stokes stresses -p I + mu (grad v + grad v^T) at a given P are the same with
+v ~ P / mu (the stabilisation tau ~ h^2 / mu scales alike), so the load on the cell and every
+P_hold do not depend on mu; the fluid density does not enter steady Stokes flow.
+Runs: E = 100 Pa; E = 1000 Pa (P_CMH2O x 10); E = 100 Pa with mu x 10 and the fluid density x 2.
+Tolerances: p_crit / E within 1e-6 (issue 22); the same number of states; every state that took
+the same Newton iterations and fluid meshes in both runs within 1e-6 of the column's largest
+|value| (round-off of Newton solves converged to ||R|| <= 1e-10 S on meshes made from the same
+contours). A state is converged on the geometry only to GEOMETRY_TOL = 0.01 contour spacings
+(docs/theory.md 5.2), so where round-off tips one run into one more fluid mesh the two states
+are different samples of that tolerance: those states are held to the bound it implies,
+GEOMETRY_TOL x spacing x max|dP/dx_c| / max|P| (spacing pi D / 2 / N_CONTOUR, the slope from the
+history), for P/E and, alike, the other columns (measured: 1 state of 19, 1.1e-5 against 2.3e-3).
+Run time: about 10-20 s for the three runs (contended 2-core machine).
+"""
+import os
+import sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy as np  # noqa: E402
+import pakfsi_run as pr  # noqa: E402
+
+DECK = "inputs/ctc_quasi_static.dat"
+BASE = ["--set", "D=8", "--set", "DX=1.0", "--set", "N_CONTOUR=32"]
+E_LOW, E_HIGH = 100.0, 1000.0
+P_CMH2O_LOW = 0.2
+FLUID = "*FLUID, DENSITY=1025.0, VISCOSITY=1.2e-3"
+FLUID_CHANGED = "*FLUID, DENSITY=2050.0, VISCOSITY=1.2e-2"
+RTOL = 1e-6
+GEOMETRY_TOL, SPACING = 0.01, 3.141592653589793 * 8.0e-6 / 2 / 32
+# columns compared: (name, divided by E)
+STRESS_LIKE = [("p_drive", True), ("contact_fx", True), ("contact_fy", True),
+               ("x_c", False), ("deformation", False), ("gap_min", False)]
+
+
+def run(label, e, p_cmh2o, deck=DECK):
+    summary, elapsed = pr.run_deck(deck if os.path.isabs(deck) else pr.repo_path(deck), label,
+                                   BASE + ["--set", "E=%g" % e, "--set", "P_CMH2O=%g" % p_cmh2o])
+    header, rows = pr.load_history(label)
+    names = [name for name, _ in STRESS_LIKE] + ["newton_iterations", "geometry_iterations"]
+    cols = {name: pr.history_column(header, rows, name) for name in names}
+    return summary, cols, elapsed
+
+
+def worst_difference(a, b, e_a, e_b, states):
+    """Largest relative difference over the compared columns (stress-like ones over E) at
+    the states selected by the boolean mask `states` (0 if none)."""
+    worst, where = 0.0, "none"
+    if not states.any():
+        return worst, where
+    for name, scaled in STRESS_LIKE:
+        x = a[name] / (e_a if scaled else 1.0)
+        y = b[name] / (e_b if scaled else 1.0)
+        scale = max(abs(x).max(), 1e-300)
+        diff = abs(x - y)[states].max() / scale
+        if diff >= worst:
+            worst, where = diff, name
+    return worst, where
+
+
+def main():
+    checks = pr.Checks()
+    s_low, c_low, t_low = run("e100", E_LOW, P_CMH2O_LOW)
+    s_high, c_high, t_high = run("e1000", E_HIGH, P_CMH2O_LOW * E_HIGH / E_LOW)
+    pr.derive_deck(DECK, "fluid.dat", [(FLUID, FLUID_CHANGED)])
+    s_mu, c_mu, t_mu = run("mu10", E_LOW, P_CMH2O_LOW, deck=os.path.abspath("fluid.dat"))
+    checks.check("the E = 100 Pa path resists and ends by its rules",
+                 s_low["resisted_to_the_end"] is True and s_low["p_crit"] > 0.05 * E_LOW,
+                 "p_crit %.6g Pa at x_c %.3f um, end %s, %d states"
+                 % (s_low["p_crit"], s_low["p_crit_x"] * 1e6, s_low["end_reason"],
+                    len(c_low["x_c"])))
+    for label, s, c, e in (("E = 1000 Pa", s_high, c_high, E_HIGH),
+                           ("mu x 10, rho_f x 2", s_mu, c_mu, E_LOW)):
+        same = len(c["x_c"]) == len(c_low["x_c"])
+        crit = abs(s["p_crit"] / e - s_low["p_crit"] / E_LOW) / (s_low["p_crit"] / E_LOW)
+        checks.check("%s: p_crit / E within %.0e" % (label, RTOL), same and crit <= RTOL,
+                     "p_crit/E %.10g against %.10g (difference %.2e), %d vs %d states"
+                     % (s["p_crit"] / e, s_low["p_crit"] / E_LOW, crit, len(c["x_c"]),
+                        len(c_low["x_c"])))
+        if same:
+            alike = ((c["newton_iterations"] == c_low["newton_iterations"])
+                     & (c["geometry_iterations"] == c_low["geometry_iterations"]))
+            worst, where = worst_difference(c_low, c, E_LOW, e, alike)
+            checks.check("%s: P/E, contact force/E, x_c, deformation, gap of the states solved "
+                         "alike within %.0e" % (label, RTOL), alike.sum() >= len(alike) // 2
+                         and worst <= RTOL, "%d of %d states alike, worst %.2e (%s)"
+                         % (alike.sum(), len(alike), worst, where))
+            p, x = c_low["p_drive"], c_low["x_c"]
+            bound = GEOMETRY_TOL * SPACING * abs(np.diff(p) / np.diff(x)).max() \
+                / abs(p).max()
+            worst, where = worst_difference(c_low, c, E_LOW, e, ~alike)
+            checks.check("%s: the other states within the geometric tolerance's bound"
+                         % label, worst <= bound, "%d states, worst %.2e (%s), bound %.2e"
+                         % ((~alike).sum(), worst, where, bound))
+        checks.check("%s: the same verdict for P_ASK scaled alike" % label,
+                     s["passed"] == s_low["passed"]
+                     and abs(s.get("arrest_position", 0.0) - s_low.get("arrest_position", 0.0))
+                     <= RTOL * s_low["p_crit_x"],
+                     "passed %s, arrest_position %s" % (s["passed"], s.get("arrest_position")))
+    print("   run times %.1f / %.1f / %.1f s" % (t_low, t_high, t_mu))
+    return checks.finish()
+
+
+if __name__ == "__main__":
+    pr.main_guard(main)
