@@ -18,6 +18,7 @@ module quasi_static_run
   use fluid_dofs, only: apply_dirichlet
   use solid_problem, only: solid_setup, solid_share_equations, body_ids, mode_static, solid_body
   use quasi_static_system, only: qs_system, qs_bind_border, mass_centroid_x, mass_weights
+  use quasi_static_shape, only: link_contour
   use quasi_static_report, only: qs_record, qs_path, qs_history_columns, qs_history_row, &
        qs_measure_state, qs_update_path, qs_write_summary, qs_path_done
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
@@ -160,7 +161,6 @@ contains
     type(qs_record), intent(out)       :: rec      !< iterations and contour motion
     logical, intent(out)               :: ok       !< converged
     character(len=*), intent(out)      :: failure  !< why not ('' if ok)
-    type(newton_report) :: rep
     real(dp), allocatable :: x_mesh(:,:)
     integer :: k
     ok = .false.
@@ -170,9 +170,7 @@ contains
        call mesh_around_solids(m, qs, map, q, workdir, context, times)
        x_mesh = contour_position(qs%c%s%bodies(qs%solid))
        call solver_set_pattern(solver, qs%n, qs%irow, qs%jcol)
-       call newton_solve(qs, solver, m%newton, context, times, rep, failure)
-       rec%newton_iterations = rec%newton_iterations + rep%iterations
-       rec%resid = rep%resid
+       call solve_on_mesh(m, qs, q, solver, context, times, rec, failure)
        if (len_trim(failure) > 0) return
        rec%geometry_iterations = k
        rec%contour_motion = maxval(norm2(contour_position(qs%c%s%bodies(qs%solid)) - x_mesh, &
@@ -186,6 +184,42 @@ contains
          m%quasi_static%geometry_iter, ' fluid meshes (contour still moving ', rec%contour_motion, &
          ' contour spacings)'
   end subroutine solve_state
+
+  !> Newton on one fluid mesh with its contour following the solid (docs/theory.md 5.2); if
+  !> that fails (typically a contour node moved across its fluid element, inverting it), from
+  !> the mesh's start again with the mesh fixed (the geometric fixed point then goes on).
+  !> q gets the mesh as solved on (its contour nodes moved).
+  subroutine solve_on_mesh(m, qs, q, solver, context, times, rec, failure)
+    type(model), intent(in)            :: m        !< the model (with interface parts)
+    type(qs_system), intent(inout)     :: qs       !< the system; state updated
+    type(quad_mesh), intent(inout)     :: q        !< the fluid mesh
+    type(sparse_solver), intent(inout) :: solver   !< the linear solver
+    character(len=*), intent(in)       :: context  !< the state, for messages
+    type(phase_times), intent(inout)   :: times    !< timers
+    type(qs_record), intent(inout)     :: rec      !< Newton iterations and residual added
+    character(len=*), intent(out)      :: failure  !< why not ('' if converged)
+    type(newton_report) :: rep
+    type(solid_snapshot), allocatable :: at_mesh(:)
+    character(len=200) :: moving
+    real(dp) :: p_mesh
+    call keep_solids(qs, at_mesh)
+    p_mesh = qs%p
+    qs%follow = .true.
+    call newton_solve(qs, solver, m%newton, context, times, rep, moving)
+    rec%newton_iterations = rec%newton_iterations + rep%iterations
+    failure = ''
+    if (len_trim(moving) > 0) then
+       call restore_solids(qs, at_mesh)
+       qs%p = p_mesh
+       qs%c%f%q%x = q%x
+       qs%follow = .false.
+       call newton_solve(qs, solver, m%newton, context, times, rep, failure)
+       rec%newton_iterations = rec%newton_iterations + rep%iterations
+       if (len_trim(failure) > 0) failure = trim(moving)//'; on the fixed mesh: '//trim(failure)
+    end if
+    rec%resid = rep%resid
+    q%x = qs%c%f%q%x
+  end subroutine solve_on_mesh
 
   !> A new fluid mesh around the solids' current contours, numbered with the contour nodes'
   !> velocity equations shared with the solids, the fluid at rest on them (v = 0 there, the
@@ -210,8 +244,8 @@ contains
     qs%c%f%steady = .true.
     qs%c%f%dt = 0.0_dp
     call apply_dirichlet(m, q, qs%c%f%d, 0.0_dp, .true., qs%c%f%u)
-    qs%rest_nodes = pack(map%fluid_node, map%fluid_node > 0)
-    qs%c%f%u(1:2, qs%rest_nodes) = 0.0_dp
+    call link_contour(map, qs%c%s, qs%c%f, qs%links)
+    qs%c%f%u(1:2, qs%links%fluid_node) = 0.0_dp
     call share_contour_ids(qs, map)
     call bind_interface_edges(qs%c%s, qs%c%f%d, map, q, .false., &
          m%fluid%geometry == geom_axisymmetric, qs%c%edges)

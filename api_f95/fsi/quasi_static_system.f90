@@ -4,8 +4,9 @@
 !>  * the solids static (unknown u, elastic law only: the solids' velocities are zero),
 !>  * the fluid at rest on the solid contours: the contour nodes' velocity equations are the
 !>    fluid momentum rows there (the fluid's reaction, the load on the solid) added to the
-!>    solid's rows; their unknowns are the solid displacements, on which the fluid does not
-!>    depend (its tangent columns of those ids are removed, its contour velocities kept 0),
+!>    solid's rows; their unknowns are the solid displacements (the fluid's contour velocities
+!>    stay 0); the fluid mesh's contour nodes follow them, and the fluid tangent's columns of
+!>    those ids hold the shape derivative of the fluid residual (quasi_static_shape),
 !>  * the drive P as one more unknown (the DRIVE part's traction pressure is -P), bordered by
 !>    its exact column dR/dP (the traction load of a unit P) and the centroid constraint row
 !>    w (x_c(u) - x_target) = 0, x_c = sum_a c_a (x0_a + u_a) / sum_a c_a, c_a = int rho0 N_a dV0
@@ -21,6 +22,7 @@ module quasi_static_system
   use newton_solver, only: nonlinear_system
   use pak_kernels, only: flu2tr, sol4qr
   use solid_problem, only: solid_body, solid_kernel_options
+  use quasi_static_shape, only: contour_links, follow_contour, add_shape_derivative
   implicit none
   private
   public :: qs_bind_border, mass_centroid_x, mass_weights
@@ -40,7 +42,8 @@ module quasi_static_system
      real(dp), allocatable :: drive_col(:)        !< (c%neq) dR/dP [N/(m Pa) or N/(rad Pa)]
      real(dp), allocatable :: mass_x(:)           !< (solid nnode) c_a of the solid [kg/m or kg/rad]
      logical, allocatable :: rest_col(:)          !< (fluid nnz) entry in a contour-velocity column
-     integer, allocatable :: rest_nodes(:)        !< fluid nodes on solid contours (v = 0)
+     type(contour_links) :: links                 !< fluid nodes on solid contours (v = 0)
+     logical :: follow = .true.                   !< the fluid mesh's contour follows u
      integer(ik), allocatable :: border_rows(:)   !< rows of the nonzero drive_col entries
      integer(ik), allocatable :: border_cols(:)   !< x ids of the solid's nodes (constraint row)
      integer, allocatable :: border_nodes(:)      !< their nodes
@@ -56,7 +59,7 @@ module quasi_static_system
 
 contains
 
-  !> After the fsi pattern of the mesh is built (fsi_combine_pattern) and rest_nodes set: the
+  !> After the fsi pattern of the mesh is built (fsi_combine_pattern) and links set: the
   !> drive column, the contour-velocity columns of the fluid block, the solid's mass row and
   !> the bordered COO pattern.
   subroutine qs_bind_border(qs, m, q)
@@ -115,15 +118,15 @@ contains
   !> The fluid block's entries whose column is the velocity id of a contour node (the unknown
   !> there is a solid displacement, not a fluid velocity).
   subroutine mark_rest_columns(qs)
-    type(qs_system), intent(inout) :: qs  !< rest_col set (rest_nodes given)
+    type(qs_system), intent(inout) :: qs  !< rest_col set (links given)
     logical, allocatable :: is_rest(:)
     integer :: k, j
     integer(ik) :: i
     allocate (is_rest(qs%c%neq))
     is_rest = .false.
-    do k = 1, size(qs%rest_nodes)
+    do k = 1, size(qs%links%fluid_node)
        do j = 1, 2
-          i = qs%c%f%d%id(j, qs%rest_nodes(k))
+          i = qs%c%f%d%id(j, qs%links%fluid_node(k))
           if (i > 0) is_rest(i) = .true.
        end do
     end do
@@ -166,8 +169,10 @@ contains
     n = self%n
   end function qs_equation_count
 
-  !> Assemble the fsi system at the current P, drop the fluid's contour-velocity columns, then
-  !> the border: column dR/dP and the row w (x_c - x_target).
+  !> Assemble the fsi system at the current P with the fluid mesh's contour nodes on the
+  !> current contour (follow; else on the contour the mesh was made around), replace the
+  !> fluid's contour-velocity columns by the shape derivative (follow; else by 0), then the
+  !> border: column dR/dP and the row w (x_c - x_target).
   subroutine qs_assemble(self, r, bad)
     class(qs_system), intent(inout) :: self  !< the system
     real(dp), intent(out)           :: r(:)  !< (n) residual
@@ -176,9 +181,11 @@ contains
     nc = self%c%neq
     nf = size(self%c%f%sys%vals, kind=ik)
     self%c%f%m%parts(self%drive)%pressure = -self%p
+    if (self%follow) call follow_contour(self%links, self%c%s, self%c%f)
     call self%c%assemble(r(1:nc), bad)
     if (len_trim(bad) > 0) return
     where (self%rest_col) self%c%vals(1:nf) = 0.0_dp
+    if (self%follow) call add_shape_derivative(self%links, self%c%f, self%c%vals(1:nf))
     self%vals(1:size(self%c%vals)) = self%c%vals
     if (.not. self%constrained) return
     associate (body => self%c%s%bodies(self%solid))
@@ -207,7 +214,7 @@ contains
     real(dp), intent(out)           :: dvmax, dpmax  !< relative [-], absolute [Pa]
     real(dp) :: dvf, dpf, dus, dps, vf, pf, us, ps
     call self%c%f%apply_increment(du(1:self%c%f%d%neq), dvf, dpf)
-    self%c%f%u(1:2, self%rest_nodes) = 0.0_dp
+    self%c%f%u(1:2, self%links%fluid_node) = 0.0_dp
     call self%c%s%apply_increment(du, dus, dps)
     call self%c%f%state_norms(vf, pf)
     call self%c%s%state_norms(us, ps)
