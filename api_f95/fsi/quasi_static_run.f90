@@ -14,7 +14,8 @@ module quasi_static_run
   use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_combine_pattern
   use interface_pressure, only: bind_interface_edges
-  use fluid_problem, only: fluid_setup
+  use fluid_problem, only: fluid_setup, fluid_state
+  use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use fluid_dofs, only: apply_dirichlet
   use solid_problem, only: solid_setup, solid_share_equations, body_ids, mode_static, solid_body
   use quasi_static_system, only: qs_system, qs_bind_border, mass_centroid_x, mass_weights
@@ -25,7 +26,8 @@ module quasi_static_run
   use newton_solver, only: newton_report, newton_solve
   use run_output, only: run_files, append_history, close_outputs, col_len, begin_output_step, &
        end_output_step, write_fluid_fields, start_run_outputs
-  use solid_output, only: write_solid_fields
+  use solid_output, only: write_solid_fields, track_nodes
+  use fsi_solid_rezone, only: rezone_solids
   use run_timers, only: phase_times, wall_time
   use run_control, only: run_options
   use error_handling, only: info_message, warning_message, fatal_error, exit_numerical, &
@@ -56,6 +58,7 @@ contains
     type(qs_path) :: path
     type(qs_record) :: rec
     type(solid_snapshot), allocatable :: kept(:)
+    integer, allocatable :: tracks(:)
     character(len=col_len), allocatable :: cols(:)
     character(len=200) :: failure, context
     real(dp) :: t_start, dx, x_done, p_done, gap_done
@@ -68,10 +71,10 @@ contains
     m = m_in
     call add_interface_parts(m, map)
     call make_directory(trim(dir)//'/mesh')
-    call warn_ignored_rezone(m)
     call setup_static_solids(qs, m)
     call qs_history_columns(cols)
     call start_run_outputs(rf, dir, cols, .false., 0)
+    call track_nodes(m, qs%c%s, tracks)
     call solver_open(solver, m%solver%kind)
     x_done = qs%x_target
     p_done = qs%p
@@ -101,6 +104,7 @@ contains
        call write_state_fields(rf, m, qs, q, state, rec%xc)
        if (.not. opts%quiet) call state_progress(rec, wall_time() - t_start)
        if (m%quasi_static%mode == qs_drive .or. qs_path_done(path)) exit
+       call rezone_after_state(m, qs, trim(dir)//'/mesh', trim(context), tracks)
        x_done = qs%x_target
        p_done = qs%p
        gap_done = rec%gap
@@ -135,16 +139,22 @@ contains
     qs%x_target = mass_centroid_x(qs%c%s%bodies(qs%solid), qs%mass_x)
   end subroutine setup_static_solids
 
-  !> *SOLID REZONE is not applied along a quasi-static path: say so once per solid.
-  subroutine warn_ignored_rezone(m)
-    type(model), intent(in) :: m  !< the model
+  !> After an accepted state: *SOLID REZONE (smoothing or a new mesh, fsi_solid_rezone, as after
+  !> a dynamic step), then the constrained solid's mass weights of its (possibly new) mesh and
+  !> the solids at rest again.
+  subroutine rezone_after_state(m, qs, workdir, context, tracks)
+    type(model), intent(in)             :: m          !< the model
+    type(qs_system), intent(inout)      :: qs         !< the system at the accepted state
+    character(len=*), intent(in)        :: workdir    !< folder for the mesher's work files
+    character(len=*), intent(in)        :: context    !< the state, for messages
+    integer, allocatable, intent(inout) :: tracks(:)  !< tracked nodes (*TRACK)
     integer :: b
-    do b = 1, size(m%solids)
-       if (m%solids(b)%rezone > 0.0_dp) call warning_message('run_quasi_static', &
-            trim(m%deck_file)//': *SOLID '//trim(m%solids(b)%name)//' REZONE is not applied '// &
-            'by *QUASI_STATIC (the cell keeps its mesh along the path)')
+    call rezone_solids(m, qs%c%s, workdir, context, tracks)
+    call mass_weights(m, qs%c%s%bodies(qs%solid), qs%mass_x)
+    do b = 1, size(qs%c%s%bodies)
+       qs%c%s%bodies(b)%v = 0.0_dp
     end do
-  end subroutine warn_ignored_rezone
+  end subroutine rezone_after_state
 
   !> One steady state at qs%x_target: mesh the fluid around the current contours, solve, and
   !> again until the contour moved less than GEOMETRY_TOL x its mean spacing since the mesh was
@@ -222,8 +232,8 @@ contains
   end subroutine solve_on_mesh
 
   !> A new fluid mesh around the solids' current contours, numbered with the contour nodes'
-  !> velocity equations shared with the solids, the fluid at rest on them (v = 0 there, the
-  !> walls' values elsewhere, p = 0), and the bordered pattern.
+  !> velocity equations shared with the solids, the fluid state carried over from the last
+  !> mesh (start_fluid), at rest on the contours, and the bordered pattern.
   subroutine mesh_around_solids(m, qs, map, q, workdir, context, times)
     type(model), intent(in)            :: m        !< the model (with interface parts)
     type(qs_system), intent(inout)     :: qs       !< the system, renumbered
@@ -233,7 +243,11 @@ contains
     character(len=*), intent(in)       :: context  !< the state, for messages
     type(phase_times), intent(inout)   :: times    !< timers
     type(pslg) :: g
+    type(quad_mesh) :: q_old
+    real(dp), allocatable :: u_old(:,:)
     real(dp) :: t0
+    q_old = qs%c%f%q
+    if (q_old%nnode > 0) u_old = qs%c%f%u
     t0 = wall_time()
     call build_fsi_pslg(m, qs%c%s, map, g)
     times%pslg = times%pslg + wall_time() - t0
@@ -243,6 +257,7 @@ contains
     call fluid_setup(qs%c%f, m, q)
     qs%c%f%steady = .true.
     qs%c%f%dt = 0.0_dp
+    if (q_old%nnode > 0) call start_fluid(q_old, u_old, qs%c%f)
     call apply_dirichlet(m, q, qs%c%f%d, 0.0_dp, .true., qs%c%f%u)
     call link_contour(map, qs%c%s, qs%c%f, qs%links)
     qs%c%f%u(1:2, qs%links%fluid_node) = 0.0_dp
@@ -253,6 +268,21 @@ contains
     call qs_bind_border(qs, m, q)
     times%numbering = times%numbering + wall_time() - t0
   end subroutine mesh_around_solids
+
+  !> The fluid's first iterate on a new mesh: the last mesh's (v, p) interpolated (nodes in no
+  !> old element, where the contour has moved away, take the nearest node's values). Without
+  !> it Newton would start from p = 0 under a cell held by P >> E, and its first step, the
+  !> whole load at once, can fold the fluid elements along the contour.
+  subroutine start_fluid(q_old, u_old, f)
+    type(quad_mesh), intent(in)      :: q_old       !< the last mesh (as solved on)
+    real(dp), intent(in)             :: u_old(:,:)  !< (3, old nnode) its state
+    type(fluid_state), intent(inout) :: f           !< the fluid on the new mesh; u set
+    type(transfer_report) :: rep
+    logical, allocatable :: found(:)
+    allocate (found(f%q%nnode))
+    call transfer_fields(q_old, u_old, f%q, f%u, found, rep)
+    call fill_from_nearest(f%q%x, f%u, found)
+  end subroutine start_fluid
 
   !> Give the solid contour nodes the fluid's velocity equation ids there and renumber the
   !> solids after the fluid.

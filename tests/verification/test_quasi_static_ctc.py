@@ -3,14 +3,14 @@
 """*QUASI_STATIC: the holding-pressure path of an 8 um CTC through the taper.
 
 Deck: inputs/ctc_quasi_static.dat with D = 8 um, DX = 0.5 um (its 64 contour nodes; E = 100 Pa,
-incompressible neo-Hookean, supports d = 0.75 um, P_c = 100 E; taper 14 deg from R_IN = 15 um to
+incompressible neo-Hookean, supports d = 0.75 um, P_c = 100 E, WALL_ENDS=SEGMENT; taper 14 deg from R_IN = 15 um to
 R_CAP = 3.5 um). Every state is a steady Stokes flow around the cell at rest with its mass
 centroid prescribed; P_hold is the inlet-outlet pressure difference that holds it there.
 References (hand checks of every state, docs/theory.md "Quasi-static passage"):
 - cell at rest: the fluid's axial force on the cell balances the supports' one,
   |fluid_fx + contact_fx| <= 1e-7 max|contact_fx| (the identity is exact at the solution;
   Newton stops at ||R|| <= 1e-10 S, S ~ 2.4e-8 N/rad the residual scale, i.e. 1.5e-17 N over
-  the circumference against contact forces ~1e-10 N: 1.5e-7 at worst, 1.4e-9 measured);
+  the circumference against contact forces ~1e-10 N: 1.5e-7 at worst, 7e-11 measured);
 - the drive over the cross-section: in Stokes flow the fluid's momentum balance gives the axial
   force of the walls and of the cell together as the outlet traction's, P pi R_CAP^2:
   |wall_fx + fluid_fx - P pi R_CAP^2| <= 1e-9 max(P pi R_CAP^2);
@@ -18,8 +18,8 @@ References (hand checks of every state, docs/theory.md "Quasi-static passage"):
 - p_crit > 0.05 E (the cell resists in the taper) and, per issue 22, not above the dynamic
   critical-pressure bracket's upper end at 8 um, E = 100 Pa: (0.310, 0.333] cmH2O
   (docs/validation.md, Figure 16 table). p_crit is the largest of the states' P, which sample a
-  sawtooth resistance curve (docs/theory.md 5.3): 28.9 Pa with DX = 0.5 and 0.25 um, 31.6 Pa
-  with DX = 0.125 um (all below 32.66 Pa = 0.333 cmH2O); the 32-node contour has a sample at
+  sawtooth resistance curve (docs/theory.md 5.3): 28.9 Pa with DX = 0.5 um (below 32.66 Pa =
+  0.333 cmH2O; docs/validation.md for the refinement study); the 32-node contour has a sample at
   34.2 Pa (tests/golden/ctc_quasi_static_short), so the check holds for this discretisation;
 - P_ASK = 0.2 cmH2O (19.6 Pa, below p_crit): summary `passed` false and `arrest_position` the
   first x_c where the history's P_hold reaches P_ASK, linearly interpolated between the two
@@ -27,7 +27,7 @@ References (hand checks of every state, docs/theory.md "Quasi-static passage"):
 - MODE=DRIVE at the first state's P_hold above 0.1 E (the cell started 0.6 um from the taper
   instead of 1.5 um, so that the supports hold it from the first iterate) comes to rest at that
   state's x_c within 0.01 um (the states are converged on the geometry to 0.01 contour spacings,
-  about 0.004 um; measured 0.0007 um);
+  about 0.004 um; measured below 1e-5 um);
 - the path ends by its rules with the whole resistance curve (`resisted_to_the_end`: released,
   P back to <= 0 once the cell is in the capillary, or passed, its rear beyond the taper end)
   and every state's geometry settled (contour motion on the last fluid mesh <= GEOMETRY_TOL =

@@ -2,8 +2,9 @@
 # pakfsi-test: timeout=180
 """*QUASI_STATIC: p_crit / E is independent of E, and of the fluid's viscosity and density.
 
-Deck: inputs/ctc_quasi_static.dat with D = 8 um, 32 contour nodes, DX = 1 um (the whole path to
-its end rule; E = 100 Pa, incompressible neo-Hookean, supports d = 0.75 um).
+Deck: inputs/ctc_quasi_static.dat with D = 8 um, 32 contour nodes, DX = 0.5 um, the path cut at
+X_END = 65 um (on the taper, before its corner at 66 um; E = 100 Pa, incompressible
+neo-Hookean, supports d = 0.75 um, WALL_ENDS=SEGMENT).
 Reference (exact similarity, docs/theory.md "Quasi-static passage", E-scaling): a state is a
 steady Stokes flow around a cell at rest, its elastic law (neo-Hookean, stresses proportional to
 E at a given strain; NU dimensionless), and the supports' pressure P_c (d - g)/d. If every
@@ -17,14 +18,16 @@ state at rest: Stokes stresses -p I + mu (grad v + grad v^T) at a given P are th
 v ~ P / mu (the stabilisation tau ~ h^2 / mu scales alike), so the load on the cell and every
 P_hold do not depend on mu; the fluid density does not enter steady Stokes flow.
 Runs: E = 100 Pa; E = 1000 Pa (P_CMH2O x 10); E = 100 Pa with mu x 10 and the fluid density x 2.
-Tolerances: p_crit / E within 1e-6 (issue 22); the same number of states; every state that took
-the same Newton iterations and fluid meshes in both runs within 1e-6 of the column's largest
-|value| (round-off of Newton solves converged to ||R|| <= 1e-10 S on meshes made from the same
-contours). A state is converged on the geometry only to GEOMETRY_TOL = 0.01 contour spacings
-(docs/theory.md 5.2), so where round-off tips one run into one more fluid mesh the two states
-are different samples of that tolerance: those states are held to the bound it implies,
-GEOMETRY_TOL x spacing x max|dP/dx_c| / max|P| (spacing pi D / 2 / N_CONTOUR, the slope from the
-history), for P/E and, alike, the other columns (measured: 1 state of 19, 1.1e-5 against 2.3e-3).
+Tolerances: p_crit / E (the largest state's P on the cut path) within 1e-6 (issue 22), the same
+states (count and x_c), and every state's P/E, contact force/E, x_c, deformation and gap within
+1e-6 of the column's largest |value| (the runs are the same sequence of operations on scaled
+numbers; a state is converged to Newton's RTOL 1e-10 and its round-off floor exit at 1e-6 of
+the residual scale). Why the cut: past the taper's corner this discretisation has coexisting
+equilibria at one x_c (measured with the whole path: P_hold 16.5 and 34.5 Pa at x_c = 66.32 um,
+one run each, the branch picked by round-off in an earlier state), so two runs can differ there
+by a branch, which is not a property of the scaling.
+Measured: p_crit / E differs by 9.7e-9 (E x 10) and 7.5e-9 (mu x 10, rho_f x 2), 7 states each,
+every state within 1.7e-7.
 Run time: about 10-20 s for the three runs (contended 2-core machine).
 """
 import os
@@ -32,24 +35,25 @@ import sys
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import numpy as np  # noqa: E402
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_quasi_static.dat"
-BASE = ["--set", "D=8", "--set", "DX=1.0", "--set", "N_CONTOUR=32"]
+BASE = ["--set", "D=8", "--set", "DX=0.5", "--set", "N_CONTOUR=32"]
+X_END = "X_END={L_IN+4*(R_IN-R_CAP)+D}"
+X_END_CUT = "X_END=65"
 E_LOW, E_HIGH = 100.0, 1000.0
 P_CMH2O_LOW = 0.2
 FLUID = "*FLUID, DENSITY=1025.0, VISCOSITY=1.2e-3"
 FLUID_CHANGED = "*FLUID, DENSITY=2050.0, VISCOSITY=1.2e-2"
 RTOL = 1e-6
-GEOMETRY_TOL, SPACING = 0.01, 3.141592653589793 * 8.0e-6 / 2 / 32
 # columns compared: (name, divided by E)
 STRESS_LIKE = [("p_drive", True), ("contact_fx", True), ("contact_fy", True),
                ("x_c", False), ("deformation", False), ("gap_min", False)]
 
 
-def run(label, e, p_cmh2o, deck=DECK):
-    summary, elapsed = pr.run_deck(deck if os.path.isabs(deck) else pr.repo_path(deck), label,
+def run(label, e, p_cmh2o, deck):
+    """Run deck (a derived copy in the test folder) at E = e, P_CMH2O = p_cmh2o."""
+    summary, elapsed = pr.run_deck(os.path.abspath(deck), label,
                                    BASE + ["--set", "E=%g" % e, "--set", "P_CMH2O=%g" % p_cmh2o])
     header, rows = pr.load_history(label)
     names = [name for name, _ in STRESS_LIKE] + ["newton_iterations", "geometry_iterations"]
@@ -57,17 +61,13 @@ def run(label, e, p_cmh2o, deck=DECK):
     return summary, cols, elapsed
 
 
-def worst_difference(a, b, e_a, e_b, states):
-    """Largest relative difference over the compared columns (stress-like ones over E) at
-    the states selected by the boolean mask `states` (0 if none)."""
+def worst_difference(a, b, e_a, e_b):
+    """Largest relative difference over the compared columns (stress-like ones over E)."""
     worst, where = 0.0, "none"
-    if not states.any():
-        return worst, where
     for name, scaled in STRESS_LIKE:
         x = a[name] / (e_a if scaled else 1.0)
         y = b[name] / (e_b if scaled else 1.0)
-        scale = max(abs(x).max(), 1e-300)
-        diff = abs(x - y)[states].max() / scale
+        diff = abs(x - y).max() / max(abs(x).max(), 1e-300)
         if diff >= worst:
             worst, where = diff, name
     return worst, where
@@ -75,38 +75,27 @@ def worst_difference(a, b, e_a, e_b, states):
 
 def main():
     checks = pr.Checks()
-    s_low, c_low, t_low = run("e100", E_LOW, P_CMH2O_LOW)
-    s_high, c_high, t_high = run("e1000", E_HIGH, P_CMH2O_LOW * E_HIGH / E_LOW)
-    pr.derive_deck(DECK, "fluid.dat", [(FLUID, FLUID_CHANGED)])
-    s_mu, c_mu, t_mu = run("mu10", E_LOW, P_CMH2O_LOW, deck=os.path.abspath("fluid.dat"))
-    checks.check("the E = 100 Pa path resists and ends by its rules",
-                 s_low["resisted_to_the_end"] is True and s_low["p_crit"] > 0.05 * E_LOW,
-                 "p_crit %.6g Pa at x_c %.3f um, end %s, %d states"
-                 % (s_low["p_crit"], s_low["p_crit_x"] * 1e6, s_low["end_reason"],
-                    len(c_low["x_c"])))
+    pr.derive_deck(DECK, "cut.dat", [(X_END, X_END_CUT)])
+    pr.derive_deck(os.path.abspath("cut.dat"), "fluid.dat", [(FLUID, FLUID_CHANGED)])
+    s_low, c_low, t_low = run("e100", E_LOW, P_CMH2O_LOW, "cut.dat")
+    s_high, c_high, t_high = run("e1000", E_HIGH, P_CMH2O_LOW * E_HIGH / E_LOW, "cut.dat")
+    s_mu, c_mu, t_mu = run("mu10", E_LOW, P_CMH2O_LOW, "fluid.dat")
+    checks.check("the E = 100 Pa path is held on the taper",
+                 s_low["end_reason"] == "x_end" and s_low["p_crit"] > 0.05 * E_LOW,
+                 "p_crit %.6g Pa at x_c %.3f um, %d states"
+                 % (s_low["p_crit"], s_low["p_crit_x"] * 1e6, len(c_low["x_c"])))
     for label, s, c, e in (("E = 1000 Pa", s_high, c_high, E_HIGH),
                            ("mu x 10, rho_f x 2", s_mu, c_mu, E_LOW)):
-        same = len(c["x_c"]) == len(c_low["x_c"])
         crit = abs(s["p_crit"] / e - s_low["p_crit"] / E_LOW) / (s_low["p_crit"] / E_LOW)
-        checks.check("%s: p_crit / E within %.0e" % (label, RTOL), same and crit <= RTOL,
-                     "p_crit/E %.10g against %.10g (difference %.2e), %d vs %d states"
-                     % (s["p_crit"] / e, s_low["p_crit"] / E_LOW, crit, len(c["x_c"]),
-                        len(c_low["x_c"])))
-        if same:
-            alike = ((c["newton_iterations"] == c_low["newton_iterations"])
-                     & (c["geometry_iterations"] == c_low["geometry_iterations"]))
-            worst, where = worst_difference(c_low, c, E_LOW, e, alike)
-            checks.check("%s: P/E, contact force/E, x_c, deformation, gap of the states solved "
-                         "alike within %.0e" % (label, RTOL), alike.sum() >= len(alike) // 2
-                         and worst <= RTOL, "%d of %d states alike, worst %.2e (%s)"
-                         % (alike.sum(), len(alike), worst, where))
-            p, x = c_low["p_drive"], c_low["x_c"]
-            bound = GEOMETRY_TOL * SPACING * abs(np.diff(p) / np.diff(x)).max() \
-                / abs(p).max()
-            worst, where = worst_difference(c_low, c, E_LOW, e, ~alike)
-            checks.check("%s: the other states within the geometric tolerance's bound"
-                         % label, worst <= bound, "%d states, worst %.2e (%s), bound %.2e"
-                         % ((~alike).sum(), worst, where, bound))
+        checks.check("%s: p_crit / E within %.0e" % (label, RTOL), crit <= RTOL,
+                     "p_crit/E %.10g against %.10g (difference %.2e)"
+                     % (s["p_crit"] / e, s_low["p_crit"] / E_LOW, crit))
+        same = len(c["x_c"]) == len(c_low["x_c"])
+        worst, where = worst_difference(c_low, c, E_LOW, e) if same else (float("inf"), "-")
+        checks.check("%s: the same states; P/E, contact force/E, x_c, deformation, gap within "
+                     "%.0e" % (label, RTOL), same and worst <= RTOL,
+                     "%d vs %d states, worst %.2e (%s)"
+                     % (len(c["x_c"]), len(c_low["x_c"]), worst, where))
         checks.check("%s: the same verdict for P_ASK scaled alike" % label,
                      s["passed"] == s_low["passed"]
                      and abs(s.get("arrest_position", 0.0) - s_low.get("arrest_position", 0.0))
