@@ -3,7 +3,7 @@
 """*QUASI_STATIC: the holding-pressure path of an 8 um CTC through the taper.
 
 Deck: inputs/ctc_quasi_static.dat with D = 8 um, DX = 0.5 um (its 64 contour nodes; E = 100 Pa,
-incompressible neo-Hookean, supports d = 0.75 um, P_c = 100 E, WALL_ENDS=SEGMENT; taper 14 deg from R_IN = 15 um to
+incompressible neo-Hookean, supports d = 0.75 um, P_c = 100 E, WALL_ENDS=RADIAL; taper 14 deg from R_IN = 15 um to
 R_CAP = 3.5 um). Every state is a steady Stokes flow around the cell at rest with its mass
 centroid prescribed; P_hold is the inlet-outlet pressure difference that holds it there.
 References (hand checks of every state, docs/theory.md "Quasi-static passage"):

@@ -4,7 +4,7 @@
 
 Deck: inputs/ctc_quasi_static.dat with D = 8 um, 32 contour nodes, DX = 0.5 um, the path cut at
 X_END = 65 um (on the taper, before its corner at 66 um; E = 100 Pa, incompressible
-neo-Hookean, supports d = 0.75 um, WALL_ENDS=SEGMENT).
+neo-Hookean, supports d = 0.75 um, WALL_ENDS=RADIAL).
 Reference (exact similarity, docs/theory.md "Quasi-static passage", E-scaling): a state is a
 steady Stokes flow around a cell at rest, its elastic law (neo-Hookean, stresses proportional to
 E at a given strain; NU dimensionless), and the supports' pressure P_c (d - g)/d. If every
@@ -18,16 +18,21 @@ state at rest: Stokes stresses -p I + mu (grad v + grad v^T) at a given P are th
 v ~ P / mu (the stabilisation tau ~ h^2 / mu scales alike), so the load on the cell and every
 P_hold do not depend on mu; the fluid density does not enter steady Stokes flow.
 Runs: E = 100 Pa; E = 1000 Pa (P_CMH2O x 10); E = 100 Pa with mu x 10 and the fluid density x 2.
-Tolerances: p_crit / E (the largest state's P on the cut path) within 1e-6 (issue 22), the same
-states (count and x_c), and every state's P/E, contact force/E, x_c, deformation and gap within
-1e-6 of the column's largest |value| (the runs are the same sequence of operations on scaled
-numbers; a state is converged to Newton's RTOL 1e-10 and its round-off floor exit at 1e-6 of
-the residual scale). Why the cut: past the taper's corner this discretisation has coexisting
-equilibria at one x_c (measured with the whole path: P_hold 16.5 and 34.5 Pa at x_c = 66.32 um,
-one run each, the branch picked by round-off in an earlier state), so two runs can differ there
-by a branch, which is not a property of the scaling.
-Measured: p_crit / E differs by 9.7e-9 (E x 10) and 7.5e-9 (mu x 10, rho_f x 2), 7 states each,
-every state within 1.7e-7.
+Tolerances: p_crit / E (the largest state's P on the cut path) within 1e-6 (issue 22); the same
+states (count and x_c). The runs are the same sequence of operations on scaled numbers only
+until round-off tips a decision (one more Newton iteration or fluid mesh); a state is converged
+on the geometry only to GEOMETRY_TOL = 0.01 contour spacings (docs/theory.md 5.2) and its
+start comes from the state before, so from there on the states are different samples within
+that tolerance: every state's P/E, contact force/E, x_c, deformation and gap are held to the
+bound it implies, GEOMETRY_TOL x spacing x max|dP/dx_c| / max|P| (spacing pi D / 2 /
+N_CONTOUR, the slope from the history), and the states solved alike in both runs (same Newton
+iterations and meshes) must be at least half. Why the cut: past the taper's corner this
+discretisation has coexisting equilibria at one x_c (measured with the whole path and WALL_ENDS=
+SEGMENT: P_hold 16.5
+and 34.5 Pa at x_c = 66.32 um, the branch picked by round-off in an earlier state), so two runs
+can differ there by a branch, which is not a property of the scaling.
+Measured: p_crit / E differs by 1.4e-9 (E x 10) and 2.9e-10 (mu x 10, rho_f x 2); every state
+within 1.2e-5 against the bound 1.8e-3 (8 and 9 of 9 states solved alike).
 Run time: about 10-20 s for the three runs (contended 2-core machine).
 """
 import os
@@ -35,6 +40,7 @@ import sys
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy as np  # noqa: E402
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_quasi_static.dat"
@@ -46,6 +52,7 @@ P_CMH2O_LOW = 0.2
 FLUID = "*FLUID, DENSITY=1025.0, VISCOSITY=1.2e-3"
 FLUID_CHANGED = "*FLUID, DENSITY=2050.0, VISCOSITY=1.2e-2"
 RTOL = 1e-6
+GEOMETRY_TOL, SPACING = 0.01, 3.141592653589793 * 8.0e-6 / 2 / 32
 # columns compared: (name, divided by E)
 STRESS_LIKE = [("p_drive", True), ("contact_fx", True), ("contact_fy", True),
                ("x_c", False), ("deformation", False), ("gap_min", False)]
@@ -61,13 +68,14 @@ def run(label, e, p_cmh2o, deck):
     return summary, cols, elapsed
 
 
-def worst_difference(a, b, e_a, e_b):
-    """Largest relative difference over the compared columns (stress-like ones over E)."""
+def worst_difference(a, b, e_a, e_b, states):
+    """Largest relative difference over the compared columns (stress-like ones over E) at the
+    states selected by the boolean mask `states`."""
     worst, where = 0.0, "none"
     for name, scaled in STRESS_LIKE:
         x = a[name] / (e_a if scaled else 1.0)
         y = b[name] / (e_b if scaled else 1.0)
-        diff = abs(x - y).max() / max(abs(x).max(), 1e-300)
+        diff = abs(x - y)[states].max() / max(abs(x).max(), 1e-300)
         if diff >= worst:
             worst, where = diff, name
     return worst, where
@@ -84,22 +92,32 @@ def main():
                  s_low["end_reason"] == "x_end" and s_low["p_crit"] > 0.05 * E_LOW,
                  "p_crit %.6g Pa at x_c %.3f um, %d states"
                  % (s_low["p_crit"], s_low["p_crit_x"] * 1e6, len(c_low["x_c"])))
+    p, x = c_low["p_drive"], c_low["x_c"]
+    bound = GEOMETRY_TOL * SPACING * abs(np.diff(p) / np.diff(x)).max() / abs(p).max()
     for label, s, c, e in (("E = 1000 Pa", s_high, c_high, E_HIGH),
                            ("mu x 10, rho_f x 2", s_mu, c_mu, E_LOW)):
         crit = abs(s["p_crit"] / e - s_low["p_crit"] / E_LOW) / (s_low["p_crit"] / E_LOW)
         checks.check("%s: p_crit / E within %.0e" % (label, RTOL), crit <= RTOL,
                      "p_crit/E %.10g against %.10g (difference %.2e)"
                      % (s["p_crit"] / e, s_low["p_crit"] / E_LOW, crit))
-        same = len(c["x_c"]) == len(c_low["x_c"])
-        worst, where = worst_difference(c_low, c, E_LOW, e) if same else (float("inf"), "-")
-        checks.check("%s: the same states; P/E, contact force/E, x_c, deformation, gap within "
-                     "%.0e" % (label, RTOL), same and worst <= RTOL,
-                     "%d vs %d states, worst %.2e (%s)"
-                     % (len(c["x_c"]), len(c_low["x_c"]), worst, where))
+        same = len(c["x_c"]) == len(c_low["x_c"]) and \
+            abs(c["x_c"] - c_low["x_c"]).max() <= 1e-15
+        checks.check("%s: the same states (x_c)" % label, same,
+                     "%d vs %d states" % (len(c["x_c"]), len(c_low["x_c"])))
+        if not same:
+            continue
+        alike = ((c["newton_iterations"] == c_low["newton_iterations"])
+                 & (c["geometry_iterations"] == c_low["geometry_iterations"]))
+        worst, where = worst_difference(c_low, c, E_LOW, e, np.ones(len(alike), dtype=bool))
+        checks.check("%s: every state's P/E, contact force/E, x_c, deformation, gap within "
+                     "the geometric tolerance's bound" % label,
+                     alike.sum() >= len(alike) // 2 and worst <= bound,
+                     "worst %.2e (%s), bound %.2e; %d of %d states solved alike"
+                     % (worst, where, bound, alike.sum(), len(alike)))
         checks.check("%s: the same verdict for P_ASK scaled alike" % label,
                      s["passed"] == s_low["passed"]
                      and abs(s.get("arrest_position", 0.0) - s_low.get("arrest_position", 0.0))
-                     <= RTOL * s_low["p_crit_x"],
+                     <= bound * s_low["p_crit_x"],
                      "passed %s, arrest_position %s" % (s["passed"], s.get("arrest_position")))
     print("   run times %.1f / %.1f / %.1f s" % (t_low, t_high, t_mu))
     return checks.finish()
