@@ -10,7 +10,13 @@ DECK_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/m
   $(TOP)/api_f95/deck/deck_cards.f90 $(TOP)/api_f95/deck/deck_getters.f90 \
   $(TOP)/api_f95/deck/deck_reader.f90 $(TOP)/api_f95/model/boundary_geometry.f90 \
   $(TOP)/api_f95/model/geometry_check.f90 \
-  $(TOP)/api_f95/deck/deck_model.f90 $(TOP)/tests/deck/deck_dump.f90
+  $(TOP)/api_f95/deck/deck_lookup.f90 $(TOP)/api_f95/deck/deck_unit_conversion.f90 \
+  $(TOP)/api_f95/deck/deck_geometry.f90 $(TOP)/api_f95/deck/deck_fluid.f90 \
+  $(TOP)/api_f95/deck/deck_outputs.f90 $(TOP)/api_f95/deck/deck_analysis.f90 \
+  $(TOP)/api_f95/deck/deck_solid_material.f90 $(TOP)/api_f95/deck/deck_solid_shapes.f90 \
+  $(TOP)/api_f95/deck/deck_solid_conditions.f90 $(TOP)/api_f95/deck/deck_contact.f90 \
+  $(TOP)/api_f95/deck/deck_quasi_static.f90 $(TOP)/api_f95/deck/deck_model.f90 \
+  $(TOP)/tests/deck/deck_dump.f90
 
 TEST_PROGRAMS += $(TESTBIN)/deck_dump
 

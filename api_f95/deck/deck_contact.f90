@@ -1,0 +1,101 @@
+!> Purpose: the cards about solids meeting walls and each other: *CONTACT (elastic supports
+!> between bodies and against the walls) and *PASSAGE (when a solid counts as passed or
+!> arrested).
+module deck_contact
+  use pakfsi_kinds, only: dp
+  use model_types, only: arrest_by_centroid, arrest_by_nodes, contact_barrier, contact_linear, &
+       model, passage_spec
+  use deck_reader, only: card_check, check_params, deck, get_choice, get_real, get_yes_no, &
+       int_text, require_no_data
+  use deck_unit_conversion, only: deck_units
+  use deck_lookup, only: card_rank, existing_solid, kw
+  implicit none
+  private
+  public :: read_contact, read_passage
+
+  real(dp), parameter :: default_contact_distance = 0.75e-6_dp  !< *CONTACT DISTANCE [m]
+  real(dp), parameter :: default_contact_stiffness = 100.0_dp   !< *CONTACT PRESSURE / largest E [-]
+  real(dp), parameter :: default_contact_search = 2.0_dp        !< *CONTACT SEARCH [-]
+  real(dp), parameter :: default_contact_onset = 0.1_dp         !< *CONTACT ONSET (LINEAR) [-]
+  real(dp), parameter :: default_contact_axis = 0.5_dp          !< *CONTACT AXIS [-]
+  real(dp), parameter :: default_arrest_fraction = 0.01_dp      !< *PASSAGE ARREST_FRACTION [-]
+  integer, parameter :: default_arrest_steps = 10               !< *PASSAGE ARREST_TIME / DT [-]
+
+contains
+
+  !> *CONTACT: elastic supports between bodies and against the NOSLIP walls (docs/theory.md 4).
+  subroutine read_contact(d, ic, units, m)
+    type(deck), intent(in)       :: d      !< the deck
+    integer, intent(in)          :: ic     !< card index
+    type(deck_units), intent(in) :: units  !< conversion factors
+    type(model), intent(inout)   :: m      !< the model (solids read)
+    integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
+    integer :: choice
+    call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
+         'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
+    call require_no_data(d, ic)
+    call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
+    m%contact%active = .true.
+    m%contact%line = d%cards(ic)%line
+    call get_real(d, ic, 'DISTANCE', m%contact%distance, default_contact_distance / &
+         units%length, scale=units%length)
+    call card_check(d, ic, m%contact%distance > 0.0_dp, 'DISTANCE must be > 0')
+    call get_real(d, ic, 'PRESSURE', m%contact%pressure, default_contact_stiffness * &
+         maxval(m%solids%young) / units%pressure, scale=units%pressure)
+    call card_check(d, ic, m%contact%pressure > 0.0_dp, 'PRESSURE must be > 0')
+    call get_choice(d, ic, 'LAW', [character(len=kw) :: 'LINEAR', 'BARRIER'], choice, 1)
+    m%contact%law = codes_law(choice)
+    call get_real(d, ic, 'ONSET', m%contact%onset, merge(default_contact_onset, 0.0_dp, &
+         m%contact%law == contact_linear))
+    call card_check(d, ic, m%contact%onset >= 0.0_dp .and. m%contact%onset < 1.0_dp, &
+         'ONSET must be in [0, 1) (a fraction of DISTANCE)')
+    call card_check(d, ic, m%contact%onset == 0.0_dp .or. m%contact%law == contact_linear, &
+         'ONSET is a parameter of LAW=LINEAR only')
+    call get_real(d, ic, 'SEARCH', m%contact%search, default_contact_search)
+    call card_check(d, ic, m%contact%search >= 1.0_dp, 'SEARCH must be >= 1 (a multiple of DISTANCE)')
+    call get_real(d, ic, 'AXIS', m%contact%axis, default_contact_axis)
+    call card_check(d, ic, m%contact%axis >= 0.0_dp .and. m%contact%axis <= 1.0_dp, &
+         'AXIS must be in [0, 1] (a fraction of DISTANCE; 0: no supports against the axis)')
+    call get_yes_no(d, ic, 'WALLS', m%contact%walls, .true.)
+    call get_yes_no(d, ic, 'BODIES', m%contact%bodies, .true.)
+    call card_check(d, ic, m%contact%walls .or. m%contact%bodies, 'WALLS=NO and BODIES=NO '// &
+         'leave nothing to interact')
+    call get_choice(d, ic, 'WALL_ENDS', [character(len=kw) :: 'RADIAL', 'SEGMENT'], choice, 1)
+    m%contact%wall_ends_segment = choice == 2
+  end subroutine read_contact
+
+  !> *PASSAGE: when a solid counts as passed (its rear beyond X) or arrested (at rest).
+  subroutine read_passage(d, ic, units, m, ps)
+    type(deck), intent(in)          :: d      !< the deck
+    integer, intent(in)             :: ic     !< card index
+    type(deck_units), intent(in)    :: units  !< conversion factors
+    type(model), intent(inout)      :: m      !< the model (solids read)
+    type(passage_spec), intent(out) :: ps     !< the criterion [SI]
+    integer :: choice, j
+    logical :: stop_run
+    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'DIRECTION', &
+         'ARREST_FRACTION', 'ARREST_TIME', 'ARREST_MEASURE', 'STOP'])
+    call require_no_data(d, ic)
+    ps%line = d%cards(ic)%line
+    ps%solid = existing_solid(d, ic, m)
+    do j = 1, card_rank(d, ic) - 1
+       call card_check(d, ic, m%passages(j)%solid /= ps%solid, 'solid '''// &
+            trim(m%solids(ps%solid)%name)//''' has a *PASSAGE card already (line '// &
+            int_text(m%passages(j)%line)//')')
+    end do
+    call get_real(d, ic, 'X', ps%pass_x, scale=units%length)
+    call get_choice(d, ic, 'DIRECTION', [character(len=kw) :: '+X', '-X'], choice, 1)
+    ps%direction = merge(1, -1, choice == 1)
+    call get_real(d, ic, 'ARREST_FRACTION', ps%arrest_fraction, default_arrest_fraction)
+    call card_check(d, ic, ps%arrest_fraction > 0.0_dp .and. ps%arrest_fraction < 1.0_dp, &
+         'ARREST_FRACTION must be in (0, 1)')
+    call card_check(d, ic, .not. m%time%steady, 'needs a *TRANSIENT run')
+    call get_real(d, ic, 'ARREST_TIME', ps%arrest_time, default_arrest_steps * m%time%dt)
+    call card_check(d, ic, ps%arrest_time > 0.0_dp, 'ARREST_TIME must be > 0 [s]')
+    call get_choice(d, ic, 'ARREST_MEASURE', [character(len=kw) :: 'NODES', 'CENTROID'], &
+         choice, 1)
+    ps%measure = merge(arrest_by_nodes, arrest_by_centroid, choice == 1)
+    call get_yes_no(d, ic, 'STOP', stop_run, .true.)
+    if (.not. stop_run) m%stop_when_decided = .false.
+  end subroutine read_passage
+end module deck_contact
