@@ -5,9 +5,9 @@ module deck_analysis
   use model_types, only: coupling_monolithic, coupling_partitioned, hsize_area, hsize_diagonal, &
        hsize_flow, model, remesh_every_step, remesh_on_demand, scheme_euler, scheme_trapezoidal, &
        solver_mumps, solver_umfpack
-  use deck_reader, only: card_check, check_params, deck, get_choice, get_integer, get_real, &
-       get_yes_no, int_text, real_text, require_no_data
-  use deck_lookup, only: kw
+  use deck_reader, only: card_check, deck, get_choice, get_integer, get_real, get_yes_no, &
+       int_text, real_text
+  use deck_lookup, only: check_params_no_data, kw
   implicit none
   private
   public :: read_coupling, read_initial_velocity, read_newton, read_remesh, read_solver, &
@@ -28,8 +28,7 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'LOAD_STEPS'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'LOAD_STEPS'])
     m%time%steady = .true.
     call get_integer(d, ic, 'LOAD_STEPS', m%time%load_steps, 1)
     call card_check(d, ic, m%time%load_steps >= 1, 'LOAD_STEPS must be >= 1, found '// &
@@ -43,9 +42,8 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_scheme(2) = [scheme_euler, scheme_trapezoidal]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN', &
          'MAX_MOVE'])
-    call require_no_data(d, ic)
     m%time%steady = .false.
     call get_real(d, ic, 'DT', m%time%dt)
     call card_check(d, ic, m%time%dt > 0.0_dp, 'DT must be > 0')
@@ -67,8 +65,7 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE'])
     call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
     call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
     call get_real(d, ic, 'UTOL', m%newton%utol, default_utol)
@@ -86,8 +83,7 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_solver(2) = [solver_mumps, solver_umfpack]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'TYPE'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'TYPE'])
     call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MUMPS', 'UMFPACK'], choice, 1)
     m%solver%kind = codes_solver(choice)
   end subroutine read_solver
@@ -99,9 +95,8 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_size(3) = [hsize_diagonal, hsize_area, hsize_flow]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'TAU_SCALE', 'ELEMENT_SIZE', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'TAU_SCALE', 'ELEMENT_SIZE', &
          'VISCOUS_RESIDUAL', 'TAU_DT'])
-    call require_no_data(d, ic)
     call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, default_tau_scale)
     call card_check(d, ic, m%stab%tau_scale > 0.0_dp, 'TAU_SCALE must be > 0')
     call get_choice(d, ic, 'ELEMENT_SIZE', [character(len=kw) :: 'DIAGONAL', 'AREA', 'FLOW'], &
@@ -117,8 +112,7 @@ contains
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'TYPE', 'PRESSURE'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'TYPE', 'PRESSURE'])
     call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MONOLITHIC', 'PARTITIONED'], choice, 1)
     m%time%coupling = merge(coupling_monolithic, coupling_partitioned, choice == 1)
     call get_choice(d, ic, 'PRESSURE', [character(len=kw) :: 'FOLLOWER', 'FROZEN'], choice, 1)
@@ -133,8 +127,7 @@ contains
     type(model), intent(inout) :: m   !< the model
     integer, parameter :: codes_strategy(2) = [remesh_every_step, remesh_on_demand]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
     call get_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], choice, 1)
     m%remesh%strategy = codes_strategy(choice)
     call get_real(d, ic, 'MOVE_FRACTION', m%remesh%move_fraction, default_move_fraction)
@@ -150,8 +143,7 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'VX', 'VY'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'VX', 'VY'])
     call get_real(d, ic, 'VX', m%initial_velocity(1), 0.0_dp)
     call get_real(d, ic, 'VY', m%initial_velocity(2), 0.0_dp)
   end subroutine read_initial_velocity

@@ -5,10 +5,9 @@ module deck_contact
   use pakfsi_kinds, only: dp
   use model_types, only: arrest_by_centroid, arrest_by_nodes, contact_barrier, contact_linear, &
        model, passage_spec
-  use deck_reader, only: card_check, check_params, deck, get_choice, get_real, get_yes_no, &
-       int_text, require_no_data
+  use deck_reader, only: card_check, deck, get_choice, get_real, get_yes_no, int_text
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, existing_solid, kw
+  use deck_lookup, only: card_rank, check_params_no_data, existing_solid, kw
   implicit none
   private
   public :: read_contact, read_passage
@@ -31,9 +30,8 @@ contains
     type(model), intent(inout)   :: m      !< the model (solids read)
     integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
          'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
-    call require_no_data(d, ic)
     call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
     m%contact%active = .true.
     m%contact%line = d%cards(ic)%line
@@ -73,9 +71,8 @@ contains
     type(passage_spec), intent(out) :: ps     !< the criterion [SI]
     integer :: choice, j
     logical :: stop_run
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'DIRECTION', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'X', 'DIRECTION', &
          'ARREST_FRACTION', 'ARREST_TIME', 'ARREST_MEASURE', 'STOP'])
-    call require_no_data(d, ic)
     ps%line = d%cards(ic)%line
     ps%solid = existing_solid(d, ic, m)
     do j = 1, card_rank(d, ic) - 1

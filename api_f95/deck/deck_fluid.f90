@@ -9,7 +9,7 @@ module deck_fluid
   use deck_reader, only: card_check, card_error, check_params, deck, get_choice, get_real, &
        get_yes_no, int_text, real_text, require_no_data
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, existing_part, keyword_at_line, kw
+  use deck_lookup, only: card_rank, check_params_no_data, existing_part, keyword_at_line, kw
   implicit none
   private
   public :: read_boundary_condition, read_flow, read_fluid, read_mesh, read_refine
@@ -25,9 +25,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'DENSITY', 'VISCOSITY', 'BODY_FORCE_X', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DENSITY', 'VISCOSITY', 'BODY_FORCE_X', &
          'BODY_FORCE_Y'])
-    call require_no_data(d, ic)
     call get_real(d, ic, 'DENSITY', m%fluid%density)
     call card_check(d, ic, m%fluid%density > 0.0_dp, 'DENSITY must be > 0')
     call get_real(d, ic, 'VISCOSITY', m%fluid%viscosity)
@@ -46,8 +45,7 @@ contains
     integer, parameter :: codes_geometry(2) = [geom_planar, geom_axisymmetric]
     integer, parameter :: codes_viscous(2) = [visc_laplacian, visc_stress]
     integer :: choice
-    call check_params(d, ic, [character(len=kw) :: 'EQUATIONS', 'GEOMETRY', 'VISCOUS'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'EQUATIONS', 'GEOMETRY', 'VISCOUS'])
     call get_choice(d, ic, 'EQUATIONS', [character(len=kw) :: 'STOKES', 'NAVIER_STOKES'], &
          choice, 2)
     m%fluid%equations = codes_equations(choice)
@@ -64,8 +62,7 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    call check_params(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP', 'SOLID_GROWTH'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP', 'SOLID_GROWTH'])
     call get_real(d, ic, 'SIZE', m%mesh%size, scale=units%length)
     call card_check(d, ic, m%mesh%size > 0.0_dp, 'SIZE must be > 0')
     call get_real(d, ic, 'MIN_ANGLE', m%mesh%min_angle, default_min_angle)
@@ -83,8 +80,7 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    call check_params(d, ic, [character(len=kw) :: 'PART', 'SIZE', 'DISTANCE', 'GROWTH'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'SIZE', 'DISTANCE', 'GROWTH'])
     associate (r => m%mesh%refine(card_rank(d, ic)))
       r%part = existing_part(d, ic, m)
       call get_real(d, ic, 'SIZE', r%size, scale=units%length)

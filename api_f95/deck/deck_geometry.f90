@@ -5,9 +5,9 @@ module deck_geometry
   use model_types, only: model, name_len, obstacle_circle, obstacle_ellipse, obstacle_polygon, &
        piece_arc, piece_polyline
   use deck_reader, only: card_check, check_params, data_error, data_reals, deck, get_name, &
-       get_real, has_param, int_text, real_text, require_no_data
+       get_real, has_param, int_text, real_text
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: kw
+  use deck_lookup, only: check_params_no_data, kw
   implicit none
   private
   public :: read_circle_params, read_ellipse_semi_axis_y, read_geometry
@@ -53,8 +53,7 @@ contains
        m%pieces(k)%kind = piece_polyline
        call read_points(d, ic, units, 2, m%pieces(k)%points)
     else
-       call check_params(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'START', 'END'])
-       call require_no_data(d, ic)
+       call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'START', 'END'])
        m%pieces(k)%kind = piece_arc
        call read_circle_params(d, ic, units, m%pieces(k)%center, m%pieces(k)%radius)
        call get_real(d, ic, 'START', start_deg)
@@ -85,8 +84,7 @@ contains
     k = count(m%obstacles(:)%line > 0) + 1
     m%obstacles(k)%line = d%cards(ic)%line
     if (d%cards(ic)%keyword == 'CIRCLE') then
-       call check_params(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'RY'])
-       call require_no_data(d, ic)
+       call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'RY'])
        m%obstacles(k)%kind = obstacle_circle
        call read_circle_params(d, ic, units, m%obstacles(k)%center, m%obstacles(k)%radius)
        call read_ellipse_semi_axis_y(d, ic, units, m%obstacles(k)%radius, &

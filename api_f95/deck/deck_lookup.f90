@@ -3,13 +3,13 @@
 !> none of them), and the uniqueness of NAME= among cards of one keyword.
 module deck_lookup
   use model_types, only: model, name_len
-  use deck_reader, only: card_error, deck, get_name, get_text, int_text, key_len, lower_case, &
-       value_len
+  use deck_reader, only: card_error, check_params, deck, get_name, get_text, int_text, key_len, &
+       lower_case, require_no_data, value_len
   implicit none
   private
-  public :: card_rank, check_unique_name, count_cards, count_char, existing_part, &
-       existing_solid, force_index, joined_names, keyword_at_line, kw, part_index, part_names, &
-       probe_index, solid_index
+  public :: card_rank, check_params_no_data, check_unique_name, count_cards, count_char, &
+       existing_part, existing_solid, get_unique_name, joined_names, keyword_at_line, kw, &
+       name_index, named_entry, part_index, part_names
 
   integer, parameter :: kw = key_len  !< length of keyword literals
 
@@ -48,6 +48,26 @@ contains
        if (d%cards(ic)%line == line) keyword = d%cards(ic)%keyword
     end do
   end function keyword_at_line
+
+  !> Card ic takes only the parameters `params` and no data lines (an error otherwise).
+  subroutine check_params_no_data(d, ic, params)
+    type(deck), intent(in)       :: d          !< the deck
+    integer, intent(in)          :: ic         !< card index
+    character(len=*), intent(in) :: params(:)  !< the accepted parameter names, upper case
+    call check_params(d, ic, params)
+    call require_no_data(d, ic)
+  end subroutine check_params_no_data
+
+  !> NAME= of card ic (get_name, lower case unless keep_case), which no earlier card of the
+  !> same keyword may use (check_unique_name).
+  subroutine get_unique_name(d, ic, name, keep_case)
+    type(deck), intent(in)        :: d          !< the deck
+    integer, intent(in)           :: ic         !< card index
+    character(len=*), intent(out) :: name       !< the name
+    logical, intent(in), optional :: keep_case  !< keep the deck's letter case (output labels)
+    call get_name(d, ic, 'NAME', name, name_len, keep_case)
+    call check_unique_name(d, ic, name)
+  end subroutine get_unique_name
 
   !> Fail if another card of the same keyword before ic has the same NAME=.
   subroutine check_unique_name(d, ic, name)
@@ -92,27 +112,6 @@ contains
     k = name_index(m%parts%name, name)
   end function part_index
 
-  !> Index of the solid called `name` (case-insensitive) in m%solids, 0 if there is none.
-  integer function solid_index(m, name) result(k)
-    type(model), intent(in)      :: m     !< the model
-    character(len=*), intent(in) :: name  !< solid name
-    k = name_index(m%solids%name, name)
-  end function solid_index
-
-  !> Index of the probe called `name` (case-insensitive) in m%probes, 0 if there is none.
-  integer function probe_index(m, name) result(k)
-    type(model), intent(in)      :: m     !< the model
-    character(len=*), intent(in) :: name  !< probe name
-    k = name_index(m%probes%name, name)
-  end function probe_index
-
-  !> Index of the force-set called `name` (case-insensitive) in m%forces, 0 if there is none.
-  integer function force_index(m, name) result(k)
-    type(model), intent(in)      :: m     !< the model
-    character(len=*), intent(in) :: name  !< force-set name
-    k = name_index(m%forces%name, name)
-  end function force_index
-
   !> "a, b, c": the non-blank names of a list.
   function joined_names(names) result(list)
     character(len=*), intent(in) :: names(:)  !< the names
@@ -133,16 +132,28 @@ contains
     list = joined_names(m%parts%name)
   end function part_names
 
+  !> Index in `names` of the name that parameter `param` of card ic gives; an error "PARAM=x is
+  !> not <what> (<listed_as>: a, b)" listing the names if there is none.
+  integer function named_entry(d, ic, param, names, what, listed_as) result(k)
+    type(deck), intent(in)       :: d          !< the deck
+    integer, intent(in)          :: ic         !< card index
+    character(len=*), intent(in) :: param      !< parameter name, upper case (e.g. 'PART')
+    character(len=*), intent(in) :: names(:)   !< the names it may give, lower case
+    character(len=*), intent(in) :: what       !< what a name stands for (e.g. 'a part')
+    character(len=*), intent(in) :: listed_as  !< the heading of the list (e.g. 'parts')
+    character(len=name_len) :: name
+    call get_name(d, ic, param, name, name_len)
+    k = name_index(names, name)
+    if (k == 0) call card_error(d, ic, param//'='//trim(name)//' is not '//what//' ('// &
+         listed_as//': '//joined_names(names)//')')
+  end function named_entry
+
   !> Index of the existing part named by PART= of card ic; an error listing the parts if none.
   integer function existing_part(d, ic, m) result(ip)
     type(deck), intent(in)  :: d   !< the deck
     integer, intent(in)     :: ic  !< card index
     type(model), intent(in) :: m   !< the model (parts defined)
-    character(len=name_len) :: name
-    call get_name(d, ic, 'PART', name, name_len)
-    ip = part_index(m, name)
-    if (ip == 0) call card_error(d, ic, 'PART='//trim(name)//' is not a part (parts: '// &
-         part_names(m)//')')
+    ip = named_entry(d, ic, 'PART', m%parts%name, 'a part', 'parts')
   end function existing_part
 
   !> Index of the existing solid named by SOLID= of card ic; an error listing the solids if none.
@@ -150,10 +161,6 @@ contains
     type(deck), intent(in)  :: d   !< the deck
     integer, intent(in)     :: ic  !< card index
     type(model), intent(in) :: m   !< the model (solids read)
-    character(len=name_len) :: name
-    call get_name(d, ic, 'SOLID', name, name_len)
-    k = solid_index(m, name)
-    if (k == 0) call card_error(d, ic, 'SOLID='//trim(name)//' is not a solid (*SOLID cards: '// &
-         joined_names(m%solids%name)//')')
+    k = named_entry(d, ic, 'SOLID', m%solids%name, 'a solid', '*SOLID cards')
   end function existing_solid
 end module deck_lookup

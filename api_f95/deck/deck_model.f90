@@ -13,8 +13,7 @@ module deck_model
        deck_line_error, has_param, int_text, location_error, parameter_pairs, read_deck, real_text
   use geometry_check, only: check_geometry, point_in_fluid
   use deck_unit_conversion, only: deck_units, read_units
-  use deck_lookup, only: card_rank, count_cards, force_index, kw, part_index, probe_index, &
-       solid_index
+  use deck_lookup, only: card_rank, count_cards, kw
   use deck_geometry, only: read_geometry
   use deck_fluid, only: read_boundary_condition, read_flow, read_fluid, read_mesh, read_refine
   use deck_outputs, only: read_coefficients, read_force, read_pressure_drop, read_probe
@@ -28,7 +27,7 @@ module deck_model
   use deck_quasi_static, only: read_quasi_static_card
   implicit none
   private
-  public :: force_index, part_index, probe_index, read_model, solid_index
+  public :: read_model
 
   character(len=*), parameter :: routine_name = 'read_model'
   character(len=kw), parameter :: known_keywords(*) = [character(len=kw) :: 'HEADING', 'UNITS', &

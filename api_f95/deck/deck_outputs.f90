@@ -3,12 +3,11 @@
 !> (between two probes).
 module deck_outputs
   use pakfsi_kinds, only: dp
-  use model_types, only: model, name_len
-  use deck_reader, only: card_check, card_error, check_params, deck, get_name, get_real, &
-       get_text, require_no_data, value_len
+  use model_types, only: model
+  use deck_reader, only: card_check, card_error, deck, get_real, get_text, value_len
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, check_unique_name, count_char, force_index, joined_names, kw, &
-       part_index, part_names, probe_index
+  use deck_lookup, only: card_rank, check_params_no_data, count_char, get_unique_name, kw, &
+       named_entry, part_index, part_names
   implicit none
   private
   public :: read_coefficients, read_force, read_pressure_drop, read_probe
@@ -22,11 +21,9 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
     integer :: k
-    call check_params(d, ic, [character(len=kw) :: 'NAME', 'X', 'Y'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'X', 'Y'])
     k = card_rank(d, ic)
-    call get_name(d, ic, 'NAME', m%probes(k)%name, name_len)
-    call check_unique_name(d, ic, m%probes(k)%name)
+    call get_unique_name(d, ic, m%probes(k)%name)
     call get_real(d, ic, 'X', m%probes(k)%x(1), scale=units%length)
     call get_real(d, ic, 'Y', m%probes(k)%x(2), scale=units%length)
   end subroutine read_probe
@@ -38,11 +35,9 @@ contains
     type(model), intent(inout) :: m   !< the model
     character(len=value_len) :: list
     integer :: k, n, start, plus, ip
-    call check_params(d, ic, [character(len=kw) :: 'NAME', 'PARTS'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'PARTS'])
     k = card_rank(d, ic)
-    call get_name(d, ic, 'NAME', m%forces(k)%name, name_len)
-    call check_unique_name(d, ic, m%forces(k)%name)
+    call get_unique_name(d, ic, m%forces(k)%name)
     call get_text(d, ic, 'PARTS', list)
     allocate (m%forces(k)%parts(count_char(list, '+') + 1))
     n = 0
@@ -66,13 +61,9 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    character(len=name_len) :: name
-    call check_params(d, ic, [character(len=kw) :: 'FORCE', 'UREF', 'LREF'])
-    call require_no_data(d, ic)
-    call get_name(d, ic, 'FORCE', name, name_len)
-    m%coefficients%force = force_index(m, name)
-    call card_check(d, ic, m%coefficients%force > 0, 'FORCE='//trim(name)// &
-         ' is not a force set (*FORCE cards: '//joined_names(m%forces%name)//')')
+    call check_params_no_data(d, ic, [character(len=kw) :: 'FORCE', 'UREF', 'LREF'])
+    m%coefficients%force = named_entry(d, ic, 'FORCE', m%forces%name, 'a force set', &
+         '*FORCE cards')
     call get_real(d, ic, 'UREF', m%coefficients%uref)
     call card_check(d, ic, m%coefficients%uref > 0.0_dp, 'UREF must be > 0')
     call get_real(d, ic, 'LREF', m%coefficients%lref, scale=units%length)
@@ -85,20 +76,11 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    character(len=name_len) :: name
     integer :: k
-    call check_params(d, ic, [character(len=kw) :: 'NAME', 'FROM', 'TO'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'FROM', 'TO'])
     k = card_rank(d, ic)
-    call get_name(d, ic, 'NAME', m%pressure_drops(k)%name, name_len)
-    call check_unique_name(d, ic, m%pressure_drops(k)%name)
-    call get_name(d, ic, 'FROM', name, name_len)
-    m%pressure_drops(k)%from = probe_index(m, name)
-    call card_check(d, ic, m%pressure_drops(k)%from > 0, 'FROM='//trim(name)// &
-         ' is not a probe (probes: '//joined_names(m%probes%name)//')')
-    call get_name(d, ic, 'TO', name, name_len)
-    m%pressure_drops(k)%to = probe_index(m, name)
-    call card_check(d, ic, m%pressure_drops(k)%to > 0, 'TO='//trim(name)// &
-         ' is not a probe (probes: '//joined_names(m%probes%name)//')')
+    call get_unique_name(d, ic, m%pressure_drops(k)%name)
+    m%pressure_drops(k)%from = named_entry(d, ic, 'FROM', m%probes%name, 'a probe', 'probes')
+    m%pressure_drops(k)%to = named_entry(d, ic, 'TO', m%probes%name, 'a probe', 'probes')
   end subroutine read_pressure_drop
 end module deck_outputs

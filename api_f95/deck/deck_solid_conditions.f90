@@ -4,10 +4,10 @@ module deck_solid_conditions
   use pakfsi_kinds, only: dp
   use model_types, only: geom_axisymmetric, model, name_len, shape_rectangle, solid_load, &
        solid_spec
-  use deck_reader, only: card_check, check_params, deck, get_choice, get_name, get_real, &
-       int_text, lower_case, real_text, require_no_data
+  use deck_reader, only: card_check, deck, get_choice, get_real, int_text, lower_case, real_text
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, check_unique_name, existing_solid, keyword_at_line, kw
+  use deck_lookup, only: card_rank, check_params_no_data, existing_solid, get_unique_name, &
+       keyword_at_line, kw
   use deck_solid_shapes, only: point_in_solid
   implicit none
   private
@@ -26,8 +26,7 @@ contains
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model (solids and shapes read)
     character(len=name_len) :: edge
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'EDGE'])
     associate (s => m%solids(existing_solid(d, ic, m)))
       edge = solid_edge(d, ic, s)
       call card_check(d, ic, .not. any(s%clamped == edge), 'edge '//trim(edge)// &
@@ -43,8 +42,7 @@ contains
     type(model), intent(inout) :: m   !< the model (solids and shapes read)
     character(len=name_len) :: edge
     integer :: direction
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'DIRECTION'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'DIRECTION'])
     associate (s => m%solids(existing_solid(d, ic, m)))
       edge = solid_edge(d, ic, s)
       call get_choice(d, ic, 'DIRECTION', [character(len=kw) :: 'X', 'Y'], direction)
@@ -65,8 +63,7 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids and shapes read)
     real(dp) :: x(2)
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X', 'Y'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'X', 'Y'])
     call get_real(d, ic, 'X', x(1), scale=units%length)
     call get_real(d, ic, 'Y', x(2), scale=units%length)
     associate (s => m%solids(existing_solid(d, ic, m)))
@@ -81,8 +78,7 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids, shapes and clamps read)
     type(solid_load) :: load
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'TX', 'TY', 'P', 'RAMP'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'TX', 'TY', 'P', 'RAMP'])
     associate (s => m%solids(existing_solid(d, ic, m)))
       load%edge = solid_edge(d, ic, s)
       call card_check(d, ic, .not. any(s%clamped == load%edge), 'edge '//trim(load%edge)// &
@@ -104,11 +100,9 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids and shapes read)
     integer :: k
-    call check_params(d, ic, [character(len=kw) :: 'NAME', 'SOLID', 'X', 'Y'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'SOLID', 'X', 'Y'])
     k = card_rank(d, ic)
-    call get_name(d, ic, 'NAME', m%tracks(k)%name, name_len, keep_case=.true.)
-    call check_unique_name(d, ic, m%tracks(k)%name)
+    call get_unique_name(d, ic, m%tracks(k)%name, keep_case=.true.)
     m%tracks(k)%solid = existing_solid(d, ic, m)
     call get_real(d, ic, 'X', m%tracks(k)%x(1), scale=units%length)
     call get_real(d, ic, 'Y', m%tracks(k)%x(2), scale=units%length)

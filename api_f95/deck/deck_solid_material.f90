@@ -2,13 +2,11 @@
 !> constants, density, formulation, gravity and rezoning.
 module deck_solid_material
   use pakfsi_kinds, only: dp
-  use model_types, only: form_displacement, form_incompressible, form_mean_dilatation, name_len, &
-       solid_spec
-  use deck_reader, only: card_check, check_params, deck, get_choice, get_name, get_real, &
-       has_param, real_text, require_no_data
+  use model_types, only: form_displacement, form_incompressible, form_mean_dilatation, solid_spec
+  use deck_reader, only: card_check, deck, get_choice, get_real, has_param, real_text
   use material_laws, only: law_constants_problem, law_names, material_law, material_law_table
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: check_unique_name, kw
+  use deck_lookup, only: check_params_no_data, get_unique_name, kw
   implicit none
   private
   public :: read_solid
@@ -28,12 +26,10 @@ contains
     integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
     integer :: choice, default_form
     type(material_law) :: law
-    call check_params(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
          'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE', 'REZONE_SMOOTHING', &
          'REZONE_MODE', law_constant_names()])
-    call require_no_data(d, ic)
-    call get_name(d, ic, 'NAME', s%name, name_len)
-    call check_unique_name(d, ic, s%name)
+    call get_unique_name(d, ic, s%name)
     s%line = d%cards(ic)%line
     call get_choice(d, ic, 'MATERIAL', material_law_table%deck_name, choice, choice_neohooke)
     law = material_law_table(choice)

@@ -3,10 +3,9 @@
 module deck_solid_shapes
   use pakfsi_kinds, only: dp
   use model_types, only: geom_axisymmetric, model, shape_disk, shape_rectangle, solid_spec
-  use deck_reader, only: card_check, card_error, check_params, deck, get_integer, get_real, &
-       int_text, real_text, require_no_data
+  use deck_reader, only: card_check, card_error, deck, get_integer, get_real, int_text, real_text
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: existing_solid, keyword_at_line, kw
+  use deck_lookup, only: check_params_no_data, existing_solid, keyword_at_line, kw
   use deck_geometry, only: read_circle_params, read_ellipse_semi_axis_y
   implicit none
   private
@@ -29,9 +28,8 @@ contains
     type(model), intent(inout)   :: m      !< the model (solids read)
     character(len=:), allocatable :: context
     integer :: k, multiple
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'RY', 'CONTOUR', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'RY', 'CONTOUR', &
          'LAYERS'])
-    call require_no_data(d, ic)
     call claim_solid_shape(d, ic, m, k)
     associate (s => m%solids(k))
       s%shape = shape_disk
@@ -65,8 +63,7 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids read)
     integer :: k
-    call check_params(d, ic, [character(len=kw) :: 'SOLID', 'X0', 'Y0', 'X1', 'Y1', 'NX', 'NY'])
-    call require_no_data(d, ic)
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'X0', 'Y0', 'X1', 'Y1', 'NX', 'NY'])
     call claim_solid_shape(d, ic, m, k)
     associate (s => m%solids(k))
       s%shape = shape_rectangle

@@ -2,8 +2,8 @@
 !> pascals), which every card reader applies to its dimensional parameters.
 module deck_unit_conversion
   use pakfsi_kinds, only: dp
-  use deck_reader, only: check_params, deck, get_choice, require_no_data
-  use deck_lookup, only: kw
+  use deck_reader, only: deck, get_choice
+  use deck_lookup, only: check_params_no_data, kw
   implicit none
   private
   public :: read_units
@@ -27,8 +27,7 @@ contains
     integer :: ic, choice
     do ic = 1, d%ncards
        if (d%cards(ic)%keyword /= 'UNITS') cycle
-       call check_params(d, ic, [character(len=kw) :: 'LENGTH', 'PRESSURE'])
-       call require_no_data(d, ic)
+       call check_params_no_data(d, ic, [character(len=kw) :: 'LENGTH', 'PRESSURE'])
        call get_choice(d, ic, 'LENGTH', [character(len=kw) :: 'M', 'MM', 'UM'], choice, unit_m)
        if (choice == unit_mm) units%length = metres_per_mm
        if (choice == unit_um) units%length = metres_per_um
