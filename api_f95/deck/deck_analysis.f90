@@ -7,7 +7,7 @@ module deck_analysis
        solver_mumps, solver_umfpack
   use deck_reader, only: card_check, deck, get_choice, get_integer, get_real, get_yes_no, &
        int_text, real_text
-  use deck_lookup, only: check_params_no_data, kw
+  use deck_lookup, only: check_params_no_data, get_coded_choice, kw
   implicit none
   private
   public :: read_coupling, read_initial_velocity, read_newton, read_remesh, read_solver, &
@@ -40,8 +40,6 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    integer, parameter :: codes_scheme(2) = [scheme_euler, scheme_trapezoidal]
-    integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN', &
          'MAX_MOVE'])
     m%time%steady = .false.
@@ -51,8 +49,8 @@ contains
     call card_check(d, ic, m%time%end_time >= m%time%dt, 'END must be >= DT')
     call get_integer(d, ic, 'OUTPUT_EVERY', m%time%output_every, 1)
     call card_check(d, ic, m%time%output_every >= 1, 'OUTPUT_EVERY must be >= 1')
-    call get_choice(d, ic, 'SCHEME', [character(len=kw) :: 'EULER', 'TRAPEZOIDAL'], choice, 1)
-    m%time%scheme = codes_scheme(choice)
+    call get_coded_choice(d, ic, 'SCHEME', [character(len=kw) :: 'EULER', 'TRAPEZOIDAL'], &
+         [scheme_euler, scheme_trapezoidal], m%time%scheme, 1)
     call get_real(d, ic, 'DT_MIN', m%time%dt_min, m%time%dt / 1024.0_dp)
     call card_check(d, ic, m%time%dt_min > 0.0_dp .and. m%time%dt_min <= m%time%dt, &
          'DT_MIN must be > 0 and <= DT')
@@ -81,11 +79,9 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    integer, parameter :: codes_solver(2) = [solver_mumps, solver_umfpack]
-    integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'TYPE'])
-    call get_choice(d, ic, 'TYPE', [character(len=kw) :: 'MUMPS', 'UMFPACK'], choice, 1)
-    m%solver%kind = codes_solver(choice)
+    call get_coded_choice(d, ic, 'TYPE', [character(len=kw) :: 'MUMPS', 'UMFPACK'], &
+         [solver_mumps, solver_umfpack], m%solver%kind, 1)
   end subroutine read_solver
 
   !> *STABILIZATION: tau factor, element size, viscous term in the residual.
@@ -93,15 +89,13 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    integer, parameter :: codes_size(3) = [hsize_diagonal, hsize_area, hsize_flow]
-    integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'TAU_SCALE', 'ELEMENT_SIZE', &
          'VISCOUS_RESIDUAL', 'TAU_DT'])
     call get_real(d, ic, 'TAU_SCALE', m%stab%tau_scale, default_tau_scale)
     call card_check(d, ic, m%stab%tau_scale > 0.0_dp, 'TAU_SCALE must be > 0')
-    call get_choice(d, ic, 'ELEMENT_SIZE', [character(len=kw) :: 'DIAGONAL', 'AREA', 'FLOW'], &
-         choice, 2)
-    m%stab%element_size = codes_size(choice)
+    call get_coded_choice(d, ic, 'ELEMENT_SIZE', &
+         [character(len=kw) :: 'DIAGONAL', 'AREA', 'FLOW'], &
+         [hsize_diagonal, hsize_area, hsize_flow], m%stab%element_size, 2)
     call get_yes_no(d, ic, 'VISCOUS_RESIDUAL', m%stab%viscous_in_residual, .true.)
     call get_yes_no(d, ic, 'TAU_DT', m%stab%tau_dt, .true.)
   end subroutine read_stabilization
@@ -125,11 +119,9 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    integer, parameter :: codes_strategy(2) = [remesh_every_step, remesh_on_demand]
-    integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
-    call get_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], choice, 1)
-    m%remesh%strategy = codes_strategy(choice)
+    call get_coded_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], &
+         [remesh_every_step, remesh_on_demand], m%remesh%strategy, 1)
     call get_real(d, ic, 'MOVE_FRACTION', m%remesh%move_fraction, default_move_fraction)
     call card_check(d, ic, m%remesh%move_fraction > 0.0_dp, 'MOVE_FRACTION must be > 0, found '// &
          real_text(m%remesh%move_fraction))

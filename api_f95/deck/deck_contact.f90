@@ -7,7 +7,7 @@ module deck_contact
        model, passage_spec
   use deck_reader, only: card_check, deck, get_choice, get_real, get_yes_no, int_text
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, check_params_no_data, existing_solid, kw
+  use deck_lookup, only: card_rank, check_params_no_data, existing_solid, get_coded_choice, kw
   implicit none
   private
   public :: read_contact, read_passage
@@ -28,7 +28,6 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids read)
-    integer, parameter :: codes_law(2) = [contact_linear, contact_barrier]
     integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
          'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
@@ -41,8 +40,8 @@ contains
     call get_real(d, ic, 'PRESSURE', m%contact%pressure, default_contact_stiffness * &
          maxval(m%solids%young) / units%pressure, scale=units%pressure)
     call card_check(d, ic, m%contact%pressure > 0.0_dp, 'PRESSURE must be > 0')
-    call get_choice(d, ic, 'LAW', [character(len=kw) :: 'LINEAR', 'BARRIER'], choice, 1)
-    m%contact%law = codes_law(choice)
+    call get_coded_choice(d, ic, 'LAW', [character(len=kw) :: 'LINEAR', 'BARRIER'], &
+         [contact_linear, contact_barrier], m%contact%law, 1)
     call get_real(d, ic, 'ONSET', m%contact%onset, merge(default_contact_onset, 0.0_dp, &
          m%contact%law == contact_linear))
     call card_check(d, ic, m%contact%onset >= 0.0_dp .and. m%contact%onset < 1.0_dp, &

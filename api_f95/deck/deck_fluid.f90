@@ -6,10 +6,11 @@ module deck_fluid
   use model_types, only: bc_noslip, bc_outflow, bc_symmetry, bc_traction, bc_unset, bc_velocity, &
        eq_navier_stokes, eq_stokes, geom_axisymmetric, geom_planar, model, profile_parabolic, &
        profile_pipe, profile_uniform, visc_laplacian, visc_stress
-  use deck_reader, only: card_check, card_error, check_params, deck, get_choice, get_real, &
-       get_yes_no, int_text, real_text, require_no_data
+  use deck_reader, only: card_check, card_error, check_params, deck, get_real, get_yes_no, &
+       int_text, real_text, require_no_data
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: card_rank, check_params_no_data, existing_part, keyword_at_line, kw
+  use deck_lookup, only: card_rank, check_params_no_data, get_coded_choice, keyword_at_line, kw, &
+       named_entry
   implicit none
   private
   public :: read_boundary_condition, read_flow, read_fluid, read_mesh, read_refine
@@ -41,19 +42,13 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    integer, parameter :: codes_equations(2) = [eq_stokes, eq_navier_stokes]
-    integer, parameter :: codes_geometry(2) = [geom_planar, geom_axisymmetric]
-    integer, parameter :: codes_viscous(2) = [visc_laplacian, visc_stress]
-    integer :: choice
     call check_params_no_data(d, ic, [character(len=kw) :: 'EQUATIONS', 'GEOMETRY', 'VISCOUS'])
-    call get_choice(d, ic, 'EQUATIONS', [character(len=kw) :: 'STOKES', 'NAVIER_STOKES'], &
-         choice, 2)
-    m%fluid%equations = codes_equations(choice)
-    call get_choice(d, ic, 'GEOMETRY', [character(len=kw) :: 'PLANAR', 'AXISYMMETRIC'], &
-         choice, 1)
-    m%fluid%geometry = codes_geometry(choice)
-    call get_choice(d, ic, 'VISCOUS', [character(len=kw) :: 'LAPLACIAN', 'STRESS'], choice, 1)
-    m%fluid%viscous_form = codes_viscous(choice)
+    call get_coded_choice(d, ic, 'EQUATIONS', [character(len=kw) :: 'STOKES', 'NAVIER_STOKES'], &
+         [eq_stokes, eq_navier_stokes], m%fluid%equations, 2)
+    call get_coded_choice(d, ic, 'GEOMETRY', [character(len=kw) :: 'PLANAR', 'AXISYMMETRIC'], &
+         [geom_planar, geom_axisymmetric], m%fluid%geometry, 1)
+    call get_coded_choice(d, ic, 'VISCOUS', [character(len=kw) :: 'LAPLACIAN', 'STRESS'], &
+         [visc_laplacian, visc_stress], m%fluid%viscous_form, 1)
   end subroutine read_flow
 
   !> *MESH: global size, minimum angle, snapping of curved boundaries.
@@ -82,7 +77,7 @@ contains
     type(model), intent(inout)   :: m      !< the model
     call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'SIZE', 'DISTANCE', 'GROWTH'])
     associate (r => m%mesh%refine(card_rank(d, ic)))
-      r%part = existing_part(d, ic, m)
+      r%part = named_entry(d, ic, 'PART', m%parts%name, 'a part', 'parts')
       call get_real(d, ic, 'SIZE', r%size, scale=units%length)
       call card_check(d, ic, r%size > 0.0_dp, 'SIZE must be > 0')
       call get_real(d, ic, 'DISTANCE', r%distance, 0.0_dp, units%length)
@@ -99,8 +94,7 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    integer, parameter :: codes_profile(3) = [profile_uniform, profile_parabolic, profile_pipe]
-    integer :: ip, choice
+    integer :: ip
     select case (d%cards(ic)%keyword)
     case ('VELOCITY')
        call check_params(d, ic, [character(len=kw) :: 'PART', 'PROFILE', 'VX', 'VY', 'RAMP'])
@@ -110,7 +104,7 @@ contains
        call check_params(d, ic, [character(len=kw) :: 'PART'])
     end select
     call require_no_data(d, ic)
-    ip = existing_part(d, ic, m)
+    ip = named_entry(d, ic, 'PART', m%parts%name, 'a part', 'parts')
     associate (p => m%parts(ip))
       if (p%bc /= bc_unset) call card_error(d, ic, 'part '''//trim(p%name)// &
            ''' already has a boundary condition (*'//trim(keyword_at_line(d, p%bc_line))// &
@@ -119,9 +113,9 @@ contains
       select case (d%cards(ic)%keyword)
       case ('VELOCITY')
          p%bc = bc_velocity
-         call get_choice(d, ic, 'PROFILE', [character(len=kw) :: 'UNIFORM', 'PARABOLIC', 'PIPE'], &
-              choice, 1)
-         p%profile = codes_profile(choice)
+         call get_coded_choice(d, ic, 'PROFILE', &
+              [character(len=kw) :: 'UNIFORM', 'PARABOLIC', 'PIPE'], &
+              [profile_uniform, profile_parabolic, profile_pipe], p%profile, 1)
          call get_real(d, ic, 'VX', p%velocity(1), 0.0_dp)
          call get_real(d, ic, 'VY', p%velocity(2), 0.0_dp)
          call get_real(d, ic, 'RAMP', p%ramp_time, 0.0_dp)

@@ -2,8 +2,8 @@
 !> *CIRCLE (RY: an ellipse) and *POLYGON (obstacles), each naming the part it belongs to.
 module deck_geometry
   use pakfsi_kinds, only: dp
-  use model_types, only: model, name_len, obstacle_circle, obstacle_ellipse, obstacle_polygon, &
-       piece_arc, piece_polyline
+  use model_types, only: boundary_piece, model, name_len, obstacle, obstacle_circle, &
+       obstacle_ellipse, obstacle_polygon, piece_arc, piece_polyline
   use deck_reader, only: card_check, check_params, data_error, data_reals, deck, get_name, &
        get_real, has_param, int_text, real_text
   use deck_unit_conversion, only: deck_units
@@ -24,78 +24,77 @@ contains
     type(deck), intent(in)       :: d      !< the deck
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (lists allocated)
-    integer :: ic, nparts
+    integer :: ic, npieces, nobstacles, nparts
+    npieces = 0
+    nobstacles = 0
     nparts = 0
     do ic = 1, d%ncards
        select case (d%cards(ic)%keyword)
        case ('POLYLINE', 'ARC')
-          call read_outer_piece(d, ic, units, m, nparts)
+          npieces = npieces + 1
+          m%pieces(npieces)%line = d%cards(ic)%line
+          call read_outer_piece(d, ic, units, m%pieces(npieces))
+          m%pieces(npieces)%part = define_part(d, ic, m, nparts)
        case ('CIRCLE', 'POLYGON')
-          call read_obstacle(d, ic, units, m, nparts)
+          nobstacles = nobstacles + 1
+          m%obstacles(nobstacles)%line = d%cards(ic)%line
+          call read_obstacle(d, ic, units, m%obstacles(nobstacles))
+          m%obstacles(nobstacles)%part = define_part(d, ic, m, nparts)
        end select
     end do
     m%parts = m%parts(1:nparts)
   end subroutine read_geometry
 
-  !> Read a *POLYLINE or *ARC card into the next outer-boundary piece.
-  subroutine read_outer_piece(d, ic, units, m, nparts)
-    type(deck), intent(in)       :: d       !< the deck
-    integer, intent(in)          :: ic      !< card index
-    type(deck_units), intent(in) :: units   !< conversion factors
-    type(model), intent(inout)   :: m       !< the model
-    integer, intent(inout)       :: nparts  !< parts defined so far
-    integer :: k
+  !> Read a *POLYLINE or *ARC card into an outer-boundary piece (its line and part are the
+  !> caller's).
+  subroutine read_outer_piece(d, ic, units, piece)
+    type(deck), intent(in)              :: d      !< the deck
+    integer, intent(in)                 :: ic     !< card index
+    type(deck_units), intent(in)        :: units  !< conversion factors
+    type(boundary_piece), intent(inout) :: piece  !< the piece [m, rad]
     real(dp) :: start_deg, end_deg
-    k = count(m%pieces(:)%line > 0) + 1
-    m%pieces(k)%line = d%cards(ic)%line
     if (d%cards(ic)%keyword == 'POLYLINE') then
        call check_params(d, ic, [character(len=kw) :: 'PART'])
-       m%pieces(k)%kind = piece_polyline
-       call read_points(d, ic, units, 2, m%pieces(k)%points)
+       piece%kind = piece_polyline
+       call read_points(d, ic, units, 2, piece%points)
     else
        call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'START', 'END'])
-       m%pieces(k)%kind = piece_arc
-       call read_circle_params(d, ic, units, m%pieces(k)%center, m%pieces(k)%radius)
+       piece%kind = piece_arc
+       call read_circle_params(d, ic, units, piece%center, piece%radius)
        call get_real(d, ic, 'START', start_deg)
        call get_real(d, ic, 'END', end_deg)
        call card_check(d, ic, start_deg /= end_deg, 'START and END must differ (an arc of '// &
             'zero length)')
        call card_check(d, ic, abs(end_deg - start_deg) <= full_turn_degrees, &
             '|END - START| must not exceed 360 degrees')
-       m%pieces(k)%angle_start = start_deg * radians_per_degree
-       m%pieces(k)%angle_end = end_deg * radians_per_degree
-       allocate (m%pieces(k)%points(2, 2))
-       m%pieces(k)%points(:, 1) = m%pieces(k)%center + m%pieces(k)%radius * &
-            [cos(m%pieces(k)%angle_start), sin(m%pieces(k)%angle_start)]
-       m%pieces(k)%points(:, 2) = m%pieces(k)%center + m%pieces(k)%radius * &
-            [cos(m%pieces(k)%angle_end), sin(m%pieces(k)%angle_end)]
+       piece%angle_start = start_deg * radians_per_degree
+       piece%angle_end = end_deg * radians_per_degree
+       allocate (piece%points(2, 2))
+       piece%points(:, 1) = piece%center + piece%radius * &
+            [cos(piece%angle_start), sin(piece%angle_start)]
+       piece%points(:, 2) = piece%center + piece%radius * &
+            [cos(piece%angle_end), sin(piece%angle_end)]
     end if
-    m%pieces(k)%part = define_part(d, ic, m, nparts)
   end subroutine read_outer_piece
 
-  !> Read a *CIRCLE or *POLYGON card into the next obstacle.
-  subroutine read_obstacle(d, ic, units, m, nparts)
-    type(deck), intent(in)       :: d       !< the deck
-    integer, intent(in)          :: ic      !< card index
-    type(deck_units), intent(in) :: units   !< conversion factors
-    type(model), intent(inout)   :: m       !< the model
-    integer, intent(inout)       :: nparts  !< parts defined so far
-    integer :: k
-    k = count(m%obstacles(:)%line > 0) + 1
-    m%obstacles(k)%line = d%cards(ic)%line
+  !> Read a *CIRCLE or *POLYGON card into an obstacle (its line and part are the caller's).
+  subroutine read_obstacle(d, ic, units, ob)
+    type(deck), intent(in)        :: d      !< the deck
+    integer, intent(in)           :: ic     !< card index
+    type(deck_units), intent(in)  :: units  !< conversion factors
+    type(obstacle), intent(inout) :: ob     !< the obstacle [m]
     if (d%cards(ic)%keyword == 'CIRCLE') then
        call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'RY'])
-       m%obstacles(k)%kind = obstacle_circle
-       call read_circle_params(d, ic, units, m%obstacles(k)%center, m%obstacles(k)%radius)
-       call read_ellipse_semi_axis_y(d, ic, units, m%obstacles(k)%radius, &
-            m%obstacles(k)%radius_y)
-       if (m%obstacles(k)%radius_y > 0.0_dp) m%obstacles(k)%kind = obstacle_ellipse
+       ob%kind = obstacle_circle
+       call read_circle_params(d, ic, units, ob%center, ob%radius)
+       call read_ellipse_semi_axis_y(d, ic, units, ob%radius, &
+            ob%radius_y)
+       if (ob%radius_y > 0.0_dp) ob%kind = obstacle_ellipse
     else
        call check_params(d, ic, [character(len=kw) :: 'PART'])
-       m%obstacles(k)%kind = obstacle_polygon
-       call read_points(d, ic, units, 3, m%obstacles(k)%points)
+       ob%kind = obstacle_polygon
+       call read_points(d, ic, units, 3, ob%points)
     end if
-    m%obstacles(k)%part = define_part(d, ic, m, nparts)
   end subroutine read_obstacle
 
   !> CX, CY and R (> 0) of an *ARC or *CIRCLE card [m].

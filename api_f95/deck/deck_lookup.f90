@@ -3,12 +3,12 @@
 !> none of them), and the uniqueness of NAME= among cards of one keyword.
 module deck_lookup
   use model_types, only: model, name_len
-  use deck_reader, only: card_error, check_params, deck, get_name, get_text, int_text, key_len, &
-       lower_case, require_no_data, value_len
+  use deck_reader, only: card_error, check_params, deck, get_choice, get_name, get_text, &
+       int_text, key_len, lower_case, require_no_data, value_len
   implicit none
   private
   public :: card_rank, check_params_no_data, check_unique_name, count_cards, count_char, &
-       existing_part, existing_solid, get_unique_name, joined_names, keyword_at_line, kw, &
+       existing_solid, get_coded_choice, get_unique_name, joined_names, keyword_at_line, kw, &
        name_index, named_entry, part_index, part_names
 
   integer, parameter :: kw = key_len  !< length of keyword literals
@@ -57,6 +57,20 @@ contains
     call check_params(d, ic, params)
     call require_no_data(d, ic)
   end subroutine check_params_no_data
+
+  !> The code of a keyword parameter: codes(k) for the k-th of `choices` (get_choice).
+  subroutine get_coded_choice(d, ic, name, choices, codes, code, default_index)
+    type(deck), intent(in)        :: d              !< the deck
+    integer, intent(in)           :: ic             !< card index
+    character(len=*), intent(in)  :: name           !< parameter name, upper case
+    character(len=*), intent(in)  :: choices(:)     !< accepted values, upper case
+    integer, intent(in)           :: codes(:)       !< the code of each value (model_types)
+    integer, intent(out)          :: code           !< the code of the value given
+    integer, intent(in), optional :: default_index  !< index into choices when absent
+    integer :: k
+    call get_choice(d, ic, name, choices, k, default_index)
+    code = codes(k)
+  end subroutine get_coded_choice
 
   !> NAME= of card ic (get_name, lower case unless keep_case), which no earlier card of the
   !> same keyword may use (check_unique_name).
@@ -147,14 +161,6 @@ contains
     if (k == 0) call card_error(d, ic, param//'='//trim(name)//' is not '//what//' ('// &
          listed_as//': '//joined_names(names)//')')
   end function named_entry
-
-  !> Index of the existing part named by PART= of card ic; an error listing the parts if none.
-  integer function existing_part(d, ic, m) result(ip)
-    type(deck), intent(in)  :: d   !< the deck
-    integer, intent(in)     :: ic  !< card index
-    type(model), intent(in) :: m   !< the model (parts defined)
-    ip = named_entry(d, ic, 'PART', m%parts%name, 'a part', 'parts')
-  end function existing_part
 
   !> Index of the existing solid named by SOLID= of card ic; an error listing the solids if none.
   integer function existing_solid(d, ic, m) result(k)

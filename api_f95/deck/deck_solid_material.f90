@@ -6,7 +6,7 @@ module deck_solid_material
   use deck_reader, only: card_check, deck, get_choice, get_real, has_param, real_text
   use material_laws, only: law_constants_problem, law_names, material_law, material_law_table
   use deck_unit_conversion, only: deck_units
-  use deck_lookup, only: check_params_no_data, get_unique_name, kw
+  use deck_lookup, only: check_params_no_data, get_coded_choice, get_unique_name, kw
   implicit none
   private
   public :: read_solid
@@ -21,8 +21,6 @@ contains
     integer, intent(in)           :: ic     !< card index
     type(deck_units), intent(in)  :: units  !< conversion factors
     type(solid_spec), intent(out) :: s      !< the solid [SI]
-    integer, parameter :: codes_form(3) = [form_displacement, form_mean_dilatation, &
-         form_incompressible]
     integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
     integer :: choice, default_form
     type(material_law) :: law
@@ -40,9 +38,10 @@ contains
     call card_check(d, ic, s%young > 0.0_dp, 'E must be > 0, found '//real_text(s%young)//' Pa')
     default_form = choice_mean_dilatation
     if (.not. law%volumetric_in_j) default_form = choice_displacement
-    call get_choice(d, ic, 'FORMULATION', [character(len=kw) :: 'DISPLACEMENT', &
-         'MEAN_DILATATION', 'INCOMPRESSIBLE'], choice, default_form)
-    s%formulation = codes_form(choice)
+    call get_coded_choice(d, ic, 'FORMULATION', &
+         [character(len=kw) :: 'DISPLACEMENT', 'MEAN_DILATATION', 'INCOMPRESSIBLE'], &
+         [form_displacement, form_mean_dilatation, form_incompressible], &
+         s%formulation, default_form)
     call card_check(d, ic, law%volumetric_in_j .or. s%formulation /= form_incompressible, &
          'MATERIAL='//trim(law%deck_name)//' cannot be FORMULATION=INCOMPRESSIBLE (use '// &
          law_names(material_law_table%volumetric_in_j)//')')

@@ -3,20 +3,16 @@
 # (tests/deck/c_bridge_standin.f90: pk_abort only) so it needs neither MPI nor the C layer.
 DECK_TEST_OBJDIR := $(BUILD)/tests/deck
 DECK_TEST_MODDIR := $(DECK_TEST_OBJDIR)/mod
+# The deck modules in dependency order: the reader, then the card readers read_model calls.
+DECK_MODULES := strings expression cards getters reader
+DECK_CARD_MODULES := lookup unit_conversion geometry fluid outputs analysis solid_material \
+  solid_shapes solid_conditions contact quasi_static model
 DECK_TEST_SOURCES := $(TOP)/api_f95/base/pakfsi_kinds.f90 $(TOP)/api_f95/model/material_laws.f90 \
   $(TOP)/api_f95/model/model_types.f90 \
   $(TOP)/tests/deck/c_bridge_standin.f90 $(TOP)/api_f95/base/error_handling.f90 \
-  $(TOP)/api_f95/deck/deck_strings.f90 $(TOP)/api_f95/deck/deck_expression.f90 \
-  $(TOP)/api_f95/deck/deck_cards.f90 $(TOP)/api_f95/deck/deck_getters.f90 \
-  $(TOP)/api_f95/deck/deck_reader.f90 $(TOP)/api_f95/model/boundary_geometry.f90 \
-  $(TOP)/api_f95/model/geometry_check.f90 \
-  $(TOP)/api_f95/deck/deck_lookup.f90 $(TOP)/api_f95/deck/deck_unit_conversion.f90 \
-  $(TOP)/api_f95/deck/deck_geometry.f90 $(TOP)/api_f95/deck/deck_fluid.f90 \
-  $(TOP)/api_f95/deck/deck_outputs.f90 $(TOP)/api_f95/deck/deck_analysis.f90 \
-  $(TOP)/api_f95/deck/deck_solid_material.f90 $(TOP)/api_f95/deck/deck_solid_shapes.f90 \
-  $(TOP)/api_f95/deck/deck_solid_conditions.f90 $(TOP)/api_f95/deck/deck_contact.f90 \
-  $(TOP)/api_f95/deck/deck_quasi_static.f90 $(TOP)/api_f95/deck/deck_model.f90 \
-  $(TOP)/tests/deck/deck_dump.f90
+  $(patsubst %,$(TOP)/api_f95/deck/deck_%.f90,$(DECK_MODULES)) \
+  $(TOP)/api_f95/model/boundary_geometry.f90 $(TOP)/api_f95/model/geometry_check.f90 \
+  $(patsubst %,$(TOP)/api_f95/deck/deck_%.f90,$(DECK_CARD_MODULES)) $(TOP)/tests/deck/deck_dump.f90
 
 TEST_PROGRAMS += $(TESTBIN)/deck_dump
 
