@@ -40,8 +40,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params_no_data(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', 'SCHEME', 'DT_MIN', &
-         'MAX_MOVE'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DT', 'END', 'OUTPUT_EVERY', &
+         'SCHEME', 'DT_MIN', 'MAX_MOVE'])
     m%time%steady = .false.
     call get_real(d, ic, 'DT', m%time%dt)
     call card_check(d, ic, m%time%dt > 0.0_dp, 'DT must be > 0')
@@ -63,7 +63,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params_no_data(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', &
+         'REUSE'])
     call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
     call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
     call get_real(d, ic, 'UTOL', m%newton%utol, default_utol)
@@ -119,7 +120,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params_no_data(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', 'MIN_QUALITY'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'STRATEGY', 'MOVE_FRACTION', &
+         'MIN_QUALITY'])
     call get_coded_choice(d, ic, 'STRATEGY', [character(len=kw) :: 'EVERY_STEP', 'ON_DEMAND'], &
          [remesh_every_step, remesh_on_demand], m%remesh%strategy, 1)
     call get_real(d, ic, 'MOVE_FRACTION', m%remesh%move_fraction, default_move_fraction)

@@ -29,8 +29,8 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids read)
     integer :: choice
-    call check_params_no_data(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', 'SEARCH', &
-         'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DISTANCE', 'PRESSURE', 'LAW', &
+         'SEARCH', 'WALLS', 'BODIES', 'ONSET', 'AXIS', 'WALL_ENDS'])
     call card_check(d, ic, size(m%solids) > 0, 'needs at least one *SOLID')
     m%contact%active = .true.
     m%contact%line = d%cards(ic)%line

@@ -26,8 +26,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params_no_data(d, ic, [character(len=kw) :: 'DENSITY', 'VISCOSITY', 'BODY_FORCE_X', &
-         'BODY_FORCE_Y'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'DENSITY', 'VISCOSITY', &
+         'BODY_FORCE_X', 'BODY_FORCE_Y'])
     call get_real(d, ic, 'DENSITY', m%fluid%density)
     call card_check(d, ic, m%fluid%density > 0.0_dp, 'DENSITY must be > 0')
     call get_real(d, ic, 'VISCOSITY', m%fluid%viscosity)
@@ -57,7 +57,8 @@ contains
     integer, intent(in)          :: ic     !< card index
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model
-    call check_params_no_data(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP', 'SOLID_GROWTH'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SIZE', 'MIN_ANGLE', 'SNAP', &
+         'SOLID_GROWTH'])
     call get_real(d, ic, 'SIZE', m%mesh%size, scale=units%length)
     call card_check(d, ic, m%mesh%size > 0.0_dp, 'SIZE must be > 0')
     call get_real(d, ic, 'MIN_ANGLE', m%mesh%min_angle, default_min_angle)

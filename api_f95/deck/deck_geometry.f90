@@ -58,7 +58,8 @@ contains
        piece%kind = piece_polyline
        call read_points(d, ic, units, 2, piece%points)
     else
-       call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'START', 'END'])
+       call check_params_no_data(d, ic, [character(len=kw) :: 'PART', 'CX', 'CY', 'R', 'START', &
+            'END'])
        piece%kind = piece_arc
        call read_circle_params(d, ic, units, piece%center, piece%radius)
        call get_real(d, ic, 'START', start_deg)

@@ -78,7 +78,8 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids, shapes and clamps read)
     type(solid_load) :: load
-    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'TX', 'TY', 'P', 'RAMP'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'EDGE', 'TX', 'TY', 'P', &
+         'RAMP'])
     associate (s => m%solids(existing_solid(d, ic, m)))
       load%edge = solid_edge(d, ic, s)
       call card_check(d, ic, .not. any(s%clamped == load%edge), 'edge '//trim(load%edge)// &

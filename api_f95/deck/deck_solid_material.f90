@@ -24,8 +24,8 @@ contains
     integer, parameter :: choice_neohooke = 2, choice_displacement = 1, choice_mean_dilatation = 2
     integer :: choice, default_form
     type(material_law) :: law
-    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', 'NU', &
-         'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE', 'REZONE_SMOOTHING', &
+    call check_params_no_data(d, ic, [character(len=kw) :: 'NAME', 'MATERIAL', 'DENSITY', 'E', &
+         'NU', 'ETA', 'FORMULATION', 'GX', 'GY', 'REZONE', 'REZONE_SMOOTHING', &
          'REZONE_MODE', law_constant_names()])
     call get_unique_name(d, ic, s%name)
     s%line = d%cards(ic)%line

@@ -28,8 +28,8 @@ contains
     type(model), intent(inout)   :: m      !< the model (solids read)
     character(len=:), allocatable :: context
     integer :: k, multiple
-    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'RY', 'CONTOUR', &
-         'LAYERS'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'CX', 'CY', 'R', 'RY', &
+         'CONTOUR', 'LAYERS'])
     call claim_solid_shape(d, ic, m, k)
     associate (s => m%solids(k))
       s%shape = shape_disk
@@ -63,7 +63,8 @@ contains
     type(deck_units), intent(in) :: units  !< conversion factors
     type(model), intent(inout)   :: m      !< the model (solids read)
     integer :: k
-    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'X0', 'Y0', 'X1', 'Y1', 'NX', 'NY'])
+    call check_params_no_data(d, ic, [character(len=kw) :: 'SOLID', 'X0', 'Y0', 'X1', 'Y1', &
+         'NX', 'NY'])
     call claim_solid_shape(d, ic, m, k)
     associate (s => m%solids(k))
       s%shape = shape_rectangle
