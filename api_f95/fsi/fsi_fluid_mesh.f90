@@ -24,7 +24,11 @@ contains
   !> snapped. ON_DEMAND: the previous mesh moved with the solids (mesh_motion), unless an
   !> interface node has moved more than MOVE_FRACTION x its local size since the last remesh,
   !> or the worst element quality is below MIN_QUALITY (or <= 0: inverted): then a new mesh.
-  subroutine remesh_fluid(m, c, st, workdir, context, times)
+  !> A new mesh that cannot be made is returned in `failure` (the step and the cause): meshgen
+  !> refusing the graph after the solids moved, or a mesh left inverted by the midpoint
+  !> placement. Only the run's first mesh, the deck's own geometry, stops the run at once when
+  !> meshgen refuses it (bad input, exit 2).
+  subroutine remesh_fluid(m, c, st, workdir, context, times, failure)
     type(model), intent(in)             :: m        !< the model (with interface parts)
     type(fsi_state), intent(in)         :: c        !< the coupled system (solid positions)
     type(fsi_step_state), intent(inout) :: st       !< q, remeshed, motion and (on a remesh)
@@ -32,12 +36,14 @@ contains
     character(len=*), intent(in)        :: workdir  !< mesh folder
     character(len=*), intent(in)        :: context  !< the step, for messages
     type(phase_times), intent(inout)    :: times    !< timers (motion counts as transfer)
+    character(len=*), intent(out)       :: failure  !< why no mesh was made ('' = made)
     type(pslg) :: g
     integer, allocatable :: nodes(:)
     real(dp), allocatable :: x_target(:,:)
     real(dp) :: t0, ratio, qual
     integer :: worst_elem
     character(len=200) :: why
+    failure = ''
     if (allocated(st%u_old) .and. m%remesh%strategy == remesh_on_demand .and. &
          same_contour_counts(c, st%map)) then
        t0 = wall_time()
@@ -57,8 +63,14 @@ contains
     t0 = wall_time()
     call build_fsi_pslg(m, c%s, st%map, g)
     times%pslg = times%pslg + wall_time() - t0
-    call mesh_pslg(m, g, workdir, context, st%q, times)
-    call match_interface(c%s, st%map, st%q, g%nseg, context)
+    if (allocated(st%u_old)) then
+       call mesh_pslg(m, g, workdir, context, st%q, times, failure)
+       if (len_trim(failure) > 0) return
+    else
+       call mesh_pslg(m, g, workdir, context, st%q, times)
+    end if
+    call match_interface(c%s, st%map, st%q, g%nseg, context, failure)
+    if (len_trim(failure) > 0) return
     st%remeshed = .true.
     call start_motion_reference(st%q, .true., st%motion)
   end subroutine remesh_fluid

@@ -318,13 +318,15 @@ contains
   !> After meshing: for every interface segment (two quad edges start-mid, mid-end) take the
   !> contour nodes of its ends from map's PSLG node table (the segment's end nodes are PSLG
   !> nodes), put the midpoint exactly on the contour node in between, and record the fluid node
-  !> of every contour node; then check the conformity both ways (a failure is fatal).
-  subroutine match_interface(s, map, q, nseg, context)
+  !> of every contour node; then check the conformity both ways (a failure is fatal) and repair
+  !> the elements the placement inverted (repair_after_snapping; `failure` as there).
+  subroutine match_interface(s, map, q, nseg, context, failure)
     type(solid_state), intent(in)      :: s        !< the solids
     type(interface_map), intent(inout) :: map      !< fluid_node set
     type(quad_mesh), intent(inout)     :: q        !< the fluid mesh (midpoints moved)
     integer, intent(in)                :: nseg     !< segments of the PSLG
     character(len=*), intent(in)       :: context  !< e.g. 'step 12', for messages
+    character(len=*), intent(out), optional :: failure  !< a mesh left inverted ('' = none)
     integer :: i, b, ka, kb, kmid, a, mid, bb, n
     integer, allocatable :: free(:)
     if (allocated(map%fluid_node)) deallocate (map%fluid_node)
@@ -355,17 +357,21 @@ contains
             ': a contour node of solid '//trim(s%m%solids(b)%name)//' has no fluid node '// &
             '(the fluid mesh does not conform)', exit_internal)
     end do
-    call repair_after_snapping(q, context)
+    call repair_after_snapping(q, context, failure)
   end subroutine match_interface
 
   !> Elements inverted by the midpoint placement are repaired by smoothing the interior nodes
-  !> around them; a mesh that stays inverted stops the run (exit 3, last checkpoint kept).
-  subroutine repair_after_snapping(q, context)
+  !> around them; a mesh that stays inverted is a numerical failure: returned in `failure` when
+  !> present (the caller ends the run), else fatal (exit 3, last checkpoint kept).
+  subroutine repair_after_snapping(q, context, failure)
     type(quad_mesh), intent(inout) :: q        !< the fluid mesh
     character(len=*), intent(in)   :: context  !< the step, for messages
+    character(len=*), intent(out), optional :: failure  !< why the mesh stays inverted ('' = ok)
     integer :: nbad, nleft, nmoved, e
     character(len=160) :: line
     character(len=96) :: where
+    character(len=:), allocatable :: why
+    if (present(failure)) failure = ''
     call repair_inverted_elements(q, nbad, nleft, nmoved)
     if (nbad == 0) return
     write (line, '(i0,a,i0,a)') nbad, ' fluid elements inverted or degenerate after placing the '// &
@@ -374,9 +380,13 @@ contains
        e = first_bad_element(q)
        write (where, '(a,i0,a,es12.5,a,es12.5,a)') 'element ', e, ' at (', &
             sum(q%x(1, q%conn(:, e))) / 4, ', ', sum(q%x(2, q%conn(:, e))) / 4, ') m'
-       call fatal_error('match_interface', context//': '//trim(line)//', still inverted: '// &
-            trim(where)//'; the solid contour is too coarse for the gap (more CONTOUR nodes)', &
-            exit_numerical)
+       why = context//': '//trim(line)//', still inverted: '//trim(where)// &
+            '; the solid contour is too coarse for the gap (more CONTOUR nodes)'
+       if (present(failure)) then
+          failure = why
+          return
+       end if
+       call fatal_error('match_interface', why, exit_numerical)
     end if
     call warning_message('match_interface', context//': '//trim(line))
   end subroutine repair_after_snapping

@@ -13,8 +13,8 @@ module fsi_run
   use fsi_interface, only: add_interface_parts
   use fsi_problem, only: fsi_state
   use fsi_step_types, only: fsi_step_state
-  use fsi_step_control, only: start_clock, begin_step, retry_smaller_step, advance_time, &
-       choose_next_step, end_reached, step_label, excess_solid_motion
+  use fsi_step_control, only: start_clock, begin_step, retry_smaller_step, stop_at_step, &
+       advance_time, choose_next_step, end_reached, step_label, excess_solid_motion
   use fsi_fluid_mesh, only: remesh_fluid, mesh_at_step_end
   use fsi_fluid_step, only: set_up_coupled_system, keep_for_transfer
   use fsi_partitioned, only: partitioned_step
@@ -146,7 +146,8 @@ contains
 
   !> One step: begin it, make its fluid mesh and solve it (partitioned, or monolithic with
   !> retries at half the step while Newton fails or a solid jumps); st%failure is set when even
-  !> DT_MIN fails.
+  !> DT_MIN fails, or at once when the fluid mesh cannot be made (it is made around the solids
+  !> at the step's start, so a smaller step would give the same mesh).
   subroutine solve_fsi_step(m, m_walls, c, st, solver, solver_s, mesh_dir, times)
     type(model), intent(in)             :: m         !< the model
     type(model), intent(in)             :: m_walls   !< the model with the interfaces as walls
@@ -157,9 +158,14 @@ contains
     type(sparse_solver), intent(inout)  :: solver_s  !< solid solver (partitioned only)
     character(len=*), intent(in)        :: mesh_dir  !< folder of the mesh files
     type(phase_times), intent(inout)    :: times     !< timers
-    character(len=200) :: failure
+    character(len=400) :: failure
     call begin_step(st%clock, m, c%s)
-    call remesh_fluid(m, c, st, mesh_dir, step_label(st%clock), times)
+    call remesh_fluid(m, c, st, mesh_dir, step_label(st%clock), times, failure)
+    if (len_trim(failure) > 0) then
+       call stop_at_step(st%clock, trim(failure)//'; the fluid mesh does not depend on the '// &
+            'step size', st%failure)
+       return
+    end if
     if (m%time%coupling == coupling_partitioned) then
        call partitioned_step(m, m_walls, c, st, solver, solver_s, step_label(st%clock), times)
        return

@@ -11,8 +11,8 @@ module fsi_step_control
   use error_handling, only: warning_message
   implicit none
   private
-  public :: start_clock, resume_clock, begin_step, retry_smaller_step, advance_time, &
-       choose_next_step, end_reached, step_label, excess_solid_motion
+  public :: start_clock, resume_clock, begin_step, retry_smaller_step, stop_at_step, &
+       advance_time, choose_next_step, end_reached, step_label, excess_solid_motion
 
 contains
 
@@ -58,11 +58,8 @@ contains
     context = step_label(clock)
     call solid_restore_step(s)
     if (0.5_dp * clock%dt < m%time%dt_min) then
-       failure%failed = .true.
-       failure%step = clock%step
-       failure%t = clock%t + clock%dt
-       failure%message = context//': '//trim(why)// &
-            '; no smaller step allowed (DT_MIN), run stopped (last checkpoint kept)'
+       call stop_at_step(clock, context//': '//trim(why)//'; no smaller step allowed (DT_MIN)', &
+            failure)
        return
     end if
     clock%dt = 0.5_dp * clock%dt
@@ -71,6 +68,17 @@ contains
          '; retrying with dt = '//trim(adjustl(num))//' s')
     call solid_prepare_step(s, clock%t + clock%dt, clock%dt, 1.0_dp)
   end subroutine retry_smaller_step
+
+  !> Record that the step under way cannot be done (the caller stops the run, exit 3).
+  subroutine stop_at_step(clock, why, failure)
+    type(fsi_clock), intent(in)       :: clock    !< the clock
+    character(len=*), intent(in)      :: why      !< the step and why it cannot be done
+    type(step_failure), intent(inout) :: failure  !< set
+    failure%failed = .true.
+    failure%step = clock%step
+    failure%t = clock%t + clock%dt
+    failure%message = trim(why)//', run stopped (last checkpoint kept)'
+  end subroutine stop_at_step
 
   !> A step converged: the clock moves to its end.
   subroutine advance_time(clock)

@@ -5,7 +5,8 @@ module fluid_mesh_builder
   use model_types, only: model
   use mesh_types, only: pslg, quad_mesh
   use mesh_pipeline, only: quads_of_pslg
-  use mesh_tools, only: stop_on_tool_failure
+  use mesh_tools, only: stop_on_tool_failure, tool_failure_text
+  use error_handling, only: exit_bad_input
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
   use run_timers, only: phase_times, wall_time
@@ -31,23 +32,34 @@ contains
     call mesh_pslg(m, g, workdir, context, q, times)
   end subroutine make_fluid_mesh
 
-  !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir; a failing tool is
-  !> fatal, stop_on_tool_failure) and snap the nodes of curved parts of m onto their curves.
-  subroutine mesh_pslg(m, g, workdir, context, q, times)
+  !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir) and snap the nodes
+  !> of curved parts of m onto their curves. A failing tool is fatal (stop_on_tool_failure),
+  !> except, when `failure` is present, a tool that refused the graph (its exit 2: e.g. a
+  !> contour that crossed itself or a wall as the solids moved): then q is unset and the
+  !> reason is returned in failure for the caller to end the run as a numerical failure.
+  subroutine mesh_pslg(m, g, workdir, context, q, times, failure)
     type(model), intent(in)          :: m        !< the model (curved parts)
     type(pslg), intent(in)           :: g        !< the graph to mesh
     character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
     character(len=*), intent(in)     :: context  !< e.g. 'step 3', for messages
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< times added
+    character(len=*), intent(out), optional :: failure  !< why the graph was refused ('' = meshed)
     character(len=:), allocatable :: log
     character(len=512) :: why
     logical :: ok
     integer :: estat
     real(dp) :: t0
+    if (present(failure)) failure = ''
     log = trim(workdir)//'/mesh.log'
     call quads_of_pslg(g, trim(workdir)//'/fluid', log, context, q, ok, why, estat, times)
-    if (.not. ok) call stop_on_tool_failure(why, estat, log)
+    if (.not. ok) then
+       if (present(failure) .and. estat == exit_bad_input) then
+          failure = tool_failure_text(why, log)
+          return
+       end if
+       call stop_on_tool_failure(why, estat, log)
+    end if
     t0 = wall_time()
     if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
     times%numbering = times%numbering + wall_time() - t0

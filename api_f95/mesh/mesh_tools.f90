@@ -5,7 +5,7 @@ module mesh_tools
   use shell_commands, only: shell_quoted
   implicit none
   private
-  public :: tool_path, try_tool, stop_on_tool_failure
+  public :: tool_path, try_tool, stop_on_tool_failure, tool_failure_text
 
   integer, parameter :: cmd_len = 4096
 
@@ -45,9 +45,17 @@ contains
     integer, intent(in)          :: estat  !< try_tool's exit code (-1: not started)
     character(len=*), intent(in) :: log    !< the tool's log file
     if (estat < 0) call fatal_error('run_tool', trim(why), exit_internal)
-    call fatal_error('run_tool', trim(why)//': '//last_error_line(log), &
+    call fatal_error('run_tool', tool_failure_text(why, log), &
          merge(exit_bad_input, exit_internal, estat == exit_bad_input))
   end subroutine stop_on_tool_failure
+
+  !> A failed tool in one line: try_tool's reason and the log's last error line.
+  function tool_failure_text(why, log) result(text)
+    character(len=*), intent(in) :: why  !< try_tool's reason
+    character(len=*), intent(in) :: log  !< the tool's log file
+    character(len=:), allocatable :: text
+    text = trim(why)//': '//last_error_line(log)
+  end function tool_failure_text
 
   !> Run `tool args`, its output appended to `log`, and report instead of stopping: ok = .false.
   !> with the reason in why when it cannot be started (estat = -1) or exits non-zero (estat =
