@@ -1,6 +1,7 @@
 !> Purpose: the solver handle as the Fortran side uses it: create, set the pattern once per mesh
 !> (a block_pattern, direct CSR or the COO reference route; or COO triplets), factorise and
-!> solve, with every return code checked (a failure is fatal and names the call).
+!> solve, with every return code checked (a failure is fatal and names the call; a singular
+!> factorisation may instead be kept in the handle for a caller that retries, e.g. Newton).
 module linear_solver
   use, intrinsic :: iso_c_binding, only: c_ptr, c_int32_t, c_associated, c_null_ptr
   use pakfsi_kinds, only: dp, ik
@@ -13,7 +14,7 @@ module linear_solver
   implicit none
   private
   public :: sparse_solver, solver_open, solver_set_pattern, solver_factorize, solver_solve, &
-       solver_stats, solver_close
+       solver_stats, solver_close, solver_defer_numerical, solver_numerical_failure
 
   !> The pattern of the system: a block_pattern (CSR or COO route), or bare COO triplets.
   interface solver_set_pattern
@@ -24,6 +25,9 @@ module linear_solver
      type(c_ptr) :: h = c_null_ptr
      integer :: kind = solver_mumps
      integer(ik) :: n = 0
+     logical :: defer_numerical = .false.  !< keep a numerical failure of the factorisation
+                                           !< in `numerical` instead of stopping (exit 3)
+     character(len=400) :: numerical = ''  !< that failure ('' = none since the last factorise)
   end type sparse_solver
 
 contains
@@ -63,14 +67,39 @@ contains
     call check(pk_solver_set_pattern(s%h, n, int(size(irow), ik), irow, jcol), 'pk_solver_set_pattern')
   end subroutine solver_set_coo_pattern
 
-  !> Set the values (in the order of the pattern) and factorise; analysis is redone only if the pattern changed.
+  !> Set the values (in the order of the pattern) and factorise; analysis is redone only if the
+  !> pattern changed. A numerical failure (singular matrix) is fatal (exit 3), or, after
+  !> solver_defer_numerical(s, .true.), kept in the handle (solver_numerical_failure).
   subroutine solver_factorize(s, vals, context)
     type(sparse_solver), intent(inout) :: s        !< the handle
     real(dp), intent(in)               :: vals(:)  !< values, one per slot of the pattern
     character(len=*), intent(in)       :: context  !< where in the run, for messages
+    integer :: rc
+    s%numerical = ''
     call check(pk_solver_set_values(s%h, vals), 'pk_solver_set_values', context)
-    call check(pk_solver_factorize(s%h), 'pk_solver_factorize', context)
+    rc = pk_solver_factorize(s%h)
+    if (rc == PK_ERR_NUMERICAL .and. s%defer_numerical) then
+       s%numerical = 'the linear solver failed: '//pk_error_text()
+       return
+    end if
+    call check(rc, 'pk_solver_factorize', context)
   end subroutine solver_factorize
+
+  !> Whether a numerical failure of the factorisation stops the run (defer = .false., the
+  !> default) or is kept in the handle for the caller (defer = .true.).
+  subroutine solver_defer_numerical(s, defer)
+    type(sparse_solver), intent(inout) :: s      !< the handle
+    logical, intent(in)                :: defer  !< keep the failure instead of stopping
+    s%defer_numerical = defer
+    s%numerical = ''
+  end subroutine solver_defer_numerical
+
+  !> The numerical failure of the last factorisation ('' = none; only kept when deferred).
+  function solver_numerical_failure(s) result(why)
+    type(sparse_solver), intent(in) :: s  !< the handle
+    character(len=:), allocatable :: why
+    why = trim(s%numerical)
+  end function solver_numerical_failure
 
   !> Solve with the last factorisation: x holds b on entry and the solution on return.
   subroutine solver_solve(s, x, context)

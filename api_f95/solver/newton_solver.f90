@@ -26,7 +26,8 @@ module newton_solver
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use pakfsi_kinds, only: dp, ik
   use model_types, only: newton_spec
-  use linear_solver, only: sparse_solver, solver_solve
+  use linear_solver, only: sparse_solver, solver_solve, solver_defer_numerical, &
+       solver_numerical_failure
   use run_timers, only: phase_times, wall_time
   use error_handling, only: fatal_error, exit_numerical
   implicit none
@@ -124,9 +125,9 @@ module newton_solver
 contains
 
   !> Solve R(state) = 0 for the free unknowns of `sys` (prescribed values set by the caller).
-  !> A numerical failure (inverted element, non-finite residual, no convergence) is fatal
-  !> (exit 3), unless `failure` is present: then its text is returned there (blank on success)
-  !> and the caller may retry, e.g. with a smaller time step.
+  !> A numerical failure (inverted element, non-finite residual, no convergence, a singular
+  !> tangent) is fatal (exit 3), unless `failure` is present: then its text is returned there
+  !> (blank on success) and the caller may retry, e.g. with a smaller time step.
   subroutine newton_solve(sys, solver, tol, context, times, rep, failure)
     class(nonlinear_system), intent(inout) :: sys      !< the system, state updated to the solution
     type(sparse_solver), intent(inout)     :: solver   !< linear solver (pattern set)
@@ -143,6 +144,7 @@ contains
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
     if (present(failure)) failure = ''
+    call solver_defer_numerical(solver, present(failure))
     dvmax = huge(1.0_dp)
     dpmax = huge(1.0_dp)
     resid_prev = huge(1.0_dp)
@@ -204,6 +206,10 @@ contains
             rep%resid <= reuse_ratio * resid_prev)) then
           call sys%factorize(solver, context)
           rep%factorizations = rep%factorizations + 1
+          if (len(solver_numerical_failure(solver)) > 0) then
+             call give_up(solver_numerical_failure(solver))
+             return
+          end if
        end if
        resid_prev = rep%resid
        r = -r

@@ -1,4 +1,5 @@
-!> Test: newton_solve gives up on a Newton iteration that cycles, and only on one that does.
+!> Test: newton_solve gives up on a Newton iteration that cycles, and only on one that does,
+!> and returns a singular tangent as a failure to a caller that retries instead of stopping.
 !> One unknown x, solved through the linear solver like every system (UMFPACK, 1 x 1):
 !>   kinked: f(x) = sqrt(x) for x >= 0, -2 sqrt(-x) for x < 0. Newton maps x to -x exactly
 !>     (f/f' = 2x on both branches), so from x = 1 it bounces between 1 and -1 with |f| = 1, 2:
@@ -7,6 +8,9 @@
 !>   smooth: f(x) = atan(x - 2) from x = 2.5 (inside Newton's basin, |x0 - 2| < 1.39):
 !>     expected: converged to x = 2 within 1e-10 (RTOL 1e-10 x the residual scale 1, and
 !>     |f| ~ |x - 2| there) in at most 8 iterations, no failure.
+!>   flat: f(x) = 1 (tangent 0: the 1 x 1 matrix is singular): expected: failure naming
+!>     pk_solver_factorize after 0 iterations and 1 factorisation, no exit; run before `smooth`,
+!>     which then shows the same solver handle factorises again.
 !> Reference: the closed-form Newton maps above; tolerances as stated.
 !> The test's system: one scalar equation f(x) = 0 of two kinds (see the program's header).
 module scalar_equations
@@ -16,7 +20,7 @@ module scalar_equations
   implicit none
   private
 
-  integer, parameter, public :: kinked = 1, smooth = 2
+  integer, parameter, public :: kinked = 1, smooth = 2, flat = 3
 
   !> One equation f(x) = 0 of the kind above.
   type, extends(nonlinear_system), public :: scalar_equation
@@ -58,6 +62,9 @@ contains
           r(1) = -2.0_dp * sqrt(-self%x)
           self%slope = 1.0_dp / sqrt(-self%x)
        end if
+    else if (self%kind == flat) then
+       r(1) = 1.0_dp
+       self%slope = 0.0_dp
     else
        r(1) = atan(self%x - 2.0_dp)
        self%slope = 1.0_dp / (1.0_dp + (self%x - 2.0_dp)**2)
@@ -110,7 +117,7 @@ program test_newton_cycles
   use newton_solver, only: newton_solve, newton_report
   use run_timers, only: phase_times
   use api_test_kit, only: check_report, finish_checks
-  use scalar_equations, only: scalar_equation, kinked, smooth
+  use scalar_equations, only: scalar_equation, kinked, smooth, flat
   implicit none
   type(sparse_solver) :: solver
   type(scalar_equation) :: eq
@@ -132,6 +139,15 @@ program test_newton_cycles
   call check_report('kinked: failure text names a cycle of 2 states (0 = yes)', &
        merge(0.0_dp, 1.0_dp, index(failure, 'Newton is cycling between 2 states') > 0), 0.0_dp, nfail)
   call check_report('kinked: |iterations - 4|', abs(rep%iterations - 4.0_dp), 0.0_dp, nfail)
+
+  eq%kind = flat
+  eq%x = 0.0_dp
+  call newton_solve(eq, solver, tol, 'flat', times, rep, failure)
+  write (*, '(2a)') '  failure: ', trim(failure)
+  call check_report('flat: failure text names pk_solver_factorize (0 = yes)', &
+       merge(0.0_dp, 1.0_dp, index(failure, 'pk_solver_factorize') > 0), 0.0_dp, nfail)
+  call check_report('flat: iterations', real(rep%iterations, dp), 0.0_dp, nfail)
+  call check_report('flat: |factorisations - 1|', abs(rep%factorizations - 1.0_dp), 0.0_dp, nfail)
 
   eq%kind = smooth
   eq%x = 2.5_dp
