@@ -67,7 +67,7 @@ contains
     integer, allocatable :: free(:), node_tag(:)
     integer :: b, ob, maxc
     logical, allocatable :: attached(:)
-    type(model) :: m_near
+    type(size_source), allocatable :: near(:)
     allocate (splices(0), on_axis(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
        map%ncontour(b) = size(s%bodies(b)%mesh%contour)
@@ -86,9 +86,8 @@ contains
                spread(map%part(b), 1, (size(free) - 1) / 2), chain_tags(b, free, maxc))]
        end if
     end do
-    m_near = m
-    call add_contour_size_sources(s, m_near)
-    call build_fluid_pslg(m_near, g, splices, on_axis, node_tag)
+    call contour_size_sources(s, m%mesh%solid_growth, near)
+    call build_fluid_pslg(m, near, g, splices, on_axis, node_tag)
     map%pslg_body = merge((node_tag - 1) / maxc + 1, 0, node_tag > 0)
     map%pslg_contour = merge(node_tag - (map%pslg_body - 1) * maxc, 0, node_tag > 0)
     do b = 1, size(s%bodies)
@@ -250,21 +249,23 @@ contains
   !> The walls are discretised finer near the solids: every solid contour becomes a size source
   !> with the size of its interface segments (a wall beside a cell, across a thin gap, gets
   !> segments like the cell's, so the film between them meshes with good triangles).
-  subroutine add_contour_size_sources(s, m)
-    type(solid_state), intent(in) :: s  !< the solids (current positions)
-    type(model), intent(inout)    :: m  !< the model copy whose size field is extended
+  subroutine contour_size_sources(s, growth, near)
+    type(solid_state), intent(in)                 :: s        !< the solids (current positions)
+    real(dp), intent(in)                          :: growth   !< size growth away from a
+                                                              !< contour (*MESH SOLID_GROWTH) [-]
+    type(size_source), allocatable, intent(out)   :: near(:)  !< (nsolid) the closed contours
     integer :: b, k, n
-    allocate (m%mesh%near(size(s%bodies)))
+    allocate (near(size(s%bodies)))
     do b = 1, size(s%bodies)
        n = size(s%bodies(b)%mesh%contour)
-       allocate (m%mesh%near(b)%x(2, n + 1))
+       allocate (near(b)%x(2, n + 1))
        do k = 1, n + 1
-          m%mesh%near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
+          near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
        end do
-       m%mesh%near(b)%size = interface_spacing(s, b)
-       m%mesh%near(b)%growth = m%mesh%solid_growth
+       near(b)%size = interface_spacing(s, b)
+       near(b)%growth = growth
     end do
-  end subroutine add_contour_size_sources
+  end subroutine contour_size_sources
 
   !> Length of the fluid's interface segments along solid b: two mean contour spacings [m].
   real(dp) function interface_spacing(s, b) result(h)

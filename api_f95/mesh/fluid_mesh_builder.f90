@@ -2,7 +2,7 @@
 !> a work folder) -> quad mesh in memory, with edge midpoints of curved parts moved onto the curve.
 module fluid_mesh_builder
   use pakfsi_kinds, only: dp
-  use model_types, only: model
+  use model_types, only: model, size_source
   use mesh_types, only: pslg, quad_mesh
   use mesh_pipeline, only: quads_of_pslg
   use mesh_tools, only: stop_on_tool_failure, tool_failure_text
@@ -25,9 +25,10 @@ contains
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< pslg, meshgen, tri2quad times added
     type(pslg) :: g
+    type(size_source) :: no_sources(0)
     real(dp) :: t0
     t0 = wall_time()
-    call build_fluid_pslg(m, g)
+    call build_fluid_pslg(m, no_sources, g)
     times%pslg = times%pslg + wall_time() - t0
     call mesh_pslg(m, g, workdir, context, q, times)
   end subroutine make_fluid_mesh

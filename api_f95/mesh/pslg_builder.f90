@@ -3,7 +3,7 @@
 !> loop counter-clockwise and obstacles clockwise, so the fluid lies left of every segment.
 module pslg_builder
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_piece, obstacle, piece_arc
+  use model_types, only: model, boundary_piece, obstacle, piece_arc, size_source
   use mesh_types, only: pslg
   use boundary_geometry, only: arc_point, mesh_size_at, obstacle_is_curved, obstacle_curve, &
        obstacle_interior_point
@@ -48,9 +48,12 @@ module pslg_builder
 
 contains
 
-  !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field).
-  subroutine build_fluid_pslg(m, g, splices, loop_splices, node_tag)
+  !> Build the fluid-domain PSLG of model `m` (outer loop, obstacle loops, holes, size field),
+  !> its walls discretised with the deck's size field and the size sources `near`.
+  subroutine build_fluid_pslg(m, near, g, splices, loop_splices, node_tag)
     type(model), intent(in) :: m  !< the model (SI units)
+    type(size_source), intent(in) :: near(:)  !< extra size sources (an FSI step's solid
+                                              !< contours; none for a fluid run)
     type(pslg), intent(out) :: g  !< the graph for meshgen
     type(obstacle_splice), intent(in), optional :: splices(:)  !< obstacles with attached chains
     type(loop_splice), intent(in), optional :: loop_splices(:) !< chains on the outer boundary
@@ -60,9 +63,9 @@ contains
     type(point_list), allocatable :: holes(:)
     integer :: i, nobs, k, j
     if (present(loop_splices)) then
-       call discretise_outer_loop(m, outer, loop_splices)
+       call discretise_outer_loop(m, near, outer, loop_splices)
     else
-       call discretise_outer_loop(m, outer)
+       call discretise_outer_loop(m, near, outer)
     end if
     if (signed_area(outer) < 0.0_dp) call reverse_loop(outer)
     nobs = 0
@@ -72,9 +75,9 @@ contains
        j = 0
        if (present(splices)) j = findloc(splices%obstacle, i, dim=1)
        if (j > 0) then
-          call discretise_spliced_obstacle(m, m%obstacles(i), splices(j), holes(i))
+          call discretise_spliced_obstacle(m, near, m%obstacles(i), splices(j), holes(i))
        else
-          call discretise_obstacle(m, m%obstacles(i), holes(i))
+          call discretise_obstacle(m, near, m%obstacles(i), holes(i))
        end if
        if (signed_area(holes(i)) > 0.0_dp) call reverse_loop(holes(i))
     end do
@@ -97,22 +100,23 @@ contains
   end subroutine build_fluid_pslg
 
   !> Discretise the outer-boundary pieces in deck order into one closed loop of points.
-  subroutine discretise_outer_loop(m, loop, splices)
+  subroutine discretise_outer_loop(m, near, loop, splices)
     type(model), intent(in)         :: m     !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(point_list), intent(inout) :: loop  !< the loop (first point not repeated at the end)
     type(loop_splice), intent(in), optional :: splices(:)  !< chains replacing stretches
     integer :: i, j
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
          if (p%kind == piece_arc) then
-            call add_arc(m, p, loop)
+            call add_arc(m, near, p, loop)
          else
             do j = 1, size(p%points, 2) - 1
                if (present(splices)) then
-                  call add_straight_spliced(m, p%points(:, j), p%points(:, j + 1), p%part, &
+                  call add_straight_spliced(m, near, p%points(:, j), p%points(:, j + 1), p%part, &
                        splices, loop)
                else
-                  call add_straight(m, p%points(:, j), p%points(:, j + 1), p%part, loop)
+                  call add_straight(m, near, p%points(:, j), p%points(:, j + 1), p%part, loop)
                end if
             end do
          end if
@@ -122,8 +126,9 @@ contains
 
   !> Segment a-b (a included, b excluded) with the chains whose both ends lie on it put in place
   !> of the stretches between their ends (each chain oriented from a towards b).
-  subroutine add_straight_spliced(m, a, b, part, splices, loop)
+  subroutine add_straight_spliced(m, near, a, b, part, splices, loop)
     type(model), intent(in)         :: m           !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     real(dp), intent(in)            :: a(2), b(2)  !< segment ends [m]
     integer, intent(in)             :: part        !< its part index
     type(loop_splice), intent(in)   :: splices(:)  !< candidate chains
@@ -182,7 +187,7 @@ contains
       real(dp), intent(in) :: x(2)  !< the stretch's end [m]
       integer :: first
       first = loop%n + 1
-      call add_straight(m, cur, x, part, loop)
+      call add_straight(m, near, cur, x, part, loop)
       loop%tag(first) = cur_tag
     end subroutine straight_from_cur
     !> Parameter of the projection of x on a-b.
@@ -198,25 +203,27 @@ contains
   end subroutine add_straight_spliced
 
   !> Discretise one obstacle boundary into a closed loop of points.
-  subroutine discretise_obstacle(m, o, loop)
+  subroutine discretise_obstacle(m, near, o, loop)
     type(model), intent(in)         :: m     !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(obstacle), intent(in)      :: o     !< the obstacle
     type(point_list), intent(inout) :: loop  !< its loop
     integer :: j, n
     if (obstacle_is_curved(o)) then
-       call add_arc(m, obstacle_curve(o), loop, min_circle_segments)
+       call add_arc(m, near, obstacle_curve(o), loop, min_circle_segments)
     else
        n = size(o%points, 2)
        do j = 1, n
-          call add_straight(m, o%points(:, j), o%points(:, modulo(j, n) + 1), o%part, loop)
+          call add_straight(m, near, o%points(:, j), o%points(:, modulo(j, n) + 1), o%part, loop)
        end do
     end if
   end subroutine discretise_obstacle
 
   !> A circle obstacle with a chain attached: the chain's points, then the free arc of the circle
   !> from the chain's last point counter-clockwise to its first (excluded), spaced by the size field.
-  subroutine discretise_spliced_obstacle(m, o, sp, loop)
+  subroutine discretise_spliced_obstacle(m, near, o, sp, loop)
     type(model), intent(in)           :: m     !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(obstacle), intent(in)        :: o     !< the circle
     type(obstacle_splice), intent(in) :: sp    !< the attached chain
     type(point_list), intent(inout)   :: loop  !< its loop
@@ -237,57 +244,61 @@ contains
     arc%angle_start = a_last
     arc%angle_end = a_first
     call push_point(loop, sp%chain(:, n), o%part, sp%chain_tag(n))
-    call add_curve_interior(m, arc, loop, min_circle_segments)
+    call add_curve_interior(m, near, arc, loop, min_circle_segments)
   end subroutine discretise_spliced_obstacle
 
   !> Append the interior points of a curve (both ends excluded), spaced by the size field.
-  subroutine add_curve_interior(m, c, loop, nmin)
+  subroutine add_curve_interior(m, near, c, loop, nmin)
     type(model), intent(in)          :: m     !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(boundary_piece), intent(in) :: c     !< the curve
     type(point_list), intent(inout)  :: loop  !< the loop being built
     integer, intent(in)              :: nmin  !< fewest segments
     real(dp), allocatable :: s(:)
     integer :: j
-    call spacing_parameters(m, c, nmin, s)
+    call spacing_parameters(m, near, c, nmin, s)
     do j = 2, size(s) - 1
        call push_point(loop, curve_point(c, s(j)), c%part)
     end do
   end subroutine add_curve_interior
 
   !> Append the points of segment a-b (a included, b excluded) spaced by the size field.
-  subroutine add_straight(m, a, b, part, loop)
+  subroutine add_straight(m, near, a, b, part, loop)
     type(model), intent(in)         :: m           !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     real(dp), intent(in)            :: a(2), b(2)  !< segment ends [m]
     integer, intent(in)             :: part        !< its part index
     type(point_list), intent(inout) :: loop        !< the loop being built
     type(boundary_piece) :: segment
     segment%part = part
     segment%points = reshape([a, b], [2, 2])
-    call add_curve(m, segment, loop, 1)
+    call add_curve(m, near, segment, loop, 1)
   end subroutine add_straight
 
   !> Append the points of an arc (start included, end excluded) spaced by the size field.
-  subroutine add_arc(m, p, loop, min_segments)
+  subroutine add_arc(m, near, p, loop, min_segments)
     type(model), intent(in)          :: m             !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(boundary_piece), intent(in) :: p             !< the arc
     type(point_list), intent(inout)  :: loop          !< the loop being built
     integer, intent(in), optional    :: min_segments  !< fewest segments (full circles)
     integer :: nmin
     nmin = 1
     if (present(min_segments)) nmin = min_segments
-    call add_curve(m, p, loop, nmin)
+    call add_curve(m, near, p, loop, nmin)
   end subroutine add_arc
 
   !> Append the points of a curve (an arc, or a straight piece from points(:,1) to points(:,2)):
   !> start included, end excluded.
-  subroutine add_curve(m, c, loop, nmin)
+  subroutine add_curve(m, near, c, loop, nmin)
     type(model), intent(in)          :: m     !< the model
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(boundary_piece), intent(in) :: c     !< the curve
     type(point_list), intent(inout)  :: loop  !< the loop being built
     integer, intent(in)              :: nmin  !< fewest segments
     real(dp), allocatable :: s(:)
     integer :: j
-    call spacing_parameters(m, c, nmin, s)
+    call spacing_parameters(m, near, c, nmin, s)
     do j = 1, size(s) - 1
        call push_point(loop, curve_point(c, s(j)), c%part)
     end do
@@ -307,8 +318,9 @@ contains
 
   !> Parameters 0 = s(1) < ... < s(n+1) = 1 of curve c equidistributing the integral of
   !> ds / h(x): n = max(nmin, nint(integral)) segments, each about one local size long.
-  subroutine spacing_parameters(m, c, nmin, s)
+  subroutine spacing_parameters(m, near, c, nmin, s)
     type(model), intent(in)            :: m     !< the model (size field)
+    type(size_source), intent(in)   :: near(:)  !< extra size sources
     type(boundary_piece), intent(in)   :: c     !< the curve
     integer, intent(in)                :: nmin  !< fewest segments
     real(dp), allocatable, intent(out) :: s(:)  !< the parameters
@@ -329,7 +341,7 @@ contains
     xa = curve_point(c, 0.0_dp)
     do i = 1, nsample
        xb = curve_point(c, real(i, dp) / nsample)
-       cum(i) = cum(i - 1) + norm2(xb - xa) / mesh_size_at(m, 0.5_dp * (xa + xb))
+       cum(i) = cum(i - 1) + norm2(xb - xa) / mesh_size_at(m, near, 0.5_dp * (xa + xb))
        xa = xb
     end do
     n = max(nmin, nint(cum(nsample)))

@@ -6,7 +6,7 @@
 module boundary_geometry
   use pakfsi_kinds, only: dp
   use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
-       obstacle_circle, obstacle_polygon, obstacle_ellipse
+       obstacle_circle, obstacle_polygon, obstacle_ellipse, size_source
   implicit none
   private
   public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
@@ -187,10 +187,11 @@ contains
 
   !> The mesh size field (docs/mesh_formats.md), the same formula meshgen evaluates:
   !> h(x) = min(h_global, min_k [h_k + g_k max(0, d_k(x) - r_k)]) [m], and near the polylines
-  !> of m%mesh%near (the solid contours of an FSI step) h_j + g_j d_j(x).
-  pure real(dp) function mesh_size_at(m, x) result(h)
-    type(model), intent(in) :: m     !< the model
-    real(dp), intent(in)    :: x(2)  !< point [m]
+  !> of the size sources `near` (the solid contours of an FSI step) h_j + g_j d_j(x).
+  pure real(dp) function mesh_size_at(m, near, x) result(h)
+    type(model), intent(in)       :: m        !< the model
+    type(size_source), intent(in) :: near(:)  !< extra size sources
+    real(dp), intent(in)          :: x(2)     !< point [m]
     integer :: k
     h = m%mesh%size
     if (allocated(m%mesh%refine)) then
@@ -200,14 +201,12 @@ contains
           end associate
        end do
     end if
-    if (allocated(m%mesh%near)) then
-       do k = 1, size(m%mesh%near)
-          associate (r => m%mesh%near(k))
-            if (r%size >= h) cycle
-            h = min(h, r%size + r%growth * polyline_distance(x, r%x))
-          end associate
-       end do
-    end if
+    do k = 1, size(near)
+       associate (r => near(k))
+         if (r%size >= h) cycle
+         h = min(h, r%size + r%growth * polyline_distance(x, r%x))
+       end associate
+    end do
   end function mesh_size_at
 
   !> Distance from x to the open polyline through the columns of p [m].

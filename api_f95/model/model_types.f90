@@ -106,7 +106,6 @@ module model_types
      integer :: line = 0
   end type refine_spec
 
-  !> Mesh-generation settings (sizes are triangle edge lengths; quads are about half of it).
   !> Finer mesh near a polyline that is not a part of the deck (a solid contour of an FSI step):
   !> h = size + growth * distance.
   type, public :: size_source
@@ -115,11 +114,11 @@ module model_types
      real(dp) :: growth = 0.2_dp            !< slope dh/dd [-]
   end type size_source
 
+  !> Mesh-generation settings (sizes are triangle edge lengths; quads are about half of it).
   type, public :: mesh_spec
      real(dp) :: size = 0.0_dp              !< global target triangle edge length [m]
      real(dp) :: min_angle = 28.0_dp        !< minimum triangle angle [deg]
      type(refine_spec), allocatable :: refine(:)
-     type(size_source), allocatable :: near(:)  !< set per FSI step, never by the deck
      real(dp) :: solid_growth = 0.2_dp      !< FSI: growth of the size away from a solid contour [-]
      logical :: snap_curved = .true.        !< move edge midpoints of arcs/circles onto the curve
      integer :: line = 0
