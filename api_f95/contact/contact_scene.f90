@@ -6,8 +6,8 @@
 module contact_scene
   use pakfsi_kinds, only: dp
   use model_types, only: model, contact_linear, contact_barrier, bc_noslip, bc_symmetry, &
-       piece_arc, geom_axisymmetric
-  use boundary_geometry, only: arc_point, obstacle_vertices
+       geom_axisymmetric
+  use boundary_geometry, only: obstacle_vertices, piece_is_curved, piece_outline
   use ssi_search, only: ssi_contours, ssi_chain, ssi_segments, ssi_candidates, &
        ssi_build_segments, ssi_find_candidates, ssi_msg_len
   use ssi_supports, only: ssi_law, ssi_support_set, ssi_build_supports, ssi_evaluate_supports, &
@@ -17,7 +17,6 @@ module contact_scene
   private
   public :: contact_build, contact_search, contact_evaluate, contact_body_of, contact_on_axis
 
-  real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
   integer, parameter :: wall_arc_chords = 64      !< chords of a wall arc or circle per full turn
   real(dp), parameter :: body_pair_share = 0.5_dp !< each body of a pair carries half the law
                                                   !< (both directions A->B and B->A are supported)
@@ -131,7 +130,7 @@ contains
     allocate (cs%axis_parts(0))
     if (.not. cs%axisymmetric .or. cs%axis_fraction <= 0.0_dp) return
     do i = 1, size(m%pieces)
-       if (m%parts(m%pieces(i)%part)%bc /= bc_symmetry .or. m%pieces(i)%kind == piece_arc) cycle
+       if (m%parts(m%pieces(i)%part)%bc /= bc_symmetry .or. piece_is_curved(m%pieces(i))) cycle
        if (any(m%pieces(i)%points(2, :) /= 0.0_dp)) cycle
        pts = m%pieces(i)%points(:, size(m%pieces(i)%points, 2):1:-1)
        n0 = cs%offset(cs%nbody + 1) + size(xw, 2)
@@ -146,18 +145,7 @@ contains
     type(model), intent(in)            :: m       !< the model
     integer, intent(in)                :: i       !< piece index
     real(dp), allocatable, intent(out) :: pts(:,:) !< (2, n) points [m]
-    integer :: n, j
-    associate (p => m%pieces(i))
-      if (p%kind == piece_arc) then
-         n = max(2, ceiling(wall_arc_chords * abs(p%angle_end - p%angle_start) / (2.0_dp * pi)))
-         allocate (pts(2, n + 1))
-         do j = 0, n
-            pts(:, j + 1) = arc_point(p, real(j, dp) / n)
-         end do
-      else
-         pts = p%points
-      end if
-    end associate
+    pts = piece_outline(m%pieces(i), wall_arc_chords)
   end subroutine piece_points
 
   !> Points of obstacle i counter-clockwise, not closed: polygon vertices or curve chords.

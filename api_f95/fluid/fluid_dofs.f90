@@ -4,8 +4,9 @@
 module fluid_dofs
   use pakfsi_kinds, only: dp, ik
   use model_types, only: model, bc_velocity, bc_noslip, bc_symmetry, bc_traction, bc_outflow, &
-       profile_uniform, profile_parabolic, profile_pipe, piece_arc
+       profile_uniform, profile_parabolic, profile_pipe
   use mesh_types, only: quad_mesh
+  use boundary_geometry, only: piece_is_curved
   use error_handling, only: fatal_error, exit_bad_input, info_message
   implicit none
   private
@@ -119,7 +120,7 @@ contains
     b = 0.0_dp
     do i = 1, size(m%pieces)
        if (m%pieces(i)%part /= ipart) cycle
-       if (m%pieces(i)%kind == piece_arc) then
+       if (piece_is_curved(m%pieces(i))) then
           call fatal_error('part_ends', 'part '//trim(m%parts(ipart)%name)// &
                ' is an arc; velocity profiles and symmetry need a straight part', exit_bad_input)
        end if

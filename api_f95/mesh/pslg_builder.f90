@@ -3,10 +3,10 @@
 !> loop counter-clockwise and obstacles clockwise, so the fluid lies left of every segment.
 module pslg_builder
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_piece, obstacle, piece_arc, size_source
+  use model_types, only: model, boundary_piece, obstacle, size_source
   use mesh_types, only: pslg
-  use boundary_geometry, only: arc_point, mesh_size_at, obstacle_is_curved, obstacle_curve, &
-       obstacle_interior_point
+  use boundary_geometry, only: mesh_size_at, obstacle_is_curved, obstacle_curve, &
+       obstacle_interior_point, piece_is_curved, piece_point
   implicit none
   private
   public :: build_fluid_pslg
@@ -108,7 +108,7 @@ contains
     integer :: i, j
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
-         if (p%kind == piece_arc) then
+         if (piece_is_curved(p)) then
             call add_arc(m, near, p, loop)
          else
             do j = 1, size(p%points, 2) - 1
@@ -237,10 +237,7 @@ contains
     a_first = atan2(sp%chain(2, 1) - o%center(2), sp%chain(1, 1) - o%center(1))
     a_last = atan2(sp%chain(2, n) - o%center(2), sp%chain(1, n) - o%center(1))
     if (a_first <= a_last) a_first = a_first + 8.0_dp * atan(1.0_dp)
-    arc%kind = piece_arc
-    arc%part = o%part
-    arc%center = o%center
-    arc%radius = o%radius
+    arc = obstacle_curve(o)
     arc%angle_start = a_last
     arc%angle_end = a_first
     call push_point(loop, sp%chain(:, n), o%part, sp%chain_tag(n))
@@ -258,7 +255,7 @@ contains
     integer :: j
     call spacing_parameters(m, near, c, nmin, s)
     do j = 2, size(s) - 1
-       call push_point(loop, curve_point(c, s(j)), c%part)
+       call push_point(loop, piece_point(c, s(j)), c%part)
     end do
   end subroutine add_curve_interior
 
@@ -300,21 +297,9 @@ contains
     integer :: j
     call spacing_parameters(m, near, c, nmin, s)
     do j = 1, size(s) - 1
-       call push_point(loop, curve_point(c, s(j)), c%part)
+       call push_point(loop, piece_point(c, s(j)), c%part)
     end do
   end subroutine add_curve
-
-  !> Point of a curve at parameter t in [0, 1].
-  pure function curve_point(c, t) result(x)
-    type(boundary_piece), intent(in) :: c  !< an arc, or a straight piece (two points)
-    real(dp), intent(in)             :: t  !< parameter [-]
-    real(dp) :: x(2)                       !< point [m]
-    if (c%kind == piece_arc) then
-       x = arc_point(c, t)
-    else
-       x = c%points(:, 1) + t * (c%points(:, 2) - c%points(:, 1))
-    end if
-  end function curve_point
 
   !> Parameters 0 = s(1) < ... < s(n+1) = 1 of curve c equidistributing the integral of
   !> ds / h(x): n = max(nmin, nint(integral)) segments, each about one local size long.
@@ -329,18 +314,18 @@ contains
     integer :: nsample, i, j, n
     hmin = smallest_size(m)
     length = 0.0_dp
-    xa = curve_point(c, 0.0_dp)
+    xa = piece_point(c, 0.0_dp)
     do i = 1, 64
-       xb = curve_point(c, real(i, dp) / 64.0_dp)
+       xb = piece_point(c, real(i, dp) / 64.0_dp)
        length = length + norm2(xb - xa)
        xa = xb
     end do
     nsample = max(64, min(10000000, ceiling(samples_per_size * length / hmin)))
     allocate (cum(0:nsample))
     cum(0) = 0.0_dp
-    xa = curve_point(c, 0.0_dp)
+    xa = piece_point(c, 0.0_dp)
     do i = 1, nsample
-       xb = curve_point(c, real(i, dp) / nsample)
+       xb = piece_point(c, real(i, dp) / nsample)
        cum(i) = cum(i - 1) + norm2(xb - xa) / mesh_size_at(m, near, 0.5_dp * (xa + xb))
        xa = xb
     end do

@@ -2,7 +2,10 @@
 !> a part, the mesh size field, and projection onto curved parts. Pure functions of the model.
 !> This module and the deck reader are the places that know the kinds of obstacle (circle,
 !> ellipse, polygon): the others see an obstacle as a closed curve (obstacle_curve, a full arc)
-!> or as a counter-clockwise outline (obstacle_vertices), with obstacle_is_curved between.
+!> or as a counter-clockwise outline (obstacle_vertices), with obstacle_is_curved between; and
+!> the kinds of outer-boundary piece (polyline, arc): the others see a piece through
+!> piece_is_curved, piece_point, piece_outline, piece_chain, piece_distance, piece_keyword,
+!> curved_piece_length and reverse_piece.
 module boundary_geometry
   use pakfsi_kinds, only: dp
   use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
@@ -12,8 +15,13 @@ module boundary_geometry
   public :: arc_point, distance_to_part, mesh_size_at, project_on_curved_part, part_is_curved
   public :: segment_distance, polygon_volume, orientation, segments_cross
   public :: obstacle_is_curved, obstacle_curve, obstacle_vertices, obstacle_interior_point
+  public :: piece_is_curved, piece_keyword, piece_point, piece_outline, piece_chain, piece_distance
+  public :: curved_piece_length, reverse_piece
 
   real(dp), parameter :: two_pi = 6.283185307179586476925286766559_dp
+  !> Largest angle of an arc chord in piece_chain [rad] (half a degree).
+  real(dp), parameter :: max_chord_angle = 0.5_dp * (0.5_dp * two_pi) / 180.0_dp
+  integer, parameter :: min_arc_chords = 4  !< fewest chords of an arc in piece_chain
 
 contains
 
@@ -31,6 +39,89 @@ contains
        x = p%center + p%radius * [cos(a), sin(a)]
     end if
   end function arc_point
+
+  !> Whether outer piece p is a curve (an arc) rather than a polyline.
+  pure logical function piece_is_curved(p)
+    type(boundary_piece), intent(in) :: p  !< the piece
+    piece_is_curved = p%kind == piece_arc
+  end function piece_is_curved
+
+  !> Deck keyword of outer piece p, for messages: POLYLINE or ARC.
+  pure function piece_keyword(p) result(keyword)
+    type(boundary_piece), intent(in) :: p  !< the piece
+    character(len=:), allocatable :: keyword
+    keyword = 'POLYLINE'
+    if (piece_is_curved(p)) keyword = 'ARC'
+  end function piece_keyword
+
+  !> Point at parameter t in [0, 1] of a one-span piece: an arc, or a straight piece from
+  !> points(:,1) to points(:,2) [m].
+  pure function piece_point(c, t) result(x)
+    type(boundary_piece), intent(in) :: c  !< an arc, or a straight piece (two points)
+    real(dp), intent(in)             :: t  !< parameter [-]
+    real(dp) :: x(2)                       !< point [m]
+    if (piece_is_curved(c)) then
+       x = arc_point(c, t)
+    else
+       x = c%points(:, 1) + t * (c%points(:, 2) - c%points(:, 1))
+    end if
+  end function piece_point
+
+  !> Points of piece p in its direction: a polyline's vertices, or an arc's n + 1 chord points
+  !> at equal parameter steps (arc_point), n = max(2, ceiling(chords_per_turn |sweep| / 2 pi)).
+  pure function piece_outline(p, chords_per_turn) result(pts)
+    type(boundary_piece), intent(in) :: p                !< the piece
+    integer, intent(in)              :: chords_per_turn  !< chords of a full circle
+    real(dp), allocatable :: pts(:,:)                    !< (2, n) points [m]
+    integer :: n, j
+    if (.not. piece_is_curved(p)) then
+       pts = p%points
+       return
+    end if
+    n = max(2, ceiling(chords_per_turn * abs(p%angle_end - p%angle_start) / two_pi))
+    allocate (pts(2, n + 1))
+    do j = 0, n
+       pts(:, j + 1) = arc_point(p, real(j, dp) / n)
+    end do
+  end function piece_outline
+
+  !> Length of a curved piece (an arc: radius x |sweep|) [m].
+  pure real(dp) function curved_piece_length(p) result(length)
+    type(boundary_piece), intent(in) :: p  !< a curved piece
+    length = p%radius * abs(p%angle_end - p%angle_start)
+  end function curved_piece_length
+
+  !> Piece p run the other way: its points in reverse order, an arc's angles swapped.
+  pure subroutine reverse_piece(p)
+    type(boundary_piece), intent(inout) :: p  !< the piece
+    real(dp) :: angle
+    p%points = p%points(:, size(p%points, 2):1:-1)
+    angle = p%angle_start
+    p%angle_start = p%angle_end
+    p%angle_end = angle
+  end subroutine reverse_piece
+
+  !> Vertices of piece p from start to end for the geometry checks: a polyline's vertices, or an
+  !> arc's chord points at most max_chord_angle apart (at least min_arc_chords chords) that
+  !> start and end exactly at the arc's stored end points, so consecutive pieces join exactly.
+  pure function piece_chain(p) result(x)
+    type(boundary_piece), intent(in) :: p  !< the piece
+    real(dp), allocatable :: x(:,:)        !< (2, nv) vertices [m]
+    integer :: i, nchords
+    real(dp) :: angle
+    if (.not. piece_is_curved(p)) then
+       x = p%points
+       return
+    end if
+    nchords = max(min_arc_chords, ceiling(abs(p%angle_end - p%angle_start) / max_chord_angle))
+    allocate (x(2, nchords + 1))
+    x(:, 1) = p%points(:, 1)
+    do i = 1, nchords - 1
+       angle = p%angle_start + (p%angle_end - p%angle_start) * real(i, dp) / real(nchords, dp)
+       x(:, i + 1) = p%center + p%radius * [cos(angle), sin(angle)]
+    end do
+    x(:, nchords + 1) = p%points(:, 2)
+  end function piece_chain
 
   !> Whether obstacle o is bounded by a curve (circle, ellipse) rather than a polygon.
   pure logical function obstacle_is_curved(o)
@@ -140,7 +231,7 @@ contains
     real(dp), intent(in)             :: x(2)  !< point [m]
     type(boundary_piece), intent(in) :: p     !< the piece
     integer :: i
-    if (p%kind == piece_arc) then
+    if (piece_is_curved(p)) then
        d = arc_distance(x, p%center, p%radius, p%angle_start, p%angle_end)
     else
        d = huge(1.0_dp)
@@ -227,7 +318,7 @@ contains
     integer :: i
     part_is_curved = .false.
     do i = 1, size(m%pieces)
-       if (m%pieces(i)%part == ipart .and. m%pieces(i)%kind == piece_arc) part_is_curved = .true.
+       if (m%pieces(i)%part == ipart .and. piece_is_curved(m%pieces(i))) part_is_curved = .true.
     end do
     if (allocated(m%obstacles)) then
        do i = 1, size(m%obstacles)
@@ -252,7 +343,7 @@ contains
     best = huge(1.0_dp)
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
-         if (p%part /= ipart .or. p%kind /= piece_arc) cycle
+         if (p%part /= ipart .or. .not. piece_is_curved(p)) cycle
          d = arc_distance(x, p%center, p%radius, p%angle_start, p%angle_end)
          if (d < best) then
             best = d; c = p%center; r = p%radius
@@ -290,7 +381,7 @@ contains
     d = huge(1.0_dp)
     do i = 1, size(m%pieces)
        associate (p => m%pieces(i))
-         if (p%part /= ipart .or. p%kind == piece_arc) cycle
+         if (p%part /= ipart .or. piece_is_curved(p)) cycle
          do j = 1, size(p%points, 2) - 1
             d = min(d, segment_distance(x, p%points(:, j), p%points(:, j + 1)))
          end do

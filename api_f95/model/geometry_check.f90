@@ -5,25 +5,24 @@
 !> model: piece junctions are snapped to be exactly equal, the outer loop and polygon obstacles are
 !> stored counter-clockwise. Errors are deck errors, reported on behalf of read_model as
 !> "<file>:<line>: *CARD: <message>" with exit code 2. Arcs and circles are tested as fine
-!> polylines (chords of at most max_chord_angle) except circle obstacles, tested exactly; other
+!> polylines (boundary_geometry.piece_chain) except circle obstacles, tested exactly; other
 !> curved obstacles (ellipses) as their inscribed outline of outline_chords chords
 !> (boundary_geometry.obstacle_vertices).
 module geometry_check
   use pakfsi_kinds, only: dp
-  use model_types, only: model, boundary_piece, obstacle, piece_polyline, piece_arc, &
+  use model_types, only: model, boundary_piece, obstacle, &
        obstacle_circle, obstacle_polygon, bc_unset, bc_velocity, bc_noslip, bc_traction, bc_outflow, bc_symmetry, &
        geom_axisymmetric
   use deck_reader, only: location_error, real_text
-  use boundary_geometry, only: orientation, segments_cross, obstacle_vertices, obstacle_is_curved
+  use boundary_geometry, only: orientation, segments_cross, obstacle_vertices, obstacle_is_curved, &
+       piece_is_curved, piece_chain, piece_keyword, piece_distance, &
+       curved_piece_length, reverse_piece
   implicit none
   private
   public :: check_geometry, point_in_fluid, geometry_tolerance
 
   character(len=*), parameter :: reporting_routine = 'read_model'  !< geometry errors are deck errors
   real(dp), parameter :: relative_tolerance = 1.0e-9_dp  !< length tolerance / bounding-box diameter
-  real(dp), parameter :: pi = 3.14159265358979323846264338327950288_dp
-  real(dp), parameter :: max_chord_angle = 0.5_dp * pi / 180.0_dp  !< arc discretisation [rad]
-  integer, parameter :: min_arc_chords = 4              !< fewest chords of any arc
   integer, parameter :: outline_chords = 720            !< chords of a curved obstacle's outline
 
   !> A closed loop of straight segments; segment i runs from a(:, i) to b(:, i), b(:, i) = a(:, i+1).
@@ -51,7 +50,7 @@ contains
        call build_outer_loop(m, outer)
     end if
     if (loop_area(outer) <= tol * loop_diameter(outer)) call location_error(reporting_routine, m%deck_file, &
-         m%pieces(1)%line, piece_keyword(m%pieces(1)%kind), 'the outer boundary encloses no area')
+         m%pieces(1)%line, piece_keyword(m%pieces(1)), 'the outer boundary encloses no area')
     if (m%fluid%geometry == geom_axisymmetric) call check_radius_nonnegative(m, outer, tol)
     call check_obstacles(m, outer, tol)
     call check_symmetry_parts(m, tol)
@@ -76,7 +75,7 @@ contains
     tol = 0.0_dp
     if (outer%n > 0) tol = relative_tolerance * norm2(hi - lo)
     if (tol <= 0.0_dp) call location_error(reporting_routine, m%deck_file, m%pieces(1)%line, &
-         piece_keyword(m%pieces(1)%kind), 'the outer boundary has zero size')
+         piece_keyword(m%pieces(1)), 'the outer boundary has zero size')
   end function geometry_tolerance
 
   !> True if x lies in the closed fluid domain: inside the outer loop or on it, and not strictly
@@ -106,27 +105,10 @@ contains
   real(dp) function distance_to_outer(m, x) result(dist)
     type(model), intent(in) :: m     !< the model
     real(dp), intent(in)    :: x(2)  !< the point [m]
-    real(dp) :: near(2), angle, sweep, offset
-    integer :: k, i
+    integer :: k
     dist = huge(1.0_dp)
     do k = 1, size(m%pieces)
-       associate (p => m%pieces(k))
-         if (p%kind == piece_arc) then
-            dist = min(dist, norm2(x - p%points(:, 1)), norm2(x - p%points(:, 2)))
-            if (norm2(x - p%center) <= 0.0_dp) then
-               dist = min(dist, p%radius)
-               cycle
-            end if
-            angle = atan2(x(2) - p%center(2), x(1) - p%center(1))
-            sweep = p%angle_end - p%angle_start
-            offset = modulo(sign(1.0_dp, sweep) * (angle - p%angle_start), 2.0_dp * pi)
-            if (offset <= abs(sweep)) dist = min(dist, abs(norm2(x - p%center) - p%radius))
-         else
-            do i = 1, size(p%points, 2) - 1
-               dist = min(dist, point_segment_distance(x, p%points(:, i), p%points(:, i + 1), near))
-            end do
-         end if
-       end associate
+       dist = min(dist, piece_distance(x, m%pieces(k)))
     end do
   end function distance_to_outer
 
@@ -139,8 +121,8 @@ contains
     integer :: k, i
     do k = 1, size(m%pieces)
        associate (p => m%pieces(k))
-         if (p%kind == piece_arc) then
-            if (p%radius * abs(p%angle_end - p%angle_start) <= tol) call piece_error(m, k, &
+         if (piece_is_curved(p)) then
+            if (curved_piece_length(p) <= tol) call piece_error(m, k, &
                  'the arc has zero length')
          else
             do i = 1, size(p%points, 2) - 1
@@ -168,20 +150,20 @@ contains
           if (k == 1) then
              call piece_error(m, np, 'the outer boundary is not closed: the last piece ends at '// &
                   point_text(piece_end(m%pieces(np)))//' but the first piece (line '// &
-                  line_text(m%pieces(1)%line)//', *'//piece_keyword(m%pieces(1)%kind)// &
+                  line_text(m%pieces(1)%line)//', *'//piece_keyword(m%pieces(1))// &
                   ') starts at '//point_text(piece_start(m%pieces(1)))//': gap '// &
                   real_text(gap)//' m')
           else
              call piece_error(m, k, 'the piece starts at '//point_text(piece_start(m%pieces(k)))// &
                   ' but the previous piece (line '//line_text(m%pieces(prev)%line)//', *'// &
-                  piece_keyword(m%pieces(prev)%kind)//') ends at '// &
+                  piece_keyword(m%pieces(prev))//') ends at '// &
                   point_text(piece_end(m%pieces(prev)))//': gap '//real_text(gap)//' m')
           end if
        end if
     end do
     do k = 1, np
        prev = modulo(k - 2, np) + 1
-       if (m%pieces(prev)%kind == piece_arc .and. m%pieces(k)%kind == piece_polyline) then
+       if (piece_is_curved(m%pieces(prev)) .and. .not. piece_is_curved(m%pieces(k))) then
           m%pieces(prev)%points(:, 2) = m%pieces(k)%points(:, 1)
        else
           m%pieces(k)%points(:, 1) = piece_end(m%pieces(prev))
@@ -193,16 +175,10 @@ contains
   subroutine reverse_outer_loop(m)
     type(model), intent(inout) :: m  !< the model
     integer :: k, np
-    real(dp) :: angle
     m%pieces = m%pieces(size(m%pieces):1:-1)
     np = size(m%pieces)
     do k = 1, np
-       associate (p => m%pieces(k))
-         p%points = p%points(:, size(p%points, 2):1:-1)
-         angle = p%angle_start
-         p%angle_start = p%angle_end
-         p%angle_end = angle
-       end associate
+       call reverse_piece(m%pieces(k))
     end do
   end subroutine reverse_outer_loop
 
@@ -214,12 +190,12 @@ contains
     integer :: k, i, total
     total = 0
     do k = 1, size(m%pieces)
-       call piece_vertices(m%pieces(k), x)
+       x = piece_chain(m%pieces(k))
        total = total + size(x, 2) - 1
     end do
     allocate (loop%a(2, total), loop%b(2, total), loop%owner(total))
     do k = 1, size(m%pieces)
-       call piece_vertices(m%pieces(k), x)
+       x = piece_chain(m%pieces(k))
        do i = 1, size(x, 2) - 1
           loop%n = loop%n + 1
           loop%a(:, loop%n) = x(:, i)
@@ -228,26 +204,6 @@ contains
        end do
     end do
   end subroutine build_outer_loop
-
-  !> Vertices of a piece from start to end (arcs: chord end points, exact start and end).
-  subroutine piece_vertices(p, x)
-    type(boundary_piece), intent(in)   :: p       !< the piece
-    real(dp), allocatable, intent(out) :: x(:,:)  !< (2, nv) vertices [m]
-    integer :: i, nchords
-    real(dp) :: angle
-    if (p%kind == piece_polyline) then
-       x = p%points
-       return
-    end if
-    nchords = max(min_arc_chords, ceiling(abs(p%angle_end - p%angle_start) / max_chord_angle))
-    allocate (x(2, nchords + 1))
-    x(:, 1) = p%points(:, 1)
-    do i = 1, nchords - 1
-       angle = p%angle_start + (p%angle_end - p%angle_start) * real(i, dp) / real(nchords, dp)
-       x(:, i + 1) = p%center + p%radius * [cos(angle), sin(angle)]
-    end do
-    x(:, nchords + 1) = p%points(:, 2)
-  end subroutine piece_vertices
 
   !> Fail if two segments of the outer loop cross, touch or (adjacent ones) fold back.
   subroutine check_loop_crossings(m, loop, tol)
@@ -309,7 +265,7 @@ contains
        earlier = k1
     end if
     call piece_error(m, later, 'the piece '//verb//' the piece at line '// &
-         line_text(m%pieces(earlier)%line)//' (*'//piece_keyword(m%pieces(earlier)%kind)// &
+         line_text(m%pieces(earlier)%line)//' (*'//piece_keyword(m%pieces(earlier))// &
          ') near '//point_text(near))
   end subroutine crossing_error
 
@@ -395,7 +351,7 @@ contains
             if (point_segment_distance(o%center, outer%a(:, i), outer%b(:, i), near) <= &
                  o%radius + tol) call obstacle_error(m, k, 'the circle crosses or touches '// &
                  'the outer boundary (piece at line '//line_text(m%pieces(outer%owner(i))%line)// &
-                 ', *'//piece_keyword(m%pieces(outer%owner(i))%kind)//') near '//point_text(near))
+                 ', *'//piece_keyword(m%pieces(outer%owner(i)))//') near '//point_text(near))
          end do
          probe_point = o%center
       else
@@ -407,7 +363,7 @@ contains
                     near) <= tol) call obstacle_error(m, k, 'the '//outline_word(o)// &
                     ' crosses or touches '// &
                     'the outer boundary (piece at line '//line_text(m%pieces(outer%owner(j))%line)// &
-                    ', *'//piece_keyword(m%pieces(outer%owner(j))%kind)//') near '//point_text(near))
+                    ', *'//piece_keyword(m%pieces(outer%owner(j)))//') near '//point_text(near))
             end do
          end do
          probe_point = hole%a(:, 1)
@@ -533,7 +489,7 @@ contains
     do k = 1, size(m%pieces)
        if (m%pieces(k)%part /= ip) cycle
        found = .true.
-       if (m%pieces(k)%kind /= piece_polyline) straight = .false.
+       if (piece_is_curved(m%pieces(k))) straight = .false.
        do i = 1, size(m%pieces(k)%points, 2)
           lo = min(lo, m%pieces(k)%points(:, i))
           hi = max(hi, m%pieces(k)%points(:, i))
@@ -676,7 +632,7 @@ contains
     integer, intent(in)          :: k        !< piece index
     character(len=*), intent(in) :: message  !< what is wrong
     call location_error(reporting_routine, m%deck_file, m%pieces(k)%line, &
-         piece_keyword(m%pieces(k)%kind), message)
+         piece_keyword(m%pieces(k)), message)
   end subroutine piece_error
 
   !> Fail with a message located at the card of obstacle k (naming its part).
@@ -688,14 +644,6 @@ contains
          obstacle_keyword(m%obstacles(k)%kind), 'obstacle '''// &
          trim(m%parts(m%obstacles(k)%part)%name)//''': '//message)
   end subroutine obstacle_error
-
-  !> Deck keyword of an outer-piece kind.
-  pure function piece_keyword(kind) result(keyword)
-    integer, intent(in) :: kind             !< piece_polyline or piece_arc
-    character(len=:), allocatable :: keyword
-    keyword = 'POLYLINE'
-    if (kind == piece_arc) keyword = 'ARC'
-  end function piece_keyword
 
   !> What the outline of obstacle o is called in messages: polygon, or curve (an ellipse).
   pure function outline_word(o) result(word)
