@@ -132,21 +132,8 @@ program test_newton_cycles
   call solver_set_pattern(solver, 1_ik, [1_ik], [1_ik])
   tol%max_iter = 25
 
-  eq%kind = kinked
-  eq%x = 1.0_dp
-  call newton_solve(eq, solver, tol, 'kinked', times, rep, failure)
-  write (*, '(2a)') '  failure: ', trim(failure)
-  call check_report('kinked: failure text names a cycle of 2 states (0 = yes)', &
-       merge(0.0_dp, 1.0_dp, index(failure, 'Newton is cycling between 2 states') > 0), 0.0_dp, nfail)
-  call check_report('kinked: |iterations - 4|', abs(rep%iterations - 4.0_dp), 0.0_dp, nfail)
-
-  eq%kind = flat
-  eq%x = 0.0_dp
-  call newton_solve(eq, solver, tol, 'flat', times, rep, failure)
-  write (*, '(2a)') '  failure: ', trim(failure)
-  call check_report('flat: failure text names pk_solver_factorize (0 = yes)', &
-       merge(0.0_dp, 1.0_dp, index(failure, 'pk_solver_factorize') > 0), 0.0_dp, nfail)
-  call check_report('flat: iterations', real(rep%iterations, dp), 0.0_dp, nfail)
+  call expect_failure(kinked, 1.0_dp, 'Newton is cycling between 2 states', 4)
+  call expect_failure(flat, 0.0_dp, 'pk_solver_factorize', 0)
   call check_report('flat: |factorisations - 1|', abs(rep%factorizations - 1.0_dp), 0.0_dp, nfail)
 
   eq%kind = smooth
@@ -160,4 +147,23 @@ program test_newton_cycles
 
   call solver_close(solver)
   call finish_checks('test_newton_cycles', nfail)
+contains
+  !> Solve the equation of `kind` from x0 and check that Newton fails with `text` in its
+  !> failure after `iterations` iterations (rep then holds its report).
+  subroutine expect_failure(kind, x0, text, iterations)
+    integer, intent(in)          :: kind        !< kinked or flat
+    real(dp), intent(in)         :: x0          !< the start [-]
+    character(len=*), intent(in) :: text        !< expected in the failure text
+    integer, intent(in)          :: iterations  !< expected Newton iterations [-]
+    character(len=16) :: name
+    name = merge('kinked', 'flat  ', kind == kinked)
+    eq%kind = kind
+    eq%x = x0
+    call newton_solve(eq, solver, tol, trim(name), times, rep, failure)
+    write (*, '(2a)') '  failure: ', trim(failure)
+    call check_report(trim(name)//': failure text names '//text//' (0 = yes)', &
+         merge(0.0_dp, 1.0_dp, index(failure, text) > 0), 0.0_dp, nfail)
+    call check_report(trim(name)//': |iterations - expected|', &
+         abs(real(rep%iterations - iterations, dp)), 0.0_dp, nfail)
+  end subroutine expect_failure
 end program test_newton_cycles
