@@ -218,10 +218,12 @@ contains
        call sys%apply_increment(du, dvmax, dpmax)
        rep%iterations = rep%iterations + 1
     end do
+    call solver_defer_numerical(solver, .false.)
   contains
     !> Report a failure: to the caller when it asked, else fatally.
     subroutine give_up(why)
       character(len=*), intent(in) :: why  !< the cause
+      call solver_defer_numerical(solver, .false.)
       if (present(failure)) then
          failure = why
       else
