@@ -67,7 +67,7 @@ contains
     integer, allocatable :: free(:), node_tag(:)
     integer :: b, ob, maxc
     logical, allocatable :: attached(:)
-    type(model) :: m_near
+    type(size_source), allocatable :: near(:)
     allocate (splices(0), on_axis(0), attached(size(s%bodies)))
     do b = 1, size(s%bodies)
        map%ncontour(b) = size(s%bodies(b)%mesh%contour)
@@ -86,9 +86,8 @@ contains
                spread(map%part(b), 1, (size(free) - 1) / 2), chain_tags(b, free, maxc))]
        end if
     end do
-    m_near = m
-    call add_contour_size_sources(s, m_near)
-    call build_fluid_pslg(m_near, g, splices, on_axis, node_tag)
+    call contour_size_sources(s, m%mesh%solid_growth, near)
+    call build_fluid_pslg(m, near, g, splices, on_axis, node_tag)
     map%pslg_body = merge((node_tag - 1) / maxc + 1, 0, node_tag > 0)
     map%pslg_contour = merge(node_tag - (map%pslg_body - 1) * maxc, 0, node_tag > 0)
     do b = 1, size(s%bodies)
@@ -250,21 +249,23 @@ contains
   !> The walls are discretised finer near the solids: every solid contour becomes a size source
   !> with the size of its interface segments (a wall beside a cell, across a thin gap, gets
   !> segments like the cell's, so the film between them meshes with good triangles).
-  subroutine add_contour_size_sources(s, m)
-    type(solid_state), intent(in) :: s  !< the solids (current positions)
-    type(model), intent(inout)    :: m  !< the model copy whose size field is extended
+  subroutine contour_size_sources(s, growth, near)
+    type(solid_state), intent(in)                 :: s        !< the solids (current positions)
+    real(dp), intent(in)                          :: growth   !< size growth away from a
+                                                              !< contour (*MESH SOLID_GROWTH) [-]
+    type(size_source), allocatable, intent(out)   :: near(:)  !< (nsolid) the closed contours
     integer :: b, k, n
-    allocate (m%mesh%near(size(s%bodies)))
+    allocate (near(size(s%bodies)))
     do b = 1, size(s%bodies)
        n = size(s%bodies(b)%mesh%contour)
-       allocate (m%mesh%near(b)%x(2, n + 1))
+       allocate (near(b)%x(2, n + 1))
        do k = 1, n + 1
-          m%mesh%near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
+          near(b)%x(:, k) = contour_point(s, b, modulo(k - 1, n) + 1)
        end do
-       m%mesh%near(b)%size = interface_spacing(s, b)
-       m%mesh%near(b)%growth = m%mesh%solid_growth
+       near(b)%size = interface_spacing(s, b)
+       near(b)%growth = growth
     end do
-  end subroutine add_contour_size_sources
+  end subroutine contour_size_sources
 
   !> Length of the fluid's interface segments along solid b: two mean contour spacings [m].
   real(dp) function interface_spacing(s, b) result(h)
@@ -318,13 +319,15 @@ contains
   !> After meshing: for every interface segment (two quad edges start-mid, mid-end) take the
   !> contour nodes of its ends from map's PSLG node table (the segment's end nodes are PSLG
   !> nodes), put the midpoint exactly on the contour node in between, and record the fluid node
-  !> of every contour node; then check the conformity both ways (a failure is fatal).
-  subroutine match_interface(s, map, q, nseg, context)
+  !> of every contour node; then check the conformity both ways (a failure is fatal) and repair
+  !> the elements the placement inverted (repair_after_snapping; `failure` as there).
+  subroutine match_interface(s, map, q, nseg, context, failure)
     type(solid_state), intent(in)      :: s        !< the solids
     type(interface_map), intent(inout) :: map      !< fluid_node set
     type(quad_mesh), intent(inout)     :: q        !< the fluid mesh (midpoints moved)
     integer, intent(in)                :: nseg     !< segments of the PSLG
     character(len=*), intent(in)       :: context  !< e.g. 'step 12', for messages
+    character(len=*), intent(out), optional :: failure  !< a mesh left inverted ('' = none)
     integer :: i, b, ka, kb, kmid, a, mid, bb, n
     integer, allocatable :: free(:)
     if (allocated(map%fluid_node)) deallocate (map%fluid_node)
@@ -355,17 +358,21 @@ contains
             ': a contour node of solid '//trim(s%m%solids(b)%name)//' has no fluid node '// &
             '(the fluid mesh does not conform)', exit_internal)
     end do
-    call repair_after_snapping(q, context)
+    call repair_after_snapping(q, context, failure)
   end subroutine match_interface
 
   !> Elements inverted by the midpoint placement are repaired by smoothing the interior nodes
-  !> around them; a mesh that stays inverted stops the run (exit 3, last checkpoint kept).
-  subroutine repair_after_snapping(q, context)
+  !> around them; a mesh that stays inverted is a numerical failure: returned in `failure` when
+  !> present (the caller ends the run), else fatal (exit 3, last checkpoint kept).
+  subroutine repair_after_snapping(q, context, failure)
     type(quad_mesh), intent(inout) :: q        !< the fluid mesh
     character(len=*), intent(in)   :: context  !< the step, for messages
+    character(len=*), intent(out), optional :: failure  !< why the mesh stays inverted ('' = ok)
     integer :: nbad, nleft, nmoved, e
     character(len=160) :: line
     character(len=96) :: where
+    character(len=:), allocatable :: why
+    if (present(failure)) failure = ''
     call repair_inverted_elements(q, nbad, nleft, nmoved)
     if (nbad == 0) return
     write (line, '(i0,a,i0,a)') nbad, ' fluid elements inverted or degenerate after placing the '// &
@@ -374,9 +381,13 @@ contains
        e = first_bad_element(q)
        write (where, '(a,i0,a,es12.5,a,es12.5,a)') 'element ', e, ' at (', &
             sum(q%x(1, q%conn(:, e))) / 4, ', ', sum(q%x(2, q%conn(:, e))) / 4, ') m'
-       call fatal_error('match_interface', context//': '//trim(line)//', still inverted: '// &
-            trim(where)//'; the solid contour is too coarse for the gap (more CONTOUR nodes)', &
-            exit_numerical)
+       why = context//': '//trim(line)//', still inverted: '//trim(where)// &
+            '; the solid contour is too coarse for the gap (more CONTOUR nodes)'
+       if (present(failure)) then
+          failure = why
+          return
+       end if
+       call fatal_error('match_interface', why, exit_numerical)
     end if
     call warning_message('match_interface', context//': '//trim(line))
   end subroutine repair_after_snapping

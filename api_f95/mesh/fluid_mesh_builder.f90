@@ -2,10 +2,11 @@
 !> a work folder) -> quad mesh in memory, with edge midpoints of curved parts moved onto the curve.
 module fluid_mesh_builder
   use pakfsi_kinds, only: dp
-  use model_types, only: model
+  use model_types, only: model, size_source
   use mesh_types, only: pslg, quad_mesh
   use mesh_pipeline, only: quads_of_pslg
-  use mesh_tools, only: stop_on_tool_failure
+  use mesh_tools, only: stop_on_tool_failure, tool_failure_text
+  use error_handling, only: exit_bad_input
   use pslg_builder, only: build_fluid_pslg
   use boundary_geometry, only: part_is_curved, project_on_curved_part
   use nine_node_geometry, only: snap_curved_midsides
@@ -26,16 +27,20 @@ contains
     type(phase_times), intent(inout) :: times    !< pslg, meshgen, tri2quad times added
     integer, intent(in), optional    :: nen      !< nodes per quad, 4 (default) or 9
     type(pslg) :: g
+    type(size_source) :: no_sources(0)
     real(dp) :: t0
     t0 = wall_time()
-    call build_fluid_pslg(m, g)
+    call build_fluid_pslg(m, no_sources, g)
     times%pslg = times%pslg + wall_time() - t0
     call mesh_pslg(m, g, workdir, context, q, times, nen)
   end subroutine make_fluid_mesh
 
-  !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir; a failing tool is
-  !> fatal, stop_on_tool_failure) and snap the nodes of curved parts of m onto their curves.
-  subroutine mesh_pslg(m, g, workdir, context, q, times, nen)
+  !> Mesh the PSLG g (mesh_pipeline, files fluid.* and mesh.log in workdir) and snap the nodes
+  !> of curved parts of m onto their curves (nen = 9: 9-node quads, tri2quad --nodes 9). A failing tool is fatal (stop_on_tool_failure),
+  !> except, when `failure` is present, a tool that refused the graph (its exit 2: e.g. a
+  !> contour that crossed itself or a wall as the solids moved): then q is unset and the
+  !> reason is returned in failure for the caller to end the run as a numerical failure.
+  subroutine mesh_pslg(m, g, workdir, context, q, times, nen, failure)
     type(model), intent(in)          :: m        !< the model (curved parts)
     type(pslg), intent(in)           :: g        !< the graph to mesh
     character(len=*), intent(in)     :: workdir  !< existing folder for the mesh files
@@ -43,14 +48,22 @@ contains
     type(quad_mesh), intent(out)     :: q        !< the mesh
     type(phase_times), intent(inout) :: times    !< times added
     integer, intent(in), optional    :: nen      !< nodes per quad, 4 (default) or 9
+    character(len=*), intent(out), optional :: failure  !< why the graph was refused ('' = meshed)
     character(len=:), allocatable :: log
     character(len=512) :: why
     logical :: ok
     integer :: estat
     real(dp) :: t0
+    if (present(failure)) failure = ''
     log = trim(workdir)//'/mesh.log'
     call quads_of_pslg(g, trim(workdir)//'/fluid', log, context, q, ok, why, estat, times, nen)
-    if (.not. ok) call stop_on_tool_failure(why, estat, log)
+    if (.not. ok) then
+       if (present(failure) .and. estat == exit_bad_input) then
+          failure = tool_failure_text(why, log)
+          return
+       end if
+       call stop_on_tool_failure(why, estat, log)
+    end if
     t0 = wall_time()
     if (m%mesh%snap_curved) call snap_curved_boundaries(m, q)
     times%numbering = times%numbering + wall_time() - t0
