@@ -623,7 +623,8 @@ contains
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
-    call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE'])
+    call check_params(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', 'REUSE', &
+         'PREDICTOR', 'LINE_SEARCH'])
     call require_no_data(d, ic)
     call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
     call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
@@ -633,7 +634,19 @@ contains
     call get_integer(d, ic, 'MAX_ITER', m%newton%max_iter, default_max_iter)
     call card_check(d, ic, m%newton%max_iter >= 1, 'MAX_ITER must be >= 1')
     call get_yes_no(d, ic, 'REUSE', m%newton%reuse, .true.)
+    call read_newton_safeguards(d, ic, m)
   end subroutine read_newton
+
+  !> *NEWTON PREDICTOR=YES|NO (YES): the first iterate of an FSI step extrapolated from the last
+  !> two steps (fsi_predictor), or the state at the step's start; LINE_SEARCH=YES|NO (YES): a
+  !> Newton step that does not reduce ||R|| is halved (newton_solver).
+  subroutine read_newton_safeguards(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    call get_yes_no(d, ic, 'PREDICTOR', m%newton%predictor, .true.)
+    call get_yes_no(d, ic, 'LINE_SEARCH', m%newton%line_search, .true.)
+  end subroutine read_newton_safeguards
 
   !> *STABILIZATION: tau factor, element size, viscous term in the residual.
   subroutine read_stabilization(d, ic, m)

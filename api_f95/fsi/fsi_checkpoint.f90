@@ -1,7 +1,8 @@
 !> Purpose: the checkpoint of an FSI run (DIR/checkpoint.bin, checkpoint_io): after a step, the
 !> clock, that step's fluid mesh and state, the solids' states and their positions on that mesh,
-!> the remesh count, the *PASSAGE watches and (ON_DEMAND) the mesh of the last remesh and the
-!> interface map; and reading it back for --restart.
+!> the remesh count, the *PASSAGE watches, the step's change (for the predictor) and
+!> (ON_DEMAND) the mesh of the last remesh and the interface map; and reading it back for
+!> --restart.
 module fsi_checkpoint
   use pakfsi_kinds, only: dp
   use model_types, only: model, remesh_on_demand
@@ -13,7 +14,7 @@ module fsi_checkpoint
   use solid_output, only: put_solid_state, get_solid_state
   use passage_watch, only: watch_pack, watch_unpack
   use checkpoint_io, only: checkpoint, ckpt_put_real, ckpt_put_int, ckpt_write, ckpt_read, &
-       ckpt_get_real, ckpt_get_int
+       ckpt_get_real, ckpt_get_int, ckpt_has
   implicit none
   private
   public :: write_fsi_checkpoint, read_fsi_checkpoint
@@ -51,6 +52,7 @@ contains
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_put_real(ck, trim(tag)//'x_prev', st%x_prev(b)%x)
     end do
+    call put_step_change(ck, st)
     call ckpt_write(ck, path)
   end subroutine write_fsi_checkpoint
 
@@ -91,7 +93,44 @@ contains
        write (tag, '(a,i0,a)') 'solid', b, '_'
        call ckpt_get_real(ck, trim(tag)//'x_prev', st%x_prev(b)%x)
     end do
+    call get_step_change(ck, st)
   end subroutine read_fsi_checkpoint
+
+  !> The last step's change (fsi_predictor): its step size, the fluid change on q_old and
+  !> each solid's velocity change.
+  subroutine put_step_change(ck, st)
+    type(checkpoint), intent(inout)  :: ck  !< the checkpoint being filled
+    type(fsi_step_state), intent(in) :: st  !< the run's state after the step
+    integer :: b
+    character(len=16) :: tag
+    if (st%change%dt <= 0.0_dp) return
+    call ckpt_put_real(ck, 'change_dt', reshape([st%change%dt], [1, 1]))
+    call ckpt_put_real(ck, 'fluid_du', st%change%du)
+    do b = 1, size(st%change%solid)
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_put_real(ck, trim(tag)//'dv', st%change%solid(b)%dv)
+    end do
+  end subroutine put_step_change
+
+  !> Read what put_step_change wrote; a checkpoint without it (written before the predictor
+  !> existed) leaves no change: the first step after the restart starts from the old state.
+  subroutine get_step_change(ck, st)
+    type(checkpoint), intent(in)        :: ck  !< the checkpoint read
+    type(fsi_step_state), intent(inout) :: st  !< change set
+    real(dp), allocatable :: ra(:,:)
+    integer :: b, nsolid
+    character(len=16) :: tag
+    if (.not. ckpt_has(ck, 'change_dt')) return
+    call ckpt_get_real(ck, 'change_dt', ra)
+    st%change%dt = ra(1, 1)
+    call ckpt_get_real(ck, 'fluid_du', st%change%du)
+    nsolid = size(st%x_prev)
+    allocate (st%change%solid(nsolid))
+    do b = 1, nsolid
+       write (tag, '(a,i0,a)') 'solid', b, '_'
+       call ckpt_get_real(ck, trim(tag)//'dv', st%change%solid(b)%dv)
+    end do
+  end subroutine get_step_change
 
   !> The fluid mesh of a checkpoint (nodes, markers, elements, edges).
   subroutine read_fluid_mesh(ck, q)

@@ -18,6 +18,7 @@ module fsi_run
   use fsi_fluid_mesh, only: remesh_fluid, mesh_at_step_end
   use fsi_fluid_step, only: set_up_coupled_system, keep_for_transfer
   use fsi_partitioned, only: partitioned_step
+  use fsi_predictor, only: predict_step_start, keep_solid_change, keep_fluid_change
   use fsi_solid_rezone, only: rezone_solids
   use fsi_checkpoint, only: write_fsi_checkpoint, read_fsi_checkpoint
   use fsi_report, only: report_bodies, watch_passages, fsi_history_columns, fsi_history_row, &
@@ -144,8 +145,8 @@ contains
          exit_bad_input)
   end subroutine check_fsi_options
 
-  !> One step: begin it, make its fluid mesh and solve it (partitioned, or monolithic with
-  !> retries at half the step while Newton fails or a solid jumps); st%failure is set when even
+  !> One step: begin it, make its fluid mesh and solve it (partitioned, or monolithic from the
+  !> predicted state, with retries at half the step while Newton fails or a solid jumps); st%failure is set when even
   !> DT_MIN fails.
   subroutine solve_fsi_step(m, m_walls, c, st, solver, solver_s, mesh_dir, times)
     type(model), intent(in)             :: m         !< the model
@@ -166,6 +167,7 @@ contains
     end if
     do
        call set_up_coupled_system(m, c, st, times)
+       if (m%newton%predictor) call predict_step_start(m, c, st, times)
        call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
        call newton_solve(c, solver, m%newton, step_label(st%clock), times, st%rep, failure)
        if (len_trim(failure) == 0) failure = excess_solid_motion(m, c)
@@ -175,7 +177,8 @@ contains
     end do
   end subroutine solve_fsi_step
 
-  !> After a converged step: the clock to its end, the solids' step finished and rezoned.
+  !> After a converged step: the clock to its end, the solids' step finished, their velocity
+  !> change kept (predictor), and rezoned.
   subroutine finish_fsi_step(m, c, st, mesh_dir)
     type(model), intent(in)             :: m         !< the model
     type(fsi_state), intent(inout)      :: c         !< the coupled system
@@ -185,12 +188,13 @@ contains
     context = step_label(st%clock)
     call advance_time(st%clock)
     call solid_finish_step(c%s)
+    call keep_solid_change(c%s, st%clock%dt, st%change)
     call rezone_solids(m, c%s, mesh_dir, context, st%tracks)
     st%total_iter = st%total_iter + st%rep%iterations
   end subroutine finish_fsi_step
 
   !> What a converged step reports: the solids, the *PASSAGE watches, forces and fluxes, the
-  !> history row; then the step's mesh and fields kept for the next transfer.
+  !> history row; then the step's mesh, fields and fluid change kept for the next step.
   subroutine record_fsi_step(m, c, st, rf)
     type(model), intent(in)             :: m   !< the model
     type(fsi_state), intent(in)         :: c   !< the coupled system after the step
@@ -201,6 +205,7 @@ contains
     if (size(m%forces) > 0) call part_forces(m, st%q, c%f%sys%resid, st%fforce)
     call part_fluxes(m, st%q, c%f%sys%normal, c%f%u, st%flux)
     call append_history(rf, fsi_history_row(m, c, st))
+    call keep_fluid_change(c, st%change)
     call keep_for_transfer(c, st)
   end subroutine record_fsi_step
 

@@ -1,7 +1,7 @@
 !> Purpose: what an FSI run carries from one step to the next (fsi_step_state): the clock, the
 !> step's fluid mesh and the previous one with its fields, the mesh motion of *REMESH ON_DEMAND,
-!> the interface map, the *PASSAGE watches, what the last converged step reported and, when the
-!> run failed, why. Only fsi_step_control changes the clock.
+!> the interface map, the change made by the last step (for the predictor), the *PASSAGE
+!> watches, what the last converged step reported and, when the run failed, why. Only fsi_step_control changes the clock.
 module fsi_step_types
   use pakfsi_kinds, only: dp
   use mesh_types, only: quad_mesh
@@ -26,6 +26,19 @@ module fsi_step_types
   type, public :: solid_position
      real(dp), allocatable :: x(:,:)
   end type solid_position
+
+  !> A solid's nodal velocity change over the last converged step [m/s].
+  type, public :: solid_velocity_change
+     real(dp), allocatable :: dv(:,:)   !< (2, nnode)
+  end type solid_velocity_change
+
+  !> What the last converged step changed, for the next step's predictor (fsi_predictor).
+  type, public :: step_change
+     real(dp) :: dt = 0.0_dp                 !< the step it was made over; 0 = none yet [s]
+     real(dp), allocatable :: du(:,:)        !< (3, q_old nnode) fluid change on q_old:
+                                             !< velocity [m/s], pressure [Pa]
+     type(solid_velocity_change), allocatable :: solid(:)  !< (nsolid)
+  end type step_change
 
   !> What one step reports per solid.
   type, public :: body_report
@@ -53,6 +66,7 @@ module fsi_step_types
      real(dp), allocatable :: u_old(:,:)             !< (3, q_old nnode) its fluid state;
                                                      !< unallocated before the first step
      type(solid_position), allocatable :: x_prev(:)  !< (nsolid) solid node positions on q_old
+     type(step_change) :: change                     !< the last step's change (predictor)
      type(motion_reference) :: motion                !< the mesh of the last remesh
      type(interface_map) :: map                      !< where q meets the solids
      logical :: remeshed = .false.                   !< q is a new mesh (else q_old moved)

@@ -17,7 +17,7 @@
 module interface_pressure
   use pakfsi_kinds, only: dp, ik
   use mesh_types, only: quad_mesh
-  use solid_problem, only: solid_state
+  use solid_problem, only: solid_state, displacement_per_unknown
   use solid_meshes, only: contour_closed
   use fluid_dofs, only: dof_map
   use fsi_interface, only: interface_map
@@ -184,7 +184,8 @@ contains
   end function count_entries
 
   !> Add -[f(x_now, p) - f(x_start, p)] of every edge to the residual r and its tangent to vals
-  !> (velocity columns: dt df/dx, since x = x0 + u_t + dt v).
+  !> (velocity columns: c_u df/dx, c_u = dx/dv of the solids' time rule: dt for Euler,
+  !> x = x0 + u_t + dt v; dt/2 for the trapezoidal rule).
   subroutine add_interface_pressure(edges, s, pressure, r, vals)
     type(interface_edges), intent(in) :: edges        !< the edges (slots set)
     type(solid_state), intent(in)     :: s            !< the solids at the iterate (u, dt)
@@ -227,7 +228,7 @@ contains
   end function interface_pressure_force
 
   !> Residual rows -[f(x_now, p) - f(x_start, p)] of edge e and their tangent (velocity
-  !> columns dt d/dx, pressure columns d/dp).
+  !> columns c_u d/dx with c_u = dx/dv, pressure columns d/dp).
   subroutine edge_correction(edges, s, pressure, e, resid, tangent)
     type(interface_edges), intent(in) :: edges               !< the edges
     type(solid_state), intent(in)     :: s                   !< the solids at the iterate
@@ -247,7 +248,7 @@ contains
     call edge_pressure_load(x_now, p, edges%axisymmetric, f, dfdx, dfdp)
     call edge_pressure_load(edges%x_start(:, :, e), p, edges%axisymmetric, f0, dfdx0, dfdp0)
     resid = -reshape(f - f0, [nrow])
-    tangent(:, 1:4) = -s%dt * reshape(dfdx, [nrow, 4])
+    tangent(:, 1:4) = -displacement_per_unknown(s) * reshape(dfdx, [nrow, 4])
     tangent(:, 5:6) = -reshape(dfdp - dfdp0, [nrow, 2])
   end subroutine edge_correction
 end module interface_pressure

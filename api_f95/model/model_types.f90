@@ -158,12 +158,15 @@ module model_types
 
   !> Newton convergence: stop when ||R|| <= atol + rtol ||R_0|| and ||dU|| <= utol ||U||.
   !> reuse: keep the last factorisation while the residual falls fast (newton_solver).
+  !> predictor, line_search: see fsi_predictor and newton_solver.
   type, public :: newton_spec
      real(dp) :: rtol = 1.0e-10_dp
      real(dp) :: atol = 0.0_dp
      real(dp) :: utol = 1.0e-8_dp
      integer :: max_iter = 25
      logical :: reuse = .true.
+     logical :: predictor = .true.    !< FSI: first iterate extrapolated from the last steps
+     logical :: line_search = .true.  !< backtrack a Newton step that does not reduce ||R||
   end type newton_spec
 
   type, public :: solver_spec

@@ -26,6 +26,7 @@ module solid_problem
   public :: solid_setup, solid_prepare_step, solid_restore_step, solid_finish_step, solid_kernel_options
   public :: solid_refresh_contacts, contact_positions
   public :: mode_static, mode_euler, mode_trapezoidal, solid_share_equations, set_identity_stretches
+  public :: displacement_from_velocity, displacement_per_unknown
   public :: solid_replace_body
 
   integer, parameter :: mode_static = 0, mode_euler = 1, mode_trapezoidal = 2
@@ -596,19 +597,22 @@ contains
     class(solid_state), intent(in) :: s           !< the solid system
     logical, intent(in)           :: forces_only  !< plain force evaluation
     real(dp), intent(out)         :: cf, cu       !< force factor, displacement per unknown
+    cf = merge(0.5_dp, 1.0_dp, s%mode == mode_trapezoidal .and. .not. forces_only)
+    cu = displacement_per_unknown(s)
+  end subroutine mode_factors
+
+  !> du/d(unknown) of the mode: dt (Euler: u = u_t + dt v), dt/2 (trapezoidal), 1 (static) [s|-].
+  pure real(dp) function displacement_per_unknown(s) result(cu)
+    class(solid_state), intent(in) :: s  !< the solid system (mode, dt)
     select case (s%mode)
     case (mode_euler)
-       cf = 1.0_dp
        cu = s%dt
     case (mode_trapezoidal)
-       cf = 0.5_dp
        cu = 0.5_dp * s%dt
     case default
-       cf = 1.0_dp
        cu = 1.0_dp
     end select
-    if (forces_only) cf = 1.0_dp
-  end subroutine mode_factors
+  end function displacement_per_unknown
 
   !> Element loop of one body: internal force, body force, inertia; tangent into vals.
   subroutine assemble_body(s, body, forces_only, bad)
@@ -817,12 +821,7 @@ contains
                end if
             end do
          end do
-         select case (self%mode)
-         case (mode_euler)
-            body%u = body%u_t + self%dt * body%v
-         case (mode_trapezoidal)
-            body%u = body%u_t + 0.5_dp * self%dt * (body%v_t + body%v)
-         end select
+         call displacement_from_velocity(self, body)
          do e = 1, body%mesh%nelem
             if (body%pid(e) == 0) cycle
             body%p(e) = body%p(e) + du(body%pid(e))
@@ -831,6 +830,19 @@ contains
        end associate
     end do
   end subroutine solid_apply_increment
+
+  !> Dynamics: the body's displacement from its velocity by the time rule (Euler
+  !> u = u_t + dt v, trapezoidal u = u_t + dt (v_t + v)/2); statics: nothing (u is the unknown).
+  subroutine displacement_from_velocity(s, body)
+    class(solid_state), intent(in)  :: s     !< the solid system (mode, dt)
+    type(solid_body), intent(inout) :: body  !< the body, u set from v, u_t, v_t
+    select case (s%mode)
+    case (mode_euler)
+       body%u = body%u_t + s%dt * body%v
+    case (mode_trapezoidal)
+       body%u = body%u_t + 0.5_dp * s%dt * (body%v_t + body%v)
+    end select
+  end subroutine displacement_from_velocity
 
   !> Max |unknown| (u static, v dynamic) and |p| over all bodies.
   subroutine solid_state_norms(self, vmax, pmax)
