@@ -5,8 +5,16 @@
 !> the fluid change of the last step carried to the step's mesh by the field transfer, the
 !> interface nodes given the predicted solid velocity and the prescribed values reapplied.
 !> Without a last step (the first step, or the first after a restart from an older
-!> checkpoint) r = 0: the old velocities with a consistent displacement. The predictor changes
-!> the Newton path only; the converged state is the solution of the same equations.
+!> checkpoint) or with *NEWTON PREDICTOR=NO, r = 0: the old velocities with the consistent
+!> displacement u = u_t + dt v_t. (The start-of-step state itself, u = u_t with v = v_t, is not
+!> a state Newton can reach: the first increment would move u by dt v_t besides dt dv, a change
+!> the tangent does not see, so the first step would not be a Newton step and a line search
+!> along it could fail.)
+!> Safeguard: the residual is assembled at both the r = 0 state and the extrapolation, and the
+!> extrapolation is kept only if its residual norm is smaller (a step far longer than the
+!> motion's time scale, e.g. FSI1's DT = 1 s towards a steady state, extrapolates past the
+!> solution). The cost is two assemblies per step. The predictor changes the Newton path only;
+!> the converged state is the solution of the same equations.
 module fsi_predictor
   use pakfsi_kinds, only: dp
   use model_types, only: model
@@ -47,6 +55,40 @@ contains
   !> Replace the step's initial iterate (set up by set_up_coupled_system: old fields on st%q,
   !> solids at the step's start) by the extrapolation of the module header.
   subroutine predict_step_start(m, c, st, times)
+    type(model), intent(in)          :: m      !< the model (PREDICTOR; prescribed values)
+    type(fsi_state), intent(inout)   :: c      !< the coupled system, its state predicted
+    type(fsi_step_state), intent(in) :: st     !< the step (clock, meshes, last change)
+    type(phase_times), intent(inout) :: times  !< transfer and assembly time added
+    real(dp), allocatable :: u_start(:,:)
+    real(dp) :: resid_start
+    call predict_solids(c%s, st%change, 0.0_dp)
+    if (.not. m%newton%predictor .or. st%change%dt <= 0.0_dp) return
+    allocate (u_start, source=c%f%u)
+    resid_start = residual_norm(c, times)
+    call extrapolate_state(m, c, st, times)
+    if (residual_norm(c, times) < resid_start) return
+    c%f%u = u_start
+    call predict_solids(c%s, st%change, 0.0_dp)
+  end subroutine predict_step_start
+
+  !> ||R|| of the coupled system at its state (huge if the assembly fails, e.g. an element
+  !> inverted by the prediction).
+  real(dp) function residual_norm(c, times) result(norm)
+    type(fsi_state), intent(inout)   :: c      !< the coupled system
+    type(phase_times), intent(inout) :: times  !< assembly time added
+    real(dp), allocatable :: r(:)
+    real(dp) :: t0
+    character(len=200) :: bad
+    allocate (r(c%equation_count()))
+    t0 = wall_time()
+    call c%assemble(r, bad)
+    times%assembly = times%assembly + wall_time() - t0
+    norm = huge(1.0_dp)
+    if (len_trim(bad) == 0) norm = norm2(r)
+  end function residual_norm
+
+  !> The extrapolation of the module header, in place.
+  subroutine extrapolate_state(m, c, st, times)
     type(model), intent(in)          :: m      !< the model (the fluid's prescribed values)
     type(fsi_state), intent(inout)   :: c      !< the coupled system, its state predicted
     type(fsi_step_state), intent(in) :: st     !< the step (clock, meshes, last change)
@@ -62,7 +104,7 @@ contains
     end if
     call set_interface_velocity(c, st%map)
     call apply_dirichlet(m, st%q, c%f%d, c%f%t, .false., c%f%u)
-  end subroutine predict_step_start
+  end subroutine extrapolate_state
 
   !> v = v_t + r dv per body (a body whose node count changed since, by a solid remesh, keeps
   !> v_t), then u from v by the time rule.

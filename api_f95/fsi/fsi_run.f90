@@ -167,7 +167,7 @@ contains
     end if
     do
        call set_up_coupled_system(m, c, st, times)
-       if (m%newton%predictor) call predict_step_start(m, c, st, times)
+       call predict_step_start(m, c, st, times)
        call solver_set_pattern(solver, c%neq, c%irow, c%jcol)
        call newton_solve(c, solver, m%newton, step_label(st%clock), times, st%rep, failure)
        if (len_trim(failure) == 0) failure = excess_solid_motion(m, c)

@@ -3,6 +3,14 @@
 !> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
 !> Backtracking: when the assembly fails after an increment (an element inverted by a too long
 !> Newton step), the increment is halved, at most max_backtracks times, before the step fails.
+!> Line search (*NEWTON, LINE_SEARCH=YES, the default): a Newton step with a fresh tangent that
+!> does not reduce the residual norm enough, ||R(U + l dU)|| > (1 - armijo l) ||R(U)||, is
+!> halved (l = 1/2, 1/4, ...) at most max_backtracks times; if none of them reduces it, the solve
+!> fails (the caller halves the time step). It is skipped where the residual test is already
+!> met (only the increment test is pending: ||R|| then sits near round-off and need not fall),
+!> from a residual at its round-off floor (below floor_rtol times its scale, where the
+!> stagnation rules below decide), and after chord steps (their direction need not descend; a chord step that does not reduce
+!> the residual enough is followed by a new factorisation anyway).
 !> Convergence test (stated in docs/theory.md):
 !>   ||R_free||_2 <= atol + rtol * max(||R_free(U_0)||_2, S), and, unless the equations are linear
 !>   (Stokes), also max|dv| <= utol * max|v| for the last increment (v: the velocity-like
@@ -52,6 +60,8 @@ module newton_solver
   !> An increment after which the assembly fails (an inverted element) is halved, at most this
   !> many times, before the step counts as failed.
   integer, parameter :: max_backtracks = 4
+  !> Sufficient decrease of the line search: ||R|| must fall by armijo * l of itself [-].
+  real(dp), parameter :: armijo = 1.0e-4_dp
 
   !> What one Newton solve did.
   type :: newton_report
@@ -139,6 +149,7 @@ contains
     real(dp) :: t0, dvmax, dpmax, resid_prev
     real(dp) :: history(2 * max_period + 1)
     integer :: stagnations, backtracks, period
+    logical :: fresh_tangent
     character(len=200) :: bad
     character(len=160) :: msg
     allocate (r(sys%equation_count()))
@@ -148,6 +159,7 @@ contains
     resid_prev = huge(1.0_dp)
     stagnations = 0
     backtracks = 0
+    fresh_tangent = .false.
     history = -1.0_dp
     do
        t0 = wall_time()
@@ -156,28 +168,40 @@ contains
        if (len_trim(bad) > 0) then
           if (rep%iterations > 0 .and. backtracks < max_backtracks) then
              ! The full Newton step went too far (e.g. it inverted an element): go back half of it.
-             backtracks = backtracks + 1
-             du = 0.5_dp * du
-             call sys%apply_increment(-du, dvmax, dpmax)
-             dvmax = huge(1.0_dp)
+             call halve_increment()
              cycle
           end if
           call give_up(trim(bad))
           return
        end if
-       backtracks = 0
        rep%resid = norm2(r)
        if (rep%iterations == 0) rep%resid0 = rep%resid
+       if (.not. ieee_is_finite(rep%resid) .and. rep%iterations == 0) then
+          call give_up('the residual is not finite (diverging Newton iteration)')
+          return
+       end if
+       if (converged(sys, tol, rep, dvmax, resid_prev)) exit
+       if (tol%line_search .and. fresh_tangent .and. .not. sufficient_decrease()) then
+          if (backtracks < max_backtracks) then
+             call halve_increment()
+             cycle
+          end if
+          write (msg, '(a,i0,a,es10.3,a,es10.3)') 'line search failed: no decrease of ||R|| in ', &
+               max_backtracks, ' halvings of the Newton step: ||R|| = ', rep%resid, &
+               ', before ', resid_prev
+          call give_up(trim(msg))
+          return
+       end if
        if (.not. ieee_is_finite(rep%resid)) then
           call give_up('the residual is not finite (diverging Newton iteration)')
           return
        end if
+       backtracks = 0
        if (rep%iterations > 0 .and. rep%resid > stagnation_ratio * resid_prev) then
           stagnations = stagnations + 1
        else
           stagnations = 0
        end if
-       if (converged(sys, tol, rep, dvmax, resid_prev)) exit
        if (stagnations >= 2 .and. rep%resid <= floor_rtol * max(rep%resid0, sys%residual_scale())) then
           ! Two Newton steps in a row did not reduce a residual that is already 1e-6 of its
           ! scale: it sits at the round-off floor of the discrete equations (e.g. a stiff,
@@ -200,8 +224,9 @@ contains
           call give_up(trim(msg))
           return
        end if
-       if (.not. (tol%reuse .and. rep%factorizations > 0 .and. &
-            rep%resid <= reuse_ratio * resid_prev)) then
+       fresh_tangent = .not. (tol%reuse .and. rep%factorizations > 0 .and. &
+            rep%resid <= reuse_ratio * resid_prev)
+       if (fresh_tangent) then
           call sys%factorize(solver, context)
           rep%factorizations = rep%factorizations + 1
        end if
@@ -213,6 +238,27 @@ contains
        rep%iterations = rep%iterations + 1
     end do
   contains
+    !> Go back half of the last increment (du halved; the state at U + du / 2).
+    subroutine halve_increment()
+      backtracks = backtracks + 1
+      du = 0.5_dp * du
+      call sys%apply_increment(-du, dvmax, dpmax)
+      dvmax = huge(1.0_dp)
+    end subroutine halve_increment
+
+    !> The line search's test at the iterate U + l dU (l = 1 / 2**backtracks): the residual fell
+    !> by the Armijo fraction, or it already meets the residual test, or the step started at the
+    !> round-off floor (||R|| <= floor_rtol x its scale; see the module header). A non-finite
+    !> residual is no decrease.
+    logical function sufficient_decrease()
+      real(dp) :: lambda, scale
+      lambda = 0.5_dp**backtracks
+      scale = max(rep%resid0, sys%residual_scale())
+      sufficient_decrease = rep%resid <= (1.0_dp - armijo * lambda) * resid_prev .or. &
+           rep%resid <= tol%atol + tol%rtol * scale .or. resid_prev <= floor_rtol * scale
+      if (.not. ieee_is_finite(rep%resid)) sufficient_decrease = .false.
+    end function sufficient_decrease
+
     !> Report a failure: to the caller when it asked, else fatally.
     subroutine give_up(why)
       character(len=*), intent(in) :: why  !< the cause

@@ -1,12 +1,21 @@
-!> Test: newton_solve gives up on a Newton iteration that cycles, and only on one that does.
+!> Test: newton_solve's safeguards. It gives up on a Newton iteration that cycles, and only on
+!> one that does; its line search brings a far start home and fails where no step reduces |f|.
 !> One unknown x, solved through the linear solver like every system (UMFPACK, 1 x 1):
-!>   kinked: f(x) = sqrt(x) for x >= 0, -2 sqrt(-x) for x < 0. Newton maps x to -x exactly
-!>     (f/f' = 2x on both branches), so from x = 1 it bounces between 1 and -1 with |f| = 1, 2:
-!>     a 2-cycle; expected: failure 'Newton is cycling between 2 states' at iteration 4 (the
-!>     first at which 2 periods + 1 iterate are known), far below MAX_ITER = 25.
+!>   kinked, LINE_SEARCH=NO: f(x) = sqrt(x) for x >= 0, -2 sqrt(-x) for x < 0. Newton maps x
+!>     to -x exactly (f/f' = 2x on both branches), so from x = 1 it bounces between 1 and -1
+!>     with |f| = 1, 2: a 2-cycle; expected: failure 'Newton is cycling between 2 states' at
+!>     iteration 4 (the first at which 2 periods + 1 iterate are known), far below MAX_ITER = 25.
 !>   smooth: f(x) = atan(x - 2) from x = 2.5 (inside Newton's basin, |x0 - 2| < 1.39):
 !>     expected: converged to x = 2 within 1e-10 (RTOL 1e-10 x the residual scale 1, and
 !>     |f| ~ |x - 2| there) in at most 8 iterations, no failure.
+!>   smooth from x = 4 (outside the basin: the full Newton steps overshoot ever farther,
+!>     x - 2 = 2, -3.54, 13.95, ...): LINE_SEARCH=NO expected to fail (whichever safeguard
+!>     stops it: the iterates end bouncing between huge +-x, |f| -> pi/2); LINE_SEARCH=YES: the first step halved once
+!>     (x = 1.23, |f| = 0.66 < |f(4)| = 1.11), then converged to x = 2 within 1e-10 in at most
+!>     8 iterations, no failure.
+!>   no_root: f(x) = x^2 + 1 from x = 0.01 (no root; |f| has its minimum 1 at x = 0): the
+!>     Newton step -f/f' = -50.005 and its halvings down to 1/16 (x = -3.115, |f| = 10.7) all
+!>     raise |f| = 1.0001; expected: failure 'line search failed' after 1 iteration.
 !> Reference: the closed-form Newton maps above; tolerances as stated.
 !> The test's system: one scalar equation f(x) = 0 of two kinds (see the program's header).
 module scalar_equations
@@ -16,7 +25,7 @@ module scalar_equations
   implicit none
   private
 
-  integer, parameter, public :: kinked = 1, smooth = 2
+  integer, parameter, public :: kinked = 1, smooth = 2, no_root = 3
 
   !> One equation f(x) = 0 of the kind above.
   type, extends(nonlinear_system), public :: scalar_equation
@@ -50,7 +59,8 @@ contains
     real(dp), intent(out)                 :: r(:)  !< (1) residual
     character(len=*), intent(out)         :: bad   !< always ''
     bad = ''
-    if (self%kind == kinked) then
+    select case (self%kind)
+    case (kinked)
        if (self%x >= 0.0_dp) then
           r(1) = sqrt(self%x)
           self%slope = 0.5_dp / sqrt(self%x)
@@ -58,10 +68,13 @@ contains
           r(1) = -2.0_dp * sqrt(-self%x)
           self%slope = 1.0_dp / sqrt(-self%x)
        end if
-    else
+    case (smooth)
        r(1) = atan(self%x - 2.0_dp)
        self%slope = 1.0_dp / (1.0_dp + (self%x - 2.0_dp)**2)
-    end if
+    case default
+       r(1) = self%x**2 + 1.0_dp
+       self%slope = 2.0_dp * self%x
+    end select
   end subroutine assemble_scalar
 
   !> Factorise the 1 x 1 tangent.
@@ -110,7 +123,7 @@ program test_newton_cycles
   use newton_solver, only: newton_solve, newton_report
   use run_timers, only: phase_times
   use api_test_kit, only: check_report, finish_checks
-  use scalar_equations, only: scalar_equation, kinked, smooth
+  use scalar_equations, only: scalar_equation, kinked, smooth, no_root
   implicit none
   type(sparse_solver) :: solver
   type(scalar_equation) :: eq
@@ -127,6 +140,7 @@ program test_newton_cycles
 
   eq%kind = kinked
   eq%x = 1.0_dp
+  tol%line_search = .false.
   call newton_solve(eq, solver, tol, 'kinked', times, rep, failure)
   write (*, '(2a)') '  failure: ', trim(failure)
   call check_report('kinked: failure text names a cycle of 2 states (0 = yes)', &
@@ -141,6 +155,31 @@ program test_newton_cycles
        0.0_dp, nfail)
   call check_report('smooth: |x - 2|', abs(eq%x - 2.0_dp), 1.0e-10_dp, nfail)
   call check_report('smooth: iterations (at most 8)', real(rep%iterations, dp), 8.0_dp, nfail)
+
+  eq%x = 4.0_dp
+  call newton_solve(eq, solver, tol, 'smooth from 4, no line search', times, rep, failure)
+  write (*, '(3a)') '  smooth from 4, LINE_SEARCH=NO: failure: ', trim(failure)
+  call check_report('smooth from 4, LINE_SEARCH=NO: fails (0 = yes)', &
+       merge(0.0_dp, 1.0_dp, len_trim(failure) > 0), 0.0_dp, nfail)
+
+  tol%line_search = .true.
+  eq%x = 4.0_dp
+  call newton_solve(eq, solver, tol, 'smooth from 4', times, rep, failure)
+  write (*, '(a,i0,a,es10.3)') '  smooth from 4, LINE_SEARCH=YES: ', rep%iterations, &
+       ' iterations, x - 2 = ', eq%x - 2.0_dp
+  call check_report('smooth from 4: failure text length (0 = converged)', &
+       real(len_trim(failure), dp), 0.0_dp, nfail)
+  call check_report('smooth from 4: |x - 2|', abs(eq%x - 2.0_dp), 1.0e-10_dp, nfail)
+  call check_report('smooth from 4: iterations (at most 8)', real(rep%iterations, dp), 8.0_dp, &
+       nfail)
+
+  eq%kind = no_root
+  eq%x = 0.01_dp
+  call newton_solve(eq, solver, tol, 'no root', times, rep, failure)
+  write (*, '(2a)') '  no root: failure: ', trim(failure)
+  call check_report('no root: failure text names the line search (0 = yes)', &
+       merge(0.0_dp, 1.0_dp, index(failure, 'line search failed') > 0), 0.0_dp, nfail)
+  call check_report('no root: |iterations - 1|', abs(rep%iterations - 1.0_dp), 0.0_dp, nfail)
 
   call solver_close(solver)
   call finish_checks('test_newton_cycles', nfail)
