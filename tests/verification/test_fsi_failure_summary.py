@@ -4,8 +4,8 @@
 summaries.
 
 Deck: inputs/ctc_capillary.dat with *NEWTON, MAX_ITER=6 and DT_MIN = DT/4
-(pakfsi_run.failing_scene_deck: the default scene needs 7-8 Newton iterations per step from
-about step 20 on, so a step fails at every allowed size and the run stops; which step that is
+(pakfsi_run.failing_scene_deck: the default scene needs 5-7 Newton iterations per step from
+about step 25 on, so a step fails at every allowed size and the run stops; which step that is
 depends on the build's round-off and is read from the run's own *ERROR line, not assumed).
 Reference: the rule of docs/deck.md (*TRANSIENT): a failed FSI step is retried with half the
 step down to DT_MIN, then the run stops with exit code 3; docs/outputs.md: its summary.json has
