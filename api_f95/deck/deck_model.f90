@@ -638,14 +638,14 @@ contains
   end subroutine read_newton
 
   !> *NEWTON PREDICTOR=YES|NO (YES): the first iterate of an FSI step extrapolated from the last
-  !> two steps (fsi_predictor), or the state at the step's start; LINE_SEARCH=YES|NO (YES): a
+  !> two steps (fsi_predictor), or the state at the step's start; LINE_SEARCH=YES|NO (NO): a
   !> Newton step that does not reduce ||R|| is halved (newton_solver).
   subroutine read_newton_safeguards(d, ic, m)
     type(deck), intent(in)     :: d   !< the deck
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
     call get_yes_no(d, ic, 'PREDICTOR', m%newton%predictor, .true.)
-    call get_yes_no(d, ic, 'LINE_SEARCH', m%newton%line_search, .true.)
+    call get_yes_no(d, ic, 'LINE_SEARCH', m%newton%line_search, .false.)
   end subroutine read_newton_safeguards
 
   !> *STABILIZATION: tau factor, element size, viscous term in the residual.

@@ -166,7 +166,7 @@ module model_types
      integer :: max_iter = 25
      logical :: reuse = .true.
      logical :: predictor = .true.    !< FSI: first iterate extrapolated from the last steps
-     logical :: line_search = .true.  !< backtrack a Newton step that does not reduce ||R||
+     logical :: line_search = .false. !< backtrack a Newton step that does not reduce ||R||
   end type newton_spec
 
   type, public :: solver_spec

@@ -3,7 +3,7 @@
 !> solid, or both coupled) is an extension of `nonlinear_system` that assembles itself.
 !> Backtracking: when the assembly fails after an increment (an element inverted by a too long
 !> Newton step), the increment is halved, at most max_backtracks times, before the step fails.
-!> Line search (*NEWTON, LINE_SEARCH=YES, the default): a Newton step with a fresh tangent that
+!> Line search (*NEWTON, LINE_SEARCH=YES; default NO): a Newton step with a fresh tangent that
 !> does not reduce the residual norm enough, ||R(U + l dU)|| > (1 - armijo l) ||R(U)||, is
 !> halved (l = 1/2, 1/4, ...) at most max_backtracks times; if none of them reduces it, the solve
 !> fails (the caller halves the time step). It is skipped where the residual test is already

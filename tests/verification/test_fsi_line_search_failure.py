@@ -3,7 +3,8 @@
 """A step whose Newton line search fails is retried at half the step, and where no smaller step
 is allowed the run stops with exit code 3 and keeps its checkpoint.
 
-Deck: inputs/chip_soft_stiff.dat with DT_MIN = 1.2e-4 s, at most 30 steps. In this scene a cell
+Deck: inputs/chip_soft_stiff.dat with DT_MIN = 1.2e-4 s and *NEWTON, LINE_SEARCH=YES, at most
+30 steps. In this scene a cell
 squeezes a thin film against a post from about t = 16 ms on, and there the full Newton step stops
 reducing the residual: on the release build the line search fails at dt = 3.56e-4 s and again at
 1.78e-4 s in step 23 (the DT_MIN = 6e-5 variant continues at 8.9e-5 s). Which step it is depends
@@ -33,7 +34,8 @@ ERROR_RE = re.compile(r"^\*ERROR in run_fsi_model: step (\d+) \(t = +\S+ s\): (.
 def main():
     checks = pr.Checks()
     deck = pr.derive_deck(DECK, "line_search.dat",
-                          replace=[(TAIL, TAIL.rstrip("\n") + ", DT_MIN=1.2e-4\n")])
+                          replace=[(TAIL, TAIL.rstrip("\n") + ", DT_MIN=1.2e-4\n")],
+                          append=["*NEWTON, LINE_SEARCH=YES"])
     proc, wall = pr.run_pakfsi([deck, "--out", "failed", "--quiet", "--steps", "30"],
                                expect_rc=None)
     checks.check("exit code 3 (numerical failure)", proc.returncode == pr.EXIT_NUMERICAL,
