@@ -64,7 +64,7 @@ contains
     integer, intent(in)        :: ic  !< card index
     type(model), intent(inout) :: m   !< the model
     call check_params_no_data(d, ic, [character(len=kw) :: 'RTOL', 'ATOL', 'UTOL', 'MAX_ITER', &
-         'REUSE'])
+         'REUSE', 'PREDICTOR', 'LINE_SEARCH'])
     call get_real(d, ic, 'RTOL', m%newton%rtol, default_rtol)
     call get_real(d, ic, 'ATOL', m%newton%atol, default_atol)
     call get_real(d, ic, 'UTOL', m%newton%utol, default_utol)
@@ -73,7 +73,19 @@ contains
     call get_integer(d, ic, 'MAX_ITER', m%newton%max_iter, default_max_iter)
     call card_check(d, ic, m%newton%max_iter >= 1, 'MAX_ITER must be >= 1')
     call get_yes_no(d, ic, 'REUSE', m%newton%reuse, .true.)
+    call read_newton_safeguards(d, ic, m)
   end subroutine read_newton
+
+  !> *NEWTON PREDICTOR=YES|NO (YES): the first iterate of an FSI step extrapolated from the last
+  !> two steps (fsi_predictor), or the state at the step's start; LINE_SEARCH=YES|NO (NO): a
+  !> Newton step that does not reduce ||R|| is halved (newton_solver).
+  subroutine read_newton_safeguards(d, ic, m)
+    type(deck), intent(in)     :: d   !< the deck
+    integer, intent(in)        :: ic  !< card index
+    type(model), intent(inout) :: m   !< the model
+    call get_yes_no(d, ic, 'PREDICTOR', m%newton%predictor, .true.)
+    call get_yes_no(d, ic, 'LINE_SEARCH', m%newton%line_search, .false.)
+  end subroutine read_newton_safeguards
 
   !> *SOLVER: the sparse direct solver (MUMPS or UMFPACK).
   subroutine read_solver(d, ic, m)
