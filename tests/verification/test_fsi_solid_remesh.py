@@ -12,7 +12,7 @@ References:
    keeps it (the redistributed contour is offset to the old polygon's volume and the reference
    stretches have det 1), so |volume_ratio - 1| <= 1e-6 at every step of (b);
  - the fixed-mesh run (a), where that mesh is still good (this scene needs no rezoning): the
-   passage time within 1 % (measured 0.009 %) and the deformation index (L - W)/(L + W) within
+   passage time within 1 % (measured 0.0006 %) and the deformation index (L - W)/(L + W) within
    0.01 absolute of (a) (measured 0.0086) at (a)'s step times ((b) interpolated: its steps are
    smaller, MAX_MOVE follows its finer contour);
  - restart: (b) stopped with --steps after its first remesh and continued with --restart ends
