@@ -15,6 +15,10 @@ import sys
 import h5py
 import numpy as np
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from exit_case import check_exit_case  # noqa: E402
+
 ROOT = os.environ.get("PAKFSI_ROOT", os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__)))))
 NUMDIFF = os.path.join(ROOT, "scripts", "numdiff.py")
@@ -52,14 +56,7 @@ def numdiff(*args):
 def case(what, args, expected_code, must_contain=()):
     """Run one case and check its exit code and the text it must print."""
     code, out = numdiff(*args)
-    missing = [s for s in must_contain if s not in out]
-    ok = code == expected_code and not missing
-    print(f"{'ok  ' if ok else 'FAIL'} {what}: expected exit {expected_code}"
-          + (f" and {list(must_contain)}" if must_contain else "")
-          + f", measured exit {code}" + (f", missing {missing}" if missing else ""))
-    print("     | " + out.strip().replace("\n", "\n     | "))
-    if not ok:
-        failures.append(what)
+    check_exit_case(what, code, out, expected_code, must_contain, failures)
 
 
 def main():
