@@ -9,7 +9,7 @@ module pakf77_test_kit
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
        dense_solve, quad9_outflow, scatter_element, newton_update, &
-       quad9_grid_nodes, quad9_grid_element
+       quad9_grid_nodes, quad9_grid_element, varied_mesh_velocity
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -146,6 +146,23 @@ contains
       end do
     end do
   end subroutine identity_stretch
+
+  !> Nodal mesh velocity of an element's nodes for the fluid tangent tests: 0 (iw = 0), or of the
+  !> size of v and different at every node a (iw = 1):
+  !> w = (0.6 - 0.2 y + 0.07 a, -0.3 + 0.25 x - c a^2), c = a2_coef.
+  subroutine varied_mesh_velocity(iw, a2_coef, xe, we)
+    integer, intent(in) :: iw                        !< 0 fixed mesh, 1 moving mesh
+    real(dp), intent(in) :: a2_coef                  !< c, coefficient of a^2 in w_y [m/s]
+    real(dp), intent(in) :: xe(:,:)                  !< node coordinates (2, nodes) [m]
+    real(dp), intent(out) :: we(2,size(xe,2))        !< nodal mesh velocity [m/s]
+    integer :: a
+    we = 0.0_dp
+    if (iw == 0) return
+    do a = 1, size(xe,2)
+      we(1,a) = 0.6_dp - 0.2_dp*xe(2,a) + 0.07_dp*a
+      we(2,a) = -0.3_dp + 0.25_dp*xe(1,a) - a2_coef*a**2
+    end do
+  end subroutine varied_mesh_velocity
 
   !> The two states of a central difference in nodal dof k of x (dof order: the size(x,1)
   !> components of node 1, then of node 2, ...): xp, xm = x with that dof moved by +dlt, -dlt,
@@ -429,11 +446,11 @@ contains
              (j+1)*m+i+1, (j+1)*m+i+2]
   end function quad9_grid_element
 
-  !> End a test: print 'FAIL: n checks' and exit 1 if nfail > 0, else print 'PASS'.
+  !> End a test: print 'FAIL: n checks failed' and exit 1 if nfail > 0, else print 'PASS'.
   subroutine finish_checks(nfail)
     integer, intent(in) :: nfail  !< failed checks
     if (nfail /= 0) then
-      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks'
+      write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
       call exit(1)
     end if
     write(*,'(a)') 'PASS'

@@ -38,9 +38,5 @@ program test_flu2tr
   ref(3:4) = elen*(tr(:,1) + 2.0_dp*tr(:,2))/6.0_dp
   err = maxval(abs(fe - ref))/maxval(abs(ref))
   call check_le('planar linear traction: nodal forces vs L(2t1+t2)/6, L(t1+2t2)/6', err, tol_rel, nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 end program test_flu2tr

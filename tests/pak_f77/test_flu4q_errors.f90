@@ -67,11 +67,7 @@ program test_flu4q_errors
   call check_le('FLU4GP 2x2 axisymmetric: |sum WG - A y_c|/(A y_c)', err, tol_rel, nfail)
   call flu4gp(xe, ue, 0, 4, xg, wg, ug, ierr)
   call check_le('FLU4GP with NGP = 4 returns IERR = 2', real(abs(ierr - 2), dp), 0.0_dp, nfail)
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

@@ -36,11 +36,7 @@ program test_flu4q_poiseuille
     if (.not. (order >= min_order)) nfail = nfail + 1
     if (.not. (order_p >= min_order_p)) nfail = nfail + 1
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 

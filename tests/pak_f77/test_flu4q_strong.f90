@@ -48,9 +48,5 @@ program test_flu4q_strong
     call check_le(trim(label)//': max |D - D_exact|/mu [1/(m s)]', err, tol_rel, nfail)
   end do
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 end program test_flu4q_strong

@@ -50,9 +50,5 @@ program test_flu4q_symmetry
   easym = maxval(abs(ske(ivel,ivel) - transpose(ske(ivel,ivel))))/maxval(abs(ske))
   write(*,'(a,es10.3,a)') 'control: Navier-Stokes |A - A^T|/max|K| = ', easym, ' (must exceed 1e-3)'
   if (.not. (easym > 1.0e-3_dp)) nfail = nfail + 1
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 end program test_flu4q_symmetry

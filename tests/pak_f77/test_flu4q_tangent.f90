@@ -26,7 +26,7 @@ program test_flu4q_tangent
   write(*,'(a,es8.1,a,es8.1)') 'relative FD step ', rel_step, ', tolerance max|K-Kfd| <= ', tol_rel
   write(*,'(a)') '   (x max|K|), worst entry per group of 64 combinations:'
   do iw = 0, 1
-  call mesh_velocity(iw, xe, we)
+  call varied_mesh_velocity(iw, 0.04_dp, xe, we)
   do iconv = 0, 1
   do iaxi = 0, 1
   do ivisc = 0, 1
@@ -97,20 +97,6 @@ contains
       bf(2,a) = -0.3_dp + 0.2_dp*xe(1,a)
     end do
   end subroutine element_state
-
-  !> Nodal mesh velocity: 0 (iw = 0), or of the size of v and different at every node (iw = 1).
-  subroutine mesh_velocity(iw, xe, we)
-    integer, intent(in) :: iw            !< 0 fixed mesh, 1 moving mesh
-    real(dp), intent(in) :: xe(2,4)      !< node coordinates [m]
-    real(dp), intent(out) :: we(2,4)     !< nodal mesh velocity [m/s]
-    integer :: a
-    we = 0.0_dp
-    if (iw == 0) return
-    do a = 1, 4
-      we(1,a) = 0.6_dp - 0.2_dp*xe(2,a) + 0.07_dp*a
-      we(2,a) = -0.3_dp + 0.25_dp*xe(1,a) - 0.04_dp*a**2
-    end do
-  end subroutine mesh_velocity
 
   !> Maximum entry-wise difference between SKE and the central-difference Jacobian of RE.
   subroutine tangent_error(xe, ue, vold, we, bf, prm, iopt, err, kmax)

@@ -11,7 +11,7 @@
 !> symmetric and a zero pressure-pressure block (pass: asymmetry <= 1e-14 max|K|).
 program test_flu9q_tangent
   use pakf77_test_kit, only: dp, check_le, curved_quad9, quad9_element, stop_on_ierr, finish_checks, &
-                             central_pair
+                             central_pair, varied_mesh_velocity
   use pak_kernels, only: flu9q
   implicit none
   real(dp), parameter :: rel_step = 1.0e-6_dp     ! FD step relative to the entry size
@@ -35,7 +35,7 @@ program test_flu9q_tangent
     call quad9_element(igeo, xe)
     call element_state(xe, ve, pe, vold, bf)
     do iw = 0, 1
-      call mesh_velocity(iw, xe, we)
+      call varied_mesh_velocity(iw, 0.02_dp, xe, we)
       do iconv = 0, 1
       do iaxi = 0, 1
       do ivisc = 0, 1
@@ -105,20 +105,6 @@ contains
     end do
     pe = [0.7_dp, -0.8_dp, 0.45_dp]
   end subroutine element_state
-
-  !> Nodal mesh velocity: 0 (iw = 0), or of the size of v and different at every node (iw = 1).
-  subroutine mesh_velocity(iw, xe, we)
-    integer, intent(in) :: iw            !< 0 fixed mesh, 1 moving mesh
-    real(dp), intent(in) :: xe(2,9)      !< node coordinates [m]
-    real(dp), intent(out) :: we(2,9)     !< nodal mesh velocity [m/s]
-    integer :: a
-    we = 0.0_dp
-    if (iw == 0) return
-    do a = 1, 9
-      we(1,a) = 0.6_dp - 0.2_dp*xe(2,a) + 0.07_dp*a
-      we(2,a) = -0.3_dp + 0.25_dp*xe(1,a) - 0.02_dp*a**2
-    end do
-  end subroutine mesh_velocity
 
   !> Maximum entry-wise difference between SKE and the central-difference Jacobian of RE.
   subroutine tangent_error(xe, ve, pe, vold, we, bf, prm, iopt, err, kmax)

@@ -121,11 +121,7 @@ program test_pakf77_shape
     write(*,'(a,i1,a,i1,a,f8.5,a)', advance='no') 'Gauss ', ng, 'x', ng, ' (area', area, ' m^2): '
     call check_le('sum w det J - area (rel.)', abs(wsum - area)/area, tol_round, nfail)
   end do
-  if (nfail /= 0) then
-    write(*,'(a,i3,a)') 'FAIL: ', nfail, ' checks failed'
-    call exit(1)
-  end if
-  write(*,'(a)') 'PASS'
+  call finish_checks(nfail)
 
 contains
 
