@@ -20,6 +20,7 @@ program test_mms
   use run_timers, only: phase_times
   use pak_kernels, only: flu4gp
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize
+  use api_test_kit, only: finish_checks
   implicit none
   real(dp), parameter :: pi = 3.141592653589793238462643383279_dp
   real(dp), parameter :: sizes(3) = [0.1_dp, 0.05_dp, 0.025_dp]
@@ -34,11 +35,7 @@ program test_mms
   call convergence_study('Stokes', eq_stokes, 1.0_dp, nfail)
   call convergence_study('Navier-Stokes', eq_navier_stokes, 0.1_dp, nfail)
   call pk_parallel_finalize()
-  if (nfail > 0) then
-     write (*, '(a,i0,a)') 'FAIL: ', nfail, ' check(s) failed'
-     error stop 1
-  end if
-  write (*, '(a)') 'PASS: manufactured solutions converge at the expected rates'
+  call finish_checks('test_mms', nfail)
 
 contains
 

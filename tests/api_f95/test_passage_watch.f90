@@ -15,6 +15,7 @@ program test_passage_watch
   use model_types, only: passage_spec, arrest_by_nodes, arrest_by_centroid
   use solid_problem, only: solid_body
   use passage_watch, only: watch_state, watch_step, watch_pack, watch_unpack, watch_nvalues
+  use api_test_kit, only: finish_checks
   implicit none
   real(dp), parameter :: speed = 1.0e-4_dp, dt = 1.0e-4_dp, t_fast = 0.01_dp
   real(dp), parameter :: t_end = 0.05_dp, window = 0.01_dp
@@ -53,11 +54,7 @@ program test_passage_watch
 
   call restart_check(spec)
 
-  if (nfail > 0) then
-     write (*, '(i0,a)') nfail, ' check(s) failed'
-     error stop 1
-  end if
-  write (*, '(a)') 'test_passage_watch: all checks passed'
+  call finish_checks('test_passage_watch', nfail)
 
 contains
 

@@ -151,30 +151,22 @@ contains
     type(solid_mesh), intent(in) :: old, new
     real(dp), intent(in)         :: x(:,:)
     integer, intent(inout)       :: nfail
-    real(dp) :: e, vol_mesh, vol_poly, vol0, vol, ue(2, 4)
+    real(dp) :: e, vol_mesh, vol_poly
     character(len=*), parameter :: work_files(4) = [character(len=17) :: 'solid_remesh.pslg', &
          'solid_remesh.tri', 'solid_remesh.quad', 'solid_remesh.log']
-    integer :: k, ierr, icont, iaxis
+    integer :: k, icont, iaxis
     logical :: exists, any_file
     print '(a,i0,a,i0,a,f6.3)', '      new mesh: ', new%nnode, ' nodes, ', new%nelem, &
          ' quads, worst corner sine ', worst_corner(new%conn, new%x0)
     call check('1. same number of contour nodes', &
          real(abs(size(new%contour) - size(old%contour)), dp), 0.0_dp, nfail)
-    e = 0.0_dp
-    do k = 1, size(old%contour)
-       e = max(e, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
-    end do
+    e = contour_shift(old, x, new)
     call check('1. contour nodes = old current contour points, same order (rel.)', &
          e / maxval(abs(x)), 1.0e-15_dp, nfail)
     call check('1. x_built = x0', maxval(abs(new%x_built - new%x0)), 0.0_dp, nfail)
     call check('1. every corner positive (1 - [worst sine > 0])', &
          merge(0.0_dp, 1.0_dp, worst_corner(new%conn, new%x0) > 0.0_dp), 0.0_dp, nfail)
-    vol_mesh = 0.0_dp
-    ue = 0.0_dp
-    do k = 1, new%nelem
-       call sol4vl(new%x0(:, new%conn(:, k)), ue, 1, vol0, vol, ierr)
-       vol_mesh = vol_mesh + vol0
-    end do
+    vol_mesh = reference_volume(new, 1)
     vol_poly = polygon_r_volume(x(:, old%contour))
     print '(a,es22.15,a,es22.15,a)', '      r-weighted volume: quads ', vol_mesh, &
          ', contour polygon ', vol_poly, ' m^3/rad'
@@ -195,6 +187,33 @@ contains
     end do
     call check('1. work files removed', merge(1.0_dp, 0.0_dp, any_file), 0.0_dp, nfail)
   end subroutine check_remeshed
+
+  !> Largest coordinate difference between the new mesh's contour nodes and the old mesh's
+  !> current contour points x(:, old%contour), taken in the same order [m].
+  real(dp) function contour_shift(old, x, new) result(e)
+    type(solid_mesh), intent(in) :: old, new  !< the mesh before and after the remesh
+    real(dp), intent(in)         :: x(:,:)    !< current coordinates of the old mesh [m]
+    integer :: k
+    e = 0.0_dp
+    do k = 1, size(old%contour)
+       e = max(e, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
+    end do
+  end function contour_shift
+
+  !> Sum of SOL4VL's reference volumes over the elements of a mesh: the area [m^2] (iaxi = 0) or
+  !> the r-weighted volume [m^3/rad] (iaxi = 1) of the quads at x0.
+  real(dp) function reference_volume(mesh, iaxi) result(v)
+    type(solid_mesh), intent(in) :: mesh  !< the mesh
+    integer, intent(in)          :: iaxi  !< 0 plane, 1 axisymmetric
+    real(dp) :: vol0, vol, ue(2, 4)
+    integer :: k, ierr
+    v = 0.0_dp
+    ue = 0.0_dp
+    do k = 1, mesh%nelem
+       call sol4vl(mesh%x0(:, mesh%conn(:, k)), ue, iaxi, vol0, vol, ierr)
+       v = v + vol0
+    end do
+  end function reference_volume
 
   !> int y dA over the polygon xc (from axis to axis, closed by the axis) [m^3/rad].
   pure real(dp) function polygon_r_volume(xc) result(v)
@@ -567,11 +586,11 @@ contains
     type(solid_mesh) :: old, new
     real(dp), allocatable :: x(:,:), u(:,:), v(:,:), p(:), vre(:,:,:,:), v_new(:,:), p_new(:), &
          vre_new(:,:,:,:), xc(:,:)
-    real(dp) :: vex(3, 3), e_c, e_v, e_det, area, area_poly, vol0, vol, ue(2, 4)
+    real(dp) :: vex(3, 3), e_c, e_v, e_det, area, area_poly
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    integer :: i, k, e, ierr, n
+    integer :: i, k, e, n
     spec%name = 'disk'
     spec%shape = shape_disk
     spec%center = [cx, 0.0_dp]
@@ -589,20 +608,12 @@ contains
     end if
     print '(a,i0,a,i0,a,f6.3)', '      full disk: ', old%nelem, ' -> ', new%nelem, &
          ' quads, worst corner sine ', worst_corner(new%conn, new%x0)
-    e_c = 0.0_dp
-    do k = 1, size(old%contour)
-       e_c = max(e_c, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
-    end do
+    e_c = contour_shift(old, x, new)
     call check('6. full disk: contour kept, same order', e_c + &
          abs(size(new%contour) - size(old%contour)), 0.0_dp, nfail)
     call check('6. full disk: every corner positive', &
          merge(0.0_dp, 1.0_dp, worst_corner(new%conn, new%x0) > 0.0_dp), 0.0_dp, nfail)
-    area = 0.0_dp
-    ue = 0.0_dp
-    do e = 1, new%nelem
-       call sol4vl(new%x0(:, new%conn(:, e)), ue, 0, vol0, vol, ierr)
-       area = area + vol0
-    end do
+    area = reference_volume(new, 0)
     xc = x(:, old%contour)
     n = size(xc, 2)
     area_poly = 0.5_dp * sum([(xc(1, k) * xc(2, modulo(k, n) + 1) - &

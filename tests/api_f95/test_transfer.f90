@@ -15,6 +15,7 @@ program test_transfer
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize
+  use api_test_kit, only: finish_checks
   implicit none
   real(dp), parameter :: pi = 3.141592653589793238462643383279_dp
   real(dp), parameter :: old_sizes(3) = [0.08_dp, 0.04_dp, 0.02_dp]
@@ -69,11 +70,7 @@ program test_transfer
   if (order < 1.8_dp) nfail = nfail + 1
   call moved_hole_check(m, nfail)
   call pk_parallel_finalize()
-  if (nfail > 0) then
-     write (*, '(a,i0,a)') 'FAIL: ', nfail, ' check(s)'
-     error stop 1
-  end if
-  write (*, '(a)') 'PASS: field transfer'
+  call finish_checks('test_transfer', nfail)
 
 contains
 
