@@ -9,17 +9,16 @@ DECKS="${PAKFSI_ROOT:?}/tests/deck/decks"
 "$DUMP" "$DECKS/dfg_2d1.dat" > si.txt || { echo "FAIL: dfg_2d1.dat exit $?"; exit 1; }
 "$DUMP" "$DECKS/dfg_2d1_um.dat" > um.txt || { echo "FAIL: dfg_2d1_um.dat exit $?"; exit 1; }
 exec /usr/bin/python3 - si.txt um.txt <<'PYEOF'
-import re, sys
+import re
+import os, sys
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.environ["PAKFSI_ROOT"], "tests", "deck"))
+from dump_checks import DumpChecks
 RTOL = 1e-12
 si = open(sys.argv[1]).read().splitlines()
 um = open(sys.argv[2]).read().splitlines()
-failures = 0
-
-def check(what, measured, reference):
-    global failures
-    ok = measured == reference
-    print(f"check {what}: reference {reference!r}, measured {measured!r}: {'ok' if ok else 'FAIL'}")
-    failures += not ok
+checks = DumpChecks(RTOL)
+check, check_number = checks.check, checks.check_number
 
 def number(line_start, field=None, index=0, lines=si):
     """The index-th number after 'field=' (or after the key) on the line starting with line_start."""
@@ -28,13 +27,6 @@ def number(line_start, field=None, index=0, lines=si):
             text = line.split(field + "=", 1)[1] if field else line[len(line_start):]
             return float(text.split()[index])
     raise SystemExit(f"FAIL: no line '{line_start}' in the dump")
-
-def check_number(what, measured, reference, rtol=RTOL):
-    global failures
-    ok = abs(measured - reference) <= rtol * abs(reference) + 1e-300
-    print(f"check {what}: reference {reference:.10g}, measured {measured:.10g}, rtol {rtol}: "
-          f"{'ok' if ok else 'FAIL'}")
-    failures += not ok
 
 check("title", si[0], "title DFG 2D-1 cylinder in a channel")
 check("parts", [l.split()[2] + " " + l.split()[3] for l in si if re.match(r"part \d+ \w+ bc=", l)],
@@ -65,7 +57,7 @@ for a, b in pairs:
     na, nb = numbers(a), numbers(b)
     if len(na) != len(nb) or re.sub(r"-?\d\.\d+E[+-]\d+", "#", a) != re.sub(r"-?\d\.\d+E[+-]\d+", "#", b):
         print(f"FAIL: lines differ beyond numbers:\n  {a}\n  {b}")
-        failures += 1
+        checks.count(False)
         continue
     for x, y in zip(na, nb):
         scale = max(abs(x), abs(y))
@@ -73,7 +65,6 @@ for a, b in pairs:
             worst = max(worst, abs(x - y) / scale)
 print(f"check UM deck == SI deck over {len(pairs)} lines: worst relative difference {worst:.3g}, "
       f"tolerance {RTOL}: {'ok' if worst <= RTOL else 'FAIL'}")
-failures += worst > RTOL
-print("PASS" if failures == 0 else f"FAIL: {failures} checks failed")
-sys.exit(1 if failures else 0)
+checks.count(worst <= RTOL)
+checks.finish()
 PYEOF

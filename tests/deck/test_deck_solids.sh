@@ -17,11 +17,15 @@ for deck in solid_beam_um solid_cell_axi solid_fsi solid_mooney_ellipse; do
     "$DUMP" "$DECKS/$deck.dat" > "$deck.txt" || { echo "FAIL: $deck.dat exit $?"; exit 1; }
 done
 exec /usr/bin/python3 - <<'PYEOF'
-import sys
+import os, sys
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.environ["PAKFSI_ROOT"], "tests", "deck"))
+from dump_checks import DumpChecks
 RTOL = 1e-12
 CMH2O = 98.0665      # Pa per cmH2O (conventional)
 UM = 1e-6            # m per micrometre
-failures = 0
+checks = DumpChecks(RTOL)
+check, check_number = checks.check, checks.check_number
 dumps = {name: open(name + ".txt").read().splitlines()
          for name in ("solid_beam_um", "solid_cell_axi", "solid_fsi", "solid_mooney_ellipse")}
 
@@ -38,19 +42,6 @@ def number(deck, start, field, index=0):
 
 def word(deck, start, field):
     return line(deck, start).split(field + "=", 1)[1].split()[0]
-
-def check(what, measured, reference):
-    global failures
-    ok = measured == reference
-    print(f"check {what}: reference {reference!r}, measured {measured!r}: {'ok' if ok else 'FAIL'}")
-    failures += not ok
-
-def check_number(what, measured, reference, rtol=RTOL):
-    global failures
-    ok = abs(measured - reference) <= rtol * abs(reference) + 1e-300
-    print(f"check {what}: reference {reference:.10g}, measured {measured:.10g}, rtol {rtol}: "
-          f"{'ok' if ok else 'FAIL'}")
-    failures += not ok
 
 b = "solid_beam_um"
 check("beam: solids / tracks", (line(b, "solids "), line(b, "tracks ")), ("solids 1", "tracks 1"))
@@ -114,6 +105,5 @@ check_number("ellipse: R [m] = 8 um", number(e, "solid 1 shape=disk", "radius"),
 check_number("ellipse: RY [m] = 5 um", number(e, "solid 1 radius_y", "radius_y"), 5 * UM)
 check_number("ellipse: track inside the ellipse, y [m] = 4.9 um",
              float(line(e, "track 1 top").split()[5]), 4.9 * UM)
-print("PASS" if failures == 0 else f"FAIL: {failures} checks failed")
-sys.exit(1 if failures else 0)
+checks.finish()
 PYEOF
