@@ -136,6 +136,16 @@ class Checker:
         print("%d checks, %d failed" % (self.count, self.failed))
         sys.exit(1 if self.failed else 0)
 
+    def run_tool(self, args, what):
+        """Run a mesh tool (args: program and arguments), print its stdout and check its exit
+        code `what` against 0; a failed run ends the test (finish). Returns the stdout."""
+        code, out, _ = run(args)
+        print(out.strip())
+        self.check(code == 0, what, 0, "exact", code)
+        if code != 0:
+            self.finish()
+        return out
+
 
 def point_in_domain(points, xy, edges):
     """Ray-parity test of points (P,2) against the closed boundary given by edges (E,3):

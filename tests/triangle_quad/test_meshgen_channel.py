@@ -32,11 +32,7 @@ def channel(scale, name):
              (CY + RADIUS * math.sin(2 * math.pi * k / N_CONTOUR)) * scale) for k in range(N_CONTOUR)]
     mt.add_loop(nodes, segs, disk, 2)
     mt.write_pslg(name + ".pslg", nodes, segs, [(CX * scale, CY * scale)], 0.5 * scale, MIN_ANGLE)
-    code, out, err = mt.run([mt.MESHGEN, name + ".pslg", name + ".tri"])
-    print(out.strip())
-    c.check(code == 0, "meshgen exit code (scale %g)" % scale, 0, "exact", code)
-    if code != 0:
-        c.finish()
+    out = c.run_tool([mt.MESHGEN, name + ".pslg", name + ".tri"], "meshgen exit code (scale %g)" % scale)
     _, xy, mk, tri, edges = mt.read_trimesh(name + ".tri")
     inp = mt.read_pslg_nodes(name + ".pslg")[first:]
     kept = np.isin(xy.view([("x", float), ("y", float)]).ravel(), inp.view([("x", float), ("y", float)]).ravel()).sum()

@@ -32,11 +32,7 @@ disk = [(CX + RADIUS * math.cos(2 * math.pi * k / n_disk), CY + RADIUS * math.si
         for k in range(n_disk)]
 mt.add_loop(nodes, segs, disk, 2)
 mt.write_pslg("sf.pslg", nodes, segs, [(CX, CY)], H_GLOBAL, 25.0, [(2, H_K, R_K, G_K)])
-code, out, err = mt.run([mt.MESHGEN, "sf.pslg", "sf.tri"])
-print(out.strip())
-c.check(code == 0, "meshgen exit code", 0, "exact", code)
-if code != 0:
-    c.finish()
+c.run_tool([mt.MESHGEN, "sf.pslg", "sf.tri"], "meshgen exit code")
 _, xy, mk, tri, edges = mt.read_trimesh("sf.tri")
 cen = xy[tri].mean(1)
 # Distance from each centroid to the union of the marker-2 segments (brute force).
@@ -64,11 +60,7 @@ c.check(0.5 * H_GLOBAL <= mean_far <= H_GLOBAL, "mean edge length far from the r
 # --split-boundary on a coarse square.
 mt.write_pslg("split.pslg", [(0, 0), (1, 0), (1, 1), (0, 1)], [(1, 2, 1), (2, 3, 2), (3, 4, 3), (4, 1, 4)], [],
               0.3, 20.0)
-code, out, err = mt.run([mt.MESHGEN, "split.pslg", "split.tri", "--split-boundary"])
-print(out.strip())
-c.check(code == 0, "meshgen --split-boundary exit code", 0, "exact", code)
-if code != 0:
-    c.finish()
+c.run_tool([mt.MESHGEN, "split.pslg", "split.tri", "--split-boundary"], "meshgen --split-boundary exit code")
 _, xy, mk, tri, edges = mt.read_trimesh("split.tri")
 c.check(len(edges) == 16, "boundary pieces", "4 sides x ceil(1/0.3) = 16", "exact", len(edges))
 elen = np.linalg.norm(xy[edges[:, 1]] - xy[edges[:, 0]], axis=1)

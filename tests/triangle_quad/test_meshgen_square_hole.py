@@ -27,11 +27,7 @@ nodes, segs = [], []
 mt.add_loop(nodes, segs, mt.rectangle(0.0, 0.0, 1.0, 1.0, OUTER_SPACING), 1)
 mt.add_loop(nodes, segs, mt.rectangle(0.4, 0.4, 0.6, 0.6, HOLE_SPACING)[::-1], 2)
 mt.write_pslg("sq.pslg", nodes, segs, [(0.5, 0.5)], H, MIN_ANGLE)
-code, out, err = mt.run([mt.MESHGEN, "sq.pslg", "sq.tri"])
-print(out.strip())
-c.check(code == 0, "meshgen exit code", 0, "exact", code)
-if code != 0:
-    c.finish()
+c.run_tool([mt.MESHGEN, "sq.pslg", "sq.tri"], "meshgen exit code")
 header, xy, mk, tri, edges = mt.read_trimesh("sq.tri")
 c.check(header == "pakfsi-trimesh 1", "trimesh header", "pakfsi-trimesh 1", "exact", header)
 n_in = len(nodes)
@@ -70,11 +66,7 @@ c.check(not (small & ~blocked).any(), "min angle >= %g deg where refinement is a
 c.check(not ((lmax > H * (1 + 1e-12)) & ~blocked).any(), "longest edge <= h_global where refinement is allowed",
         H, "rel 1e-12", "max %.6f over unblocked triangles" % lmax[~blocked].max())
 
-code, out, err = mt.run([mt.TRI2QUAD, "sq.tri", "sq.quad"])
-print(out.strip())
-c.check(code == 0, "tri2quad exit code", 0, "exact", code)
-if code != 0:
-    c.finish()
+c.run_tool([mt.TRI2QUAD, "sq.tri", "sq.quad"], "tri2quad exit code")
 qh, qxy, qmk, quad, qedges = mt.read_quadmesh("sq.quad")
 T, V, E = len(tri), len(xy), len(bnd)
 c.check(qh == "pakfsi-quadmesh 1", "quadmesh header", "pakfsi-quadmesh 1", "exact", qh)
