@@ -43,6 +43,10 @@ import sys
 import threading
 import time
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import ScriptChecks  # noqa: E402
+
 ROOT = os.environ["PAKFSI_ROOT"]
 TMP = os.environ["PAKFSI_TMP"]
 SCRIPT = os.path.join(ROOT, "scripts", "critical_pressure")
@@ -54,14 +58,8 @@ CRITICAL = 3.7          # the fake solver's threshold
 DEFAULT_RTOL = 0.05
 EXIT_SEARCH_FAILED = 3
 
-failures = []
-
-
-def check(condition, label, detail=""):
-    """Print one check and count it."""
-    print(f"  {'ok  ' if condition else 'FAIL'} {label}" + (f": {detail}" if detail else ""))
-    if not condition:
-        failures.append(label)
+CHECKS = ScriptChecks()
+check = CHECKS.check
 
 
 def fake_deck():
@@ -284,9 +282,7 @@ def main():
     test_python_api()
     test_resume()
     test_parallel()
-    print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
-    print("FAIL" if failures else "PASS")
-    return 1 if failures else 0
+    return CHECKS.verdict()
 
 
 if __name__ == "__main__":

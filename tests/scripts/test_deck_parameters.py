@@ -28,6 +28,10 @@ import os
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import ScriptChecks  # noqa: E402
+
 ROOT = os.environ["PAKFSI_ROOT"]
 PAKFSI = os.path.join(os.environ["PAKFSI_BIN"], "pakfsi")
 DECK_DUMP = os.path.join(os.environ["PAKFSI_BUILD"], "tests", "deck_dump")
@@ -36,14 +40,8 @@ TEMPLATE = os.path.join(ROOT, "tests", "scripts", "decks", "poiseuille_template.
 EXIT_BAD_INPUT = 2
 FLOW_RTOL = 1.0e-3      # Poiseuille flow rate at mesh size H/4 (measured error 6e-5)
 
-failures = []
-
-
-def check(condition, label, detail=""):
-    """Print one check and count it."""
-    print(f"  {'ok  ' if condition else 'FAIL'} {label}" + (f": {detail}" if detail else ""))
-    if not condition:
-        failures.append(label)
+CHECKS = ScriptChecks()
+check = CHECKS.check
 
 
 def run(cmd):
@@ -243,9 +241,7 @@ def main():
     for test in (test_substitution, test_errors, test_set_override, test_set_errors,
                  test_set_mpi, test_solid_summary):
         test()
-    print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
-    print("FAIL" if failures else "PASS")
-    return 1 if failures else 0
+    return CHECKS.verdict()
 
 
 if __name__ == "__main__":

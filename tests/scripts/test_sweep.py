@@ -30,6 +30,10 @@ import subprocess
 import sys
 import time
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import ScriptChecks  # noqa: E402
+
 ROOT = os.environ["PAKFSI_ROOT"]
 TMP = os.environ["PAKFSI_TMP"]
 SWEEP = os.path.join(ROOT, "scripts", "sweep")
@@ -43,14 +47,8 @@ RTOL = 1.0e-3       # flow rate
 DP_RTOL = 1.0e-2    # pressure drop (see the docstring)
 GRID = ["--param", "L=4,2", "--param", "XP=1,3"]
 
-failures = []
-
-
-def check(condition, label, detail=""):
-    """Print one check and count it."""
-    print(f"  {'ok  ' if condition else 'FAIL'} {label}" + (f": {detail}" if detail else ""))
-    if not condition:
-        failures.append(label)
+CHECKS = ScriptChecks()
+check = CHECKS.check
 
 
 def sweep(*args):
@@ -188,9 +186,7 @@ def main():
     test_single_case_and_slurm()
     test_timeout_and_errors()
     test_zip_repeats()
-    print(f"{len(failures)} failed check(s)" if failures else "all checks passed")
-    print("FAIL" if failures else "PASS")
-    return 1 if failures else 0
+    return CHECKS.verdict()
 
 
 if __name__ == "__main__":
