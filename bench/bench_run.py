@@ -13,6 +13,13 @@ import time
 
 import bench_deck
 
+EXIT_INTERNAL = 1             # exit codes of the benchmark drivers (the project's)
+EXIT_BAD_INPUT = 2
+BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
+ROOT_DIR = os.path.dirname(BENCH_DIR)
+PAKFSI = os.path.join(ROOT_DIR, "bin", "pakfsi")          # the release build's program
+PROFILE_FILE = os.path.join(ROOT_DIR, "bin", ".profile")  # names the profile bin/ was built with
+
 # DFG 2D-1 reference values (Schafer & Turek 1996; /work/shared/REFERENCES.md).
 REFERENCE = {"cD": 5.57953523384, "cL": 0.010618948146, "dp": 0.11752016697}
 

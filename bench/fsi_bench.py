@@ -37,7 +37,6 @@ bench/). Exit 0 when the benchmark ran (a failed run is recorded in its row with
 """
 
 import argparse
-import csv
 import json
 import math
 import os
@@ -50,12 +49,7 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fsi_ale_study as ale_study  # noqa: E402
 import fsi_cell_remesh_study as cell_study  # noqa: E402
-
-EXIT_INTERNAL = 1
-EXIT_BAD_INPUT = 2
-BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
-ROOT_DIR = os.path.dirname(BENCH_DIR)
-PAKFSI = os.path.join(ROOT_DIR, "bin", "pakfsi")
+from bench_run import EXIT_INTERNAL, EXIT_BAD_INPUT, BENCH_DIR, ROOT_DIR, PAKFSI  # noqa: E402
 BASE_DECK = os.path.join(ROOT_DIR, "inputs", "examples", "fsi_poiseuille_disk.dat")
 MESH_CARD = "*MESH, SIZE=0.1,"
 CONTOUR_PARAM = "CONTOUR=48"
@@ -174,19 +168,6 @@ def result_row(level, ranks, steps, code, wall, summary, loads):
     return row
 
 
-def write_csv(path, rows):
-    """Write the rows (union of their keys, in first-seen order)."""
-    keys = []
-    for row in rows:
-        keys += [k for k in row if k not in keys]
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.DictWriter(handle, fieldnames=keys)
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({k: ("%.6g" % v if isinstance(v, float) else v)
-                             for k, v in row.items()})
-
-
 def fmt(row, key, spec):
     """Formatted value of row[key] or '-' if absent."""
     return spec % row[key] if key in row else "-"
@@ -269,7 +250,7 @@ def main(argv):
                                  fmt(row, "total_per_step_s", "%.3f"),
                                  fmt(row, "anchor_per_step_s", "%.3f"), wall, before), flush=True)
     load_end = os.getloadavg()[0]
-    write_csv(os.path.join(args.outdir, "fsi.csv"), rows)
+    ale_study.write_csv(os.path.join(args.outdir, "fsi.csv"), rows)
     write_markdown(os.path.join(args.outdir, "fsi.md"), rows, args.steps, load_start, load_end)
     print("wrote %s/fsi.csv and fsi.md (scratch %s)" % (args.outdir, scratch))
     return 0

@@ -31,14 +31,8 @@ sys.dont_write_bytecode = True           # no __pycache__ in bench/ (the folder 
 import bench_deck  # noqa: E402  (after the bytecode switch)
 import bench_report  # noqa: E402
 import bench_run  # noqa: E402
-
-EXIT_INTERNAL = 1
-EXIT_BAD_INPUT = 2
-
-BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
-ROOT_DIR = os.path.dirname(BENCH_DIR)
-PAKFSI = os.path.join(ROOT_DIR, "bin", "pakfsi")
-PROFILE_FILE = os.path.join(ROOT_DIR, "bin", ".profile")
+from bench_run import (EXIT_INTERNAL, EXIT_BAD_INPUT, BENCH_DIR, ROOT_DIR,  # noqa: E402
+                       PAKFSI, PROFILE_FILE)
 BASE_DECK = os.path.join(ROOT_DIR, "inputs", "benchmarks", "dfg_2d1.dat")
 BLAS_ALTERNATIVE = "libblas.so.3-x86_64-linux-gnu"
 

@@ -42,12 +42,10 @@ except ImportError:
         os.execv(SYSTEM_PYTHON, [SYSTEM_PYTHON] + sys.argv)   # the Debian python has matplotlib
     raise
 
-EXIT_INTERNAL = 1
-EXIT_BAD_INPUT = 2
-BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
-ROOT_DIR = os.path.dirname(BENCH_DIR)
-PAKFSI = os.path.join(ROOT_DIR, "bin", "pakfsi")
-PROFILE_FILE = os.path.join(ROOT_DIR, "bin", ".profile")
+sys.dont_write_bytecode = True           # no __pycache__ in bench/ (the folder is committed)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_run import (EXIT_INTERNAL, EXIT_BAD_INPUT, BENCH_DIR, ROOT_DIR,  # noqa: E402
+                       PAKFSI, PROFILE_FILE)
 CSM1_DECK = os.path.join(ROOT_DIR, "inputs", "benchmarks", "csm1.dat")
 CSM1_MESH_CARD = "NX=288, NY=16"
 RUN_TIMEOUT_S = 1800.0          # one case [s]
