@@ -9,7 +9,7 @@ module pakf77_test_kit
   public :: dp, distorted_quad, check_le, nopt, nprm, fixed_mesh, strong_state, rotation, identity_stretch, fd_tangent_errors, &
        central_pair, straight_quad9, curved_quad9, quad9_edge, quad9_element, stop_on_ierr, &
        dense_solve, quad9_outflow, scatter_element, newton_update, &
-       quad9_grid_nodes, quad9_grid_element, varied_mesh_velocity
+       quad9_grid_nodes, quad9_grid_element, varied_mesh_velocity, quad_area_moment
 
   integer, parameter :: dp = kind(1.0d0)
   real(dp), parameter :: pi = 3.14159265358979324_dp
@@ -146,6 +146,23 @@ contains
       end do
     end do
   end subroutine identity_stretch
+
+  !> Area and first moment int y dA of a quadrilateral (shoelace and polygon-centroid formulas).
+  subroutine quad_area_moment(x, area, ry)
+    real(dp), intent(in) :: x(2,4)    !< vertices, counter-clockwise [m]
+    real(dp), intent(out) :: area     !< area [m^2]
+    real(dp), intent(out) :: ry       !< int y dA [m^3]
+    real(dp) :: cr
+    integer :: k, k1
+    area = 0.0_dp
+    ry = 0.0_dp
+    do k = 1, 4
+      k1 = mod(k, 4) + 1
+      cr = x(1,k)*x(2,k1) - x(1,k1)*x(2,k)
+      area = area + 0.5_dp*cr
+      ry = ry + (x(2,k) + x(2,k1))*cr/6.0_dp
+    end do
+  end subroutine quad_area_moment
 
   !> Nodal mesh velocity of an element's nodes for the fluid tangent tests: 0 (iw = 0), or of the
   !> size of v and different at every node a (iw = 1):

@@ -10,7 +10,7 @@
 !> velocity and linear pressure exact at the Gauss points (round-off, tol 1e-13 relative); IERR = 1
 !> for the inverted and 4 for the axis-crossing element.
 program test_flu9q_errors
-  use pakf77_test_kit, only: dp, check_le, straight_quad9, finish_checks
+  use pakf77_test_kit, only: dp, check_le, straight_quad9, finish_checks, quad_area_moment
   use pak_kernels, only: flu9q, flu9gp
   implicit none
   real(dp) :: xe(2,9), xbad(2,9), ve(2,9), pe(3), z(2,9), prm(8), pok(8), ske(21,21), re(21)
@@ -78,16 +78,9 @@ contains
     real(dp), intent(in) :: xe(2,9)        !< straight-sided element [m]
     integer, intent(inout) :: nfail        !< failure counter
     real(dp), parameter :: tol_rel = 1.0e-13_dp
-    real(dp) :: vq(2,9), pq(3), xg(2,9), wg(9), ug(3,9), area, ry, cr, err
-    integer :: k, k1, ierr
-    area = 0.0_dp
-    ry = 0.0_dp
-    do k = 1, 4
-      k1 = mod(k, 4) + 1
-      cr = xe(1,k)*xe(2,k1) - xe(1,k1)*xe(2,k)
-      area = area + 0.5_dp*cr
-      ry = ry + (xe(2,k) + xe(2,k1))*cr/6.0_dp
-    end do
+    real(dp) :: vq(2,9), pq(3), xg(2,9), wg(9), ug(3,9), area, ry, err
+    integer :: k, ierr
+    call quad_area_moment(xe(:,1:4), area, ry)
     do k = 1, 9
       vq(:,k) = [0.3_dp + xe(1,k)**2 - 0.5_dp*xe(1,k)*xe(2,k), -1.0_dp + 0.7_dp*xe(2,k)**2]
     end do

@@ -41,7 +41,8 @@ program test_sol4q_mass
     + abs(ierr), tol, nfail)
   ! distorted quad, both geometries
   call distorted_quad(xe0)
-  call polygon(xe0, area, rc)
+  call quad_area_moment(xe0, area, rc)
+  rc = rc/area
   do iaxi = 0, 1
     iopt(2) = iaxi
     geo = merge('axisymmetric:', 'plane strain:', iaxi == 1)
@@ -62,7 +63,8 @@ program test_sol4q_mass
       ue(:,a) = [0.3_dp*xe0(1,a)*xe0(2,a) - 0.1_dp, -0.2_dp*xe0(2,a) + 0.15_dp*xe0(1,a)**2]
     end do
     xd = xe0 + ue
-    call polygon(xd, ad, rcd)
+    call quad_area_moment(xd, ad, rcd)
+    rcd = rcd/ad
     call sol4vl(xe0, ue, iaxi, vol0, vol, ierr)
     if (iaxi == 0) then
       call check_le(trim(geo)//' |VOL0 - A|/A', abs(vol0 - area)/area + abs(ierr), tol, nfail)
@@ -81,25 +83,4 @@ program test_sol4q_mass
     ue = 0.0_dp
   end do
   call finish_checks(nfail)
-
-contains
-
-  !> Area and centroid height of a quadrilateral (shoelace and polygon-centroid formulas).
-  subroutine polygon(x, area, yc)
-    real(dp), intent(in) :: x(2,4)    !< vertices, counter-clockwise [m]
-    real(dp), intent(out) :: area     !< area [m^2]
-    real(dp), intent(out) :: yc       !< y coordinate of the centroid [m]
-    real(dp) :: cr
-    integer :: k, k1
-    area = 0.0_dp
-    yc = 0.0_dp
-    do k = 1, 4
-      k1 = mod(k, 4) + 1
-      cr = x(1,k)*x(2,k1) - x(1,k1)*x(2,k)
-      area = area + 0.5_dp*cr
-      yc = yc + (x(2,k) + x(2,k1))*cr
-    end do
-    yc = yc/(6.0_dp*area)
-  end subroutine polygon
-
 end program test_sol4q_mass
