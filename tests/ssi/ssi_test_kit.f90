@@ -1,12 +1,12 @@
 !> Helpers shared by the SSI tests in tests/ssi: check reporting (check_le, from the kernel tests'
-!> kit), the final verdict, seeded
+!> kit), the final verdict, the setup-failure exit, seeded
 !> random numbers, and a random valid support configuration. Test-only module.
 module ssi_test_kit
   use pakfsi_kinds, only: dp
   use pakf77_test_kit, only: check_le
   implicit none
   private
-  public :: check_le, finish, seed_random, uniform, segment_normal
+  public :: check_le, finish, setup_failure, seed_random, uniform, segment_normal
 
 contains
 
@@ -20,6 +20,14 @@ contains
     end if
     write (*, '(3a)') 'PASS ', name, ': all checks passed'
   end subroutine finish
+
+  !> Report a failure to set up a test case ('*ERROR in <name>: <message>' on stderr) and exit 1.
+  subroutine setup_failure(name, message)
+    character(len=*), intent(in) :: name     !< test name
+    character(len=*), intent(in) :: message  !< what failed
+    write (0, '(3a)') '*ERROR in ', name, ': '//trim(message)
+    call exit(1)
+  end subroutine setup_failure
 
   !> Seed the intrinsic generator reproducibly.
   subroutine seed_random(seed)

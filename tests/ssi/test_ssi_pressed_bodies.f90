@@ -13,7 +13,7 @@ program test_ssi_pressed_bodies
        ssi_find_candidates, ssi_msg_len
   use ssi_supports, only: ssi_law, ssi_support_set, ssi_build_supports, ssi_evaluate_supports, &
        ssi_law_linear, ssi_law_barrier
-  use ssi_test_kit, only: check_le, finish
+  use ssi_test_kit, only: check_le, finish, setup_failure
   implicit none
   real(dp), parameter :: dist = 0.02_dp      !< interaction distance d [m]
   real(dp), parameter :: stiff = 1.0e3_dp    !< stiffness per support k [N/m/m]
@@ -34,7 +34,7 @@ program test_ssi_pressed_bodies
   nfail = 0
   call build_scene(cont, x0, in_body1)
   call ssi_build_segments(cont, segs, ierr, msg)
-  if (ierr /= 0) call die(msg)
+  if (ierr /= 0) call setup_failure('test_ssi_pressed_bodies', msg)
   do law = ssi_law_linear, ssi_law_barrier
      ! load giving a penetration of 0.3 d (linear) / the same load for the barrier
      force = n_expected * stiff * 0.3_dp * dist
@@ -86,12 +86,12 @@ contains
        where (spread(in_body1 == 1, 1, 2) .and. spread([.false., .true.], 2, size(x0, 2))) &
             x = x + u
        call ssi_find_candidates(segs, x, dist, cand, ierr, msg)
-       if (ierr /= 0) call die(msg)
+       if (ierr /= 0) call setup_failure('test_ssi_pressed_bodies', msg)
        call ssi_build_supports(segs, cand, lw, lw, set, ierr, msg)
-       if (ierr /= 0) call die(msg)
+       if (ierr /= 0) call setup_failure('test_ssi_pressed_bodies', msg)
        allocate (fe(6, set%n), ske(6, 6, set%n), gs(2, set%n))
        call ssi_evaluate_supports(set, x, fe, ske, gs, ierr, msg)
-       if (ierr /= 0) call die(msg)
+       if (ierr /= 0) call setup_failure('test_ssi_pressed_bodies', msg)
        ! R = F - S_y(u), dR/du = -dS_y/du over rows and y-columns of body-1 nodes
        r = force
        dr = 0.0_dp
@@ -110,7 +110,8 @@ contains
        fsum = sum(norm2(fe(1:2, 1:set%n), dim=1))
        deallocate (fe, ske, gs)
        if (abs(r) <= newton_tol * force) exit
-       if (dr == 0.0_dp) call die('zero tangent (no active support)')
+       if (dr == 0.0_dp) call setup_failure('test_ssi_pressed_bodies', &
+            'zero tangent (no active support)')
        u = u - r / dr
        nit = nit + 1
     end do
@@ -170,11 +171,4 @@ contains
        p(:, k) = [lo(1), hi(2) - (hi(2) - lo(2)) * i / ny]
     end do
   end subroutine rectangle
-
-  !> Report a setup failure and exit 1.
-  subroutine die(message)
-    character(len=*), intent(in) :: message  !< what failed
-    write (0, '(2a)') '*ERROR in test_ssi_pressed_bodies: ', trim(message)
-    call exit(1)
-  end subroutine die
 end program test_ssi_pressed_bodies

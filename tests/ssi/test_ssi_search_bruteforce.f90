@@ -9,7 +9,7 @@ program test_ssi_search_bruteforce
   use pakfsi_kinds, only: dp
   use ssi_search, only: ssi_chain, ssi_contours, ssi_segments, ssi_candidates, ssi_build_segments, &
        ssi_find_candidates, ssi_point_segment, ssi_msg_len
-  use ssi_test_kit, only: check_le, finish, seed_random, uniform
+  use ssi_test_kit, only: check_le, finish, seed_random, uniform, setup_failure
   implicit none
   !> Interaction distances of the small scenes: 0.6 reaches two neighbours across the central
   !> gap of the 2 x 2 bodies (gap ~0.56), so nodes with candidates on 2 parts appear.
@@ -44,10 +44,10 @@ contains
     call seed_random(seed)
     call random_scene(nbx, nby, cont, x)
     call ssi_build_segments(cont, segs, ierr, msg)
-    if (ierr /= 0) call die(msg)
+    if (ierr /= 0) call setup_failure('test_ssi_search_bruteforce', msg)
     call system_clock(t0, rate)
     call ssi_find_candidates(segs, x, d, cg, ierr, msg)
-    if (ierr /= 0) call die(msg)
+    if (ierr /= 0) call setup_failure('test_ssi_search_bruteforce', msg)
     call system_clock(t1)
     call brute_force(segs, x, d, cb)
     call system_clock(t2)
@@ -219,11 +219,4 @@ contains
     ch%closed = closed
     ch%node = [(first + i - 1, i = 1, n)]
   end subroutine new_chain
-
-  !> Report a setup failure and exit 1.
-  subroutine die(message)
-    character(len=*), intent(in) :: message  !< what failed
-    write (0, '(2a)') '*ERROR in test_ssi_search_bruteforce: ', trim(message)
-    call exit(1)
-  end subroutine die
 end program test_ssi_search_bruteforce
