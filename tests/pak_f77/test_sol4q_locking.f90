@@ -95,7 +95,7 @@ contains
         k(ia,ia) = 1.0_dp
       end if
     end do
-    call solve_dense(k, f)
+    call dense_solve(size(f), k, f)
     tip = 0.0_dp
     do j = 0, ny
       tip = tip + f(2*(j*(nx+1) + nx + 1))/(ny + 1)
@@ -105,25 +105,4 @@ contains
     dref = pload*blen**3/(3.0_dp*epl*hgt**3/12.0_dp) + pload*blen/(5.0_dp/6.0_dp*amu*hgt)
     tip_ratio = tip/dref
   end function tip_ratio
-
-  !> Solve K x = f in place by Gaussian elimination without pivoting (K symmetric positive
-  !> definite here).
-  subroutine solve_dense(k, f)
-    real(dp), intent(inout) :: k(:,:)   !< matrix, destroyed
-    real(dp), intent(inout) :: f(:)     !< right-hand side in, solution out
-    integer :: n, i, j
-    n = size(f)
-    do i = 1, n - 1
-      do j = i + 1, n
-        if (k(j,i) /= 0.0_dp) then
-          f(j) = f(j) - k(j,i)/k(i,i)*f(i)
-          k(j,i:n) = k(j,i:n) - k(j,i)/k(i,i)*k(i,i:n)
-        end if
-      end do
-    end do
-    do i = n, 1, -1
-      f(i) = (f(i) - dot_product(k(i,i+1:n), f(i+1:n)))/k(i,i)
-    end do
-  end subroutine solve_dense
-
 end program test_sol4q_locking
