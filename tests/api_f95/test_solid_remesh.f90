@@ -300,7 +300,7 @@ contains
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    integer :: i, e, g, ierr
+    integer :: i, e, ierr
     allocate (u_old(2, old%nnode), v_old(2, old%nnode), p_old(old%nelem), &
          vre_old(3, 3, 4, old%nelem))
     u_old = affine(old%x0, fm) - old%x0
@@ -325,14 +325,7 @@ contains
     vex = 0.0_dp
     vex(1:2, 1:2) = spd_root_eigen(matmul(fm, transpose(fm)))
     vex(3, 3) = fm(2, 2)
-    e_v = 0.0_dp
-    e_det = 0.0_dp
-    do e = 1, new%nelem
-       do g = 1, 4
-          e_v = max(e_v, maxval(abs(vre_new(:, :, g, e) - vex)))
-          e_det = max(e_det, abs(det3(vre_new(:, :, g, e)) - 1.0_dp))
-       end do
-    end do
+    call stretch_errors(vre_new, vex, e_v, e_det)
     call check('2. '//label//': V0_new = sqrt(F F^T) at every Gauss point', e_v, &
          1.0e-12_dp, nfail)
     call check('2. '//label//': det V0_new = 1', e_det, 1.0e-12_dp, nfail)
@@ -386,6 +379,25 @@ contains
     r = matmul(q, matmul(reshape([sqrt(l1), 0.0_dp, 0.0_dp, sqrt(l2)], [2, 2]), transpose(q)))
   end function spd_root_eigen
 
+  !> Largest deviation of the transferred stretches V0 from the exact one over every Gauss point
+  !> of every element, and the largest |det V0 - 1|.
+  subroutine stretch_errors(vre, vex, e_v, e_det)
+    real(dp), intent(in)  :: vre(:, :, :, :)  !< V0 per (3, 3, Gauss point, element) [-]
+    real(dp), intent(in)  :: vex(3, 3)        !< the exact V0 [-]
+    real(dp), intent(out) :: e_v              !< max |V0 - vex| [-]
+    real(dp), intent(out) :: e_det            !< max |det V0 - 1| [-]
+    integer :: e, g
+    e_v = 0.0_dp
+    e_det = 0.0_dp
+    do e = 1, size(vre, 4)
+       do g = 1, size(vre, 3)
+          e_v = max(e_v, maxval(abs(vre(:, :, g, e) - vex)))
+          e_det = max(e_det, abs(det3(vre(:, :, g, e)) - 1.0_dp))
+       end do
+    end do
+  end subroutine stretch_errors
+
+  !> Determinant of a 3 x 3 matrix.
   pure real(dp) function det3(v)
     real(dp), intent(in) :: v(3, 3)
     det3 = (v(1, 1) * v(2, 2) - v(1, 2) * v(2, 1)) * v(3, 3)
@@ -590,7 +602,7 @@ contains
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    integer :: i, k, e, n
+    integer :: i, k, n
     spec%name = 'disk'
     spec%shape = shape_disk
     spec%center = [cx, 0.0_dp]
@@ -638,14 +650,7 @@ contains
     vex(3, 3) = 1.0_dp
     e_v = 0.0_dp
     e_det = 0.0_dp
-    if (ok) then
-       do e = 1, new%nelem
-          do k = 1, 4
-             e_v = max(e_v, maxval(abs(vre_new(:, :, k, e) - vex)))
-             e_det = max(e_det, abs(det3(vre_new(:, :, k, e)) - 1.0_dp))
-          end do
-       end do
-    end if
+    if (ok) call stretch_errors(vre_new, vex, e_v, e_det)
     call check('6. full disk: V0_new = sqrt(F F^T), out-of-plane 1', &
          merge(e_v, 1.0_dp, ok), 1.0e-12_dp, nfail)
     call check('6. full disk: det V0_new = 1', merge(e_det, 1.0_dp, ok), 1.0e-12_dp, nfail)
