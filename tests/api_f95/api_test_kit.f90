@@ -1,10 +1,10 @@
 !> Purpose: what the compiled API tests share: one line per check (ok/FAIL, the error, the
-!> tolerance) and the final verdict (exit 1 when a check failed).
+!> tolerance), the final verdict (exit 1 when a check failed) and the repository root.
 module api_test_kit
   use pakfsi_kinds, only: dp
   implicit none
   private
-  public :: check_report, finish_checks
+  public :: check_report, finish_checks, repo_root
 
 contains
 
@@ -32,4 +32,13 @@ contains
        error stop 1
     end if
   end subroutine finish_checks
+
+  !> The repository root the test reads its decks from: $PAKFSI_ROOT, or '.' when it is unset.
+  function repo_root() result(root)
+    character(len=:), allocatable :: root  !< the folder, no trailing blanks
+    character(len=1024) :: value
+    call get_environment_variable('PAKFSI_ROOT', value)
+    if (len_trim(value) == 0) value = '.'
+    root = trim(value)
+  end function repo_root
 end module api_test_kit

@@ -37,7 +37,7 @@ program test_direct_csr
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize, pk_solver_new, pk_solver_set_pattern, &
        pk_solver_set_values, pk_solver_get_stats, pk_solver_get_csr, pk_solver_free, &
        pk_solver_stats_t, PK_SOLVER_UMFPACK, PK_OK, pk_error_text
-  use api_test_kit, only: check_report, finish_checks
+  use api_test_kit, only: check_report, finish_checks, repo_root
   implicit none
   real(dp), parameter :: value_tol = 0.0_dp       !< check 3, relative to the row's largest entry
   real(dp), parameter :: fluid_size = 0.1_dp      !< triangle size of the fluid mesh [m]
@@ -50,8 +50,7 @@ program test_direct_csr
   real(dp), allocatable :: r_direct(:), r_coo(:)
 
   rc = pk_parallel_init(rank, nranks)
-  call get_environment_variable('PAKFSI_ROOT', root)
-  if (len_trim(root) == 0) root = '.'
+  root = repo_root()
   nfail = 0
   call fluid_mesh(q)
   call build_system(.false., q, direct, r_direct)

@@ -15,13 +15,12 @@ program test_fluid_dofs_q2p1
   use fluid_mesh_builder, only: make_fluid_mesh
   use fluid_dofs, only: dof_map, number_fluid_equations
   use run_timers, only: phase_times
-  use api_test_kit, only: check_report, finish_checks
+  use api_test_kit, only: check_report, finish_checks, repo_root
   implicit none
   character(len=1024) :: root
   integer :: nfail
   nfail = 0
-  call get_environment_variable('PAKFSI_ROOT', root)
-  if (len_trim(root) == 0) root = '.'
+  root = repo_root()
   call check_deck(trim(root)//'/tests/api_f95/decks/nine_node_cylinder.dat', 0.0_dp, 'channel', 0, nfail)
   call check_deck(trim(root)//'/tests/api_f95/decks/mms_square.dat', 0.25_dp, 'square', 1, nfail)
   call finish_checks('test_fluid_dofs_q2p1', nfail)

@@ -20,7 +20,7 @@ program test_mms
   use run_timers, only: phase_times
   use pak_kernels, only: flu4gp
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize
-  use api_test_kit, only: finish_checks
+  use api_test_kit, only: finish_checks, repo_root
   implicit none
   real(dp), parameter :: pi = 3.141592653589793238462643383279_dp
   real(dp), parameter :: sizes(3) = [0.1_dp, 0.05_dp, 0.025_dp]
@@ -29,8 +29,7 @@ program test_mms
   character(len=1024) :: root
 
   rc = pk_parallel_init(rank, nranks)
-  call get_environment_variable('PAKFSI_ROOT', root)
-  if (len_trim(root) == 0) root = '.'
+  root = repo_root()
   nfail = 0
   call convergence_study('Stokes', eq_stokes, 1.0_dp, nfail)
   call convergence_study('Navier-Stokes', eq_navier_stokes, 0.1_dp, nfail)

@@ -19,7 +19,7 @@ program test_nine_node_mesh
   use fluid_mesh_builder, only: make_fluid_mesh
   use run_timers, only: phase_times
   use pak_kernels, only: shp9q, jac9q, gauss1
-  use api_test_kit, only: check_report, finish_checks
+  use api_test_kit, only: check_report, finish_checks, repo_root
   implicit none
   real(dp), parameter :: pi = 3.141592653589793238462643383279_dp
   real(dp), parameter :: centre(2) = [0.2_dp, 0.2_dp], radius = 0.05_dp
@@ -33,8 +33,7 @@ program test_nine_node_mesh
   logical :: jac_ok
 
   nfail = 0
-  call get_environment_variable('PAKFSI_ROOT', root)
-  if (len_trim(root) == 0) root = '.'
+  root = repo_root()
   call read_model(trim(root)//'/tests/api_f95/decks/nine_node_cylinder.dat', m)
   call execute_command_line('mkdir -p mesh4 mesh9')
   call make_fluid_mesh(m, 'mesh4', 'four-node mesh', q4, times)

@@ -15,7 +15,7 @@ program test_transfer
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use run_timers, only: phase_times, wall_time
   use c_bridge, only: pk_parallel_init, pk_parallel_finalize
-  use api_test_kit, only: finish_checks
+  use api_test_kit, only: finish_checks, repo_root
   implicit none
   real(dp), parameter :: pi = 3.141592653589793238462643383279_dp
   real(dp), parameter :: old_sizes(3) = [0.08_dp, 0.04_dp, 0.02_dp]
@@ -31,8 +31,7 @@ program test_transfer
   character(len=1024) :: root
 
   rc = pk_parallel_init(rank, nranks)
-  call get_environment_variable('PAKFSI_ROOT', root)
-  if (len_trim(root) == 0) root = '.'
+  root = repo_root()
   nfail = 0
   call read_model(trim(root)//'/tests/api_f95/decks/mms_square.dat', m)
   m%mesh%size = 0.033_dp
