@@ -21,6 +21,7 @@
 program test_remesh_kernels
   use pakfsi_kinds, only: dp
   use api_test_kit, only: check_report, finish_checks
+  use pakf77_test_kit, only: quad_area_moment
   use pak_kernels, only: sol4gx, sol4bx, solisf, solise, solber, solvsq
   implicit none
   real(dp), parameter :: tol = 1.0e-13_dp, tol_ber = 1.0e-12_dp
@@ -42,19 +43,11 @@ contains
   !> Check 1.
   subroutine check_gauss_points(nfail)
     integer, intent(inout) :: nfail  !< failed checks
-    real(dp) :: xgp(2, 4), wgp(4), area, moment, cx(2), a
-    integer :: ierr, i, j
-    area = 0.0_dp
-    moment = 0.0_dp
-    cx = 0.0_dp
-    do i = 1, 4
-       j = modulo(i, 4) + 1
-       a = xe0(1, i) * xe0(2, j) - xe0(1, j) * xe0(2, i)
-       area = area + 0.5_dp * a
-       moment = moment + a * (xe0(2, i) + xe0(2, j)) / 6.0_dp
-       cx = cx + a * (xe0(:, i) + xe0(:, j)) / 6.0_dp
-    end do
-    cx = cx / area
+    real(dp) :: xgp(2, 4), wgp(4), area, moments(2), moment, cx(2)
+    integer :: ierr
+    call quad_area_moment(xe0, area, moments)
+    moment = moments(2)
+    cx = moments / area
     call sol4gx(xe0, 0, xgp, wgp, ierr)
     call check_report('1. SOL4GX plane: sum of weights = area', abs(sum(wgp) / area - 1.0_dp) + &
          ierr, tol, nfail)

@@ -13,8 +13,14 @@ $(API_TEST_OBJ)/api_test_kit.o: api_f95/api_test_kit.f90 $(PAKAPI_LIB)
 	@mkdir -p $(API_TEST_OBJ)
 	$(FC) $(F95FLAGS) -I$(MODDIR) -J$(API_TEST_OBJ) -c $< -o $@
 
+# test_remesh_kernels also takes quad_area_moment from the kernel tests' kit (built by
+# tests/pak_f77/tests.mk; this fragment is read first, so its folder is named here).
+API_PAKF77_KIT := $(BUILD)/tests/pak_f77
+$(TESTBIN)/test_remesh_kernels: $(API_PAKF77_KIT)/pakf77_test_kit.o
+$(TESTBIN)/test_remesh_kernels: API_TEST_EXTRA = -I$(API_PAKF77_KIT) $(API_PAKF77_KIT)/pakf77_test_kit.o
+
 $(API_TESTS): $(TESTBIN)/test_%: api_f95/test_%.f90 $(API_TEST_OBJ)/api_test_kit.o \
     $(PAKAPI_LIB) $(PAKF77_LIB) $(PKSOLVER_LIB)
 	@mkdir -p $(TESTBIN)
 	$(FC) $(F95FLAGS) $(HDF5_CFLAGS) -I$(MODDIR) -I$(API_TEST_OBJ) $< $(API_TEST_OBJ)/api_test_kit.o \
-	  -o $@ $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)
+	  $(API_TEST_EXTRA) -o $@ $(PAKAPI_LIB) $(PAKF77_LIB) $(HDF5_FLIBS) $(PKSOLVER_LIBS)

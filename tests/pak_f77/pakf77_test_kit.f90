@@ -147,20 +147,21 @@ contains
     end do
   end subroutine identity_stretch
 
-  !> Area and first moment int y dA of a quadrilateral (shoelace and polygon-centroid formulas).
-  subroutine quad_area_moment(x, area, ry)
-    real(dp), intent(in) :: x(2,4)    !< vertices, counter-clockwise [m]
-    real(dp), intent(out) :: area     !< area [m^2]
-    real(dp), intent(out) :: ry       !< int y dA [m^3]
+  !> Area and first moments (int x dA, int y dA) of a quadrilateral (shoelace and polygon-centroid
+  !> formulas; the centroid is moment/area).
+  subroutine quad_area_moment(x, area, moment)
+    real(dp), intent(in) :: x(2,4)       !< vertices, counter-clockwise [m]
+    real(dp), intent(out) :: area        !< area [m^2]
+    real(dp), intent(out) :: moment(2)   !< (int x dA, int y dA) [m^3]
     real(dp) :: cr
     integer :: k, k1
     area = 0.0_dp
-    ry = 0.0_dp
+    moment = 0.0_dp
     do k = 1, 4
       k1 = mod(k, 4) + 1
       cr = x(1,k)*x(2,k1) - x(1,k1)*x(2,k)
       area = area + 0.5_dp*cr
-      ry = ry + (x(2,k) + x(2,k1))*cr/6.0_dp
+      moment = moment + cr*(x(:,k) + x(:,k1))/6.0_dp
     end do
   end subroutine quad_area_moment
 

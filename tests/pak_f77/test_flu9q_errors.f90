@@ -78,9 +78,10 @@ contains
     real(dp), intent(in) :: xe(2,9)        !< straight-sided element [m]
     integer, intent(inout) :: nfail        !< failure counter
     real(dp), parameter :: tol_rel = 1.0e-13_dp
-    real(dp) :: vq(2,9), pq(3), xg(2,9), wg(9), ug(3,9), area, ry, err
+    real(dp) :: vq(2,9), pq(3), xg(2,9), wg(9), ug(3,9), area, moment(2), ry, err
     integer :: k, ierr
-    call quad_area_moment(xe(:,1:4), area, ry)
+    call quad_area_moment(xe(:,1:4), area, moment)
+    ry = moment(2)
     do k = 1, 9
       vq(:,k) = [0.3_dp + xe(1,k)**2 - 0.5_dp*xe(1,k)*xe(2,k), -1.0_dp + 0.7_dp*xe(2,k)**2]
     end do

@@ -14,7 +14,7 @@ program test_sol4q_mass
   real(dp), parameter :: ra = 2.0_dp, rb = 0.5_dp, rx = 0.3_dp, ry = 1.0_dp
   integer, parameter :: pattern(4,4) = reshape([4,2,1,2, 2,4,2,1, 1,2,4,2, 2,1,2,4], [4,4])
   real(dp) :: xe0(2,4), ue(2,4), ve(2,4), prm(nprm), fint(8), sku(8,8), skv(8,8), sm(8,8), fb(8)
-  real(dp) :: gvol(8), cvol, area, rc, amass, err, vol0, vol, xd(2,4), ad, rcd
+  real(dp) :: gvol(8), cvol, area, rc, amass, err, vol0, vol, xd(2,4), ad, rcd, moment(2)
   integer :: iopt(nopt), ierr, nfail, iaxi, a, b, i
   character(len=40) :: geo
 
@@ -41,8 +41,8 @@ program test_sol4q_mass
     + abs(ierr), tol, nfail)
   ! distorted quad, both geometries
   call distorted_quad(xe0)
-  call quad_area_moment(xe0, area, rc)
-  rc = rc/area
+  call quad_area_moment(xe0, area, moment)
+  rc = moment(2)/area
   do iaxi = 0, 1
     iopt(2) = iaxi
     geo = merge('axisymmetric:', 'plane strain:', iaxi == 1)
@@ -63,8 +63,8 @@ program test_sol4q_mass
       ue(:,a) = [0.3_dp*xe0(1,a)*xe0(2,a) - 0.1_dp, -0.2_dp*xe0(2,a) + 0.15_dp*xe0(1,a)**2]
     end do
     xd = xe0 + ue
-    call quad_area_moment(xd, ad, rcd)
-    rcd = rcd/ad
+    call quad_area_moment(xd, ad, moment)
+    rcd = moment(2)/ad
     call sol4vl(xe0, ue, iaxi, vol0, vol, ierr)
     if (iaxi == 0) then
       call check_le(trim(geo)//' |VOL0 - A|/A', abs(vol0 - area)/area + abs(ierr), tol, nfail)
