@@ -379,6 +379,25 @@ contains
     r = matmul(q, matmul(reshape([sqrt(l1), 0.0_dp, 0.0_dp, sqrt(l2)], [2, 2]), transpose(q)))
   end function spd_root_eigen
 
+  !> Remesh a half disk whose nodes are at x (the mesh built from its contour) and carry its state
+  !> over (axisymmetric, compressible); a failure prints its reason.
+  subroutine remesh_and_transfer(old, x, label, v, p, vre, new, v_new, p_new, vre_new, st, ok)
+    type(solid_mesh), intent(in)       :: old                 !< the mesh before
+    real(dp), intent(in)               :: x(:,:)              !< its current coordinates [m]
+    character(len=*), intent(in)       :: label               !< names the remesh in messages
+    real(dp), intent(in)               :: v(:,:), p(:)        !< nodal velocity [m/s], pressure [Pa]
+    real(dp), intent(in)               :: vre(:,:,:,:)        !< V0 per Gauss point [-]
+    type(solid_mesh), intent(out)      :: new                 !< the mesh after
+    real(dp), allocatable, intent(out) :: v_new(:,:), p_new(:), vre_new(:,:,:,:)  !< on new
+    type(transfer_stats), intent(out)  :: st                  !< what the transfer approximated
+    logical, intent(out)               :: ok                  !< remesh and transfer succeeded
+    character(len=400) :: why
+    call remesh_solid_interior(old, x(:, old%contour), '.', label, new, ok, why)
+    if (ok) call transfer_solid_state(old, x - old%x0, v, p, vre, .true., .false., new, v_new, &
+         p_new, vre_new, st, ok, why)
+    if (.not. ok) print '(a)', '      why: '//trim(why)
+  end subroutine remesh_and_transfer
+
   !> Largest deviation of the transferred stretches V0 from the exact one over every Gauss point
   !> of every element, and the largest |det V0 - 1|.
   subroutine stretch_errors(vre, vex, e_v, e_det)
@@ -441,12 +460,11 @@ contains
     real(dp), intent(out)  :: err, err_max, h
     real(dp), intent(out)  :: loss   !< share of the shear strain energy both transfers lost [-]
     type(solid_mesh) :: m0, m1, m2
-    real(dp), allocatable :: x(:,:), u(:,:), v(:,:), p(:), vre0(:,:,:,:), vre1(:,:,:,:), &
+    real(dp), allocatable :: x(:,:), v(:,:), p(:), vre0(:,:,:,:), vre1(:,:,:,:), &
          vre2(:,:,:,:), v1(:,:), p1(:), v2(:,:), p2(:)
     real(dp) :: xgp(2), bn(3, 3), sn(4), xi(2), ek, area, jm(2, 2)
     type(transfer_stats) :: st1, st2
-    logical :: ok1, ok2, ok3, ok4
-    character(len=400) :: why
+    logical :: ok
     character(len=32) :: tag
     integer :: i, e, ig, jg, gp
     write (tag, '(a,i0)') '4. CONTOUR ', nc
@@ -455,9 +473,6 @@ contains
     do i = 1, m0%nnode
        x(:, i) = phi1(m0%x0(:, i))
     end do
-    call remesh_solid_interior(m0, x(:, m0%contour), '.', trim(tag)//' remesh 1', m1, ok1, why)
-    if (.not. ok1) print '(a)', '      why: '//trim(why)
-    u = x - m0%x0
     allocate (v(2, m0%nnode), p(m0%nelem), vre0(3, 3, 4, m0%nelem))
     v = 0.0_dp
     p = 0.0_dp
@@ -465,34 +480,23 @@ contains
     do i = 1, 3
        vre0(i, i, :, :) = 1.0_dp
     end do
-    ok2 = .false.
-    if (ok1) call transfer_solid_state(m0, u, v, p, vre0, .true., .false., m1, v1, p1, vre1, &
-         st1, ok2, why)
-    if (ok1 .and. .not. ok2) print '(a)', '      why: '//trim(why)
-    ok3 = .false.
-    ok4 = .false.
-    if (ok2) then
+    call remesh_and_transfer(m0, x, trim(tag)//' remesh 1', v, p, vre0, m1, v1, p1, vre1, st1, ok)
+    if (ok) then
        deallocate (x)
        allocate (x(2, m1%nnode))
        do i = 1, m1%nnode
           x(:, i) = phi2(m1%x0(:, i))
        end do
-       call remesh_solid_interior(m1, x(:, m1%contour), '.', trim(tag)//' remesh 2', m2, ok3, why)
-       if (.not. ok3) print '(a)', '      why: '//trim(why)
-    end if
-    if (ok3) then
-       u = x - m1%x0
-       call transfer_solid_state(m1, u, v1, p1, vre1, .true., .false., m2, v2, p2, vre2, &
-            st2, ok4, why)
-       if (.not. ok4) print '(a)', '      why: '//trim(why)
+       call remesh_and_transfer(m1, x, trim(tag)//' remesh 2', v1, p1, vre1, m2, v2, p2, vre2, &
+            st2, ok)
     end if
     call check(trim(tag)//': both remeshes and transfers succeed', &
-         merge(0.0_dp, 1.0_dp, ok4), 0.0_dp, nfail)
+         merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
     err = huge(1.0_dp)
     err_max = huge(1.0_dp)
     h = 1.0_dp
     loss = 0.0_dp
-    if (.not. ok4) return
+    if (.not. ok) return
     loss = 1.0_dp - st1%strain_after / st1%strain_before * st2%strain_after / st2%strain_before
     print '(7(a,i0),a)', '      CONTOUR ', nc, ': quads ', m0%nelem, &
          ' -> ', m1%nelem, ' -> ', m2%nelem, '; points outside the old mesh ', st1%n_outside, &
