@@ -151,30 +151,22 @@ contains
     type(solid_mesh), intent(in) :: old, new
     real(dp), intent(in)         :: x(:,:)
     integer, intent(inout)       :: nfail
-    real(dp) :: e, vol_mesh, vol_poly, vol0, vol, ue(2, 4)
+    real(dp) :: e, vol_mesh, vol_poly
     character(len=*), parameter :: work_files(4) = [character(len=17) :: 'solid_remesh.pslg', &
          'solid_remesh.tri', 'solid_remesh.quad', 'solid_remesh.log']
-    integer :: k, ierr, icont, iaxis
+    integer :: k, icont, iaxis
     logical :: exists, any_file
     print '(a,i0,a,i0,a,f6.3)', '      new mesh: ', new%nnode, ' nodes, ', new%nelem, &
          ' quads, worst corner sine ', worst_corner(new%conn, new%x0)
     call check('1. same number of contour nodes', &
          real(abs(size(new%contour) - size(old%contour)), dp), 0.0_dp, nfail)
-    e = 0.0_dp
-    do k = 1, size(old%contour)
-       e = max(e, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
-    end do
+    e = contour_shift(old, x, new)
     call check('1. contour nodes = old current contour points, same order (rel.)', &
          e / maxval(abs(x)), 1.0e-15_dp, nfail)
     call check('1. x_built = x0', maxval(abs(new%x_built - new%x0)), 0.0_dp, nfail)
     call check('1. every corner positive (1 - [worst sine > 0])', &
          merge(0.0_dp, 1.0_dp, worst_corner(new%conn, new%x0) > 0.0_dp), 0.0_dp, nfail)
-    vol_mesh = 0.0_dp
-    ue = 0.0_dp
-    do k = 1, new%nelem
-       call sol4vl(new%x0(:, new%conn(:, k)), ue, 1, vol0, vol, ierr)
-       vol_mesh = vol_mesh + vol0
-    end do
+    vol_mesh = reference_volume(new, 1)
     vol_poly = polygon_r_volume(x(:, old%contour))
     print '(a,es22.15,a,es22.15,a)', '      r-weighted volume: quads ', vol_mesh, &
          ', contour polygon ', vol_poly, ' m^3/rad'
@@ -195,6 +187,33 @@ contains
     end do
     call check('1. work files removed', merge(1.0_dp, 0.0_dp, any_file), 0.0_dp, nfail)
   end subroutine check_remeshed
+
+  !> Largest coordinate difference between the new mesh's contour nodes and the old mesh's
+  !> current contour points x(:, old%contour), taken in the same order [m].
+  real(dp) function contour_shift(old, x, new) result(e)
+    type(solid_mesh), intent(in) :: old, new  !< the mesh before and after the remesh
+    real(dp), intent(in)         :: x(:,:)    !< current coordinates of the old mesh [m]
+    integer :: k
+    e = 0.0_dp
+    do k = 1, size(old%contour)
+       e = max(e, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
+    end do
+  end function contour_shift
+
+  !> Sum of SOL4VL's reference volumes over the elements of a mesh: the area [m^2] (iaxi = 0) or
+  !> the r-weighted volume [m^3/rad] (iaxi = 1) of the quads at x0.
+  real(dp) function reference_volume(mesh, iaxi) result(v)
+    type(solid_mesh), intent(in) :: mesh  !< the mesh
+    integer, intent(in)          :: iaxi  !< 0 plane, 1 axisymmetric
+    real(dp) :: vol0, vol, ue(2, 4)
+    integer :: k, ierr
+    v = 0.0_dp
+    ue = 0.0_dp
+    do k = 1, mesh%nelem
+       call sol4vl(mesh%x0(:, mesh%conn(:, k)), ue, iaxi, vol0, vol, ierr)
+       v = v + vol0
+    end do
+  end function reference_volume
 
   !> int y dA over the polygon xc (from axis to axis, closed by the axis) [m^3/rad].
   pure real(dp) function polygon_r_volume(xc) result(v)
@@ -281,7 +300,7 @@ contains
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    integer :: i, e, g, ierr
+    integer :: i, e, ierr
     allocate (u_old(2, old%nnode), v_old(2, old%nnode), p_old(old%nelem), &
          vre_old(3, 3, 4, old%nelem))
     u_old = affine(old%x0, fm) - old%x0
@@ -306,14 +325,7 @@ contains
     vex = 0.0_dp
     vex(1:2, 1:2) = spd_root_eigen(matmul(fm, transpose(fm)))
     vex(3, 3) = fm(2, 2)
-    e_v = 0.0_dp
-    e_det = 0.0_dp
-    do e = 1, new%nelem
-       do g = 1, 4
-          e_v = max(e_v, maxval(abs(vre_new(:, :, g, e) - vex)))
-          e_det = max(e_det, abs(det3(vre_new(:, :, g, e)) - 1.0_dp))
-       end do
-    end do
+    call stretch_errors(vre_new, vex, e_v, e_det)
     call check('2. '//label//': V0_new = sqrt(F F^T) at every Gauss point', e_v, &
          1.0e-12_dp, nfail)
     call check('2. '//label//': det V0_new = 1', e_det, 1.0e-12_dp, nfail)
@@ -367,6 +379,44 @@ contains
     r = matmul(q, matmul(reshape([sqrt(l1), 0.0_dp, 0.0_dp, sqrt(l2)], [2, 2]), transpose(q)))
   end function spd_root_eigen
 
+  !> Remesh a half disk whose nodes are at x (the mesh built from its contour) and carry its state
+  !> over (axisymmetric, compressible); a failure prints its reason.
+  subroutine remesh_and_transfer(old, x, label, v, p, vre, new, v_new, p_new, vre_new, st, ok)
+    type(solid_mesh), intent(in)       :: old                 !< the mesh before
+    real(dp), intent(in)               :: x(:,:)              !< its current coordinates [m]
+    character(len=*), intent(in)       :: label               !< names the remesh in messages
+    real(dp), intent(in)               :: v(:,:), p(:)        !< nodal velocity [m/s], pressure [Pa]
+    real(dp), intent(in)               :: vre(:,:,:,:)        !< V0 per Gauss point [-]
+    type(solid_mesh), intent(out)      :: new                 !< the mesh after
+    real(dp), allocatable, intent(out) :: v_new(:,:), p_new(:), vre_new(:,:,:,:)  !< on new
+    type(transfer_stats), intent(out)  :: st                  !< what the transfer approximated
+    logical, intent(out)               :: ok                  !< remesh and transfer succeeded
+    character(len=400) :: why
+    call remesh_solid_interior(old, x(:, old%contour), '.', label, new, ok, why)
+    if (ok) call transfer_solid_state(old, x - old%x0, v, p, vre, .true., .false., new, v_new, &
+         p_new, vre_new, st, ok, why)
+    if (.not. ok) print '(a)', '      why: '//trim(why)
+  end subroutine remesh_and_transfer
+
+  !> Largest deviation of the transferred stretches V0 from the exact one over every Gauss point
+  !> of every element, and the largest |det V0 - 1|.
+  subroutine stretch_errors(vre, vex, e_v, e_det)
+    real(dp), intent(in)  :: vre(:, :, :, :)  !< V0 per (3, 3, Gauss point, element) [-]
+    real(dp), intent(in)  :: vex(3, 3)        !< the exact V0 [-]
+    real(dp), intent(out) :: e_v              !< max |V0 - vex| [-]
+    real(dp), intent(out) :: e_det            !< max |det V0 - 1| [-]
+    integer :: e, g
+    e_v = 0.0_dp
+    e_det = 0.0_dp
+    do e = 1, size(vre, 4)
+       do g = 1, size(vre, 3)
+          e_v = max(e_v, maxval(abs(vre(:, :, g, e) - vex)))
+          e_det = max(e_det, abs(det3(vre(:, :, g, e)) - 1.0_dp))
+       end do
+    end do
+  end subroutine stretch_errors
+
+  !> Determinant of a 3 x 3 matrix.
   pure real(dp) function det3(v)
     real(dp), intent(in) :: v(3, 3)
     det3 = (v(1, 1) * v(2, 2) - v(1, 2) * v(2, 1)) * v(3, 3)
@@ -410,12 +460,11 @@ contains
     real(dp), intent(out)  :: err, err_max, h
     real(dp), intent(out)  :: loss   !< share of the shear strain energy both transfers lost [-]
     type(solid_mesh) :: m0, m1, m2
-    real(dp), allocatable :: x(:,:), u(:,:), v(:,:), p(:), vre0(:,:,:,:), vre1(:,:,:,:), &
+    real(dp), allocatable :: x(:,:), v(:,:), p(:), vre0(:,:,:,:), vre1(:,:,:,:), &
          vre2(:,:,:,:), v1(:,:), p1(:), v2(:,:), p2(:)
     real(dp) :: xgp(2), bn(3, 3), sn(4), xi(2), ek, area, jm(2, 2)
     type(transfer_stats) :: st1, st2
-    logical :: ok1, ok2, ok3, ok4
-    character(len=400) :: why
+    logical :: ok
     character(len=32) :: tag
     integer :: i, e, ig, jg, gp
     write (tag, '(a,i0)') '4. CONTOUR ', nc
@@ -424,9 +473,6 @@ contains
     do i = 1, m0%nnode
        x(:, i) = phi1(m0%x0(:, i))
     end do
-    call remesh_solid_interior(m0, x(:, m0%contour), '.', trim(tag)//' remesh 1', m1, ok1, why)
-    if (.not. ok1) print '(a)', '      why: '//trim(why)
-    u = x - m0%x0
     allocate (v(2, m0%nnode), p(m0%nelem), vre0(3, 3, 4, m0%nelem))
     v = 0.0_dp
     p = 0.0_dp
@@ -434,34 +480,23 @@ contains
     do i = 1, 3
        vre0(i, i, :, :) = 1.0_dp
     end do
-    ok2 = .false.
-    if (ok1) call transfer_solid_state(m0, u, v, p, vre0, .true., .false., m1, v1, p1, vre1, &
-         st1, ok2, why)
-    if (ok1 .and. .not. ok2) print '(a)', '      why: '//trim(why)
-    ok3 = .false.
-    ok4 = .false.
-    if (ok2) then
+    call remesh_and_transfer(m0, x, trim(tag)//' remesh 1', v, p, vre0, m1, v1, p1, vre1, st1, ok)
+    if (ok) then
        deallocate (x)
        allocate (x(2, m1%nnode))
        do i = 1, m1%nnode
           x(:, i) = phi2(m1%x0(:, i))
        end do
-       call remesh_solid_interior(m1, x(:, m1%contour), '.', trim(tag)//' remesh 2', m2, ok3, why)
-       if (.not. ok3) print '(a)', '      why: '//trim(why)
-    end if
-    if (ok3) then
-       u = x - m1%x0
-       call transfer_solid_state(m1, u, v1, p1, vre1, .true., .false., m2, v2, p2, vre2, &
-            st2, ok4, why)
-       if (.not. ok4) print '(a)', '      why: '//trim(why)
+       call remesh_and_transfer(m1, x, trim(tag)//' remesh 2', v1, p1, vre1, m2, v2, p2, vre2, &
+            st2, ok)
     end if
     call check(trim(tag)//': both remeshes and transfers succeed', &
-         merge(0.0_dp, 1.0_dp, ok4), 0.0_dp, nfail)
+         merge(0.0_dp, 1.0_dp, ok), 0.0_dp, nfail)
     err = huge(1.0_dp)
     err_max = huge(1.0_dp)
     h = 1.0_dp
     loss = 0.0_dp
-    if (.not. ok4) return
+    if (.not. ok) return
     loss = 1.0_dp - st1%strain_after / st1%strain_before * st2%strain_after / st2%strain_before
     print '(7(a,i0),a)', '      CONTOUR ', nc, ': quads ', m0%nelem, &
          ' -> ', m1%nelem, ' -> ', m2%nelem, '; points outside the old mesh ', st1%n_outside, &
@@ -567,11 +602,11 @@ contains
     type(solid_mesh) :: old, new
     real(dp), allocatable :: x(:,:), u(:,:), v(:,:), p(:), vre(:,:,:,:), v_new(:,:), p_new(:), &
          vre_new(:,:,:,:), xc(:,:)
-    real(dp) :: vex(3, 3), e_c, e_v, e_det, area, area_poly, vol0, vol, ue(2, 4)
+    real(dp) :: vex(3, 3), e_c, e_v, e_det, area, area_poly
     type(transfer_stats) :: stats
     logical :: ok
     character(len=400) :: why
-    integer :: i, k, e, ierr, n
+    integer :: i, k, n
     spec%name = 'disk'
     spec%shape = shape_disk
     spec%center = [cx, 0.0_dp]
@@ -589,20 +624,12 @@ contains
     end if
     print '(a,i0,a,i0,a,f6.3)', '      full disk: ', old%nelem, ' -> ', new%nelem, &
          ' quads, worst corner sine ', worst_corner(new%conn, new%x0)
-    e_c = 0.0_dp
-    do k = 1, size(old%contour)
-       e_c = max(e_c, maxval(abs(new%x0(:, new%contour(k)) - x(:, old%contour(k)))))
-    end do
+    e_c = contour_shift(old, x, new)
     call check('6. full disk: contour kept, same order', e_c + &
          abs(size(new%contour) - size(old%contour)), 0.0_dp, nfail)
     call check('6. full disk: every corner positive', &
          merge(0.0_dp, 1.0_dp, worst_corner(new%conn, new%x0) > 0.0_dp), 0.0_dp, nfail)
-    area = 0.0_dp
-    ue = 0.0_dp
-    do e = 1, new%nelem
-       call sol4vl(new%x0(:, new%conn(:, e)), ue, 0, vol0, vol, ierr)
-       area = area + vol0
-    end do
+    area = reference_volume(new, 0)
     xc = x(:, old%contour)
     n = size(xc, 2)
     area_poly = 0.5_dp * sum([(xc(1, k) * xc(2, modulo(k, n) + 1) - &
@@ -627,14 +654,7 @@ contains
     vex(3, 3) = 1.0_dp
     e_v = 0.0_dp
     e_det = 0.0_dp
-    if (ok) then
-       do e = 1, new%nelem
-          do k = 1, 4
-             e_v = max(e_v, maxval(abs(vre_new(:, :, k, e) - vex)))
-             e_det = max(e_det, abs(det3(vre_new(:, :, k, e)) - 1.0_dp))
-          end do
-       end do
-    end if
+    if (ok) call stretch_errors(vre_new, vex, e_v, e_det)
     call check('6. full disk: V0_new = sqrt(F F^T), out-of-plane 1', &
          merge(e_v, 1.0_dp, ok), 1.0e-12_dp, nfail)
     call check('6. full disk: det V0_new = 1', merge(e_det, 1.0_dp, ok), 1.0e-12_dp, nfail)
