@@ -12,6 +12,7 @@ line, with the case's reason in it; no summary.json written. Tolerance: none (ex
 Run time: about 1 s.
 """
 import os
+import re
 import sys
 
 sys.dont_write_bytecode = True
@@ -20,14 +21,16 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(
 import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_quasi_static.dat"
-CX = "CX={L_IN+4*R_IN-4.1231056256176606*(D/2+1.5)}"
-ANCHOR = "*ANCHOR, SOLID=cell, X={L_IN+4*R_IN-4.1231056256176606*(D/2+1.5)}, Y=0"
+DECK_TEXT = open(pr.repo_path(DECK), encoding="utf-8").read()
+CX = re.search(r"CX=\{[^}]*\}", DECK_TEXT).group(0)          # the cell's start
+X_END = re.search(r"X_END=\{[^}]*\}", DECK_TEXT).group(0)
+ANCHOR = "*ANCHOR, SOLID=cell, X" + CX[2:] + ", Y=0"
 # (label, text replacements, appended cards, --set arguments, expected part of the message)
 CASES = [
     ("zero increment", [], [], ["--set", "DX=0"], "DX must be > 0"),
-    ("start inside the capillary", [(CX, "CX={L_IN+4*(R_IN-R_CAP)+5}")], [], ["--set", "D=6"],
+    ("start inside the capillary", [(CX, "CX={L_IN+4*(15-R_CAP)+5}")], [], ["--set", "D=6"],
      "already past PASS_X"),
-    ("end upstream of the start", [("X_END={L_IN+4*(R_IN-R_CAP)+D}", "X_END=10")], [], [],
+    ("end upstream of the start", [(X_END, "X_END=10")], [], [],
      "X_END must lie downstream"),
     ("body without a free contour", [], [ANCHOR], [], "has no free contour"),
     ("drive not a traction part", [("DRIVE=outlet", "DRIVE=wall")], [], [],

@@ -36,6 +36,7 @@ Run time: about 15-35 s for both runs (contended 2-core machine).
 """
 import math
 import os
+import re
 import sys
 
 sys.dont_write_bytecode = True
@@ -47,10 +48,10 @@ SETTINGS = ["--set", "D=8", "--set", "DX=0.5", "--set", "P_CMH2O=0.2"]
 E, R_CAP, D_CONTACT = 100.0, 3.5e-6, 0.75e-6
 CMH2O = 98.0665
 DYNAMIC_UPPER_CMH2O = 0.333
-START = "CX={L_IN+4*R_IN-4.1231056256176606*(D/2+1.5)}"
-NEAR_TAPER = "CX={L_IN+4*R_IN-4.1231056256176606*(D/2+0.6)}"
-CARD = ("*QUASI_STATIC, SOLID=cell, DRIVE=outlet, DX={DX}, X_END={L_IN+4*(R_IN-R_CAP)+D}, "
-        "PASS_X={L_IN+4*(R_IN-R_CAP)}, P_ASK={98.0665*P_CMH2O}")
+DECK_TEXT = open(pr.repo_path(DECK), encoding="utf-8").read()
+START = re.search(r"CX=\{[^}]*\}", DECK_TEXT).group(0)      # the cell's start, 1.5 um gap
+NEAR_TAPER = START.replace("(D/2+1.5)", "(D/2+0.6)")        # 0.6 um from the taper wall
+CARD = re.search(r"(?m)^\*QUASI_STATIC,.*$", DECK_TEXT).group(0)
 DRIVE_XTOL = 0.01e-6
 CELL_RTOL, BALANCE_RTOL, UPSTREAM_PTOL, GEOMETRY_TOL = 1e-7, 1e-9, 1e-9, 0.01
 

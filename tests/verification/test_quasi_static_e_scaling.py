@@ -36,6 +36,7 @@ within 1.2e-5 against the bound 1.8e-3 (8 and 9 of 9 states solved alike).
 Run time: about 10-20 s for the three runs (contended 2-core machine).
 """
 import os
+import re
 import sys
 
 sys.dont_write_bytecode = True
@@ -45,7 +46,8 @@ import pakfsi_run as pr  # noqa: E402
 
 DECK = "inputs/ctc_quasi_static.dat"
 BASE = ["--set", "D=8", "--set", "DX=0.5", "--set", "N_CONTOUR=32"]
-X_END = "X_END={L_IN+4*(R_IN-R_CAP)+D}"
+with open(pr.repo_path(DECK), encoding="utf-8") as deck_file:
+    X_END = re.search(r"X_END=\{[^}]*\}", deck_file.read()).group(0)  # the deck's path end
 X_END_CUT = "X_END=65"
 E_LOW, E_HIGH = 100.0, 1000.0
 P_CMH2O_LOW = 0.2
