@@ -9,7 +9,7 @@ module fsi_summary
   use fsi_step_types, only: fsi_step_state
   use solid_output, only: add_track_keys, built_displacement
   use passage_watch, only: watch_all_decided
-  use run_output, only: add_timing_block, add_solver_counts, begin_run_summary
+  use run_output, only: add_timing_block, add_solver_block, begin_run_summary
   use json_writer, only: json_doc, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times
   use c_bridge, only: pk_solver_stats_t
@@ -53,9 +53,7 @@ contains
        call json_add(doc, trim(m%forces(k)%name), st%fforce(:, k), stat, msg); call check()
     end do
     call json_end_object(doc, stat, msg); call check()
-    call json_begin_object(doc, 'solver', stat, msg); call check()
-    call add_solver_counts(doc, solver_st)
-    call json_end_object(doc, stat, msg); call check()
+    call add_solver_block(doc, m, solver_st)
     call add_timing_block(doc, times, solver_st)
     call json_close(doc, stat, msg); call check()
   contains

@@ -9,7 +9,7 @@ module quasi_static_report
   use quasi_static_system, only: qs_system, mass_centroid_x
   use passage_watch, only: deformation_index, contact_measures
   use fluid_postprocess, only: circumference_factor
-  use run_output, only: col_len, begin_run_summary, add_timing_block
+  use run_output, only: col_len, begin_run_summary, add_timing_block, add_solver_block
   use json_writer, only: json_doc, json_close, json_add
   use run_timers, only: phase_times
   use c_bridge, only: pk_solver_stats_t
@@ -202,6 +202,7 @@ contains
       call json_add(doc, 'gap_min', last%gap, stat, msg); call check()
       call json_add(doc, 'contact_force', last%contact_force, stat, msg); call check()
       call json_add(doc, 'fluid_force', last%fluid_force, stat, msg); call check()
+      call add_solver_block(doc, m, st)
       call add_timing_block(doc, times, st)
       call json_close(doc, stat, msg); call check()
     end associate

@@ -19,7 +19,7 @@ module run_output
   public :: run_quantities, open_history, write_history_row, write_summary
   public :: begin_output_step, end_output_step, write_fluid_fields
   public :: open_results, close_outputs, open_history_columns, append_history, ordering_name
-  public :: col_len, reopen_outputs, add_timing_block, add_solver_counts, begin_run_summary, start_run_outputs
+  public :: col_len, reopen_outputs, add_timing_block, add_solver_block, begin_run_summary, start_run_outputs
 
   integer, parameter :: col_len = 48
 
@@ -287,15 +287,7 @@ contains
        call json_add(doc, trim(m%parts(k)%name), qy%flux(k), stat, msg); call check()
     end do
     call json_end_object(doc, stat, msg); call check()
-    call json_begin_object(doc, 'solver', stat, msg); call check()
-    call json_add(doc, 'kind', trim(merge('mumps  ', 'umfpack', m%solver%kind == solver_mumps)), &
-         stat, msg); call check()
-    call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
-    call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
-    call json_add(doc, 'nnz', int(st%nnz), stat, msg); call check()
-    call json_add(doc, 'nnz_factors', real(st%nnz_factors, dp), stat, msg); call check()
-    call add_solver_counts(doc, st)
-    call json_end_object(doc, stat, msg); call check()
+    call add_solver_block(doc, m, st)
     call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()
     if (json_nonfinite_count(doc) > 0) call fatal_error('write_summary', &
@@ -397,24 +389,34 @@ contains
     end subroutine check
   end subroutine add_timing_block
 
-  !> The linear solver's counts into the open object: analyses (symbolic: ordering and
-  !> analysis), factorizations, solves, and patterns_kept (patterns set equal to the previous
-  !> one, whose analysis was reused).
-  subroutine add_solver_counts(doc, st)
-    type(json_doc), intent(inout)       :: doc  !< the open summary, inside an object
+  !> The 'solver' object of summary.json, the same keys in every kind of run: the solver's kind,
+  !> ordering, ranks, entries of the matrix and of its factors, and its counts: analyses
+  !> (symbolic: ordering and analysis), factorizations, solves, and patterns_kept (patterns set
+  !> equal to the previous one, whose analysis was reused).
+  subroutine add_solver_block(doc, m, st)
+    type(json_doc), intent(inout)       :: doc  !< the open summary
+    type(model), intent(in)             :: m    !< the model (*SOLVER kind)
     type(pk_solver_stats_t), intent(in) :: st   !< the linear solver's statistics
     integer :: stat
     character(len=256) :: msg
+    call json_begin_object(doc, 'solver', stat, msg); call check()
+    call json_add(doc, 'kind', trim(merge('mumps  ', 'umfpack', m%solver%kind == solver_mumps)), &
+         stat, msg); call check()
+    call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
+    call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
+    call json_add(doc, 'nnz', int(st%nnz), stat, msg); call check()
+    call json_add(doc, 'nnz_factors', real(st%nnz_factors, dp), stat, msg); call check()
     call json_add(doc, 'analyses', int(st%n_analysis), stat, msg); call check()
     call json_add(doc, 'factorizations', int(st%n_factor), stat, msg); call check()
     call json_add(doc, 'solves', int(st%n_solve), stat, msg); call check()
     call json_add(doc, 'patterns_kept', int(st%n_pattern_kept), stat, msg); call check()
+    call json_end_object(doc, stat, msg); call check()
   contains
     !> Fatal on a writer error.
     subroutine check()
-      if (stat /= 0) call fatal_error('add_solver_counts', trim(msg), exit_internal)
+      if (stat /= 0) call fatal_error('add_solver_block', trim(msg), exit_internal)
     end subroutine check
-  end subroutine add_solver_counts
+  end subroutine add_solver_block
 
   !> Name of a PK_ORDER_* code.
   function ordering_name(code) result(name)

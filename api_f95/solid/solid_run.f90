@@ -10,8 +10,8 @@ module solid_run
        write_solid_fields, add_track_keys, put_solid_state, get_solid_state
   use linear_solver, only: sparse_solver, solver_open, solver_set_pattern, solver_stats, solver_close
   use newton_solver, only: newton_report, newton_solve
-  use run_output, only: run_files, append_history, close_outputs, col_len, ordering_name, &
-       begin_output_step, end_output_step, add_timing_block, add_solver_counts, begin_run_summary, &
+  use run_output, only: run_files, append_history, close_outputs, col_len, &
+       begin_output_step, end_output_step, add_timing_block, add_solver_block, begin_run_summary, &
        start_run_outputs
   use json_writer, only: json_doc, json_open, json_close, json_begin_object, json_end_object, json_add
   use run_timers, only: phase_times, wall_time
@@ -231,11 +231,7 @@ contains
        call json_end_object(doc, stat, msg); call check()
     end do
     call json_end_object(doc, stat, msg); call check()
-    call json_begin_object(doc, 'solver', stat, msg); call check()
-    call json_add(doc, 'ordering', trim(ordering_name(st%ordering)), stat, msg); call check()
-    call json_add(doc, 'nprocs', int(st%nprocs), stat, msg); call check()
-    call add_solver_counts(doc, st)
-    call json_end_object(doc, stat, msg); call check()
+    call add_solver_block(doc, m, st)
     call add_timing_block(doc, times, st)
     call json_close(doc, stat, msg); call check()
   contains
