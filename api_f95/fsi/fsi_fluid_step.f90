@@ -20,7 +20,7 @@ module fsi_fluid_step
   implicit none
   private
   public :: set_up_coupled_system, start_fluid_on_step_mesh, set_interface_velocity, &
-       keep_for_transfer
+       share_interface, keep_for_transfer
 
 contains
 

@@ -13,11 +13,12 @@ module quasi_static_run
   use shell_commands, only: make_directory
   use fsi_interface, only: interface_map, add_interface_parts, build_fsi_pslg, match_interface
   use fsi_problem, only: fsi_combine_pattern
+  use fsi_fluid_step, only: share_interface
   use interface_pressure, only: bind_interface_edges
   use fluid_problem, only: fluid_setup, fluid_state
   use field_transfer, only: transfer_report, transfer_fields, fill_from_nearest
   use fluid_dofs, only: apply_dirichlet
-  use solid_problem, only: solid_setup, solid_share_equations, body_ids, mode_static, solid_body
+  use solid_problem, only: solid_setup, mode_static, solid_body
   use quasi_static_system, only: qs_system, qs_bind_border, mass_centroid_x, mass_weights
   use quasi_static_shape, only: link_contour
   use quasi_static_report, only: qs_record, qs_path, qs_history_columns, qs_history_row, &
@@ -261,7 +262,7 @@ contains
     call apply_dirichlet(m, q, qs%c%f%d, 0.0_dp, .true., qs%c%f%u)
     call link_contour(map, qs%c%s, qs%c%f, qs%links)
     qs%c%f%u(1:2, qs%links%fluid_node) = 0.0_dp
-    call share_contour_ids(qs, map)
+    call share_interface(qs%c, map)
     call bind_interface_edges(qs%c%s, qs%c%f%d, map, q, .false., &
          m%fluid%geometry == geom_axisymmetric, qs%c%edges)
     call fsi_combine_pattern(qs%c)
@@ -283,27 +284,6 @@ contains
     call transfer_fields(q_old, u_old, f%q, f%u, found, rep)
     call fill_from_nearest(f%q%x, f%u, found)
   end subroutine start_fluid
-
-  !> Give the solid contour nodes the fluid's velocity equation ids there and renumber the
-  !> solids after the fluid.
-  subroutine share_contour_ids(qs, map)
-    type(qs_system), intent(inout)  :: qs   !< the system
-    type(interface_map), intent(in) :: map  !< the interface
-    type(body_ids), allocatable :: shared(:)
-    integer :: b, k
-    allocate (shared(size(qs%c%s%bodies)))
-    do b = 1, size(qs%c%s%bodies)
-       associate (body => qs%c%s%bodies(b))
-         allocate (shared(b)%id(2, body%mesh%nnode))
-         shared(b)%id = 0
-         do k = 1, map%ncontour(b)
-            if (map%fluid_node(k, b) > 0) shared(b)%id(:, body%mesh%contour(k)) = &
-                 qs%c%f%d%id(1:2, map%fluid_node(k, b))
-         end do
-       end associate
-    end do
-    call solid_share_equations(qs%c%s, qs%c%f%d%neq, shared)
-  end subroutine share_contour_ids
 
   !> Current positions of a body's contour nodes [m].
   function contour_position(body) result(x)
